@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.18)
+project(inbetween VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(INBETWEEN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(INBETWEEN_WERROR "Treat warnings as errors" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(INBETWEEN_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Every dependency is a Debian 12 package (see README); nothing is fetched.
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(glm REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(lib)
+add_subdirectory(cmd)
+
+if(INBETWEEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,134 @@
+#include "cli.h"
+
+#include <charconv>
+#include <iostream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+
+#include "core/error.h"
+
+namespace ib::cli {
+
+static const char* kVersion = "inbetween 0.1.0";
+
+bool parse(int argc, char** argv, Options& o, int& exit_code) {
+    CLI::App app{"inbetween: synthesizes rough inbetween frames between rough key drawings\n"
+                 "(Chen et al., Efficient Interpolation of Rough Line Drawings, PG 2023).",
+                 "inbetween"};
+    app.set_version_flag("--version", kVersion);
+    app.add_option("inputs", o.inputs,
+                   "Key drawings (.json or .svg) in order, or one scene file (.json, \"format\": \"inbetween-scene\")")
+        ->required();
+    app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
+        ->check(CLI::Range(0L, 100000L));
+    app.add_option("-o,--output", o.output, "Output folder (default out)");
+    app.add_option("--format", o.formats, "Comma-separated output formats: svg, json (default svg)");
+    app.add_option("--name", o.name, "File name prefix: frames are NAME_NNNN.ext (default frame)");
+    app.add_option("--frames", o.frames, "Only write frames in this range: A-B, A- or A (all are still synthesized)");
+    app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
+    app.add_option("--delta-d", o.delta_d, "Δd: frames a disappearing stroke stays away")->check(CLI::Range(0, 10000));
+    app.add_option("--delta-a", o.delta_a, "Δa: frames an appearing stroke is kept")->check(CLI::Range(0, 10000));
+    app.add_option("--beta", o.beta, "β: perturbation of kept strokes")->check(CLI::Range(0.0, 1.0));
+    app.add_flag("--sync", o.sync, "Synchronized initial lifetimes (the paper's sync variant)");
+    app.add_option("--seed", o.seed, "Random seed (default 1)")->check(CLI::Range(0LL, (1LL << 53)));
+    app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
+        ->check(CLI::Range(0, 10000));
+    app.add_option("--cell", o.cell, "Lattice cell size l in px; sets the density kernel sigma = 3/4 l (default 32)")
+        ->check(CLI::Range(1.0, 4096.0));
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    o.threads = int(hw);
+    app.add_option("-j,--threads", o.threads, "Worker threads (default: all cores); output does not depend on it")
+        ->check(CLI::Range(1, 1024));
+    app.add_flag("-q,--quiet", o.quiet, "No progress or warnings on stderr");
+    app.add_flag("--stats", o.stats, "Print candidate counts and timings on stderr");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();
+        exit_code = kOk;
+        return false;
+    } catch (const CLI::CallForVersion&) {
+        std::cout << kVersion << "\n";
+        exit_code = kOk;
+        return false;
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "inbetween: " << e.what() << " (see inbetween --help)\n";
+        exit_code = kUsage;
+        return false;
+    }
+    return true;
+}
+
+static long parse_frame_number(const std::string& s, const std::string& whole) {
+    long v = 0;
+    auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || v < 0)
+        throw Error(ErrorKind::Usage, "--frames: expected A-B, A- or A with frame numbers >= 0, got \"" + whole + "\"");
+    return v;
+}
+
+Scene make_scene(const Options& o, Warnings& warnings) {
+    Scene scene;
+    if (o.inputs.size() == 1) {
+        if (!is_scene_file(o.inputs[0]))
+            throw Error(ErrorKind::Usage, o.inputs[0] + ": give two or more key drawings, or one scene file");
+        scene = load_scene_file(o.inputs[0], warnings);
+        if (o.inbetweens >= 0) scene.key_frames = evenly_spaced_frames(scene.keys.size(), o.inbetweens);
+    } else {
+        for (const std::string& path : o.inputs) {
+            if (is_scene_file(path))
+                throw Error(ErrorKind::Usage, path + ": a scene file must be the only input");
+            scene.key_paths.push_back(path);
+            scene.keys.push_back(load_drawing(path, warnings));
+        }
+        scene.key_frames = evenly_spaced_frames(scene.keys.size(), o.inbetweens >= 0 ? o.inbetweens : 24);
+    }
+    if (!o.output.empty()) scene.output.directory = o.output;
+    if (!o.formats.empty()) {
+        scene.output.svg = scene.output.json = false;
+        size_t start = 0;
+        while (start <= o.formats.size()) {
+            const size_t comma = o.formats.find(',', start);
+            const std::string f = o.formats.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            if (f == "svg") scene.output.svg = true;
+            else if (f == "json") scene.output.json = true;
+            else throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json)");
+            if (comma == std::string::npos) break;
+            start = comma + 1;
+        }
+    }
+    if (!o.name.empty()) {
+        if (o.name.find('/') != std::string::npos) throw Error(ErrorKind::Usage, "--name: must not contain '/'");
+        scene.output.name = o.name;
+    }
+    if (!o.frames.empty()) {
+        const size_t dash = o.frames.find('-');
+        if (dash == std::string::npos) {
+            scene.output.first_frame = scene.output.last_frame = parse_frame_number(o.frames, o.frames);
+        } else {
+            scene.output.first_frame = parse_frame_number(o.frames.substr(0, dash), o.frames);
+            const std::string rest = o.frames.substr(dash + 1);
+            scene.output.last_frame = rest.empty() ? LONG_MAX : parse_frame_number(rest, o.frames);
+            if (scene.output.last_frame < scene.output.first_frame)
+                throw Error(ErrorKind::Usage, "--frames: empty range \"" + o.frames + "\"");
+        }
+    }
+    Strategy& st = scene.params.strategy;
+    if (!o.strategy.empty()) {
+        std::string error;
+        auto parsed = parse_strategy(o.strategy, error);
+        if (!parsed) throw Error(ErrorKind::Usage, "--strategy: " + error);
+        st = *parsed;
+    }
+    if (o.delta_d >= 0) st.delta_d = o.delta_d;
+    if (o.delta_a >= 0) st.delta_a = o.delta_a;
+    if (o.beta >= 0) st.beta = o.beta;
+    if (o.sync) st.sync = true;
+    if (o.seed >= 0) scene.seed = uint64_t(o.seed);
+    if (o.candidates >= 0) scene.params.candidates.per_stroke = o.candidates;
+    if (o.cell > 0) scene.params.density.lattice_cell = o.cell;
+    return scene;
+}
+
+}  // namespace ib::cli

@@ -1,0 +1,47 @@
+// Command line of the inbetween executable (docs/cli.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "app/scene.h"
+
+namespace ib::cli {
+
+// Exit codes (docs/cli.md).
+enum ExitCode {
+    kOk = 0,
+    kInternal = 1,
+    kUsage = 2,
+    kInput = 3,
+    kOutput = 4,
+};
+
+struct Options {
+    std::vector<std::string> inputs;
+    bool quiet = false;
+    bool stats = false;
+    int threads = 1;
+    // Set only when given on the command line (they override a scene file).
+    long inbetweens = -1;
+    std::string output;
+    std::string formats;
+    std::string name;
+    std::string frames;
+    std::string strategy;
+    int delta_d = -1, delta_a = -1;
+    double beta = -1;
+    bool sync = false;
+    long long seed = -1;
+    int candidates = -1;
+    double cell = -1;
+};
+
+// Parses argv. Returns true to go on; false when the run is over (help or
+// version printed, exit code in `exit_code`, or a usage error printed).
+bool parse(int argc, char** argv, Options& options, int& exit_code);
+
+// Builds the scene from the options (loading the inputs).
+Scene make_scene(const Options& options, Warnings& warnings);
+
+}  // namespace ib::cli

@@ -1,0 +1,74 @@
+// inbetween: command line -> options -> scene -> frames -> files -> exit code.
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "app/outputs.h"
+#include "app/sequence.h"
+#include "cli.h"
+#include "core/error.h"
+
+namespace {
+
+int exit_code_for(ib::ErrorKind kind) {
+    switch (kind) {
+        case ib::ErrorKind::Usage: return ib::cli::kUsage;
+        case ib::ErrorKind::Input: return ib::cli::kInput;
+        case ib::ErrorKind::Output: return ib::cli::kOutput;
+        case ib::ErrorKind::Internal: return ib::cli::kInternal;
+    }
+    return ib::cli::kInternal;
+}
+
+int run(const ib::cli::Options& options) {
+    ib::Warnings warnings;
+    const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO);
+    auto flush_warnings = [&] {
+        if (options.quiet) return;
+        for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
+    };
+    try {
+        ib::Scene scene = ib::cli::make_scene(options, warnings);
+        ib::RunOptions run_options;
+        run_options.threads = options.threads;
+        if (show_progress)
+            run_options.progress = [](size_t done, size_t total) {
+                std::fprintf(stderr, "\rinbetween: synthesizing %zu/%zu intervals", done, total);
+                if (done == total) std::fprintf(stderr, "\n");
+            };
+        const ib::SequenceResult result = ib::run_sequence(scene, run_options, warnings);
+        const auto files = ib::render_outputs(scene, result);
+        const auto written = ib::write_outputs(scene.output.directory, files);
+        flush_warnings();
+        if (options.stats) {
+            size_t total = 0;
+            for (size_t n : result.stats.candidates_per_key) total += n;
+            std::fprintf(stderr, "inbetween: %zu keys, %zu candidates, %zu inbetweens, candidates %.1f ms, "
+                                 "synthesis %.2f ms/frame (%d threads), %zu files\n",
+                         scene.keys.size(), total, result.stats.inbetween_frames,
+                         result.stats.candidate_seconds * 1e3,
+                         result.stats.inbetween_frames ? result.stats.synthesis_seconds * 1e3 / double(result.stats.inbetween_frames) : 0.0,
+                         options.threads, written.size());
+        }
+        return ib::cli::kOk;
+    } catch (const ib::Error& e) {
+        // One line for the failure; warnings of a failed run are not printed.
+        std::cerr << "inbetween: " << e.what() << "\n";
+        return exit_code_for(e.kind());
+    } catch (const std::bad_alloc&) {
+        std::cerr << "inbetween: out of memory\n";
+        return ib::cli::kInternal;
+    } catch (const std::exception& e) {
+        std::cerr << "inbetween: internal error: " << e.what() << "\n";
+        return ib::cli::kInternal;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ib::cli::Options options;
+    int exit_code = 0;
+    if (!ib::cli::parse(argc, argv, options, exit_code)) return exit_code;
+    return run(options);
+}

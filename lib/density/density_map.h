@@ -1,0 +1,83 @@
+// Density maps D and attribute maps built by additive Gaussian stamping of
+// arc-length resampled strokes (paper Sec. 3.2, Fig. 4).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "density/grid.h"
+#include "geom/resample.h"
+
+namespace ib {
+
+// A scalar field on a GridSpec; value in stroke length per px^2, so that the
+// integral I[D] of one stroke's density is its length (up to stamp truncation
+// and the grid's edge).
+struct DensityMap {
+    GridSpec grid;
+    std::vector<double> value;
+
+    DensityMap() = default;
+    explicit DensityMap(const GridSpec& g) : grid(g), value(g.size(), 0.0) {}
+
+    // D(x): the value of the cell containing x (0 outside the grid).
+    double at(const Vec2& x) const {
+        const long c = grid.cell_of(x);
+        return c < 0 ? 0.0 : value[size_t(c)];
+    }
+    // I[D] = sum of D over cells times the cell area.
+    double integral() const;
+};
+
+// Calls f(cell_index, g) for every cell of the stamp of one point p with weight
+// w, where g = w * G_sigma(center - p) and G_sigma is the normalized 2-D
+// Gaussian, for cells whose centre lies within `support` of p in x and y.
+template <class F>
+void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
+
+// Stamps a polyline resampled every params.resample_step px: adds
+// sign * weight * G into `density` and, when `attribute` is not null,
+// sign * weight * attribute_value * G into `attribute`.
+void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double sign,
+                    DensityMap& density, DensityMap* attribute = nullptr, double attribute_value = 0.0);
+
+// The density D_S of one polyline alone.
+DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);
+
+// ---------------------------------------------------------------------------
+
+template <class F>
+void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f) {
+    const double sigma = params.sigma(), r = params.support();
+    const double inv_h = 1.0 / grid.h;
+    // Cells whose centres origin + (i + 1/2) h lie in [p - r, p + r].
+    const int ix0 = std::max(0, int(std::ceil((p.x - r - grid.origin.x) * inv_h - 0.5)));
+    const int ix1 = std::min(grid.nx - 1, int(std::floor((p.x + r - grid.origin.x) * inv_h - 0.5)));
+    const int iy0 = std::max(0, int(std::ceil((p.y - r - grid.origin.y) * inv_h - 0.5)));
+    const int iy1 = std::min(grid.ny - 1, int(std::floor((p.y + r - grid.origin.y) * inv_h - 0.5)));
+    if (ix0 > ix1 || iy0 > iy1) return;
+    constexpr int kStack = 64;
+    double gx_stack[kStack];
+    std::vector<double> gx_heap;
+    const int nx = ix1 - ix0 + 1;
+    double* gx = gx_stack;
+    if (nx > kStack) {
+        gx_heap.resize(size_t(nx));
+        gx = gx_heap.data();
+    }
+    const double inv2s2 = 1.0 / (2.0 * sigma * sigma);
+    const double norm = w / (2.0 * M_PI * sigma * sigma);
+    for (int i = 0; i < nx; ++i) {
+        const double dx = grid.origin.x + (ix0 + i + 0.5) * grid.h - p.x;
+        gx[i] = std::exp(-dx * dx * inv2s2);
+    }
+    for (int iy = iy0; iy <= iy1; ++iy) {
+        const double dy = grid.origin.y + (iy + 0.5) * grid.h - p.y;
+        const double gy = norm * std::exp(-dy * dy * inv2s2);
+        const size_t row = size_t(iy) * size_t(grid.nx);
+        for (int i = 0; i < nx; ++i) f(row + size_t(ix0 + i), gy * gx[i]);
+    }
+}
+
+}  // namespace ib

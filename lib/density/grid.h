@@ -1,0 +1,46 @@
+// The low-resolution grid on which density and attribute maps live
+// (paper Sec. 3.2). Exact definitions are in docs/density.md.
+#pragma once
+
+#include <cmath>
+
+#include "geom/stroke.h"
+
+namespace ib {
+
+// Parameters of the density maps. Everything derives from the lattice cell
+// size l (the paper's default is 32 px).
+struct DensityParams {
+    double lattice_cell = 32.0;   // l in px
+    double resample_step = 2.5;   // arc-length step of stamped points, px (Sec. 3.2)
+    double sigma_per_cell = 0.75; // sigma = 3/4 l (Sec. 3.2)
+    double cells_per_lattice_cell = 4.0;  // map pixel size h = l / 4
+    double support_sigmas = 3.0;  // stamp support: |dx|, |dy| <= 3 sigma
+
+    double sigma() const { return sigma_per_cell * lattice_cell; }
+    double cell() const { return lattice_cell / cells_per_lattice_cell; }
+    double support() const { return support_sigmas * sigma(); }
+};
+
+// A regular grid of nx * ny square cells of size h whose cell (0, 0) starts at
+// `origin`. It covers the canvas plus a margin of one stamp support on every
+// side, so strokes slightly off canvas keep their density.
+struct GridSpec {
+    Vec2 origin{0, 0};
+    double h = 8.0;
+    int nx = 0, ny = 0;
+
+    static GridSpec for_canvas(double width, double height, const DensityParams& params);
+
+    size_t size() const { return size_t(nx) * size_t(ny); }
+    // Index of the cell containing p, or -1 outside the grid.
+    long cell_of(const Vec2& p) const {
+        const double fx = std::floor((p.x - origin.x) / h), fy = std::floor((p.y - origin.y) / h);
+        if (!(fx >= 0 && fy >= 0 && fx < nx && fy < ny)) return -1;
+        return long(fy) * nx + long(fx);
+    }
+    Vec2 center(int ix, int iy) const { return origin + h * Vec2(ix + 0.5, iy + 0.5); }
+    double cell_area() const { return h * h; }
+};
+
+}  // namespace ib

@@ -1,0 +1,42 @@
+#include "geom/stroke.h"
+
+#include <algorithm>
+
+#include <glm/geometric.hpp>
+
+namespace ib {
+
+double arc_length(const std::vector<Vec2>& points) {
+    double len = 0;
+    for (size_t i = 1; i < points.size(); ++i) len += glm::distance(points[i - 1], points[i]);
+    return len;
+}
+
+double total_length(const std::vector<Stroke>& strokes) {
+    double len = 0;
+    for (const Stroke& s : strokes) len += arc_length(s);
+    return len;
+}
+
+std::vector<double> cumulative_length(const std::vector<Vec2>& points) {
+    std::vector<double> s(points.size(), 0.0);
+    for (size_t i = 1; i < points.size(); ++i) s[i] = s[i - 1] + glm::distance(points[i - 1], points[i]);
+    return s;
+}
+
+void BBox::add(const Vec2& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+}
+
+bool BBox::overlaps(const BBox& o) const {
+    return !(empty() || o.empty() || hi.x < o.lo.x || o.hi.x < lo.x || hi.y < o.lo.y || o.hi.y < lo.y);
+}
+
+BBox bbox(const std::vector<Vec2>& points) {
+    BBox b;
+    for (const Vec2& p : points) b.add(p);
+    return b;
+}
+
+}  // namespace ib

@@ -1,0 +1,15 @@
+// Colour values as written in our JSON ("#rrggbb[aa]") and in SVG paint.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "geom/stroke.h"
+
+namespace ib {
+
+// "#rgb", "#rrggbb", "#rrggbbaa", "rgb(r, g, b)" (integers or percentages)
+// and the basic SVG colour keywords. nullopt when not a colour.
+std::optional<Color> parse_color(std::string_view s);
+
+}  // namespace ib

@@ -1,0 +1,166 @@
+#include "io/drawing_json.h"
+
+#include <set>
+
+#include "io/color_parse.h"
+#include "io/json_value.h"
+#include "io/number_format.h"
+#include "io/text_file.h"
+
+namespace ib {
+
+static constexpr const char* kFormat = "inbetween-drawing";
+static constexpr long kVersion = 1;
+
+static Stroke parse_stroke(const JsonValue& v, int default_id) {
+    JsonObject o(v);
+    Stroke s;
+    s.id = int(o.integer_or("id", default_id));
+    const JsonValue pts = o.get("points");
+    const size_t n = pts.array_size();
+    if (n == 0) pts.fail("stroke has no points");
+    s.points.reserve(n);
+    for (size_t i = 0; i < n; ++i) {
+        const JsonValue p = pts.at(i);
+        if (p.array_size() != 2) p.fail("expected a point [x, y]");
+        s.points.emplace_back(p.at(0).number(), p.at(1).number());
+    }
+    if (o.has("pressure")) {
+        const JsonValue pr = o.get("pressure");
+        if (pr.array_size() != n)
+            pr.fail("pressure has " + std::to_string(pr.array_size()) + " values for " + std::to_string(n) + " points");
+        for (size_t i = 0; i < n; ++i) s.pressure.push_back(pr.at(i).number_in(0.0, 1e6));
+    } else {
+        s.pressure.assign(n, 1.0);
+    }
+    if (o.has("thickness")) s.thickness = o.get("thickness").number_in(0.0, 1e6);
+    if (o.has("color")) {
+        const JsonValue c = o.get("color");
+        auto color = parse_color(c.string());
+        if (!color) c.fail("not a colour: \"" + c.string() + "\" (expected #rrggbb or #rrggbbaa)");
+        s.color = *color;
+    }
+    if (o.has("from")) {
+        JsonObject f(o.get("from"));
+        s.from.key = int(f.get("key").integer_in(0, 1 << 30));
+        s.from.key_stroke = int(f.get("key_stroke").integer());
+        s.from.candidate = int(f.get("candidate").integer_in(0, 1 << 30));
+        f.finish();
+    }
+    o.finish();
+    return s;
+}
+
+Drawing parse_drawing_json(const std::string& text, const std::string& filename) {
+    const nlohmann::json j = parse_json(text, filename);
+    JsonObject root(JsonValue(j, filename));
+    root.expect_format(kFormat, kVersion);
+    Drawing d;
+    {
+        JsonObject canvas(root.get("canvas"));
+        d.width = canvas.get("width").number_in(1, 1e6);
+        d.height = canvas.get("height").number_in(1, 1e6);
+        canvas.finish();
+    }
+    if (root.has("frame")) root.get("frame").integer();
+    if (root.has("t")) root.get("t").number_in(0, 1);
+    if (root.has("key")) root.get("key").boolean();
+    const JsonValue layers = root.get("layers");
+    for (size_t li = 0; li < layers.array_size(); ++li) {
+        JsonObject lo(layers.at(li));
+        Layer layer;
+        layer.name = lo.string_or("name", "");
+        const JsonValue strokes = lo.get("strokes");
+        std::set<int> ids;
+        for (size_t si = 0; si < strokes.array_size(); ++si) {
+            Stroke s = parse_stroke(strokes.at(si), int(si));
+            if (!ids.insert(s.id).second) strokes.at(si).fail("duplicate stroke id " + std::to_string(s.id));
+            layer.strokes.push_back(std::move(s));
+        }
+        lo.finish();
+        d.layers.push_back(std::move(layer));
+    }
+    root.finish();
+    return d;
+}
+
+Drawing read_drawing_json(const std::string& path) { return parse_drawing_json(read_text_file(path), path); }
+
+static void append_json_string(std::string& out, const std::string& s) {
+    out += '"';
+    for (char c : s) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\n': out += "\\n"; break;
+            case '\t': out += "\\t"; break;
+            case '\r': out += "\\r"; break;
+            default:
+                if (static_cast<unsigned char>(c) < 0x20) {
+                    char buf[8];
+                    std::snprintf(buf, sizeof buf, "\\u%04x", c);
+                    out += buf;
+                } else {
+                    out += c;
+                }
+        }
+    }
+    out += '"';
+}
+
+std::string write_drawing_json(const Drawing& d, const FrameInfo* info) {
+    std::string o;
+    o += "{\n  \"format\": \"";
+    o += kFormat;
+    o += "\",\n  \"version\": " + std::to_string(kVersion) + ",\n";
+    if (info) {
+        o += "  \"frame\": " + std::to_string(info->frame) + ",\n";
+        o += "  \"t\": " + format_shortest(info->t) + ",\n";
+        o += std::string("  \"key\": ") + (info->is_key ? "true" : "false") + ",\n";
+    }
+    o += "  \"canvas\": {\"width\": " + format_shortest(d.width) + ", \"height\": " + format_shortest(d.height) + "},\n";
+    o += "  \"layers\": [";
+    for (size_t li = 0; li < d.layers.size(); ++li) {
+        const Layer& l = d.layers[li];
+        o += li ? ",\n    {\"name\": " : "\n    {\"name\": ";
+        append_json_string(o, l.name);
+        o += ", \"strokes\": [";
+        for (size_t si = 0; si < l.strokes.size(); ++si) {
+            const Stroke& s = l.strokes[si];
+            o += si ? ",\n      {" : "\n      {";
+            o += "\"id\": " + std::to_string(s.id);
+            o += ", \"thickness\": " + format_shortest(s.thickness);
+            o += ", \"color\": \"" + format_color(s.color) + "\"";
+            if (s.from.key >= 0) {
+                o += ", \"from\": {\"key\": " + std::to_string(s.from.key) +
+                     ", \"key_stroke\": " + std::to_string(s.from.key_stroke) +
+                     ", \"candidate\": " + std::to_string(s.from.candidate) + "}";
+            }
+            o += ",\n       \"points\": [";
+            for (size_t i = 0; i < s.points.size(); ++i) {
+                if (i) o += ", ";
+                o += "[" + format_shortest(s.points[i].x) + ", " + format_shortest(s.points[i].y) + "]";
+            }
+            o += "],\n       \"pressure\": [";
+            for (size_t i = 0; i < s.pressure.size(); ++i) {
+                if (i) o += ", ";
+                o += format_shortest(s.pressure[i]);
+            }
+            o += "]}";
+        }
+        o += l.strokes.empty() ? "]}" : "\n    ]}";
+    }
+    o += d.layers.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return o;
+}
+
+bool json_declares_format(const std::string& text, const std::string& format) {
+    try {
+        const nlohmann::json j = nlohmann::json::parse(text);
+        return j.is_object() && j.contains("format") && j["format"].is_string() && j["format"] == format;
+    } catch (const nlohmann::json::exception&) {
+        return false;
+    }
+}
+
+}  // namespace ib

@@ -1,0 +1,28 @@
+// The JSON key-drawing format "inbetween-drawing" (docs/formats.md,
+// docs/schemas/drawing.schema.json). Synthesized frames are written in the
+// same format, so a frame read back gives the same drawing.
+#pragma once
+
+#include <string>
+
+#include "geom/stroke.h"
+
+namespace ib {
+
+// Reads a drawing from JSON text; `filename` is used in error locations.
+Drawing parse_drawing_json(const std::string& text, const std::string& filename);
+Drawing read_drawing_json(const std::string& path);
+
+// Optional frame metadata written beside the drawing.
+struct FrameInfo {
+    int frame = 0;
+    double t = 0;       // interpolation time within its interval
+    bool is_key = false;
+};
+
+std::string write_drawing_json(const Drawing& d, const FrameInfo* info = nullptr);
+
+// True when a parsed JSON text declares the given "format" value.
+bool json_declares_format(const std::string& text, const std::string& format);
+
+}  // namespace ib

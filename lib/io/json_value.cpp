@@ -1,0 +1,130 @@
+#include "io/json_value.h"
+
+#include <cmath>
+
+#include "io/text_file.h"
+
+namespace ib {
+
+nlohmann::json parse_json(const std::string& text, const std::string& filename) {
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        int line = 0, column = 0;
+        // nlohmann's byte is 1-based and points at the offending character.
+        line_column(text, e.byte > 0 ? e.byte - 1 : 0, line, column);
+        std::string what = e.what();
+        // Keep the part after "parse error at line L, column C: ".
+        const size_t colon = what.find(": ", what.find("parse error"));
+        if (colon != std::string::npos) what = what.substr(colon + 2);
+        throw input_error({filename, line, column}, "malformed JSON: " + what);
+    }
+}
+
+std::string json_pointer_token(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~') out += "~0";
+        else if (c == '/') out += "~1";
+        else out += c;
+    }
+    return out;
+}
+
+void JsonValue::fail(const std::string& message) const { throw input_error(loc(), message); }
+
+static const char* type_name(const nlohmann::json& j) { return j.type_name(); }
+
+double JsonValue::number() const {
+    if (!j_->is_number()) fail(std::string("expected a number, found ") + type_name(*j_));
+    const double v = j_->get<double>();
+    if (!std::isfinite(v)) fail("number is not finite");
+    return v;
+}
+
+double JsonValue::number_in(double lo, double hi) const {
+    const double v = number();
+    if (v < lo || v > hi)
+        fail("number " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+}
+
+long JsonValue::integer() const {
+    const double v = number();
+    if (v != std::floor(v) || std::fabs(v) > 9e15) fail("expected an integer");
+    return long(v);
+}
+
+long JsonValue::integer_in(long lo, long hi) const {
+    const long v = integer();
+    if (v < lo || v > hi)
+        fail("integer " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+}
+
+bool JsonValue::boolean() const {
+    if (!j_->is_boolean()) fail(std::string("expected true or false, found ") + type_name(*j_));
+    return j_->get<bool>();
+}
+
+std::string JsonValue::string() const {
+    if (!j_->is_string()) fail(std::string("expected a string, found ") + type_name(*j_));
+    return j_->get<std::string>();
+}
+
+size_t JsonValue::array_size() const {
+    if (!j_->is_array()) fail(std::string("expected an array, found ") + type_name(*j_));
+    return j_->size();
+}
+
+JsonValue JsonValue::at(size_t i) const {
+    array_size();
+    return JsonValue((*j_)[i], file_, pointer_ + "/" + std::to_string(i));
+}
+
+JsonObject::JsonObject(const JsonValue& v) : v_(v) {
+    if (!v.raw().is_object()) v.fail(std::string("expected an object, found ") + type_name(v.raw()));
+}
+
+bool JsonObject::has(const std::string& key) const { return v_.raw().contains(key); }
+
+JsonValue JsonObject::get(const std::string& key) {
+    const std::string ptr = v_.pointer_ + "/" + json_pointer_token(key);
+    auto it = v_.raw().find(key);
+    if (it == v_.raw().end()) throw input_error(v_.loc(), "missing required key \"" + key + "\"");
+    used_.insert(key);
+    return JsonValue(*it, v_.file_, ptr);
+}
+
+double JsonObject::number_or(const std::string& key, double fallback) {
+    return has(key) ? get(key).number() : fallback;
+}
+long JsonObject::integer_or(const std::string& key, long fallback) {
+    return has(key) ? get(key).integer() : fallback;
+}
+bool JsonObject::boolean_or(const std::string& key, bool fallback) {
+    return has(key) ? get(key).boolean() : fallback;
+}
+std::string JsonObject::string_or(const std::string& key, const std::string& fallback) {
+    return has(key) ? get(key).string() : fallback;
+}
+
+void JsonObject::expect_format(const std::string& format, long max_version) {
+    const JsonValue f = get("format");
+    if (f.string() != format) f.fail("expected format \"" + format + "\", found \"" + f.string() + "\"");
+    const JsonValue v = get("version");
+    const long version = v.integer();
+    if (version < 1 || version > max_version)
+        v.fail("unsupported version " + std::to_string(version) + " (this build reads up to " +
+               std::to_string(max_version) + ")");
+}
+
+void JsonObject::finish() const {
+    for (auto it = v_.raw().begin(); it != v_.raw().end(); ++it) {
+        if (!used_.count(it.key()))
+            throw input_error(FileLoc{v_.file_, 0, 0, v_.pointer_ + "/" + json_pointer_token(it.key())},
+                              "unknown key \"" + it.key() + "\"");
+    }
+}
+
+}  // namespace ib

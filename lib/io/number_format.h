@@ -1,0 +1,18 @@
+// Locale-independent, deterministic number formatting for every writer.
+#pragma once
+
+#include <string>
+
+namespace ib {
+
+// Shortest decimal text that reads back as exactly `v` ("0.1", "12", "-3.25").
+std::string format_shortest(double v);
+
+// `v` rounded to `decimals` places, trailing zeros removed ("1.5", "2", "-0" -> "0").
+std::string format_fixed(double v, int decimals);
+
+// "#rrggbb" for opaque colours, "#rrggbbaa" otherwise.
+struct Color;
+std::string format_color(const Color& c);
+
+}  // namespace ib

@@ -1,0 +1,35 @@
+// SVG path data (SVG 1.1 section 8.3), in two layers like svgtypes: a
+// tokenizer state machine that reads commands as written, and a normalizer
+// that yields absolute MoveTo/LineTo/CubicTo/Close only (H/V become lines,
+// S/Q/T become cubics, arcs become cubic pieces).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "geom/stroke.h"
+
+namespace ib {
+
+struct PathCommand {
+    enum Kind { MoveTo, LineTo, CubicTo, Close } kind;
+    Vec2 c1{0, 0}, c2{0, 0}, p{0, 0};  // control points for CubicTo; p = end point
+};
+
+struct PathParseResult {
+    std::vector<PathCommand> commands;  // everything before the first error
+    bool ok = true;
+    size_t error_offset = 0;            // byte offset of the error in the data
+    std::string error;                  // what was wrong
+};
+
+// Parses and normalizes path data. On malformed data, returns the commands
+// parsed before the error (SVG's error rule) with ok = false.
+PathParseResult parse_svg_path(std::string_view data);
+
+// Flattens normalized commands into polylines, one per subpath, with cubics
+// subdivided until their control polygon is within `tolerance` px of the chord.
+std::vector<std::vector<Vec2>> flatten_path(const std::vector<PathCommand>& commands, double tolerance);
+
+}  // namespace ib

@@ -1,0 +1,14 @@
+// One SVG per frame: a <g> per layer, a <path> per stroke with its width and
+// provenance as data- attributes (docs/formats.md, "Frame SVG").
+#pragma once
+
+#include <string>
+
+#include "geom/stroke.h"
+#include "io/drawing_json.h"
+
+namespace ib {
+
+std::string write_drawing_svg(const Drawing& d, const FrameInfo& info);
+
+}  // namespace ib

@@ -1,0 +1,48 @@
+// Candidate strokes (paper Sec. 3.1, Eq. 1-2, Fig. 3): linear perturbations
+// about the median point, sliding along the stroke with tangent alignment,
+// then density-based filtering; the key stroke itself is always a candidate.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "density/grid.h"
+#include "geom/stroke.h"
+
+namespace ib {
+
+struct CandidateParams {
+    int per_stroke = 20;           // N linear perturbations per key stroke
+    double linear_range = 0.1;     // entries of L uniform in [-0.1, 0.1] (Eq. 1)
+    double slide_fraction = 0.25;  // sliding restricted to a quarter of the length (Eq. 2)
+    double min_coverage = 0.95;    // share of points on non-zero key-stroke density
+};
+
+// One candidate stroke in the configuration of its key; it has the key
+// stroke's point count (so strokes of one key stroke can be matched point to
+// point, paper Sec. 4 Eq. 5) and its pressure profile.
+struct Candidate {
+    int key_stroke_index = 0;  // index in the key layer's strokes
+    int key_stroke_id = 0;
+    int index = 0;             // 0: the key stroke itself; 1..: perturbations in generation order
+    std::vector<Vec2> points;
+};
+
+// Eq. 1: x'_i = (I + L)(x_i - x_m) + x_m for a 2x2 matrix L (row-major
+// l00 l01 l10 l11) about the median point m = |S| / 2.
+std::vector<Vec2> linear_perturbation(const std::vector<Vec2>& points, const double L[4]);
+
+// Unit tangent at point i (central difference, one-sided at the ends).
+Vec2 tangent_at(const std::vector<Vec2>& points, size_t i);
+
+// Eq. 2: moves the stroke so that its median point lands on point j with the
+// tangent at the median aligned to the tangent at j.
+std::vector<Vec2> slide(const std::vector<Vec2>& points, size_t j);
+
+// Candidates of one key stroke, deterministic in `seed` (callers pass
+// hash(seed, key, layer, stroke id)). The result starts with the key stroke.
+std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_stroke_index, const GridSpec& grid,
+                                           const DensityParams& density, const CandidateParams& params,
+                                           uint64_t seed);
+
+}  // namespace ib

@@ -1,0 +1,184 @@
+#include "synth/interval.h"
+
+#include <algorithm>
+#include <climits>
+
+#include "core/rng.h"
+
+namespace ib {
+
+namespace {
+
+// A candidate's state across the frames of the interval (Sec. 3.4).
+struct History {
+    bool present = false;     // selected at the previous frame
+    int last_present = INT_MIN / 2;  // last frame index it was selected at
+    int forced_until = -1;    // kept (Δa) through this frame index
+};
+
+struct SideData {
+    const KeyLayerInput* key = nullptr;
+    std::vector<Embedding> stroke_embeddings;
+    std::vector<Embedding> candidate_embeddings;
+};
+
+}  // namespace
+
+std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
+                                                const Warp& warp, const GridSpec& grid,
+                                                const std::vector<double>& times, const SynthesisParams& params,
+                                                uint64_t seed) {
+    const Strategy& strategy = params.strategy;
+    const DensityParams& dp = params.density;
+    SideData sides[2];
+    sides[0].key = &first;
+    sides[1].key = &second;
+    for (int k = 0; k < 2; ++k) {
+        const KeySide side = KeySide(k);
+        for (const Stroke& s : *sides[k].key->strokes) sides[k].stroke_embeddings.push_back(warp.embed(side, s.points));
+        for (const Candidate& c : *sides[k].key->candidates)
+            sides[k].candidate_embeddings.push_back(warp.embed(side, c.points));
+    }
+    const size_t n0 = first.candidates->size(), n1 = second.candidates->size();
+    const size_t ncand = n0 + n1;
+    auto ref_of = [&](size_t g) {
+        return g < n0 ? CandidateRef{KeySide::First, int(g)} : CandidateRef{KeySide::Second, int(g - n0)};
+    };
+    auto candidate_of = [&](size_t g) -> const Candidate& {
+        return g < n0 ? (*first.candidates)[g] : (*second.candidates)[g - n0];
+    };
+    auto key_stroke_of = [&](size_t g) -> const Stroke& {
+        const int side = g < n0 ? 0 : 1;
+        return (*sides[side].key->strokes)[size_t(candidate_of(g).key_stroke_index)];
+    };
+
+    std::vector<History> history(ncand);
+    std::vector<FrameSynthesis> frames;
+    frames.reserve(times.size());
+    std::vector<FrameCandidate> cands(ncand);
+    std::vector<Vec2> warped;
+
+    for (size_t f = 0; f < times.size(); ++f) {
+        const int fi = int(f);
+        const double t = times[f];
+        FrameSynthesis out;
+        out.t = t;
+        const std::unique_ptr<FrameWarp> frame_warp = warp.at(t);
+
+        // D1(t), D2(t) and thickness attribute maps from warped key strokes (Sec. 3.2).
+        DensityMap D[2] = {DensityMap(grid), DensityMap(grid)};
+        DensityMap A[2] = {DensityMap(grid), DensityMap(grid)};
+        for (int k = 0; k < 2; ++k) {
+            const std::vector<Stroke>& strokes = *sides[k].key->strokes;
+            for (size_t i = 0; i < strokes.size(); ++i) {
+                frame_warp->apply(sides[k].stroke_embeddings[i], warped);
+                out.key_length[k] += arc_length(warped);
+                stamp_polyline(warped, dp, 1.0, D[k], &A[k], strokes[i].thickness);
+            }
+        }
+        // D* = (1 - t) D1(t) + t D2(t); attribute maps likewise, normalized by D* when read.
+        DensityMap target(grid), attribute(grid);
+        for (size_t c = 0; c < grid.size(); ++c) {
+            target.value[c] = (1 - t) * D[0].value[c] + t * D[1].value[c];
+            attribute.value[c] = (1 - t) * A[0].value[c] + t * A[1].value[c];
+        }
+        const DensityMap initial_target = target;
+        out.target_integral = target.integral();
+        SelectionTargets targets;
+        targets.t = t;
+        targets.key_length[0] = out.key_length[0];
+        targets.key_length[1] = out.key_length[1];
+        out.L_star = targets.L_star();
+
+        // Warp every candidate to t.
+        for (size_t g = 0; g < ncand; ++g) {
+            const int side = g < n0 ? 0 : 1;
+            const size_t local = side == 0 ? g : g - n0;
+            FrameCandidate& fc = cands[g];
+            fc.side = KeySide(side);
+            frame_warp->apply(sides[side].candidate_embeddings[local], fc.points);
+            fc.length = arc_length(fc.points);
+            out.max_candidate_length = std::max(out.max_candidate_length, fc.length);
+        }
+
+        // Temporal strategy: kept strokes (Δa) enter Ŝ first, perturbed by β;
+        // strokes that disappeared less than Δd frames ago are excluded.
+        std::vector<char> eligible(ncand, 1);
+        std::vector<std::vector<Vec2>> kept_points;
+        std::vector<size_t> kept_ids;
+        for (size_t g = 0; g < ncand; ++g) {
+            const History& h = history[g];
+            if (h.present && h.forced_until >= fi) {
+                eligible[g] = 0;
+                std::vector<Vec2> pts = cands[g].points;
+                if (strategy.beta > 0) {
+                    Rng rng(hash_key({seed, 0x6265u /* "be" */, uint64_t(fi), g}));
+                    const double b = strategy.beta;
+                    const double L[4] = {rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b)};
+                    pts = linear_perturbation(pts, L);
+                }
+                stamp_polyline(pts, dp, -1.0, target);
+                out.selected_length[g < n0 ? 0 : 1] += arc_length(pts);
+                kept_points.push_back(std::move(pts));
+                kept_ids.push_back(g);
+            } else if (!h.present && fi - 1 - h.last_present < strategy.delta_d) {
+                eligible[g] = 0;  // gap so far shorter than Δd
+            }
+        }
+
+        // Algorithm 1.
+        const std::vector<int> picks = select_strokes(cands, eligible, targets, dp, target, out.selected_length);
+
+        // Output strokes; thickness per point read from the interpolated map.
+        auto emit = [&](size_t g, const std::vector<Vec2>& pts, bool kept) {
+            const Stroke& key = key_stroke_of(g);
+            const Candidate& cand = candidate_of(g);
+            Stroke s;
+            s.id = int(out.strokes.size());
+            s.points = pts;
+            s.color = key.color;
+            s.from = {sides[g < n0 ? 0 : 1].key->key_index, cand.key_stroke_id, cand.index};
+            std::vector<double> width(pts.size());
+            double max_width = 0;
+            for (size_t i = 0; i < pts.size(); ++i) {
+                const double d = initial_target.at(pts[i]);
+                const double thickness = d > 1e-12 ? attribute.at(pts[i]) / d : key.thickness;
+                width[i] = thickness * key.pressure[i];
+                max_width = std::max(max_width, width[i]);
+            }
+            s.thickness = max_width > 0 ? max_width : key.thickness;
+            s.pressure.resize(pts.size());
+            for (size_t i = 0; i < pts.size(); ++i) s.pressure[i] = max_width > 0 ? width[i] / max_width : key.pressure[i];
+            out.strokes.push_back(std::move(s));
+            out.refs.push_back(ref_of(g));
+            out.kept.push_back(kept ? 1 : 0);
+        };
+        for (size_t k = 0; k < kept_ids.size(); ++k) emit(kept_ids[k], kept_points[k], true);
+        for (int p : picks) emit(size_t(p), cands[size_t(p)].points, false);
+
+        // Update histories: appearing strokes get their lifetime (Δa).
+        std::vector<char> now(ncand, 0);
+        for (size_t g : kept_ids) now[g] = 1;
+        for (int p : picks) now[size_t(p)] = 1;
+        for (size_t g = 0; g < ncand; ++g) {
+            History& h = history[g];
+            if (now[g]) {
+                if (!h.present) {
+                    int lifetime = strategy.delta_a - 1;  // further frames it must stay
+                    if (f == 0 && !strategy.sync && strategy.delta_a > 0) {
+                        // Desynchronized start: initial lifetimes in [0, Δa).
+                        Rng rng(hash_key({seed, 0x6c69u /* "li" */, g}));
+                        lifetime = int(rng.below(uint64_t(strategy.delta_a)));
+                    }
+                    h.forced_until = fi + lifetime;
+                }
+                h.last_present = fi;
+            }
+            h.present = now[g] != 0;
+        }
+        frames.push_back(std::move(out));
+    }
+    return frames;
+}
+
+}  // namespace ib

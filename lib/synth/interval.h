@@ -1,0 +1,58 @@
+// Synthesis of all inbetween frames of one layer between two keys: target
+// density and thickness maps (Sec. 3.2), Algorithm 1 (Sec. 3.3) and the
+// temporal strategy (Sec. 3.4) carried from frame to frame.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "density/density_map.h"
+#include "synth/candidates.h"
+#include "synth/selection.h"
+#include "synth/strategy.h"
+#include "warp/warp.h"
+
+namespace ib {
+
+struct SynthesisParams {
+    DensityParams density;
+    CandidateParams candidates;
+    Strategy strategy;
+};
+
+// One key's layer as synthesis sees it: its (prepared) strokes and their
+// candidates, both in that key's configuration.
+struct KeyLayerInput {
+    int key_index = 0;
+    const std::vector<Stroke>* strokes = nullptr;
+    const std::vector<Candidate>* candidates = nullptr;
+};
+
+// Identifies a candidate of an interval: its side and index in that side's list.
+struct CandidateRef {
+    KeySide side = KeySide::First;
+    int index = 0;
+    bool operator==(const CandidateRef& o) const { return side == o.side && index == o.index; }
+};
+
+// What one synthesized frame holds, with the figures tests and reports need.
+struct FrameSynthesis {
+    double t = 0;
+    std::vector<Stroke> strokes;         // Ŝ, output order: kept strokes first, then picks
+    std::vector<CandidateRef> refs;      // candidate of each stroke
+    std::vector<char> kept;              // 1 when carried by the strategy (Δa), 0 when picked
+    double key_length[2] = {0, 0};       // L(S1), L(S2) at t
+    double L_star = 0;                   // L*
+    double selected_length[2] = {0, 0};  // L(Ŝ1), L(Ŝ2)
+    double target_integral = 0;          // I[D*] before synthesis
+    double max_candidate_length = 0;     // longest candidate at this frame
+};
+
+// Synthesizes the frames at interpolation times `times` (each in (0, 1)), in
+// order; `seed` keys every random decision of this interval and layer.
+std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
+                                                const Warp& warp, const GridSpec& grid,
+                                                const std::vector<double>& times, const SynthesisParams& params,
+                                                uint64_t seed);
+
+}  // namespace ib

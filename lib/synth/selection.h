@@ -1,0 +1,59 @@
+// Greedy stroke distribution synthesis (paper Sec. 3.3, Algorithm 1).
+#pragma once
+
+#include <vector>
+
+#include "density/density_map.h"
+#include "warp/warp.h"
+
+namespace ib {
+
+// A candidate warped to the current frame.
+struct FrameCandidate {
+    KeySide side = KeySide::First;
+    std::vector<Vec2> points;
+    double length = 0;  // L(S') at this frame
+};
+
+// Targets of one frame: L* = (1-t) L(S1) + t L(S2) and the ratio
+// L*_{1/2} = (1-t) L(S1) / (t L(S2)), kept as its two factors so that t = 0
+// and t = 1 need no division.
+struct SelectionTargets {
+    double t = 0;
+    double key_length[2] = {0, 0};  // L(S1), L(S2): warped key strokes at t
+    double L_star() const { return (1 - t) * key_length[0] + t * key_length[1]; }
+    // Algorithm 1 line 6: L(Ŝ1) <= L*_{1/2} L(Ŝ2), i.e.
+    // t L(S2) L(Ŝ1) <= (1-t) L(S1) L(Ŝ2).
+    KeySide side_to_pick(const double selected_length[2]) const {
+        return t * key_length[1] * selected_length[0] <= (1 - t) * key_length[0] * selected_length[1]
+                   ? KeySide::First
+                   : KeySide::Second;
+    }
+};
+
+// Algorithm 1 from a given start: `target_density` is D* with the strokes
+// already in Ŝ subtracted, `selected_length` is L(Ŝ1), L(Ŝ2) of those strokes.
+// Picks, among candidates with eligible[i] != 0, the arg-max of the covered
+// density C(S') = sum_i D*(x'_i) on the side chosen by the length ratio, adds
+// it to Ŝ, subtracts D_Ŝ from D*, and repeats until L(Ŝ) >= L* or the chosen
+// side has no candidate with C > 0 left. Returns the picks in order;
+// `target_density` and `selected_length` are updated.
+//
+// Covered densities are maintained incrementally: a pick changes D* only in
+// its stamp footprint, so only candidate points in those cells are touched.
+std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
+                                const SelectionTargets& targets, const DensityParams& params,
+                                DensityMap& target_density, double selected_length[2]);
+
+// The straightforward reference: after every pick, D* is recomputed from the
+// initial D* minus all picks so far, and every C(S') from scratch. Same
+// contract and (up to floating-point ties) the same picks; for tests and the
+// benchmark only.
+std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
+                                      const SelectionTargets& targets, const DensityParams& params,
+                                      DensityMap& target_density, double selected_length[2]);
+
+// I[D_S] of one polyline, without building its map.
+double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);
+
+}  // namespace ib

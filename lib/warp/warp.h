@@ -1,0 +1,48 @@
+// The seam between synthesis and registration: a Warp carries points of either
+// key of an interval to their position at interpolation time t (paper Sec. 3:
+// key strokes are warped forward from key 1 and backward from key 2).
+// Embedding is split from evaluation (libigl's precompute / solve shape):
+// points are embedded once per interval, evaluated once per frame.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "geom/stroke.h"
+
+namespace ib {
+
+enum class KeySide { First = 0, Second = 1 };
+
+// Where points sit in a warp's parameter domain (for a lattice: a quad and
+// bilinear coordinates; for the identity: the points themselves).
+struct Embedding {
+    KeySide side = KeySide::First;
+    std::vector<int> cell;       // -1 when unused by the warp
+    std::vector<Vec2> coords;
+};
+
+// The warp evaluated at one time t.
+class FrameWarp {
+public:
+    virtual ~FrameWarp() = default;
+    // Positions at this frame's time of embedded points.
+    virtual void apply(const Embedding& e, std::vector<Vec2>& out) const = 0;
+};
+
+class Warp {
+public:
+    virtual ~Warp() = default;
+    // Embeds points given in the configuration of key `side`.
+    virtual Embedding embed(KeySide side, const std::vector<Vec2>& points) const = 0;
+    virtual std::unique_ptr<FrameWarp> at(double t) const = 0;
+};
+
+// Key drawings already registered (paper Fig. 6, 7): every point stays put.
+class IdentityWarp final : public Warp {
+public:
+    Embedding embed(KeySide side, const std::vector<Vec2>& points) const override;
+    std::unique_ptr<FrameWarp> at(double t) const override;
+};
+
+}  // namespace ib

@@ -1,0 +1,5 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+add_executable(inbetween_tests main.cpp)
+target_link_libraries(inbetween_tests PRIVATE ib_app Catch2::Catch2)
+catch_discover_tests(inbetween_tests)
