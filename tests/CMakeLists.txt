@@ -1,5 +1,22 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
-add_executable(inbetween_tests main.cpp)
+
+# One test binary; the folders mirror lib/.
+add_executable(inbetween_tests
+  main.cpp
+  geom/test_stroke.cpp
+  io/test_json_value.cpp io/test_drawing_json.cpp io/test_svg_path.cpp
+  io/test_svg_transform.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp
+  density/test_density_map.cpp
+  synth/test_candidates.cpp synth/test_selection.cpp synth/test_strategy.cpp
+  synth/test_interval.cpp
+  metrics/test_density_error.cpp
+  app/test_scene.cpp app/test_sequence.cpp)
+target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                   INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 target_link_libraries(inbetween_tests PRIVATE ib_app Catch2::Catch2)
 catch_discover_tests(inbetween_tests)
+
+# The command line, run as a user would (exit codes, messages, no partial files).
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})

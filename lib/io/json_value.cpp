@@ -18,6 +18,18 @@ nlohmann::json parse_json(const std::string& text, const std::string& filename) 
         const size_t colon = what.find(": ", what.find("parse error"));
         if (colon != std::string::npos) what = what.substr(colon + 2);
         throw input_error({filename, line, column}, "malformed JSON: " + what);
+    } catch (const nlohmann::json::out_of_range& e) {
+        // A number too large for a double ("1e999"); locate its text.
+        const std::string what = e.what();
+        const size_t q0 = what.find('\''), q1 = what.rfind('\'');
+        int line = 0, column = 0;
+        std::string token;
+        if (q0 != std::string::npos && q1 > q0) {
+            token = what.substr(q0 + 1, q1 - q0 - 1);
+            const size_t at = text.find(token);
+            if (at != std::string::npos) line_column(text, at, line, column);
+        }
+        throw input_error({filename, line, column}, "number out of range: " + token);
     }
 }
 

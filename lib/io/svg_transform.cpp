@@ -29,7 +29,10 @@ std::optional<Affine> parse_svg_transform(std::string_view s, size_t* error_offs
         while (i < s.size() && std::isalpha(static_cast<unsigned char>(s[i]))) ++i;
         const std::string name(s.substr(n0, i - n0));
         space();
-        if (i >= s.size() || s[i] != '(') return fail();
+        if (i >= s.size() || s[i] != '(') {
+            i = n0;
+            return fail();
+        }
         ++i;
         double v[6];
         int count = 0;

@@ -23,11 +23,14 @@ struct SelectionTargets {
     double key_length[2] = {0, 0};  // L(S1), L(S2): warped key strokes at t
     double L_star() const { return (1 - t) * key_length[0] + t * key_length[1]; }
     // Algorithm 1 line 6: L(Ŝ1) <= L*_{1/2} L(Ŝ2), i.e.
-    // t L(S2) L(Ŝ1) <= (1-t) L(S1) L(Ŝ2).
+    // t L(S2) L(Ŝ1) <= (1-t) L(S1) L(Ŝ2). On a tie (both sides empty, or
+    // t = 0 or 1 with one side empty) the side with the larger target share,
+    // (1-t) L(S1) against t L(S2), is picked (docs/synthesis.md).
     KeySide side_to_pick(const double selected_length[2]) const {
-        return t * key_length[1] * selected_length[0] <= (1 - t) * key_length[0] * selected_length[1]
-                   ? KeySide::First
-                   : KeySide::Second;
+        const double lhs = t * key_length[1] * selected_length[0];
+        const double rhs = (1 - t) * key_length[0] * selected_length[1];
+        if (lhs != rhs) return lhs < rhs ? KeySide::First : KeySide::Second;
+        return (1 - t) * key_length[0] >= t * key_length[1] ? KeySide::First : KeySide::Second;
     }
 };
 

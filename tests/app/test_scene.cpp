@@ -1,0 +1,88 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/scene.h"
+#include "core/error.h"
+#include "support.h"
+
+using namespace ib;
+namespace fs = std::filesystem;
+
+namespace {
+std::string write_temp(const std::string& name, const std::string& text) {
+    const fs::path dir = fs::temp_directory_path() / "ib_scene_test";
+    fs::create_directories(dir);
+    const fs::path p = dir / name;
+    std::ofstream(p) << text;
+    return p.string();
+}
+std::string key_path(int k) { return test::source_path("samples/01_style/key" + std::to_string(k) + ".json"); }
+std::string error_of(const std::string& path) {
+    Warnings w;
+    try {
+        load_scene_file(path, w);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+}  // namespace
+
+TEST_CASE("a scene file gives keys, frames, strategy, parameters and outputs", "[app][scene]") {
+    const std::string path = write_temp("s.json", R"({
+      "format": "inbetween-scene", "version": 1,
+      "keys": [{"drawing": ")" + key_path(1) + R"(", "frame": 0}, {"drawing": ")" + key_path(2) + R"(", "frame": 13}],
+      "seed": 9, "strategy": "2,4,0.02,sync",
+      "parameters": {"lattice_cell": 16, "candidates_per_stroke": 5},
+      "output": {"directory": "frames", "formats": ["svg", "json"], "name": "shot"}})");
+    Warnings w;
+    const Scene s = load_scene_file(path, w);
+    REQUIRE(s.keys.size() == 2);
+    CHECK(s.key_frames == std::vector<long>{0, 13});
+    CHECK(s.seed == 9);
+    CHECK(s.params.strategy == Strategy{2, 4, 0.02, true});
+    CHECK(s.params.density.lattice_cell == 16);
+    CHECK(s.params.candidates.per_stroke == 5);
+    CHECK(s.output.json);
+    CHECK(s.output.name == "shot");
+    CHECK(fs::path(s.output.directory) == fs::path(path).parent_path() / "frames");
+    CHECK(is_scene_file(path));
+    CHECK_FALSE(is_scene_file(key_path(1)));
+}
+
+TEST_CASE("inbetween counts per interval", "[app][scene]") {
+    const std::string path = write_temp("n.json", R"({"format": "inbetween-scene", "version": 1,
+      "keys": [{"drawing": ")" + key_path(1) + R"("}, {"drawing": ")" + key_path(2) + R"("}, {"drawing": ")" +
+                                                  key_path(1) + R"("}],
+      "inbetweens": [3, 5]})");
+    Warnings w;
+    CHECK(load_scene_file(path, w).key_frames == std::vector<long>{0, 4, 10});
+}
+
+TEST_CASE("scene errors name the file and the pointer", "[app][scene]") {
+    CHECK(error_of(write_temp("e1.json", R"({"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "a.json"}]})")) ==
+          write_temp("e1.json", R"({"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "a.json"}]})") +
+              ":/keys: a scene needs at least 2 keys");
+    const std::string p2 = write_temp("e2.json", R"({"format": "inbetween-scene", "version": 1, "inbetweens": 3,
+      "keys": [{"drawing": ")" + key_path(1) + R"("}, {"drawing": ")" + key_path(2) + R"("}], "strategy": {"delta_x": 1}})");
+    CHECK(error_of(p2) == p2 + ":/strategy/delta_x: unknown key \"delta_x\"");
+    const std::string p3 = write_temp("e3.json", R"({"format": "inbetween-scene", "version": 1, "inbetweens": 3,
+      "keys": [{"drawing": "nope.json"}, {"drawing": ")" + key_path(2) + R"("}]})");
+    CHECK_THAT(error_of(p3), Catch::Contains("nope.json: cannot open"));
+    const std::string p4 = write_temp("e4.json", R"({"format": "inbetween-scene", "version": 1,
+      "keys": [{"drawing": "a", "frame": 1}, {"drawing": "b"}]})");
+    CHECK(error_of(p4) == p4 + ":/keys: either every key has a \"frame\" or none has");
+}
+
+TEST_CASE("key frames must increase", "[app][scene]") {
+    Scene s;
+    Warnings w;
+    s.keys = {load_drawing(key_path(1), w), load_drawing(key_path(2), w)};
+    s.key_paths = {key_path(1), key_path(2)};
+    s.key_frames = {5, 5};
+    CHECK_THROWS_AS(validate_scene(s), Error);
+    s.key_frames = {0, 1};  // no inbetween at all is fine
+    CHECK_NOTHROW(validate_scene(s));
+}

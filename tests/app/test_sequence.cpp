@@ -1,0 +1,94 @@
+#include <catch2/catch.hpp>
+
+#include "app/outputs.h"
+#include "app/sequence.h"
+#include "io/drawing_json.h"
+#include "support.h"
+
+using namespace ib;
+
+namespace {
+Scene sample_scene(long inbetweens, size_t keys = 2) {
+    Scene s;
+    Warnings w;
+    for (size_t k = 0; k < keys; ++k) {
+        const std::string p = test::source_path("samples/01_style/key" + std::to_string(1 + k % 2) + ".json");
+        s.key_paths.push_back(p);
+        s.keys.push_back(load_drawing(p, w));
+    }
+    s.key_frames = evenly_spaced_frames(keys, inbetweens);
+    s.output.json = true;
+    return s;
+}
+std::vector<std::pair<std::string, std::string>> outputs(const Scene& s, int threads) {
+    Warnings w;
+    RunOptions o;
+    o.threads = threads;
+    return render_outputs(s, run_sequence(s, o, w));
+}
+}  // namespace
+
+TEST_CASE("frames are numbered and key frames written verbatim", "[app][sequence]") {
+    const Scene s = sample_scene(4, 3);
+    Warnings w;
+    const SequenceResult r = run_sequence(s, RunOptions{}, w);
+    REQUIRE(r.frames.size() == 11);
+    for (size_t i = 0; i < r.frames.size(); ++i) CHECK(r.frames[i].info.frame == int(i));
+    for (size_t k : {size_t(0), size_t(5), size_t(10)}) {
+        const OutputFrame& f = r.frames[k];
+        CHECK(f.info.is_key);
+        const Drawing& key = s.keys[k / 5];
+        REQUIRE(f.drawing.layers.size() == key.layers.size());
+        for (size_t l = 0; l < key.layers.size(); ++l) {
+            REQUIRE(f.drawing.layers[l].strokes.size() == key.layers[l].strokes.size());
+            for (size_t i = 0; i < key.layers[l].strokes.size(); ++i) {
+                CHECK(f.drawing.layers[l].strokes[i].points == key.layers[l].strokes[i].points);
+                CHECK(f.drawing.layers[l].strokes[i].pressure == key.layers[l].strokes[i].pressure);
+            }
+        }
+    }
+    CHECK(r.frames[3].interval == 0);
+    CHECK(r.frames[7].interval == 1);
+    // Candidates are made once per key and reused by both of its intervals.
+    CHECK(r.stats.candidates_per_key.size() == 3);
+    CHECK(r.stats.candidates_per_key[0] > 0);
+}
+
+TEST_CASE("same seed: byte-identical outputs whatever the thread count", "[app][sequence]") {
+    Scene s = sample_scene(6, 3);
+    const auto one = outputs(s, 1), two = outputs(s, 2), four = outputs(s, 4);
+    CHECK(one == two);
+    CHECK(one == four);
+    s.seed = 2;
+    const auto other = outputs(s, 2);
+    REQUIRE(other.size() == one.size());
+    // Keys are the same; inbetweens differ.
+    CHECK(other[0] == one[0]);
+    CHECK(other[4] != one[4]);
+}
+
+TEST_CASE("a frame range writes exactly those frames, unchanged", "[app][sequence]") {
+    Scene s = sample_scene(8);
+    const auto all = outputs(s, 2);
+    s.output.first_frame = 3;
+    s.output.last_frame = 5;
+    const auto some = outputs(s, 1);
+    REQUIRE(some.size() == 6);  // 3 frames, svg + json
+    for (const auto& file : some) CHECK(std::find(all.begin(), all.end(), file) != all.end());
+}
+
+TEST_CASE("a synthesized frame round-trips through its JSON", "[app][sequence]") {
+    const Scene s = sample_scene(2);
+    Warnings w;
+    const SequenceResult r = run_sequence(s, RunOptions{}, w);
+    const OutputFrame& f = r.frames[1];
+    const std::string text = write_drawing_json(f.drawing, &f.info);
+    const Drawing back = parse_drawing_json(text, "frame.json");
+    REQUIRE(back.layers.size() == f.drawing.layers.size());
+    REQUIRE(back.layers[0].strokes.size() == f.drawing.layers[0].strokes.size());
+    for (size_t i = 0; i < back.layers[0].strokes.size(); ++i) {
+        CHECK(back.layers[0].strokes[i].points == f.drawing.layers[0].strokes[i].points);
+        CHECK(back.layers[0].strokes[i].from.key_stroke == f.drawing.layers[0].strokes[i].from.key_stroke);
+    }
+    CHECK(write_drawing_json(back, &f.info) == text);
+}

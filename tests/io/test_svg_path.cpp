@@ -1,0 +1,108 @@
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include "io/svg_path.h"
+
+using namespace ib;
+
+namespace {
+// Commands as a compact string "M0,0 L10,0 C... Z" for table-driven checks.
+std::string kinds(const PathParseResult& r) {
+    std::string s;
+    for (const auto& c : r.commands) s += "MLCZ"[c.kind];
+    return s;
+}
+}  // namespace
+
+TEST_CASE("path data: absolute and relative commands", "[io][svg]") {
+    const auto r = parse_svg_path("M10 20 l5 0 h5 v-10 H0 V0 z");
+    REQUIRE(r.ok);
+    CHECK(kinds(r) == "MLLLLLZ");
+    CHECK(r.commands[1].p == Vec2(15, 20));
+    CHECK(r.commands[2].p == Vec2(20, 20));
+    CHECK(r.commands[3].p == Vec2(20, 10));
+    CHECK(r.commands[4].p == Vec2(0, 10));
+    CHECK(r.commands[5].p == Vec2(0, 0));
+    CHECK(r.commands[6].p == Vec2(10, 20));
+}
+
+TEST_CASE("path data: tricky number syntax", "[io][svg]") {
+    struct Case {
+        const char* data;
+        const char* kinds;
+        Vec2 last;
+    };
+    const Case cases[] = {
+        {"M10-20L30-40", "ML", {30, -40}},
+        {"M.5.5l.5.5", "ML", {1, 1}},
+        {"M1e1,2E-1 L+3,4", "ML", {3, 4}},
+        {"M 10 20 30 40", "ML", {30, 40}},          // implicit lineto after moveto
+        {"m 10 20 30 40", "ML", {40, 60}},          // relative implicit lineto
+        {"M 10 20 L 30 40 Z Z Z", "MLZZZ", {10, 20}},
+        {"M0,0 C1,1 2,2 3,3 4,4 5,5 6,6", "MCC", {6, 6}},
+    };
+    for (const Case& c : cases) {
+        INFO(c.data);
+        const auto r = parse_svg_path(c.data);
+        CHECK(r.ok);
+        CHECK(kinds(r) == c.kinds);
+        CHECK(r.commands.back().p.x == Approx(c.last.x));
+        CHECK(r.commands.back().p.y == Approx(c.last.y));
+    }
+}
+
+TEST_CASE("path data: S and T reflect only after C/S and Q/T", "[io][svg]") {
+    auto r = parse_svg_path("M0 0 C0 10 10 10 10 0 S20 -10 20 0");
+    REQUIRE(r.ok);
+    CHECK(r.commands[2].c1 == Vec2(10, -10));  // reflection of (10, 10) about (10, 0)
+    r = parse_svg_path("M0 0 L10 0 S20 -10 20 0");
+    REQUIRE(r.ok);
+    CHECK(r.commands[2].c1 == Vec2(10, 0));  // no reflection after L
+    r = parse_svg_path("M0 0 Q5 10 10 0 T20 0");
+    REQUIRE(r.ok);
+    // T's control point is (15, -10); as a cubic, c1 = p0 + 2/3 (q - p0).
+    CHECK(r.commands[2].c1.x == Approx(10 + 2.0 / 3 * 5));
+    CHECK(r.commands[2].c1.y == Approx(-20.0 / 3));
+}
+
+TEST_CASE("path data: arcs with single-character flags", "[io][svg]") {
+    const auto r = parse_svg_path("M10-20A5.5.3-4 010-.1");
+    REQUIRE(r.ok);
+    // rx 5.5, ry .3, angle -4, flags 0 and 1, then the end point (0, -.1).
+    CHECK(r.commands.back().p.x == Approx(0).margin(1e-12));
+    CHECK(r.commands.back().p.y == Approx(-0.1));
+    // A half circle of radius 10 flattens to points at distance 10 from its centre.
+    const auto half = parse_svg_path("M0 0 A10 10 0 0 1 20 0");
+    REQUIRE(half.ok);
+    const auto polys = flatten_path(half.commands, 0.01);
+    REQUIRE(polys.size() == 1);
+    for (const Vec2& p : polys[0]) CHECK(glm::distance(p, Vec2(10, 0)) == Approx(10).margin(0.02));
+    CHECK(polys[0][polys[0].size() / 2].y == Approx(-10).margin(0.1));  // sweep-flag 1 goes through y < 0
+}
+
+TEST_CASE("path data: errors keep what came before and say where", "[io][svg]") {
+    auto r = parse_svg_path("M10 10 L20 20 L30 x");
+    CHECK_FALSE(r.ok);
+    CHECK(kinds(r) == "ML");
+    CHECK(r.error_offset == 18);
+    r = parse_svg_path("L10 10");
+    CHECK_FALSE(r.ok);
+    CHECK(r.commands.empty());
+    r = parse_svg_path("M0 0 A10 10 0 2 1 20 0");  // flag must be 0 or 1
+    CHECK_FALSE(r.ok);
+}
+
+TEST_CASE("flattening: subpaths become separate polylines, curves within tolerance", "[io][svg]") {
+    const auto r = parse_svg_path("M0 0 C0 100 100 100 100 0 M200 0 L300 0");
+    REQUIRE(r.ok);
+    const auto polys = flatten_path(r.commands, 0.1);
+    REQUIRE(polys.size() == 2);
+    CHECK(polys[0].size() > 10);
+    CHECK(polys[0].back() == Vec2(100, 0));
+    CHECK(polys[1].size() == 2);
+    // The curve's midpoint (t = 1/2) is at (50, 75).
+    double best = 1e9;
+    for (const Vec2& p : polys[0]) best = std::min(best, glm::distance(p, Vec2(50, 75)));
+    CHECK(best < 2.0);
+}

@@ -1,0 +1,87 @@
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "io/svg_reader.h"
+
+using namespace ib;
+
+namespace {
+Drawing read(const std::string& text, Warnings* w = nullptr) {
+    Warnings local;
+    return parse_drawing_svg(text, "k.svg", SvgReadOptions{}, w ? *w : local);
+}
+std::string error_of(const std::string& text) {
+    try {
+        read(text);
+    } catch (const Error& e) {
+        CHECK(e.kind() == ErrorKind::Input);
+        return e.what();
+    }
+    return "no error";
+}
+}  // namespace
+
+TEST_CASE("top-level groups become layers, transforms and widths apply", "[io][svg]") {
+    const Drawing d = read(R"SVG(<?xml version="1.0"?>
+<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100">
+  <path d="M0 0 L10 0" stroke="#ff0000"/>
+  <g id="arm" transform="translate(100 0)" stroke-width="3">
+    <g transform="scale(2)"><polyline points="0,0 5,0 5,5"/></g>
+    <line x1="0" y1="10" x2="10" y2="10" style="stroke: blue; stroke-width: 1.5"/>
+  </g>
+  <g><path d="M0 0 L1 1 M5 5 L6 6"/></g>
+</svg>)SVG");
+    CHECK(d.width == 200);
+    CHECK(d.height == 100);
+    REQUIRE(d.layers.size() == 3);
+    CHECK(d.layers[0].name.empty());  // loose shapes
+    REQUIRE(d.layers[0].strokes.size() == 1);
+    CHECK(d.layers[0].strokes[0].color == Color{255, 0, 0, 255});
+    const Layer& arm = d.layers[1];
+    CHECK(arm.name == "arm");
+    REQUIRE(arm.strokes.size() == 2);
+    CHECK(arm.strokes[0].points.back() == Vec2(110, 10));
+    CHECK(arm.strokes[0].thickness == Approx(6));  // width 3 scaled by 2
+    CHECK(arm.strokes[1].thickness == Approx(1.5));
+    CHECK(arm.strokes[1].color == Color{0, 0, 255, 255});
+    CHECK(d.layers[2].strokes.size() == 2);  // two subpaths, two strokes
+}
+
+TEST_CASE("viewBox maps to the canvas", "[io][svg]") {
+    const Drawing d = read(R"SVG(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200" viewBox="0 0 100 100">
+  <path d="M10 10 L20 10"/></svg>)SVG");
+    REQUIRE(d.layers.size() == 1);
+    CHECK(d.layers[0].strokes[0].points[0] == Vec2(20, 20));
+    CHECK(d.layers[0].strokes[0].thickness == Approx(2));
+}
+
+TEST_CASE("basic shapes become closed strokes", "[io][svg]") {
+    const Drawing d = read(R"SVG(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">
+  <rect x="10" y="10" width="20" height="10"/><circle cx="50" cy="50" r="10"/><polygon points="0 0 10 0 10 10"/>
+  <ellipse cx="50" cy="50" rx="0" ry="3"/></svg>)SVG");
+    REQUIRE(d.layers.size() == 1);
+    const auto& s = d.layers[0].strokes;
+    REQUIRE(s.size() == 3);  // zero-radius ellipse draws nothing
+    CHECK(arc_length(s[0]) == Approx(60));
+    CHECK(arc_length(s[1]) == Approx(2 * M_PI * 10).epsilon(0.01));
+    CHECK(s[2].points.back() == s[2].points.front());
+}
+
+TEST_CASE("SVG errors name file and line", "[io][svg]") {
+    CHECK_THAT(error_of("<svg width='10' height='10'>\n<path d='M0 0'>\n</svg>"), Catch::StartsWith("k.svg:2: malformed XML: mismatched element"));
+    CHECK(error_of("<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>\n<path d='M0 0 L5 q'/></svg>") ==
+          "k.svg:2: malformed path data at byte 8: expected 2 numbers after lineto");
+    CHECK(error_of("<svg width='10' height='10'>\n\n<g transform='translate(1'/></svg>") ==
+          "k.svg:3: malformed transform \"translate(1\" at byte 11");
+    CHECK(error_of("<html/>") == "k.svg:1: root element is not <svg>");
+    CHECK(error_of("<svg><path d='M0 0 L1 1'/></svg>") == "k.svg:1: <svg> has no usable width/height or viewBox");
+}
+
+TEST_CASE("unsupported elements are ignored with one warning each", "[io][svg]") {
+    Warnings w;
+    read(R"SVG(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><text>a</text><text>b</text>
+      <image/><defs><path d="M0 0 L1 1"/></defs></svg>)SVG", &w);
+    REQUIRE(w.list().size() == 2);
+    CHECK_THAT(w.list()[0], Catch::Contains("<text>"));
+    CHECK_THAT(w.list()[1], Catch::Contains("<image>"));
+}

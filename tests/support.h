@@ -1,0 +1,39 @@
+// Helpers shared by the tests.
+#pragma once
+
+#include <string>
+#include <cmath>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "geom/stroke.h"
+
+namespace ib::test {
+
+inline std::string source_path(const std::string& relative) { return std::string(INBETWEEN_SOURCE_DIR) + "/" + relative; }
+
+// A straight stroke from a to b with n points and constant pressure.
+inline Stroke line_stroke(int id, Vec2 a, Vec2 b, int n, double thickness = 2.0) {
+    Stroke s;
+    s.id = id;
+    for (int i = 0; i < n; ++i) s.points.push_back(a + (b - a) * (double(i) / (n - 1)));
+    s.pressure.assign(size_t(n), 1.0);
+    s.thickness = thickness;
+    return s;
+}
+
+// An arc of a circle (centre c, radius r, angles a0..a1 radians) with n points.
+inline Stroke arc_stroke(int id, Vec2 c, double r, double a0, double a1, int n, double thickness = 2.0) {
+    Stroke s;
+    s.id = id;
+    for (int i = 0; i < n; ++i) {
+        const double a = a0 + (a1 - a0) * i / (n - 1);
+        s.points.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
+    }
+    s.pressure.assign(size_t(n), 1.0);
+    s.thickness = thickness;
+    return s;
+}
+
+}  // namespace ib::test

@@ -1,0 +1,46 @@
+// One layer of a bundled sample prepared as synthesis sees it.
+#pragma once
+
+#include "app/scene.h"
+#include "app/sequence.h"
+#include "core/rng.h"
+#include "support.h"
+#include "synth/interval.h"
+
+namespace ib::test {
+
+struct SampleInterval {
+    std::vector<Stroke> strokes[2];
+    std::vector<Candidate> candidates[2];
+    GridSpec grid;
+    SynthesisParams params;
+
+    KeyLayerInput key(int k) const { return {k, &strokes[k], &candidates[k]}; }
+
+    std::vector<FrameSynthesis> run(int inbetweens, uint64_t seed = 5) const {
+        std::vector<double> times;
+        for (int f = 1; f <= inbetweens; ++f) times.push_back(double(f) / (inbetweens + 1));
+        return synthesize_interval(key(0), key(1), IdentityWarp(), grid, times, params, seed);
+    }
+};
+
+inline SampleInterval load_sample_interval(const std::string& sample, const Strategy& strategy) {
+    SampleInterval s;
+    Warnings w;
+    const Drawing a = load_drawing(source_path("samples/" + sample + "/key1.json"), w);
+    const Drawing b = load_drawing(source_path("samples/" + sample + "/key2.json"), w);
+    s.params.strategy = strategy;
+    s.grid = GridSpec::for_canvas(a.width, a.height, s.params.density);
+    const Drawing* d[2] = {&a, &b};
+    for (int k = 0; k < 2; ++k) {
+        s.strokes[k] = prepare_key_strokes(d[k]->layers.at(0).strokes, 4.0);
+        for (size_t i = 0; i < s.strokes[k].size(); ++i) {
+            auto c = generate_candidates(s.strokes[k][i], int(i), s.grid, s.params.density, s.params.candidates,
+                                         hash_key({1, uint64_t(k), i}));
+            s.candidates[k].insert(s.candidates[k].end(), c.begin(), c.end());
+        }
+    }
+    return s;
+}
+
+}  // namespace ib::test

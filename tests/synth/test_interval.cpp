@@ -1,0 +1,170 @@
+#include <catch2/catch.hpp>
+
+#include <map>
+
+#include "metrics/density_error.h"
+#include "synth/sample_interval.h"
+
+using namespace ib;
+
+namespace {
+
+// Presence of every candidate over the frames of an interval.
+std::map<std::pair<int, int>, std::vector<char>> presence(const std::vector<FrameSynthesis>& frames) {
+    std::map<std::pair<int, int>, std::vector<char>> p;
+    for (size_t f = 0; f < frames.size(); ++f)
+        for (const CandidateRef& r : frames[f].refs) {
+            auto& v = p[{int(r.side), r.index}];
+            v.resize(frames.size(), 0);
+            v[f] = 1;
+        }
+    for (auto& [k, v] : p) v.resize(frames.size(), 0);
+    return p;
+}
+
+double length_of_side(const FrameSynthesis& f, KeySide side) {
+    double L = 0;
+    for (size_t i = 0; i < f.strokes.size(); ++i)
+        if (f.refs[i].side == side) L += arc_length(f.strokes[i]);
+    return L;
+}
+
+}  // namespace
+
+TEST_CASE("synthesized frames meet L*, the length ratio and E_d < 0.05", "[synth][interval][sample]") {
+    for (const Strategy& st : {Strategy{0, 0, 0, false}, Strategy{3, 3, 0.05, false}, Strategy{3, 3, 0, true}}) {
+        const auto sample = test::load_sample_interval("01_style", st);
+        const auto frames = sample.run(24);
+        REQUIRE(frames.size() == 24);
+        for (size_t f = 0; f < frames.size(); ++f) {
+            const FrameSynthesis& fr = frames[f];
+            INFO("strategy " << format_strategy(st) << " frame " << f + 1 << " t " << fr.t);
+            const double L = length_of_side(fr, KeySide::First) + length_of_side(fr, KeySide::Second);
+            // Total length within one stroke of L*.
+            CHECK(std::fabs(L - fr.L_star) <= fr.max_candidate_length);
+            const double E_d = density_error(fr.target_integral, fr.strokes, sample.grid, sample.params.density);
+            CHECK(E_d < 0.05);
+            if (st.delta_a == 0) {
+                // Without kept strokes, L(Ŝ1) / L(Ŝ) follows (1-t) L(S1) / L* within one stroke.
+                CHECK(L >= fr.L_star);
+                const double target_first = (1 - fr.t) * fr.key_length[0] / fr.L_star * L;
+                CHECK(std::fabs(length_of_side(fr, KeySide::First) - target_first) <= fr.max_candidate_length);
+            }
+        }
+    }
+}
+
+TEST_CASE("every output stroke is a candidate of the interval, or its β-perturbation", "[synth][interval][sample]") {
+    const Strategy st{3, 3, 0.05, false};
+    const auto sample = test::load_sample_interval("01_style", st);
+    const auto frames = sample.run(12);
+    size_t kept = 0;
+    for (const FrameSynthesis& fr : frames) {
+        for (size_t i = 0; i < fr.strokes.size(); ++i) {
+            const CandidateRef r = fr.refs[i];
+            const Candidate& c = sample.candidates[int(r.side)][size_t(r.index)];
+            const Stroke& s = fr.strokes[i];
+            CHECK(s.from.key == int(r.side));
+            CHECK(s.from.key_stroke == c.key_stroke_id);
+            CHECK(s.from.candidate == c.index);
+            REQUIRE(s.points.size() == c.points.size());
+            if (!fr.kept[i]) {
+                CHECK(s.points == c.points);  // identity warp
+                continue;
+            }
+            ++kept;
+            // (I + L)(x - x_m) + x_m with |L_ij| <= β.
+            const size_t m = c.points.size() / 2;
+            CHECK(s.points[m] == c.points[m]);
+            for (size_t k = 0; k < c.points.size(); ++k) {
+                const Vec2 d = c.points[k] - c.points[m];
+                const double bound = st.beta * (std::fabs(d.x) + std::fabs(d.y)) + 1e-9;
+                CHECK(std::fabs(s.points[k].x - c.points[k].x) <= bound);
+                CHECK(std::fabs(s.points[k].y - c.points[k].y) <= bound);
+            }
+        }
+    }
+    CHECK(kept > 0);
+}
+
+TEST_CASE("Δa keeps appearing strokes, Δd keeps disappearing ones away", "[synth][interval][sample]") {
+    for (int delta : {2, 3, 5}) {
+        const Strategy st{delta, delta, 0.0, false};
+        const auto sample = test::load_sample_interval("01_style", st);
+        const auto frames = sample.run(24);
+        const auto p = presence(frames);
+        size_t runs_checked = 0, gaps_checked = 0;
+        for (const auto& [ref, v] : p) {
+            const int n = int(v.size());
+            for (int f = 0; f < n; ++f) {
+                if (!v[f] || (f > 0 && v[f - 1])) continue;
+                int end = f;
+                while (end + 1 < n && v[end + 1]) ++end;
+                // A stroke appearing after the first frame lives at least Δa
+                // frames, unless the interval ends first.
+                if (f > 0 && end + 1 < n) {
+                    CHECK(end - f + 1 >= delta);
+                    ++runs_checked;
+                }
+                // After it disappears, it stays away at least Δd frames.
+                if (end + 1 < n) {
+                    int next = end + 1;
+                    while (next < n && !v[next]) ++next;
+                    if (next < n) {
+                        CHECK(next - end - 1 >= delta);
+                        ++gaps_checked;
+                    }
+                }
+            }
+        }
+        INFO("delta " << delta);
+        CHECK(runs_checked > 10);
+        CHECK(gaps_checked > 0);
+    }
+}
+
+TEST_CASE("{0,0,0} synthesizes every frame independently", "[synth][interval][sample]") {
+    const auto sample = test::load_sample_interval("01_style", Strategy{0, 0, 0, false});
+    const auto frames = sample.run(9);
+    for (size_t f : {size_t(0), size_t(4), size_t(8)}) {
+        const double t = frames[f].t;
+        const auto alone = synthesize_interval(sample.key(0), sample.key(1), IdentityWarp(), sample.grid, {t},
+                                               sample.params, 5);
+        REQUIRE(alone.size() == 1);
+        CHECK(alone[0].refs == frames[f].refs);
+    }
+}
+
+TEST_CASE("a strategy with Δa carries strokes over; {0,0,0} flickers more", "[synth][interval][sample]") {
+    auto flickers = [](const std::vector<FrameSynthesis>& frames) {
+        // Reappearances after a gap of 1 or 2 frames (paper Sec. 4.1, k = 2, 3).
+        size_t n = 0;
+        for (const auto& [ref, v] : presence(frames))
+            for (size_t f = 2; f < v.size(); ++f)
+                if (v[f] && !v[f - 1] && (v[f - 2] || (f >= 3 && !v[f - 2] && v[f - 3]))) ++n;
+        return n;
+    };
+    const auto none = test::load_sample_interval("01_style", Strategy{0, 0, 0, false}).run(24);
+    const auto kept = test::load_sample_interval("01_style", Strategy{3, 3, 0.05, false}).run(24);
+    CHECK(flickers(kept) == 0);
+    CHECK(flickers(none) > 0);
+}
+
+TEST_CASE("synthesized thickness follows the thickness map", "[synth][interval]") {
+    // Key 1 strokes 2 px wide, key 2 the same strokes 6 px wide.
+    test::SampleInterval s;
+    s.grid = GridSpec::for_canvas(400, 400, s.params.density);
+    s.params.strategy = Strategy{0, 0, 0, false};
+    for (int k = 0; k < 2; ++k)
+        for (int i = 0; i < 6; ++i) {
+            Stroke st = test::line_stroke(i, {100, 190.0 + 4 * i}, {300, 192.0 + 4 * i}, 50, k == 0 ? 2.0 : 6.0);
+            s.strokes[k].push_back(st);
+            s.candidates[k].push_back({i, i, 0, st.points});
+        }
+    const auto frames = s.run(3);  // t = 1/4, 1/2, 3/4
+    for (const FrameSynthesis& f : frames) {
+        const double expected = 2 + 4 * f.t;
+        REQUIRE(!f.strokes.empty());
+        for (const Stroke& st : f.strokes) CHECK(st.width(st.size() / 2) == Approx(expected).epsilon(1e-6));
+    }
+}

@@ -1,0 +1,118 @@
+#include <catch2/catch.hpp>
+
+#include "synth/selection.h"
+#include "support.h"
+
+using namespace ib;
+
+namespace {
+
+// Two sets of parallel strokes around y = 200: side 1 long, side 2 short.
+struct Fixture {
+    DensityParams dp;
+    GridSpec grid = GridSpec::for_canvas(400, 400, dp);
+    std::vector<FrameCandidate> cands;
+    DensityMap target{grid};
+
+    explicit Fixture(double t) {
+        for (int i = 0; i < 12; ++i) {
+            const double y = 190 + 2.0 * i;
+            add(KeySide::First, {100, y}, {300, y + (i % 3)});
+        }
+        for (int i = 0; i < 30; ++i) {
+            const double x = 100 + 7.0 * i, y = 195 + (i % 5) * 2.0;
+            add(KeySide::Second, {x, y}, {x + 40, y + 1});
+        }
+        // D* from the first 4 of each side, blended at t.
+        for (size_t i = 0; i < cands.size(); ++i) {
+            const bool first = cands[i].side == KeySide::First;
+            const int local = first ? int(i) : int(i) - 12;
+            if (local < 4) stamp_polyline(cands[i].points, dp, first ? 1 - t : t, target);
+        }
+        targets.t = t;
+        targets.key_length[0] = 4 * 200;
+        targets.key_length[1] = 4 * 40;
+    }
+    void add(KeySide side, Vec2 a, Vec2 b) {
+        FrameCandidate c;
+        c.side = side;
+        for (int k = 0; k <= 20; ++k) c.points.push_back(a + (b - a) * (k / 20.0));
+        c.length = arc_length(c.points);
+        cands.push_back(c);
+    }
+    SelectionTargets targets;
+};
+
+}  // namespace
+
+TEST_CASE("Algorithm 1 stops within one stroke above L*", "[synth][selection]") {
+    for (double t : {0.2, 0.5, 0.8}) {
+        Fixture fx(t);
+        std::vector<char> eligible(fx.cands.size(), 1);
+        double sel[2] = {0, 0};
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.dp, fx.target, sel);
+        REQUIRE(!picks.empty());
+        const double L = sel[0] + sel[1];
+        INFO("t = " << t << " L = " << L << " L* = " << fx.targets.L_star());
+        CHECK(L >= fx.targets.L_star());
+        CHECK(L - fx.cands[size_t(picks.back())].length < fx.targets.L_star());
+        // No candidate is picked twice.
+        std::vector<int> sorted = picks;
+        std::sort(sorted.begin(), sorted.end());
+        CHECK(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
+    }
+}
+
+TEST_CASE("the length ratio decides the side, without dividing by zero near t = 0 and 1", "[synth][selection]") {
+    for (double t : {0.0, 1e-9, 1.0 - 1e-9, 1.0}) {
+        Fixture fx(t);
+        std::vector<char> eligible(fx.cands.size(), 1);
+        double sel[2] = {0, 0};
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.dp, fx.target, sel);
+        INFO("t = " << t);
+        REQUIRE(!picks.empty());
+        const KeySide expected = t < 0.5 ? KeySide::First : KeySide::Second;
+        // At t = 0 or 1 the other side has no share at all; just inside, the
+        // ratio rule lets at most one stroke of the other side in.
+        int others = 0;
+        for (int p : picks) others += fx.cands[size_t(p)].side != expected;
+        CHECK(others <= ((t == 0.0 || t == 1.0) ? 0 : 1));
+        CHECK(std::isfinite(sel[0] + sel[1]));
+    }
+}
+
+TEST_CASE("the incremental selection picks what the naive reference picks", "[synth][selection]") {
+    for (double t : {0.1, 0.37, 0.5, 0.9}) {
+        Fixture a(t), b(t);
+        std::vector<char> eligible(a.cands.size(), 1);
+        eligible[3] = 0;  // an excluded candidate stays excluded
+        double sa[2] = {0, 0}, sb[2] = {0, 0};
+        const auto fast = select_strokes(a.cands, eligible, a.targets, a.dp, a.target, sa);
+        const auto naive = select_strokes_naive(b.cands, eligible, b.targets, b.dp, b.target, sb);
+        CHECK(fast == naive);
+        CHECK(std::find(fast.begin(), fast.end(), 3) == fast.end());
+        // Both leave the same D* behind.
+        double max_diff = 0;
+        for (size_t c = 0; c < a.target.value.size(); ++c)
+            max_diff = std::max(max_diff, std::fabs(a.target.value[c] - b.target.value[c]));
+        CHECK(max_diff < 1e-12);
+    }
+}
+
+TEST_CASE("nothing is picked where no candidate covers positive density", "[synth][selection]") {
+    Fixture fx(0.5);
+    DensityMap empty(fx.grid);
+    std::vector<char> eligible(fx.cands.size(), 1);
+    double sel[2] = {0, 0};
+    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.dp, empty, sel).empty());
+    // Already at L*: nothing to add.
+    double full[2] = {1e6, 1e6};
+    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.dp, fx.target, full).empty());
+}
+
+TEST_CASE("I[D_S] of a polyline matches its map", "[synth][selection]") {
+    DensityParams dp;
+    const GridSpec g = GridSpec::for_canvas(300, 300, dp);
+    const Stroke s = test::arc_stroke(0, {150, 150}, 50, 0, 3, 30);
+    CHECK(integrated_density(s.points, g, dp) == Approx(polyline_density(s.points, g, dp).integral()));
+}
