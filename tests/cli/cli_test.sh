@@ -1,2 +1,118 @@
 #!/usr/bin/env bash
-exit 0
+# Runs the inbetween executable as a pipeline would and checks exit codes,
+# error lines, outputs, determinism and that failures leave no files behind.
+# Usage: cli_test.sh INBETWEEN SOURCE_DIR
+set -u
+bin=$1
+src=$(cd "$2" && pwd)
+k1=$src/samples/01_style/key1.json
+k2=$src/samples/01_style/key2.json
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAILED: $name" >&2
+  fi
+}
+
+run() {  # run EXPECTED_CODE ARGS... ; sets $out, $err, $code
+  "$bin" "${@:2}" >"$work/stdout" 2>"$work/stderr"
+  code=$?
+  out=$(cat "$work/stdout")
+  err=$(cat "$work/stderr")
+  check "exit code $1 for: ${*:2} (got $code: $err)" test "$code" -eq "$1"
+}
+
+one_line() { test "$(printf '%s\n' "$err" | wc -l)" -eq 1; }
+no_files() { test -z "$(ls -A "$1" 2>/dev/null)"; }
+
+# Help and version.
+run 0 --help
+check "help names the options" grep -q -- "--strategy" "$work/stdout"
+run 0 --version
+check "version" test "$out" = "inbetween 0.1.0"
+
+# Success: keys + inbetweens, named files, nothing on stderr when not a terminal.
+run 0 "$k1" "$k2" -n 5 -o "$work/a" --threads 1
+check "7 frames written" test "$(ls "$work/a" | wc -l)" -eq 7
+check "zero-padded names" test -f "$work/a/frame_0006.svg"
+check "quiet stderr" test -z "$err"
+check "frames are SVG" grep -q "<svg" "$work/a/frame_0003.svg"
+
+# Same seed, other thread count: byte-identical. Other seed: different.
+run 0 "$k1" "$k2" -n 5 -o "$work/b" --threads 2
+check "threads do not change output" diff -r "$work/a" "$work/b"
+run 0 "$k1" "$k2" -n 5 -o "$work/c" --seed 7
+check "another seed changes inbetweens" bash -c "! cmp -s '$work/a/frame_0003.svg' '$work/c/frame_0003.svg'"
+check "keys do not depend on the seed" cmp -s "$work/a/frame_0000.svg" "$work/c/frame_0000.svg"
+
+# A frame range writes those frames, byte-identical to the full run.
+run 0 "$k1" "$k2" -n 5 -o "$work/d" --frames 2-3 --format svg,json
+check "range writes 4 files" test "$(ls "$work/d" | wc -l)" -eq 4
+check "range frames identical" cmp -s "$work/a/frame_0002.svg" "$work/d/frame_0002.svg"
+
+# Strategy options.
+run 0 "$k1" "$k2" -n 3 -o "$work/e" --strategy 0,0,0
+run 2 "$k1" "$k2" -o "$work/f" --strategy 3,3
+check "strategy usage error is one line" one_line
+check "strategy error names the option" grep -q "^inbetween: --strategy:" "$work/stderr"
+check "no output on usage error" no_files "$work/f"
+
+# Usage errors (CLI11) map to 2.
+run 2 "$k1" "$k2" --no-such-option
+check "unknown option one line" one_line
+run 2 "$k1" "$k2" -n -3
+run 2
+run 2 "$k1"
+
+# Input errors: 3, one line naming the file and where.
+run 3 "$k1" "$work/missing.json" -o "$work/g"
+check "missing file named" grep -q "^inbetween: $work/missing.json: cannot open" "$work/stderr"
+check "no output for bad input" no_files "$work/g"
+printf '{"format": "inbetween-drawing", "version": 1,\n "canvas": {"width": 10, "height": 10}, "layers": [}\n' >"$work/bad.json"
+run 3 "$k1" "$work/bad.json" -o "$work/g"
+check "malformed JSON line:col" grep -q "^inbetween: $work/bad.json:2:.*malformed JSON" "$work/stderr"
+check "malformed JSON one line" one_line
+printf '{"format": "inbetween-drawing", "version": 1, "canvas": {"width": 10, "height": 10},\n "layers": [{"strokes": [{"points": []}]}]}\n' >"$work/empty.json"
+run 3 "$k1" "$work/empty.json" -o "$work/g"
+check "empty stroke by pointer" grep -q "^inbetween: $work/empty.json:/layers/0/strokes/0/points: stroke has no points" "$work/stderr"
+printf '<svg width="10" height="10">\n<path d="M 0 0 L 1 x"/>\n</svg>\n' >"$work/bad.svg"
+run 3 "$k1" "$work/bad.svg" -o "$work/g"
+check "SVG error file:line" grep -q "^inbetween: $work/bad.svg:2: malformed path data" "$work/stderr"
+printf '<svg width="10" height="10"><g>\n</svg>\n' >"$work/badxml.svg"
+run 3 "$k1" "$work/badxml.svg" -o "$work/g"
+check "XML error file:line" grep -q "^inbetween: $work/badxml.svg:[0-9]*: malformed XML" "$work/stderr"
+check "still no output" no_files "$work/g"
+
+# Output errors: 4, and nothing half-written is left behind.
+touch "$work/afile"
+run 4 "$k1" "$k2" -n 2 -o "$work/afile/sub"
+check "unwritable output named" grep -q "^inbetween: $work/afile/sub" "$work/stderr"
+mkdir -p "$work/h/frame_0003.svg"  # a folder where frame 3 must go
+run 4 "$k1" "$k2" -n 5 -o "$work/h"
+check "failed run removes the frames it wrote" test "$(ls "$work/h")" = "frame_0003.svg"
+check "no temporary files left" bash -c "! ls -a '$work/h' | grep -q tmp"
+
+# Scene file.
+cat >"$work/scene.json" <<JSON
+{"format": "inbetween-scene", "version": 1,
+ "keys": [{"drawing": "$k1", "frame": 0}, {"drawing": "$k2", "frame": 6}],
+ "strategy": {"delta_d": 3, "delta_a": 3, "beta": 0.05}, "seed": 1,
+ "output": {"directory": "scene_out"}}
+JSON
+run 0 "$work/scene.json" --threads 1
+check "scene output relative to the scene" cmp -s "$work/a/frame_0003.svg" "$work/scene_out/frame_0003.svg"
+printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "a"}, {"drawing": "b"}], "inbetweens": 2, "sed": 1}\n' >"$work/typo.json"
+run 3 "$work/typo.json"
+check "unknown scene key by pointer" grep -q "^inbetween: $work/typo.json:/sed: unknown key" "$work/stderr"
+
+echo "$passed passed, $failed failed"
+test "$failed" -eq 0

@@ -32,13 +32,14 @@ double length_of_side(const FrameSynthesis& f, KeySide side) {
 }  // namespace
 
 TEST_CASE("synthesized frames meet L*, the length ratio and E_d < 0.05", "[synth][interval][sample]") {
+    for (const char* name : {"01_style", "02_style_change", "03_thickness"})
     for (const Strategy& st : {Strategy{0, 0, 0, false}, Strategy{3, 3, 0.05, false}, Strategy{3, 3, 0, true}}) {
-        const auto sample = test::load_sample_interval("01_style", st);
+        const auto sample = test::load_sample_interval(name, st);
         const auto frames = sample.run(24);
         REQUIRE(frames.size() == 24);
         for (size_t f = 0; f < frames.size(); ++f) {
             const FrameSynthesis& fr = frames[f];
-            INFO("strategy " << format_strategy(st) << " frame " << f + 1 << " t " << fr.t);
+            INFO(name << " strategy " << format_strategy(st) << " frame " << f + 1 << " t " << fr.t);
             const double L = length_of_side(fr, KeySide::First) + length_of_side(fr, KeySide::Second);
             // Total length within one stroke of L*.
             CHECK(std::fabs(L - fr.L_star) <= fr.max_candidate_length);
