@@ -22,6 +22,7 @@ find_package(tinyxml2 REQUIRED)
 find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(lib)
 add_subdirectory(cmd)

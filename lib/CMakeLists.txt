@@ -14,7 +14,8 @@ ib_module(io SOURCES
   io/drawing_json.cpp io/svg_path.cpp io/svg_transform.cpp io/svg_reader.cpp
   io/svg_writer.cpp io/atomic_file.cpp
   DEPS ib_geom nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
-ib_module(warp SOURCES warp/warp.cpp DEPS ib_geom)
+ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/timing.cpp warp/lattice_warp.cpp
+  DEPS ib_geom Eigen3::Eigen)
 ib_module(density SOURCES density/grid.cpp density/density_map.cpp DEPS ib_geom)
 ib_module(synth SOURCES
   synth/candidates.cpp synth/selection.cpp synth/strategy.cpp synth/interval.cpp

@@ -9,7 +9,7 @@ public:
 };
 }  // namespace
 
-Embedding IdentityWarp::embed(KeySide side, const std::vector<Vec2>& points) const {
+Embedding IdentityWarp::embed(KeySide side, const std::vector<Vec2>& points, int) const {
     Embedding e;
     e.side = side;
     e.cell.assign(points.size(), -1);

@@ -14,13 +14,18 @@ namespace ib {
 
 enum class KeySide { First = 0, Second = 1 };
 
-// Where points sit in a warp's parameter domain (for a lattice: a quad and
-// bilinear coordinates; for the identity: the points themselves).
+// Where points sit in a warp's parameter domain (for a lattice: a unit, a
+// quad and bilinear coordinates; for the identity: the points themselves).
 struct Embedding {
     KeySide side = KeySide::First;
-    std::vector<int> cell;       // -1 when unused by the warp
-    std::vector<Vec2> coords;
+    int unit = -1;               // warp unit (lattice) the points follow; -1: none, they stay put
+    std::vector<int> cell;       // per point: quad, or -1
+    std::vector<Vec2> coords;    // per point: (u, v) in the quad, or the point itself
+    int first_outside = -1;      // first point outside every quad of its unit (extrapolated), or -1
 };
+
+// Let the warp choose the unit that holds most of the points.
+constexpr int kAnyUnit = -2;
 
 // The warp evaluated at one time t.
 class FrameWarp {
@@ -33,15 +38,16 @@ public:
 class Warp {
 public:
     virtual ~Warp() = default;
-    // Embeds points given in the configuration of key `side`.
-    virtual Embedding embed(KeySide side, const std::vector<Vec2>& points) const = 0;
+    // Embeds points given in the configuration of key `side`, in unit
+    // `unit` (kAnyUnit: the warp chooses; -1: none).
+    virtual Embedding embed(KeySide side, const std::vector<Vec2>& points, int unit = kAnyUnit) const = 0;
     virtual std::unique_ptr<FrameWarp> at(double t) const = 0;
 };
 
 // Key drawings already registered (paper Fig. 6, 7): every point stays put.
 class IdentityWarp final : public Warp {
 public:
-    Embedding embed(KeySide side, const std::vector<Vec2>& points) const override;
+    Embedding embed(KeySide side, const std::vector<Vec2>& points, int unit = kAnyUnit) const override;
     std::unique_ptr<FrameWarp> at(double t) const override;
 };
 

@@ -1,0 +1,115 @@
+#include "warp/lattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace ib {
+
+Vec2 bilinear(const std::vector<Vec2>& P, const Quad& q, double u, double v) {
+    return (1 - u) * (1 - v) * P[size_t(q[0])] + u * (1 - v) * P[size_t(q[1])] + u * v * P[size_t(q[2])] +
+           (1 - u) * v * P[size_t(q[3])];
+}
+
+bool inverse_bilinear(const std::vector<Vec2>& P, const Quad& q, const Vec2& p, double& u, double& v) {
+    const Vec2 a = P[size_t(q[0])], b = P[size_t(q[1])], c = P[size_t(q[2])], d = P[size_t(q[3])];
+    // f(u, v) = a + u e + v f + uv g - p.
+    const Vec2 e = b - a, f = d - a, g = a - b + c - d;
+    u = 0.5;
+    v = 0.5;
+    const double scale = std::max({std::fabs(e.x), std::fabs(e.y), std::fabs(f.x), std::fabs(f.y), 1e-300});
+    for (int it = 0; it < 50; ++it) {
+        const Vec2 r = a + u * e + v * f + u * v * g - p;
+        const Vec2 du = e + v * g, dv = f + u * g;
+        const double det = du.x * dv.y - du.y * dv.x;
+        if (std::fabs(det) < 1e-14 * scale * scale) return false;
+        const double su = (r.x * dv.y - r.y * dv.x) / det;
+        const double sv = (du.x * r.y - du.y * r.x) / det;
+        u -= su;
+        v -= sv;
+        if (!std::isfinite(u) || !std::isfinite(v)) return false;
+        if (std::fabs(su) + std::fabs(sv) < 1e-14) break;
+    }
+    const Vec2 r = a + u * e + v * f + u * v * g - p;
+    return std::hypot(r.x, r.y) <= 1e-9 * std::max(1.0, scale);
+}
+
+static double outside_distance(double u, double v) {
+    const double du = u < 0 ? -u : (u > 1 ? u - 1 : 0);
+    const double dv = v < 0 ? -v : (v > 1 ? v - 1 : 0);
+    return du + dv;
+}
+
+QuadLocator::QuadLocator(const Lattice& lattice, const std::vector<Vec2>& positions)
+    : lattice_(lattice), positions_(positions), bucket_(lattice.cell > 0 ? lattice.cell : 32.0) {
+    for (size_t i = 0; i < lattice.quads.size(); ++i) {
+        BBox b;
+        for (int k : lattice.quads[i]) b.add(positions[size_t(k)]);
+        boxes_.push_back(b);
+        const long x0 = long(std::floor(b.lo.x / bucket_)), x1 = long(std::floor(b.hi.x / bucket_));
+        const long y0 = long(std::floor(b.lo.y / bucket_)), y1 = long(std::floor(b.hi.y / bucket_));
+        // A degenerate (collapsed) quad spanning absurdly many buckets is only
+        // found by nearest().
+        if ((x1 - x0 + 1) * (y1 - y0 + 1) > 4096) continue;
+        for (long y = y0; y <= y1; ++y)
+            for (long x = x0; x <= x1; ++x) buckets_[{y, x}].push_back(int(i));
+    }
+}
+
+LatticeCoords QuadLocator::locate(const Vec2& p) const {
+    auto it = buckets_.find({long(std::floor(p.y / bucket_)), long(std::floor(p.x / bucket_))});
+    if (it == buckets_.end()) return {};
+    for (int i : it->second) {
+        const BBox& b = boxes_[size_t(i)];
+        const double eps = 1e-9 * (1 + (b.hi.x - b.lo.x) + (b.hi.y - b.lo.y));
+        if (p.x < b.lo.x - eps || p.x > b.hi.x + eps || p.y < b.lo.y - eps || p.y > b.hi.y + eps) continue;
+        double u = 0, v = 0;
+        if (inverse_bilinear(positions_, lattice_.quads[size_t(i)], p, u, v) && outside_distance(u, v) <= 1e-9)
+            return {i, u, v};
+    }
+    return {};
+}
+
+LatticeCoords QuadLocator::nearest(const Vec2& p) const {
+    LatticeCoords found = locate(p);
+    if (found.quad >= 0) return found;
+    LatticeCoords best;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < lattice_.quads.size(); ++i) {
+        double u = 0, v = 0;
+        if (!inverse_bilinear(positions_, lattice_.quads[i], p, u, v)) continue;
+        const double d = outside_distance(u, v);
+        if (d < best_d) {
+            best_d = d;
+            best = {int(i), u, v};
+        }
+    }
+    return best;
+}
+
+Lattice covering_lattice(const std::vector<Vec2>& points, double cell, int margin) {
+    Lattice l;
+    l.cell = cell;
+    std::map<std::pair<long, long>, int> vertex;  // grid corner -> index
+    std::map<std::pair<long, long>, bool> cells;
+    for (const Vec2& p : points) {
+        const long cx = long(std::floor(p.x / cell)), cy = long(std::floor(p.y / cell));
+        for (long dy = -margin; dy <= margin; ++dy)
+            for (long dx = -margin; dx <= margin; ++dx) cells[{cy + dy, cx + dx}] = true;
+    }
+    auto corner = [&](long gx, long gy) {
+        auto [it, inserted] = vertex.try_emplace({gy, gx}, int(l.first.size()));
+        if (inserted) l.first.push_back(Vec2(gx * cell, gy * cell));
+        return it->second;
+    };
+    for (const auto& [rc, on] : cells) {
+        (void)on;
+        const long r = rc.first, c = rc.second;
+        l.quads.push_back({corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)});
+    }
+    l.second = l.first;
+    return l;
+}
+
+}  // namespace ib
