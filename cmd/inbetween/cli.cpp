@@ -6,7 +6,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/frite_scene.h"
 #include "core/error.h"
+#include "io/frite_reader.h"
 
 namespace ib::cli {
 
@@ -18,8 +20,11 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                  "inbetween"};
     app.set_version_flag("--version", kVersion);
     app.add_option("inputs", o.inputs,
-                   "Key drawings (.json or .svg) in order, or one scene file (.json, \"format\": \"inbetween-scene\")")
-        ->required();
+                   "Key drawings (.json or .svg) in order, or one scene file (.json, \"format\": \"inbetween-scene\"), "
+                   "or one Frite document (.xml)");
+    CLI::App* convert = app.add_subcommand("convert", "Write a Frite document as a JSON scene, drawings and lattices");
+    convert->add_option("document", o.convert_input, "Frite document (.xml)")->required();
+    convert->add_option("folder", o.convert_output, "Output folder for scene.json and its files")->required();
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
@@ -40,12 +45,20 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     o.threads = int(hw);
     app.add_option("-j,--threads", o.threads, "Worker threads (default: all cores); output does not depend on it")
         ->check(CLI::Range(1, 1024));
+    app.add_option("--lattice", o.lattices,
+                   "Lattice file (docs/formats.md): one for every interval, or one per interval in order")
+        ->take_all();
+    app.add_option("--timing", o.timing, "Spacing of every interval: linear, ease-in, ease-out, ease-in-out");
+    app.add_flag("--extend-lattice", o.extend_lattice,
+                 "Extrapolate key-stroke points that lie outside their lattice instead of failing");
     app.add_flag("-q,--quiet", o.quiet, "No progress or warnings on stderr");
     app.add_flag("--stats", o.stats, "Print candidate counts and timings on stderr");
     try {
         app.parse(argc, argv);
-    } catch (const CLI::CallForHelp&) {
-        std::cout << app.help();
+        o.convert = convert->parsed();
+        if (!o.convert && o.inputs.empty()) throw CLI::RequiredError("inputs");
+    } catch (const CLI::CallForHelp& e) {
+        app.exit(e);  // prints the help of the (sub)command asked for
         exit_code = kOk;
         return false;
     } catch (const CLI::CallForVersion&) {
@@ -68,31 +81,18 @@ static long parse_frame_number(const std::string& s, const std::string& whole) {
     return v;
 }
 
-Scene make_scene(const Options& o, Warnings& warnings) {
-    Scene scene;
-    if (o.inputs.size() == 1) {
-        if (!is_scene_file(o.inputs[0]))
-            throw Error(ErrorKind::Usage, o.inputs[0] + ": give two or more key drawings, or one scene file");
-        scene = load_scene_file(o.inputs[0], warnings);
-        if (o.inbetweens >= 0) scene.key_frames = evenly_spaced_frames(scene.keys.size(), o.inbetweens);
-    } else {
-        for (const std::string& path : o.inputs) {
-            if (is_scene_file(path))
-                throw Error(ErrorKind::Usage, path + ": a scene file must be the only input");
-            scene.key_paths.push_back(path);
-            scene.keys.push_back(load_drawing(path, warnings));
-        }
-        scene.key_frames = evenly_spaced_frames(scene.keys.size(), o.inbetweens >= 0 ? o.inbetweens : 24);
-    }
-    if (!o.output.empty()) scene.output.directory = o.output;
+// Options that apply to the scene whatever it was built from.
+static void apply_output_and_synthesis_options(const Options& o, OutputOptions& out, SynthesisParams& params,
+                                               uint64_t& seed) {
+    if (!o.output.empty()) out.directory = o.output;
     if (!o.formats.empty()) {
-        scene.output.svg = scene.output.json = false;
+        out.svg = out.json = false;
         size_t start = 0;
-        while (start <= o.formats.size()) {
+        while (true) {
             const size_t comma = o.formats.find(',', start);
             const std::string f = o.formats.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-            if (f == "svg") scene.output.svg = true;
-            else if (f == "json") scene.output.json = true;
+            if (f == "svg") out.svg = true;
+            else if (f == "json") out.json = true;
             else throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json)");
             if (comma == std::string::npos) break;
             start = comma + 1;
@@ -100,21 +100,20 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     }
     if (!o.name.empty()) {
         if (o.name.find('/') != std::string::npos) throw Error(ErrorKind::Usage, "--name: must not contain '/'");
-        scene.output.name = o.name;
+        out.name = o.name;
     }
     if (!o.frames.empty()) {
         const size_t dash = o.frames.find('-');
         if (dash == std::string::npos) {
-            scene.output.first_frame = scene.output.last_frame = parse_frame_number(o.frames, o.frames);
+            out.first_frame = out.last_frame = parse_frame_number(o.frames, o.frames);
         } else {
-            scene.output.first_frame = parse_frame_number(o.frames.substr(0, dash), o.frames);
+            out.first_frame = parse_frame_number(o.frames.substr(0, dash), o.frames);
             const std::string rest = o.frames.substr(dash + 1);
-            scene.output.last_frame = rest.empty() ? LONG_MAX : parse_frame_number(rest, o.frames);
-            if (scene.output.last_frame < scene.output.first_frame)
-                throw Error(ErrorKind::Usage, "--frames: empty range \"" + o.frames + "\"");
+            out.last_frame = rest.empty() ? LONG_MAX : parse_frame_number(rest, o.frames);
+            if (out.last_frame < out.first_frame) throw Error(ErrorKind::Usage, "--frames: empty range \"" + o.frames + "\"");
         }
     }
-    Strategy& st = scene.params.strategy;
+    Strategy& st = params.strategy;
     if (!o.strategy.empty()) {
         std::string error;
         auto parsed = parse_strategy(o.strategy, error);
@@ -125,9 +124,48 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     if (o.delta_a >= 0) st.delta_a = o.delta_a;
     if (o.beta >= 0) st.beta = o.beta;
     if (o.sync) st.sync = true;
-    if (o.seed >= 0) scene.seed = uint64_t(o.seed);
-    if (o.candidates >= 0) scene.params.candidates.per_stroke = o.candidates;
-    if (o.cell > 0) scene.params.density.lattice_cell = o.cell;
+    if (o.seed >= 0) seed = uint64_t(o.seed);
+    if (o.candidates >= 0) params.candidates.per_stroke = o.candidates;
+    if (o.cell > 0) params.density.lattice_cell = o.cell;
+}
+
+Scene make_scene(const Options& o, Warnings& warnings) {
+    if (o.inputs.size() == 1 && is_frite_file(o.inputs[0])) {
+        if (o.inbetweens >= 0 || !o.lattices.empty() || !o.timing.empty())
+            throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
+        Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0], warnings);
+        apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
+        return scene;
+    }
+    Scene scene;
+    if (o.inputs.size() == 1) {
+        if (!is_scene_file(o.inputs[0]))
+            throw Error(ErrorKind::Usage,
+                        o.inputs[0] + ": give two or more key drawings, one scene file or one Frite document");
+        scene = load_scene_file(o.inputs[0], warnings);
+        if (o.inbetweens >= 0) respace_keys(scene, o.inbetweens);
+        if (o.extend_lattice)
+            for (LayerTrack& t : scene.layers)
+                for (IntervalSpec& iv : t.intervals) iv.allow_outside = true;
+    } else {
+        SceneSpec spec;
+        for (const std::string& path : o.inputs) {
+            if (is_scene_file(path) || is_frite_file(path))
+                throw Error(ErrorKind::Usage, path + ": a scene file or Frite document must be the only input");
+            spec.key_paths.push_back(path);
+            spec.keys.push_back(load_drawing(path, warnings));
+        }
+        spec.key_frames = evenly_spaced_frames(spec.keys.size(), o.inbetweens >= 0 ? o.inbetweens : 24);
+        spec.extend_lattice = o.extend_lattice;
+        scene = assemble_scene(spec, warnings);
+    }
+    if (!o.timing.empty()) {
+        auto s = spacing_from_name(o.timing);
+        if (!s) throw Error(ErrorKind::Usage, "--timing: expected linear, ease-in, ease-out or ease-in-out");
+        set_timing(scene, *s);
+    }
+    if (!o.lattices.empty()) set_lattices(scene, o.lattices);
+    apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
     return scene;
 }
 

@@ -35,13 +35,20 @@ struct Options {
     long long seed = -1;
     int candidates = -1;
     double cell = -1;
+    std::vector<std::string> lattices;
+    std::string timing;
+    bool extend_lattice = false;
+    // `inbetween convert IN OUT`: write a Frite document as a JSON scene.
+    bool convert = false;
+    std::string convert_input, convert_output;
 };
 
 // Parses argv. Returns true to go on; false when the run is over (help or
 // version printed, exit code in `exit_code`, or a usage error printed).
 bool parse(int argc, char** argv, Options& options, int& exit_code);
 
-// Builds the scene from the options (loading the inputs).
+// Builds the scene from the options (loading the inputs: key drawings, a
+// scene file or a Frite document).
 Scene make_scene(const Options& options, Warnings& warnings);
 
 }  // namespace ib::cli

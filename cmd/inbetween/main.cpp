@@ -3,7 +3,9 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "app/frite_scene.h"
 #include "app/outputs.h"
+#include "app/scene_writer.h"
 #include "app/sequence.h"
 #include "cli.h"
 #include "core/error.h"
@@ -18,6 +20,27 @@ int exit_code_for(ib::ErrorKind kind) {
         case ib::ErrorKind::Internal: return ib::cli::kInternal;
     }
     return ib::cli::kInternal;
+}
+
+// `inbetween convert DOCUMENT FOLDER`.
+int convert(const ib::cli::Options& options) {
+    ib::Warnings warnings;
+    try {
+        if (!ib::is_frite_file(options.convert_input))
+            throw ib::Error(ib::ErrorKind::Input, ib::FileLoc{options.convert_input}, "not a Frite document (.xml)");
+        const ib::Scene scene =
+            ib::scene_from_frite(ib::read_frite(options.convert_input, warnings), options.convert_input, warnings);
+        ib::write_outputs(options.convert_output, ib::scene_files(scene, options.convert_output));
+        if (!options.quiet)
+            for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
+        return ib::cli::kOk;
+    } catch (const ib::Error& e) {
+        std::cerr << "inbetween: " << e.what() << "\n";
+        return exit_code_for(e.kind());
+    } catch (const std::exception& e) {
+        std::cerr << "inbetween: internal error: " << e.what() << "\n";
+        return ib::cli::kInternal;
+    }
 }
 
 int run(const ib::cli::Options& options) {
@@ -41,11 +64,9 @@ int run(const ib::cli::Options& options) {
         const auto written = ib::write_outputs(scene.output.directory, files);
         flush_warnings();
         if (options.stats) {
-            size_t total = 0;
-            for (size_t n : result.stats.candidates_per_key) total += n;
-            std::fprintf(stderr, "inbetween: %zu keys, %zu candidates, %zu inbetweens, candidates %.1f ms, "
+            std::fprintf(stderr, "inbetween: %zu key strokes, %zu candidates, %zu inbetweens, candidates %.1f ms, "
                                  "synthesis %.2f ms/frame (%d threads), %zu files\n",
-                         scene.keys.size(), total, result.stats.inbetween_frames,
+                         result.stats.key_strokes, result.stats.candidates, result.stats.inbetween_frames,
                          result.stats.candidate_seconds * 1e3,
                          result.stats.inbetween_frames ? result.stats.synthesis_seconds * 1e3 / double(result.stats.inbetween_frames) : 0.0,
                          options.threads, written.size());
@@ -70,5 +91,5 @@ int main(int argc, char** argv) {
     ib::cli::Options options;
     int exit_code = 0;
     if (!ib::cli::parse(argc, argv, options, exit_code)) return exit_code;
-    return run(options);
+    return options.convert ? convert(options) : run(options);
 }

@@ -19,7 +19,7 @@ std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, 
 std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result) {
     std::vector<std::pair<std::string, std::string>> files;
     const OutputOptions& o = scene.output;
-    const long max_frame = scene.key_frames.back();
+    const long max_frame = scene.last_frame;
     for (const OutputFrame& f : result.frames) {
         if (f.info.frame < o.first_frame || f.info.frame > o.last_frame) continue;
         const fs::path dir = o.directory;

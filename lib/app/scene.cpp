@@ -7,6 +7,7 @@
 #include "io/drawing_json.h"
 #include "io/json_value.h"
 #include "io/svg_reader.h"
+#include "io/warp_json.h"
 #include "io/text_file.h"
 
 namespace ib {
@@ -60,7 +61,7 @@ static void read_strategy(const JsonValue& v, Strategy& s) {
     o.finish();
 }
 
-static void read_parameters(const JsonValue& v, Scene& scene) {
+static void read_parameters(const JsonValue& v, SceneSpec& scene) {
     JsonObject o(v);
     SynthesisParams& p = scene.params;
     if (o.has("lattice_cell")) p.density.lattice_cell = o.get("lattice_cell").number_in(1, 4096);
@@ -73,7 +74,7 @@ static void read_parameters(const JsonValue& v, Scene& scene) {
     o.finish();
 }
 
-static void read_output(const JsonValue& v, Scene& scene, const fs::path& base) {
+static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& base) {
     JsonObject o(v);
     if (o.has("directory")) {
         const fs::path d = o.get("directory").string();
@@ -93,21 +94,27 @@ static void read_output(const JsonValue& v, Scene& scene, const fs::path& base) 
     o.finish();
 }
 
+static std::string relative_to(const fs::path& base, const std::string& p) {
+    const fs::path path = p;
+    return (path.is_absolute() ? path : base / path).string();
+}
+
+static Scene load_layered_scene(JsonObject& root, const fs::path& base, const std::string& path, Warnings& warnings);
+
 Scene load_scene_file(const std::string& path, Warnings& warnings) {
     const std::string text = read_text_file(path);
     const nlohmann::json j = parse_json(text, path);
     JsonObject root(JsonValue(j, path));
     root.expect_format("inbetween-scene", 1);
     const fs::path base = fs::path(path).parent_path();
-    Scene scene;
+    if (root.has("layers")) return load_layered_scene(root, base, path, warnings);
+    SceneSpec scene;
     const JsonValue keys = root.get("keys");
     if (keys.array_size() < 2) keys.fail("a scene needs at least 2 keys");
     bool any_frame = false, all_frames = true;
     for (size_t i = 0; i < keys.array_size(); ++i) {
         JsonObject k(keys.at(i));
-        const JsonValue d = k.get("drawing");
-        const fs::path p = d.string();
-        scene.key_paths.push_back((p.is_absolute() ? p : base / p).string());
+        scene.key_paths.push_back(relative_to(base, k.get("drawing").string()));
         if (k.has("frame")) {
             any_frame = true;
             scene.key_frames.push_back(k.get("frame").integer_in(0, 99999999));
@@ -135,26 +142,246 @@ Scene load_scene_file(const std::string& path, Warnings& warnings) {
     } else if (!any_frame) {
         root.value().fail("give the keys \"frame\" numbers or the scene an \"inbetweens\" count");
     }
+    const size_t nintervals = keys.array_size() - 1;
+    scene.interval_spacing.assign(nintervals, Spacing::linear());
+    scene.interval_lattice.assign(nintervals, {});
+    if (root.has("timing")) {
+        const Spacing s = parse_spacing(root.get("timing"));
+        scene.interval_spacing.assign(nintervals, s);
+    }
+    if (root.has("intervals")) {
+        const JsonValue iv = root.get("intervals");
+        if (iv.array_size() != nintervals)
+            iv.fail("expected " + std::to_string(nintervals) + " intervals, one per pair of consecutive keys");
+        for (size_t i = 0; i < nintervals; ++i) {
+            JsonObject o(iv.at(i));
+            if (o.has("timing")) scene.interval_spacing[i] = parse_spacing(o.get("timing"));
+            if (o.has("lattice")) scene.interval_lattice[i][""] = relative_to(base, o.get("lattice").string());
+            if (o.has("lattices")) {
+                const JsonValue m = o.get("lattices");
+                JsonObject lo(m);
+                for (auto it = m.raw().begin(); it != m.raw().end(); ++it)
+                    scene.interval_lattice[i][it.key()] = relative_to(base, lo.get(it.key()).string());
+                lo.finish();
+            }
+            o.finish();
+        }
+    }
+    scene.extend_lattice = root.boolean_or("extend_lattice", false);
     if (root.has("seed")) scene.seed = uint64_t(root.get("seed").integer_in(0, (1L << 53)));
     if (root.has("strategy")) read_strategy(root.get("strategy"), scene.params.strategy);
     if (root.has("parameters")) read_parameters(root.get("parameters"), scene);
     if (root.has("output")) read_output(root.get("output"), scene, base);
     root.finish();
     for (const std::string& k : scene.key_paths) scene.keys.push_back(load_drawing(k, warnings));
+    return assemble_scene(scene, warnings);
+}
+
+static Scene load_layered_scene(JsonObject& root, const fs::path& base, const std::string& path, Warnings& warnings) {
+    Scene scene;
+    {
+        JsonObject canvas(root.get("canvas"));
+        scene.width = canvas.get("width").number_in(1, 1e6);
+        scene.height = canvas.get("height").number_in(1, 1e6);
+        canvas.finish();
+    }
+    const bool extend = root.boolean_or("extend_lattice", false);
+    const JsonValue layers = root.get("layers");
+    bool any = false;
+    long first = 0, last = 0;
+    for (size_t l = 0; l < layers.array_size(); ++l) {
+        JsonObject lo(layers.at(l));
+        LayerTrack track;
+        track.name = lo.string_or("name", "");
+        const JsonValue keys = lo.get("keys");
+        for (size_t k = 0; k < keys.array_size(); ++k) {
+            JsonObject ko(keys.at(k));
+            LayerKey key;
+            key.frame = ko.get("frame").integer_in(0, 99999999);
+            key.key_index = int(k);
+            const JsonValue dv = ko.get("drawing");
+            key.source = relative_to(base, dv.string());
+            const Drawing d = load_drawing(key.source, warnings);
+            if (d.layers.size() > 1) dv.fail("a layer's key drawing must have one layer, this one has " + std::to_string(d.layers.size()));
+            if (!d.layers.empty()) key.strokes = d.layers[0].strokes;
+            if (!track.keys.empty() && key.frame <= track.keys.back().frame)
+                ko.value().fail("key frames must increase within a layer");
+            ko.finish();
+            track.keys.push_back(std::move(key));
+        }
+        const size_t nintervals = track.keys.empty() ? 0 : track.keys.size() - 1;
+        track.intervals.resize(nintervals);
+        for (IntervalSpec& iv : track.intervals) iv.allow_outside = extend;
+        if (lo.has("intervals")) {
+            const JsonValue iv = lo.get("intervals");
+            if (iv.array_size() != nintervals)
+                iv.fail("expected " + std::to_string(nintervals) + " intervals, one per pair of consecutive keys");
+            for (size_t i = 0; i < nintervals; ++i) {
+                JsonObject o(iv.at(i));
+                if (o.has("timing")) track.intervals[i].spacing = parse_spacing(o.get("timing"));
+                if (o.has("lattice")) load_interval_lattice(relative_to(base, o.get("lattice").string()), track.intervals[i]);
+                track.intervals[i].hold = o.boolean_or("hold", false);
+                o.finish();
+            }
+        }
+        lo.finish();
+        if (!track.keys.empty()) {
+            const long f0 = track.keys.front().frame, f1 = track.keys.back().frame;
+            first = any ? std::min(first, f0) : f0;
+            last = any ? std::max(last, f1) : f1;
+            any = true;
+        }
+        scene.layers.push_back(std::move(track));
+    }
+    if (!any) layers.fail("no layer has keys");
+    scene.first_frame = first;
+    scene.last_frame = last;
+    if (root.has("frames")) {
+        const JsonValue fr = root.get("frames");
+        if (fr.array_size() != 2) fr.fail("expected [first, last]");
+        scene.first_frame = fr.at(0).integer_in(0, 99999999);
+        scene.last_frame = fr.at(1).integer_in(scene.first_frame, 99999999);
+    }
+    SceneSpec common;
+    if (root.has("seed")) common.seed = uint64_t(root.get("seed").integer_in(0, (1L << 53)));
+    if (root.has("strategy")) read_strategy(root.get("strategy"), common.params.strategy);
+    if (root.has("parameters")) read_parameters(root.get("parameters"), common);
+    if (root.has("output")) read_output(root.get("output"), common, base);
+    root.finish();
+    scene.params = common.params;
+    scene.max_segment = common.max_segment;
+    scene.seed = common.seed;
+    scene.output = common.output;
+    (void)path;
+    return scene;
+}
+
+void respace_keys(Scene& scene, long inbetweens) {
+    long last = 0;
+    for (LayerTrack& t : scene.layers) {
+        for (size_t k = 0; k < t.keys.size(); ++k) t.keys[k].frame = long(k) * (inbetweens + 1);
+        if (!t.keys.empty()) last = std::max(last, t.keys.back().frame);
+    }
+    scene.first_frame = 0;
+    scene.last_frame = last;
+}
+
+void set_timing(Scene& scene, const Spacing& spacing) {
+    for (LayerTrack& t : scene.layers)
+        for (IntervalSpec& iv : t.intervals) iv.spacing = spacing;
+}
+
+void set_lattices(Scene& scene, const std::vector<std::string>& files) {
+    for (LayerTrack& t : scene.layers) {
+        if (files.size() != 1 && files.size() != t.intervals.size())
+            throw Error(ErrorKind::Usage, "--lattice: give one file, or one per interval (" +
+                                              std::to_string(t.intervals.size()) + ")");
+        for (size_t i = 0; i < t.intervals.size(); ++i) {
+            IntervalSpec& iv = t.intervals[i];
+            iv.stroke_unit[0].clear();
+            iv.stroke_unit[1].clear();
+            load_interval_lattice(files[files.size() == 1 ? 0 : i], iv);
+        }
+    }
+}
+
+// Lattice units of one interval, with their key-stroke assignments.
+void load_interval_lattice(const std::string& path, IntervalSpec& spec) {
+    LatticeFile file = read_lattice_file(path);
+    std::vector<LatticeUnit> units;
+    for (int side = 0; side < 2; ++side)
+        for (int id : file.still_strokes[side]) spec.stroke_unit[side][id] = -1;
+    for (size_t u = 0; u < file.units.size(); ++u) {
+        for (int id : file.units[u].first_strokes) spec.stroke_unit[0][id] = int(u);
+        for (int id : file.units[u].second_strokes) spec.stroke_unit[1][id] = int(u);
+        units.push_back(std::move(file.units[u].unit));
+    }
+    spec.lattice = std::make_shared<LatticeWarp>(std::move(units));
+}
+
+Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
+    if (spec.keys.size() < 2) throw Error(ErrorKind::Usage, "need at least two key drawings");
+    if (spec.key_frames.size() != spec.keys.size()) throw Error(ErrorKind::Internal, "one frame number per key");
+    for (size_t i = 1; i < spec.key_frames.size(); ++i)
+        if (spec.key_frames[i] <= spec.key_frames[i - 1])
+            throw Error(ErrorKind::Input, FileLoc{spec.key_paths[i]},
+                        "key frame " + std::to_string(spec.key_frames[i]) + " does not come after key frame " +
+                            std::to_string(spec.key_frames[i - 1]));
+    Scene scene;
+    const Drawing& first = spec.keys.front();
+    scene.width = first.width;
+    scene.height = first.height;
+    for (size_t k = 1; k < spec.keys.size(); ++k)
+        if (spec.keys[k].width != first.width || spec.keys[k].height != first.height)
+            warnings.add(spec.key_paths[k] + ": canvas differs from the first key's; using " +
+                         std::to_string(int(first.width)) + "x" + std::to_string(int(first.height)));
+    scene.params = spec.params;
+    scene.max_segment = spec.max_segment;
+    scene.seed = spec.seed;
+    scene.output = spec.output;
+    scene.first_frame = spec.key_frames.front();
+    scene.last_frame = spec.key_frames.back();
+
+    size_t layer_count = 0;
+    for (const Drawing& d : spec.keys) layer_count = std::max(layer_count, d.layers.size());
+    const size_t nintervals = spec.keys.size() - 1;
+    for (size_t l = 0; l < layer_count; ++l) {
+        LayerTrack track;
+        for (size_t k = 0; k < spec.keys.size(); ++k) {
+            const Drawing& d = spec.keys[k];
+            if (track.name.empty() && l < d.layers.size()) track.name = d.layers[l].name;
+            LayerKey key;
+            key.frame = spec.key_frames[k];
+            key.key_index = int(k);
+            key.source = spec.key_paths[k];
+            if (l < d.layers.size()) key.strokes = d.layers[l].strokes;
+            track.keys.push_back(std::move(key));
+        }
+        track.intervals.resize(nintervals);
+        for (size_t i = 0; i < nintervals; ++i) {
+            IntervalSpec& iv = track.intervals[i];
+            iv.spacing = i < spec.interval_spacing.size() ? spec.interval_spacing[i] : Spacing::linear();
+            iv.allow_outside = spec.extend_lattice;
+            if (i >= spec.interval_lattice.size()) continue;
+            const auto& files = spec.interval_lattice[i];
+            auto it = files.find(track.name);
+            if (it == files.end()) it = files.find("");
+            if (it != files.end()) load_interval_lattice(it->second, iv);
+        }
+        // Without a lattice the keys must already be registered: warn when
+        // their bounding boxes say otherwise.
+        for (size_t i = 0; i < nintervals; ++i) {
+            if (track.intervals[i].lattice) continue;
+            BBox a, b;
+            for (const Stroke& s : track.keys[i].strokes)
+                for (const Vec2& p : s.points) a.add(p);
+            for (const Stroke& s : track.keys[i + 1].strokes)
+                for (const Vec2& p : s.points) b.add(p);
+            if (a.empty() || b.empty()) continue;
+            const double cell = spec.params.density.lattice_cell;
+            const double shift = std::max(glm::length(a.lo - b.lo), glm::length(a.hi - b.hi));
+            if (shift > 2 * cell)
+                warnings.add("layer \"" + track.name + "\", keys " + std::to_string(i) + " and " +
+                             std::to_string(i + 1) + ": no lattice, and the keys' bounding boxes differ by " +
+                             std::to_string(int(shift)) + " px; they are inbetweened as if registered (give a lattice)");
+        }
+        scene.layers.push_back(std::move(track));
+    }
     return scene;
 }
 
 void validate_scene(const Scene& scene) {
-    if (scene.keys.size() < 2) throw Error(ErrorKind::Usage, "need at least two key drawings");
-    if (scene.key_frames.size() != scene.keys.size()) throw Error(ErrorKind::Internal, "one frame number per key");
-    for (size_t i = 1; i < scene.key_frames.size(); ++i)
-        if (scene.key_frames[i] <= scene.key_frames[i - 1])
-            throw Error(ErrorKind::Input, FileLoc{scene.key_paths[i]},
-                        "key frame " + std::to_string(scene.key_frames[i]) + " does not come after key frame " +
-                            std::to_string(scene.key_frames[i - 1]));
     const DensityParams& d = scene.params.density;
     if (!(d.lattice_cell > 0) || !(d.resample_step > 0))
         throw Error(ErrorKind::Usage, "lattice cell and resample step must be positive");
+    if (!(scene.width > 0 && scene.height > 0)) throw Error(ErrorKind::Input, "the scene has no canvas size");
+    for (const LayerTrack& t : scene.layers) {
+        if (t.intervals.size() + 1 != t.keys.size() && !t.keys.empty())
+            throw Error(ErrorKind::Internal, "one interval per pair of keys");
+        for (size_t k = 1; k < t.keys.size(); ++k)
+            if (t.keys[k].frame <= t.keys[k - 1].frame)
+                throw Error(ErrorKind::Input, FileLoc{t.keys[k].source}, "key frames must increase");
+    }
 }
 
 }  // namespace ib

@@ -1,16 +1,20 @@
-// A scene: the ordered key drawings with their frame numbers, the synthesis
-// parameters, the strategy, the seed and the output options. Built from the
-// command line or from a scene file (docs/formats.md, "Scene").
+// A scene: per layer, its keys (frame numbers and strokes) and how it moves
+// between consecutive keys (lattice warp, timing); plus the synthesis
+// parameters, strategy, seed and output options. Built from key drawings on
+// the command line, a scene file, or a Frite document (docs/formats.md).
 #pragma once
 
 #include <climits>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/diagnostics.h"
 #include "geom/stroke.h"
 #include "synth/interval.h"
+#include "warp/lattice_warp.h"
+#include "warp/timing.h"
 
 namespace ib {
 
@@ -25,12 +29,39 @@ struct OutputOptions {
     long last_frame = LONG_MAX;
 };
 
+// One key of one layer.
+struct LayerKey {
+    long frame = 0;
+    int key_index = 0;           // the key's index in its layer (provenance)
+    std::string source;          // file it came from, for messages
+    std::vector<Stroke> strokes; // as read; written verbatim at its frame
+};
+
+// How a layer goes from one of its keys to the next.
+struct IntervalSpec {
+    std::shared_ptr<const LatticeWarp> lattice;  // null: no lattice (identity)
+    std::map<int, int> stroke_unit[2];           // key stroke id -> lattice unit, per side
+    bool allow_outside = false;                  // extrapolate key points outside the lattice
+    Spacing spacing;                             // frame time s -> interpolation time t
+    // The second key is an end marker (Frite): the first key is shown, warped,
+    // without synthesis.
+    bool hold = false;
+};
+
+struct LayerTrack {
+    std::string name;
+    std::vector<LayerKey> keys;           // frames strictly increasing
+    std::vector<IntervalSpec> intervals;  // keys.size() - 1
+};
+
 struct Scene {
-    std::vector<std::string> key_paths;
-    std::vector<Drawing> keys;
-    std::vector<long> key_frames;  // strictly increasing
+    double width = 0, height = 0;
+    std::vector<LayerTrack> layers;
+    // Frames [first, last] are produced; frames a layer has no key range for
+    // leave that layer empty.
+    long first_frame = 0, last_frame = 0;
     SynthesisParams params;
-    double max_segment = 4.0;      // key strokes are subdivided to this spacing, px
+    double max_segment = 4.0;  // key strokes are subdivided to this spacing, px
     uint64_t seed = 1;
     OutputOptions output;
 };
@@ -41,14 +72,45 @@ Drawing load_drawing(const std::string& path, Warnings& warnings);
 // True when the file is a JSON scene file ("format": "inbetween-scene").
 bool is_scene_file(const std::string& path);
 
-// Reads a scene file; paths inside it are relative to the file's folder.
-Scene load_scene_file(const std::string& path, Warnings& warnings);
-
 // Frame numbers 0, n+1, 2(n+1), ... for keys with n inbetweens each.
 std::vector<long> evenly_spaced_frames(size_t key_count, long inbetweens);
 
-// Checks what a scene needs before running (frames increasing, parameters in
-// range); throws a Usage or Input error.
+// What a scene is made from before its layers are assembled: key drawings
+// with frame numbers and per-interval lattices and timing.
+struct SceneSpec {
+    std::vector<std::string> key_paths;
+    std::vector<Drawing> keys;
+    std::vector<long> key_frames;
+    std::vector<Spacing> interval_spacing;            // one per interval (or empty: linear)
+    // Per interval: layer name -> lattice file; the name "" applies to every
+    // layer without its own.
+    std::vector<std::map<std::string, std::string>> interval_lattice;
+    bool extend_lattice = false;
+    SynthesisParams params;
+    double max_segment = 4.0;
+    uint64_t seed = 1;
+    OutputOptions output;
+};
+
+// Reads a scene file, in either form (keys shared by all layers, or a list
+// of layers each with its own keys and intervals); paths inside it are
+// relative to the file's folder.
+Scene load_scene_file(const std::string& path, Warnings& warnings);
+
+// Command-line overrides of a loaded scene.
+void respace_keys(Scene& scene, long inbetweens);        // keys at 0, n+1, 2(n+1), ... in every layer
+void set_timing(Scene& scene, const Spacing& spacing);   // every interval
+void set_lattices(Scene& scene, const std::vector<std::string>& files);  // one for all, or one per interval
+
+// Builds the layer tracks: layer i of every key drawing forms track i;
+// lattices are loaded; a layer without a lattice whose keys' bounding boxes
+// differ much gets a warning (it is probably not registered).
+Scene assemble_scene(const SceneSpec& spec, Warnings& warnings);
+
+// Loads a lattice file into an interval (its warp and stroke assignments).
+void load_interval_lattice(const std::string& path, IntervalSpec& spec);
+
+// Checks what a scene needs before running; throws a Usage or Input error.
 void validate_scene(const Scene& scene);
 
 }  // namespace ib

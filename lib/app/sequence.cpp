@@ -68,99 +68,151 @@ std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, doub
 }
 
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings) {
+    (void)warnings;
     validate_scene(scene);
     SequenceResult result;
-    const Drawing& first = scene.keys.front();
-    for (size_t k = 1; k < scene.keys.size(); ++k)
-        if (scene.keys[k].width != first.width || scene.keys[k].height != first.height)
-            warnings.add(scene.key_paths[k] + ": canvas differs from the first key's; using " +
-                         std::to_string(int(first.width)) + "x" + std::to_string(int(first.height)));
-    size_t layer_count = 0;
-    for (const Drawing& d : scene.keys) layer_count = std::max(layer_count, d.layers.size());
-    result.grid = GridSpec::for_canvas(first.width, first.height, scene.params.density);
+    result.grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     const GridSpec& grid = result.grid;
+    const size_t nlayers = scene.layers.size();
 
-    // Prepared key strokes and candidates, per key and layer.
-    const size_t nkeys = scene.keys.size();
-    std::vector<std::vector<std::vector<Stroke>>> prepared(nkeys, std::vector<std::vector<Stroke>>(layer_count));
-    std::vector<std::vector<std::vector<Candidate>>> candidates(nkeys, std::vector<std::vector<Candidate>>(layer_count));
+    // Jobs over (layer, key): prepared key strokes and candidates. A key only
+    // shown held (before an end marker) or never synthesized needs none.
+    struct KeyWork {
+        size_t layer, key;
+    };
+    std::vector<KeyWork> key_jobs;
+    std::vector<std::vector<std::vector<Stroke>>> prepared(nlayers);
+    std::vector<std::vector<std::vector<Candidate>>> candidates(nlayers);
+    for (size_t l = 0; l < nlayers; ++l) {
+        const LayerTrack& track = scene.layers[l];
+        prepared[l].resize(track.keys.size());
+        candidates[l].resize(track.keys.size());
+        for (size_t k = 0; k < track.keys.size(); ++k) {
+            const bool before = k > 0 && !track.intervals[k - 1].hold;
+            const bool after = k + 1 < track.keys.size() && !track.intervals[k].hold;
+            if (before || after) key_jobs.push_back({l, k});
+        }
+    }
     const auto t0 = Clock::now();
     run_jobs(
-        nkeys * layer_count, options.threads,
+        key_jobs.size(), options.threads,
         [&](size_t job) {
-            const size_t k = job / layer_count, l = job % layer_count;
-            if (l >= scene.keys[k].layers.size()) return;
-            prepared[k][l] = prepare_key_strokes(scene.keys[k].layers[l].strokes, scene.max_segment);
-            for (size_t i = 0; i < prepared[k][l].size(); ++i) {
-                const Stroke& s = prepared[k][l][i];
-                const uint64_t seed = hash_key({scene.seed, 0x63616e64u /* "cand" */, k, l, uint64_t(int64_t(s.id))});
+            const size_t l = key_jobs[job].layer, k = key_jobs[job].key;
+            prepared[l][k] = prepare_key_strokes(scene.layers[l].keys[k].strokes, scene.max_segment);
+            for (size_t i = 0; i < prepared[l][k].size(); ++i) {
+                const Stroke& s = prepared[l][k][i];
+                const uint64_t seed = hash_key({scene.seed, 0x63616e64u /* "cand" */, l, k, uint64_t(int64_t(s.id))});
                 std::vector<Candidate> c =
                     generate_candidates(s, int(i), grid, scene.params.density, scene.params.candidates, seed);
-                candidates[k][l].insert(candidates[k][l].end(), std::make_move_iterator(c.begin()),
+                candidates[l][k].insert(candidates[l][k].end(), std::make_move_iterator(c.begin()),
                                         std::make_move_iterator(c.end()));
             }
         },
         nullptr);
     const auto t1 = Clock::now();
     result.stats.candidate_seconds = std::chrono::duration<double>(t1 - t0).count();
-    for (size_t k = 0; k < nkeys; ++k) {
-        size_t n = 0;
-        for (const auto& l : candidates[k]) n += l.size();
-        result.stats.candidates_per_key.push_back(n);
+    for (const KeyWork& w : key_jobs) {
+        result.stats.candidates += candidates[w.layer][w.key].size();
+        result.stats.key_strokes += prepared[w.layer][w.key].size();
     }
 
-    // Synthesis, one job per interval and layer.
-    const size_t nintervals = nkeys - 1;
-    std::vector<std::vector<FrameSynthesis>> synthesized(nintervals * layer_count);
+    // Jobs over (layer, interval).
+    struct IntervalWork {
+        size_t layer, interval;
+    };
+    std::vector<IntervalWork> interval_jobs;
+    std::vector<std::vector<std::vector<FrameSynthesis>>> synthesized(nlayers);
+    std::vector<std::vector<std::vector<std::vector<Stroke>>>> held(nlayers);
+    for (size_t l = 0; l < nlayers; ++l) {
+        synthesized[l].resize(scene.layers[l].intervals.size());
+        held[l].resize(scene.layers[l].intervals.size());
+        for (size_t i = 0; i < scene.layers[l].intervals.size(); ++i) interval_jobs.push_back({l, i});
+    }
     const IdentityWarp identity;
-    const std::vector<Stroke> no_strokes;
-    const std::vector<Candidate> no_candidates;
     run_jobs(
-        nintervals * layer_count, options.threads,
+        interval_jobs.size(), options.threads,
         [&](size_t job) {
-            const size_t iv = job / layer_count, l = job % layer_count;
-            const long f0 = scene.key_frames[iv], f1 = scene.key_frames[iv + 1];
+            const size_t l = interval_jobs[job].layer, i = interval_jobs[job].interval;
+            const LayerTrack& track = scene.layers[l];
+            const IntervalSpec& spec = track.intervals[i];
+            const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
             std::vector<double> times;
-            for (long f = f0 + 1; f < f1; ++f) times.push_back(double(f - f0) / double(f1 - f0));
-            KeyLayerInput a{int(iv), &prepared[iv][l], &candidates[iv][l]};
-            KeyLayerInput b{int(iv + 1), &prepared[iv + 1][l], &candidates[iv + 1][l]};
-            const uint64_t seed = hash_key({scene.seed, 0x696e7476u /* "intv" */, iv, l});
-            synthesized[job] = synthesize_interval(a, b, identity, grid, times, scene.params, seed);
+            for (long f = f0 + 1; f < f1; ++f) times.push_back(spec.spacing(double(f - f0) / double(f1 - f0)));
+            const Warp& warp = spec.lattice ? static_cast<const Warp&>(*spec.lattice) : identity;
+            if (spec.hold) {
+                // Frite's end marker: the key's own strokes follow the lattice.
+                const std::vector<Stroke>& strokes = track.keys[i].strokes;
+                std::vector<Embedding> emb;
+                for (const Stroke& s : strokes) {
+                    auto it = spec.stroke_unit[0].find(s.id);
+                    emb.push_back(warp.embed(KeySide::First, s.points, it == spec.stroke_unit[0].end() ? kAnyUnit : it->second));
+                }
+                for (double t : times) {
+                    const auto fw = warp.at(t);
+                    std::vector<Stroke> frame = strokes;
+                    for (size_t k = 0; k < frame.size(); ++k) fw->apply(emb[k], frame[k].points);
+                    held[l][i].push_back(std::move(frame));
+                }
+                return;
+            }
+            KeyLayerInput a{int(i), track.keys[i].source, &prepared[l][i], &candidates[l][i]};
+            KeyLayerInput b{int(i + 1), track.keys[i + 1].source, &prepared[l][i + 1], &candidates[l][i + 1]};
+            IntervalWarp reg;
+            reg.warp = &warp;
+            reg.stroke_unit[0] = spec.stroke_unit[0];
+            reg.stroke_unit[1] = spec.stroke_unit[1];
+            reg.allow_outside = spec.allow_outside;
+            const uint64_t seed = hash_key({scene.seed, 0x696e7476u /* "intv" */, l, i});
+            synthesized[l][i] = synthesize_interval(a, b, reg, grid, times, scene.params, seed);
         },
         options.progress);
     result.stats.synthesis_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
 
-    // Assemble frames in order: key, inbetweens, key, ...
-    auto layer_name = [&](size_t l) {
-        for (const Drawing& d : scene.keys)
-            if (l < d.layers.size() && !d.layers[l].name.empty()) return d.layers[l].name;
-        return std::string();
-    };
-    for (size_t k = 0; k < nkeys; ++k) {
-        OutputFrame key;
-        key.info = {int(scene.key_frames[k]), k == 0 ? 0.0 : 1.0, true};
-        key.interval = -1;
-        key.drawing = scene.keys[k];
-        key.drawing.width = first.width;
-        key.drawing.height = first.height;
-        result.frames.push_back(std::move(key));
-        if (k + 1 == nkeys) break;
-        const long f0 = scene.key_frames[k];
-        const size_t count = size_t(scene.key_frames[k + 1] - f0 - 1);
-        for (size_t f = 0; f < count; ++f) {
-            OutputFrame of;
-            of.interval = int(k);
-            of.drawing.width = first.width;
-            of.drawing.height = first.height;
-            for (size_t l = 0; l < layer_count; ++l) {
-                FrameSynthesis& fs = synthesized[k * layer_count + l][f];
-                of.info = {int(f0 + long(f) + 1), fs.t, false};
-                of.drawing.layers.push_back(Layer{layer_name(l), fs.strokes});
-                of.layers.push_back(std::move(fs));
+    // Frames first..last; each layer shows a key, an inbetween, a held key or nothing.
+    for (long f = scene.first_frame; f <= scene.last_frame; ++f) {
+        OutputFrame of;
+        of.info.frame = int(f);
+        of.drawing.width = scene.width;
+        of.drawing.height = scene.height;
+        bool any_inbetween = false;
+        for (size_t l = 0; l < nlayers; ++l) {
+            const LayerTrack& track = scene.layers[l];
+            LayerFrame lf;
+            LayerFrameInfo info;
+            Layer layer;
+            layer.name = track.name;
+            for (size_t k = 0; k < track.keys.size(); ++k) {
+                if (track.keys[k].frame == f) {
+                    lf.state = LayerState::Key;
+                    info.is_key = true;
+                    info.t = k == 0 ? 0.0 : 1.0;
+                    layer.strokes = track.keys[k].strokes;
+                    break;
+                }
+                if (k + 1 < track.keys.size() && track.keys[k].frame < f && f < track.keys[k + 1].frame) {
+                    const size_t index = size_t(f - track.keys[k].frame - 1);
+                    lf.interval = int(k);
+                    if (track.intervals[k].hold) {
+                        lf.state = LayerState::Hold;
+                        info.t = track.intervals[k].spacing(double(f - track.keys[k].frame) /
+                                                            double(track.keys[k + 1].frame - track.keys[k].frame));
+                        layer.strokes = held[l][k][index];
+                    } else {
+                        lf.state = LayerState::Inbetween;
+                        lf.synthesis = synthesized[l][k][index];
+                        info.t = lf.synthesis.t;
+                        layer.strokes = lf.synthesis.strokes;
+                        any_inbetween = true;
+                    }
+                    break;
+                }
             }
-            result.frames.push_back(std::move(of));
-            ++result.stats.inbetween_frames;
+            of.info.layers.push_back(info);
+            of.drawing.layers.push_back(std::move(layer));
+            of.layers.push_back(std::move(lf));
         }
+        if (any_inbetween) ++result.stats.inbetween_frames;
+        result.frames.push_back(std::move(of));
     }
     return result;
 }

@@ -1,5 +1,5 @@
-// The frame loop of a whole scene: candidates per key and layer (once per
-// key, shared by its two intervals), then every interval and layer
+// The frame loop of a whole scene: candidates per layer and key (once per
+// key, shared by its two intervals), then every layer's intervals
 // synthesized independently (the strategy resets at each key, Sec. 5.3).
 #pragma once
 
@@ -14,23 +14,37 @@
 
 namespace ib {
 
-// One output frame: a key written verbatim, or an inbetween.
+// What a layer shows at a frame.
+enum class LayerState {
+    None,        // outside the layer's keys: empty
+    Key,         // one of its keys, verbatim
+    Inbetween,   // synthesized
+    Hold,        // the key before an end marker, warped (Frite)
+};
+
+struct LayerFrame {
+    LayerState state = LayerState::None;
+    int interval = -1;         // index of the layer's interval (Inbetween, Hold)
+    FrameSynthesis synthesis;  // Inbetween only
+};
+
+// One output frame.
 struct OutputFrame {
     FrameInfo info;
-    int interval = -1;  // interval index (key frames: the key's index, interval -1)
-    Drawing drawing;
-    std::vector<FrameSynthesis> layers;  // per layer, inbetweens only
+    Drawing drawing;                // a layer per scene layer
+    std::vector<LayerFrame> layers;
 };
 
 struct SequenceStats {
-    std::vector<size_t> candidates_per_key;  // all layers together
-    double candidate_seconds = 0;            // wall time of candidate generation
-    double synthesis_seconds = 0;            // wall time of all intervals
-    size_t inbetween_frames = 0;
+    size_t candidates = 0;           // all layers and keys
+    size_t key_strokes = 0;
+    double candidate_seconds = 0;    // wall time of candidate generation
+    double synthesis_seconds = 0;    // wall time of all intervals
+    size_t inbetween_frames = 0;     // frames with at least one synthesized layer
 };
 
 struct SequenceResult {
-    std::vector<OutputFrame> frames;  // in frame order
+    std::vector<OutputFrame> frames;  // scene.first_frame .. scene.last_frame
     GridSpec grid;
     SequenceStats stats;
 };

@@ -63,13 +63,13 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
         canvas.finish();
     }
     if (root.has("frame")) root.get("frame").integer();
-    if (root.has("t")) root.get("t").number_in(0, 1);
-    if (root.has("key")) root.get("key").boolean();
     const JsonValue layers = root.get("layers");
     for (size_t li = 0; li < layers.array_size(); ++li) {
         JsonObject lo(layers.at(li));
         Layer layer;
         layer.name = lo.string_or("name", "");
+        if (lo.has("t")) lo.get("t").number_in(0, 1);  // written frames: informative only
+        if (lo.has("key")) lo.get("key").boolean();
         const JsonValue strokes = lo.get("strokes");
         std::set<int> ids;
         for (size_t si = 0; si < strokes.array_size(); ++si) {
@@ -113,17 +113,17 @@ std::string write_drawing_json(const Drawing& d, const FrameInfo* info) {
     o += "{\n  \"format\": \"";
     o += kFormat;
     o += "\",\n  \"version\": " + std::to_string(kVersion) + ",\n";
-    if (info) {
-        o += "  \"frame\": " + std::to_string(info->frame) + ",\n";
-        o += "  \"t\": " + format_shortest(info->t) + ",\n";
-        o += std::string("  \"key\": ") + (info->is_key ? "true" : "false") + ",\n";
-    }
+    if (info) o += "  \"frame\": " + std::to_string(info->frame) + ",\n";
     o += "  \"canvas\": {\"width\": " + format_shortest(d.width) + ", \"height\": " + format_shortest(d.height) + "},\n";
     o += "  \"layers\": [";
     for (size_t li = 0; li < d.layers.size(); ++li) {
         const Layer& l = d.layers[li];
         o += li ? ",\n    {\"name\": " : "\n    {\"name\": ";
         append_json_string(o, l.name);
+        if (info) {
+            const LayerFrameInfo lf = info->layer(li);
+            o += ", \"t\": " + format_shortest(lf.t) + ", \"key\": " + (lf.is_key ? "true" : "false");
+        }
         o += ", \"strokes\": [";
         for (size_t si = 0; si < l.strokes.size(); ++si) {
             const Stroke& s = l.strokes[si];

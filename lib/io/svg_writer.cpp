@@ -23,13 +23,14 @@ std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
     std::string o;
     o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +
-         "\" data-frame=\"" + std::to_string(info.frame) + "\" data-t=\"" + format_fixed(info.t, 6) + "\"" +
-         (info.is_key ? " data-key-frame=\"true\"" : "") + ">\n";
+         "\" data-frame=\"" + std::to_string(info.frame) + "\">\n";
     for (size_t li = 0; li < d.layers.size(); ++li) {
         const Layer& l = d.layers[li];
+        const LayerFrameInfo lf = info.layer(li);
         o += "  <g data-layer=\"" + std::to_string(li) + "\" data-name=\"";
         append_escaped(o, l.name);
-        o += "\" fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+        o += "\" data-t=\"" + format_fixed(lf.t, 6) + "\"" + (lf.is_key ? " data-key=\"true\"" : "") +
+             " fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
         for (const Stroke& s : l.strokes) {
             if (s.points.empty()) continue;
             // SVG has one width per path: the stroke's mean drawn width.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <climits>
 
+#include "core/error.h"
 #include "core/rng.h"
 
 namespace ib {
@@ -25,7 +26,7 @@ struct SideData {
 }  // namespace
 
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
-                                                const Warp& warp, const GridSpec& grid,
+                                                const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
                                                 uint64_t seed) {
     const Strategy& strategy = params.strategy;
@@ -33,11 +34,25 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
     SideData sides[2];
     sides[0].key = &first;
     sides[1].key = &second;
+    const Warp& warp = *registration.warp;
     for (int k = 0; k < 2; ++k) {
         const KeySide side = KeySide(k);
-        for (const Stroke& s : *sides[k].key->strokes) sides[k].stroke_embeddings.push_back(warp.embed(side, s.points));
+        const std::vector<Stroke>& strokes = *sides[k].key->strokes;
+        for (const Stroke& s : strokes) {
+            Embedding e = warp.embed(side, s.points, registration.unit_for(side, s.id));
+            if (e.unit >= 0 && e.first_outside >= 0 && !registration.allow_outside) {
+                const Vec2 p = s.points[size_t(e.first_outside)];
+                throw input_error(FileLoc{sides[k].key->source},
+                                  "stroke " + std::to_string(s.id) + " point " + std::to_string(e.first_outside) +
+                                      " (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                                      ") lies outside every quad of its lattice (use --extend-lattice to extrapolate)");
+            }
+            sides[k].stroke_embeddings.push_back(std::move(e));
+        }
+        // Candidates are embedded like their key strokes, in the same unit.
         for (const Candidate& c : *sides[k].key->candidates)
-            sides[k].candidate_embeddings.push_back(warp.embed(side, c.points));
+            sides[k].candidate_embeddings.push_back(
+                warp.embed(side, c.points, sides[k].stroke_embeddings[size_t(c.key_stroke_index)].unit));
     }
     const size_t n0 = first.candidates->size(), n1 = second.candidates->size();
     const size_t ncand = n0 + n1;

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "density/density_map.h"
@@ -24,8 +26,25 @@ struct SynthesisParams {
 // candidates, both in that key's configuration.
 struct KeyLayerInput {
     int key_index = 0;
+    std::string source;  // where the key came from, for error messages
     const std::vector<Stroke>* strokes = nullptr;
     const std::vector<Candidate>* candidates = nullptr;
+};
+
+// How the interval is registered: the warp, which unit each key stroke (by
+// id) follows on each side (strokes not listed: the warp chooses), and
+// whether key-stroke points may lie outside their lattice (then
+// extrapolated) or are an error.
+struct IntervalWarp {
+    const Warp* warp = nullptr;
+    std::map<int, int> stroke_unit[2];
+    bool allow_outside = false;
+
+    int unit_for(KeySide side, int stroke_id) const {
+        const auto& m = stroke_unit[int(side)];
+        auto it = m.find(stroke_id);
+        return it == m.end() ? kAnyUnit : it->second;
+    }
 };
 
 // Identifies a candidate of an interval: its side and index in that side's list.
@@ -51,7 +70,7 @@ struct FrameSynthesis {
 // Synthesizes the frames at interpolation times `times` (each in (0, 1)), in
 // order; `seed` keys every random decision of this interval and layer.
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
-                                                const Warp& warp, const GridSpec& grid,
+                                                const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
                                                 uint64_t seed);
 

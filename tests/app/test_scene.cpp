@@ -34,13 +34,17 @@ TEST_CASE("a scene file gives keys, frames, strategy, parameters and outputs", "
     const std::string path = write_temp("s.json", R"({
       "format": "inbetween-scene", "version": 1,
       "keys": [{"drawing": ")" + key_path(1) + R"(", "frame": 0}, {"drawing": ")" + key_path(2) + R"(", "frame": 13}],
-      "seed": 9, "strategy": "2,4,0.02,sync",
+      "seed": 9, "strategy": "2,4,0.02,sync", "timing": "ease-in",
       "parameters": {"lattice_cell": 16, "candidates_per_stroke": 5},
       "output": {"directory": "frames", "formats": ["svg", "json"], "name": "shot"}})");
     Warnings w;
     const Scene s = load_scene_file(path, w);
-    REQUIRE(s.keys.size() == 2);
-    CHECK(s.key_frames == std::vector<long>{0, 13});
+    REQUIRE(s.layers.size() == 1);
+    REQUIRE(s.layers[0].keys.size() == 2);
+    CHECK(s.layers[0].keys[1].frame == 13);
+    CHECK(s.first_frame == 0);
+    CHECK(s.last_frame == 13);
+    CHECK(s.layers[0].intervals[0].spacing(0.5) == Approx(0.25));
     CHECK(s.seed == 9);
     CHECK(s.params.strategy == Strategy{2, 4, 0.02, true});
     CHECK(s.params.density.lattice_cell == 16);
@@ -58,13 +62,14 @@ TEST_CASE("inbetween counts per interval", "[app][scene]") {
                                                   key_path(1) + R"("}],
       "inbetweens": [3, 5]})");
     Warnings w;
-    CHECK(load_scene_file(path, w).key_frames == std::vector<long>{0, 4, 10});
+    const Scene s = load_scene_file(path, w);
+    CHECK(s.layers[0].keys[1].frame == 4);
+    CHECK(s.layers[0].keys[2].frame == 10);
 }
 
 TEST_CASE("scene errors name the file and the pointer", "[app][scene]") {
-    CHECK(error_of(write_temp("e1.json", R"({"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "a.json"}]})")) ==
-          write_temp("e1.json", R"({"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "a.json"}]})") +
-              ":/keys: a scene needs at least 2 keys");
+    const std::string p1 = write_temp("e1.json", R"({"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "a.json"}]})");
+    CHECK(error_of(p1) == p1 + ":/keys: a scene needs at least 2 keys");
     const std::string p2 = write_temp("e2.json", R"({"format": "inbetween-scene", "version": 1, "inbetweens": 3,
       "keys": [{"drawing": ")" + key_path(1) + R"("}, {"drawing": ")" + key_path(2) + R"("}], "strategy": {"delta_x": 1}})");
     CHECK(error_of(p2) == p2 + ":/strategy/delta_x: unknown key \"delta_x\"");
@@ -74,15 +79,36 @@ TEST_CASE("scene errors name the file and the pointer", "[app][scene]") {
     const std::string p4 = write_temp("e4.json", R"({"format": "inbetween-scene", "version": 1,
       "keys": [{"drawing": "a", "frame": 1}, {"drawing": "b"}]})");
     CHECK(error_of(p4) == p4 + ":/keys: either every key has a \"frame\" or none has");
+    const std::string p5 = write_temp("e5.json", R"({"format": "inbetween-scene", "version": 1, "inbetweens": 3,
+      "keys": [{"drawing": ")" + key_path(1) + R"("}, {"drawing": ")" + key_path(2) + R"("}], "timing": "bouncy"})");
+    CHECK_THAT(error_of(p5), Catch::StartsWith(p5 + ":/timing: unknown timing \"bouncy\""));
 }
 
 TEST_CASE("key frames must increase", "[app][scene]") {
-    Scene s;
+    SceneSpec s;
     Warnings w;
     s.keys = {load_drawing(key_path(1), w), load_drawing(key_path(2), w)};
     s.key_paths = {key_path(1), key_path(2)};
     s.key_frames = {5, 5};
-    CHECK_THROWS_AS(validate_scene(s), Error);
+    CHECK_THROWS_AS(assemble_scene(s, w), Error);
     s.key_frames = {0, 1};  // no inbetween at all is fine
-    CHECK_NOTHROW(validate_scene(s));
+    CHECK_NOTHROW(assemble_scene(s, w));
+}
+
+TEST_CASE("keys that do not line up without a lattice get a warning", "[app][scene]") {
+    SceneSpec s;
+    Warnings w;
+    Drawing a = load_drawing(key_path(1), w), b = a;
+    for (Stroke& st : b.layers[0].strokes)
+        for (Vec2& p : st.points) p += Vec2(150, 0);
+    s.keys = {a, b};
+    s.key_paths = {"a", "b"};
+    s.key_frames = {0, 5};
+    assemble_scene(s, w);
+    REQUIRE(w.list().size() == 1);
+    CHECK_THAT(w.list()[0], Catch::Contains("no lattice"));
+    Warnings quiet;
+    s.keys = {a, a};
+    assemble_scene(s, quiet);
+    CHECK(quiet.list().empty());
 }

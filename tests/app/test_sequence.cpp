@@ -8,8 +8,8 @@
 using namespace ib;
 
 namespace {
-Scene sample_scene(long inbetweens, size_t keys = 2) {
-    Scene s;
+SceneSpec sample_spec(long inbetweens, size_t keys = 2) {
+    SceneSpec s;
     Warnings w;
     for (size_t k = 0; k < keys; ++k) {
         const std::string p = test::source_path("samples/01_style/key" + std::to_string(1 + k % 2) + ".json");
@@ -20,6 +20,10 @@ Scene sample_scene(long inbetweens, size_t keys = 2) {
     s.output.json = true;
     return s;
 }
+Scene sample_scene(long inbetweens, size_t keys = 2) {
+    Warnings w;
+    return assemble_scene(sample_spec(inbetweens, keys), w);
+}
 std::vector<std::pair<std::string, std::string>> outputs(const Scene& s, int threads) {
     Warnings w;
     RunOptions o;
@@ -29,29 +33,29 @@ std::vector<std::pair<std::string, std::string>> outputs(const Scene& s, int thr
 }  // namespace
 
 TEST_CASE("frames are numbered and key frames written verbatim", "[app][sequence]") {
-    const Scene s = sample_scene(4, 3);
+    const SceneSpec spec = sample_spec(4, 3);
     Warnings w;
+    const Scene s = assemble_scene(spec, w);
     const SequenceResult r = run_sequence(s, RunOptions{}, w);
     REQUIRE(r.frames.size() == 11);
     for (size_t i = 0; i < r.frames.size(); ++i) CHECK(r.frames[i].info.frame == int(i));
     for (size_t k : {size_t(0), size_t(5), size_t(10)}) {
         const OutputFrame& f = r.frames[k];
-        CHECK(f.info.is_key);
-        const Drawing& key = s.keys[k / 5];
-        REQUIRE(f.drawing.layers.size() == key.layers.size());
-        for (size_t l = 0; l < key.layers.size(); ++l) {
-            REQUIRE(f.drawing.layers[l].strokes.size() == key.layers[l].strokes.size());
-            for (size_t i = 0; i < key.layers[l].strokes.size(); ++i) {
-                CHECK(f.drawing.layers[l].strokes[i].points == key.layers[l].strokes[i].points);
-                CHECK(f.drawing.layers[l].strokes[i].pressure == key.layers[l].strokes[i].pressure);
-            }
+        REQUIRE(f.layers.size() == 1);
+        CHECK(f.layers[0].state == LayerState::Key);
+        CHECK(f.info.layers[0].is_key);
+        const Drawing& key = spec.keys[k / 5];
+        REQUIRE(f.drawing.layers[0].strokes.size() == key.layers[0].strokes.size());
+        for (size_t i = 0; i < key.layers[0].strokes.size(); ++i) {
+            CHECK(f.drawing.layers[0].strokes[i].points == key.layers[0].strokes[i].points);
+            CHECK(f.drawing.layers[0].strokes[i].pressure == key.layers[0].strokes[i].pressure);
         }
     }
-    CHECK(r.frames[3].interval == 0);
-    CHECK(r.frames[7].interval == 1);
-    // Candidates are made once per key and reused by both of its intervals.
-    CHECK(r.stats.candidates_per_key.size() == 3);
-    CHECK(r.stats.candidates_per_key[0] > 0);
+    CHECK(r.frames[3].layers[0].state == LayerState::Inbetween);
+    CHECK(r.frames[3].layers[0].interval == 0);
+    CHECK(r.frames[7].layers[0].interval == 1);
+    CHECK(r.stats.candidates > 0);
+    CHECK(r.stats.inbetween_frames == 8);
 }
 
 TEST_CASE("same seed: byte-identical outputs whatever the thread count", "[app][sequence]") {

@@ -11,7 +11,7 @@ import jsonschema
 
 binary, source = sys.argv[1], pathlib.Path(sys.argv[2])
 schemas = {name: json.loads((source / "docs/schemas" / f"{name}.schema.json").read_text())
-           for name in ("drawing", "scene")}
+           for name in ("drawing", "scene", "lattice")}
 checked = 0
 failed = 0
 
@@ -30,7 +30,8 @@ def check(kind, path):
 for sample in sorted((source / "samples").glob("*/")):
     for f in sorted(sample.glob("*.json")):
         doc = json.loads(f.read_text())
-        check("scene" if doc.get("format") == "inbetween-scene" else "drawing", f)
+        kind = {"inbetween-scene": "scene", "inbetween-lattice": "lattice"}.get(doc.get("format"), "drawing")
+        check(kind, f)
 
 with tempfile.TemporaryDirectory() as out:
     keys = sorted(str(p) for p in (source / "samples/01_style").glob("key*.json"))

@@ -1,0 +1,293 @@
+#include "io/frite_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <set>
+#include <sstream>
+
+#include <tinyxml2.h>
+
+#include "core/error.h"
+#include "io/text_file.h"
+
+namespace ib {
+
+namespace {
+
+using tinyxml2::XMLElement;
+
+class Reader {
+public:
+    Reader(const std::string& file, Warnings& w) : file_(file), warnings_(w) {}
+
+    FriteDocument read(const std::string& text) {
+        tinyxml2::XMLDocument doc;
+        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+            std::string what = tinyxml2::XMLDocument::ErrorIDToName(doc.ErrorID());
+            if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
+            for (char& c : what) c = c == '_' ? ' ' : char(std::tolower(static_cast<unsigned char>(c)));
+            throw input_error({file_, doc.ErrorLineNum(), 0}, "malformed XML: " + what);
+        }
+        const XMLElement* root = doc.RootElement();
+        if (!root || std::strcmp(root->Name(), "document") != 0)
+            throw input_error({file_, root ? root->GetLineNum() : 1}, "not a Frite document (no <document> root)");
+        const XMLElement* editor = root->FirstChildElement("editor");
+        if (!editor) throw input_error({file_, root->GetLineNum()}, "Frite document has no <editor>");
+        FriteDocument d;
+        d.width = number(editor, "width");
+        d.height = number(editor, "height");
+        if (!(d.width > 0 && d.height > 0)) throw input_error(at(editor), "editor width and height must be positive");
+        centre_ = Vec2(d.width / 2, d.height / 2);
+        for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement())
+            if (std::strcmp(e->Name(), "editor") != 0) ignore(e);
+        for (const XMLElement* l = editor->FirstChildElement(); l; l = l->NextSiblingElement()) {
+            if (std::strcmp(l->Name(), "layer") != 0) {
+                ignore(l);
+                continue;
+            }
+            d.layers.push_back(layer(l));
+        }
+        if (partial_)
+            warnings_.add(file_ + ": some groups hold only part of a stroke; each stroke follows the group holding most of it");
+        if (invisible_)
+            warnings_.add(file_ + ": " + std::to_string(invisible_) + " invisible strokes ignored");
+        return d;
+    }
+
+private:
+    FileLoc at(const XMLElement* e) const { return {file_, e->GetLineNum()}; }
+
+    void ignore(const XMLElement* e) {
+        if (ignored_.insert(e->Name()).second)
+            warnings_.add(file_ + ":" + std::to_string(e->GetLineNum()) + ": ignoring <" + e->Name() +
+                          "> (not used by inbetween)");
+    }
+
+    double number(const XMLElement* e, const char* name) {
+        double v = 0;
+        if (e->QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v))
+            throw input_error(at(e), std::string("<") + e->Name() + "> needs a numeric attribute " + name);
+        return v;
+    }
+    long integer(const XMLElement* e, const char* name) {
+        int64_t v = 0;
+        if (e->QueryInt64Attribute(name, &v) != tinyxml2::XML_SUCCESS)
+            throw input_error(at(e), std::string("<") + e->Name() + "> needs an integer attribute " + name);
+        return long(v);
+    }
+
+    std::vector<double> numbers(const XMLElement* e) {
+        std::vector<double> v;
+        const char* t = e->GetText();
+        if (!t) return v;
+        std::istringstream ss(t);
+        std::string tok;
+        while (ss >> tok) {
+            char* end = nullptr;
+            const double x = std::strtod(tok.c_str(), &end);
+            if (*end != '\0' || !std::isfinite(x)) throw input_error(at(e), "not a number: \"" + tok + "\"");
+            v.push_back(x);
+        }
+        return v;
+    }
+
+    FriteLayer layer(const XMLElement* l) {
+        FriteLayer layer;
+        if (const char* n = l->Attribute("name")) layer.name = n;
+        for (const XMLElement* k = l->FirstChildElement(); k; k = k->NextSiblingElement()) {
+            if (std::strcmp(k->Name(), "vectorkeyframe") != 0) {
+                ignore(k);
+                continue;
+            }
+            FriteKey key = keyframe(k);
+            if (!layer.keys.empty() && key.frame <= layer.keys.back().frame)
+                throw input_error(at(k), "keyframe " + std::to_string(key.frame) + " does not come after keyframe " +
+                                             std::to_string(layer.keys.back().frame));
+            layer.keys.push_back(std::move(key));
+        }
+        return layer;
+    }
+
+    Spacing spacing(const XMLElement* s) {
+        const XMLElement* pts = s->FirstChildElement("interp_points");
+        if (!pts) return Spacing::linear();
+        const std::vector<double> v = numbers(pts);
+        std::vector<Vec2> knots;
+        for (size_t i = 0; i + 1 < v.size(); i += 2) knots.emplace_back(v[i], v[i + 1]);
+        std::vector<double> slopes;
+        if (const XMLElement* g = s->FirstChildElement("interp_gradients")) slopes = numbers(g);
+        if (slopes.size() != knots.size()) slopes.clear();
+        const std::string err = check_spacing_knots(knots, slopes);
+        if (!err.empty() || knots.front() != Vec2(0, 0) || std::fabs(knots.back().x - 1) > 1e-6 ||
+            std::fabs(knots.back().y - 1) > 1e-6) {
+            warnings_.add(at(s).str() + ": spacing curve not usable (" + (err.empty() ? "must run from (0,0) to (1,1)" : err) +
+                          "); using linear timing");
+            return Spacing::linear();
+        }
+        knots.back() = Vec2(1, 1);
+        return Spacing::curve(std::move(knots), std::move(slopes));
+    }
+
+    FriteKey keyframe(const XMLElement* k) {
+        FriteKey key;
+        key.frame = integer(k, "frame");
+        key.line = k->GetLineNum();
+        for (const XMLElement* e = k->FirstChildElement(); e; e = e->NextSiblingElement()) {
+            const std::string name = e->Name();
+            if (name == "strokes") {
+                for (const XMLElement* s = e->FirstChildElement("stroke"); s; s = s->NextSiblingElement("stroke"))
+                    if (auto st = stroke(s); !st.points.empty()) key.strokes.push_back(std::move(st));
+            } else if (name == "postgroups" || name == "pregroups") {
+                auto& list = name == "postgroups" ? key.post : key.pre;
+                for (const XMLElement* g = e->FirstChildElement("group"); g; g = g->NextSiblingElement("group"))
+                    list.push_back(group(g));
+            } else if (name == "spacing") {
+                key.spacing = spacing(e);
+            } else if (name == "corresp") {
+                const std::vector<double> v = numbers(e);
+                if (v.size() % 2) throw input_error(at(e), "<corresp> needs pairs of group ids");
+                for (size_t i = 0; i + 1 < v.size(); i += 2) key.correspondence[int(v[i])] = int(v[i + 1]);
+            } else {
+                ignore(e);
+            }
+        }
+        for (auto* list : {&key.post, &key.pre}) resolve_shared_strokes(*list);
+        return key;
+    }
+
+    // A stroke split over several groups follows the one holding most of it.
+    void resolve_shared_strokes(std::vector<FriteGroup>& groups) {
+        std::map<int, std::pair<int, size_t>> best;  // stroke -> (points, group index)
+        for (size_t g = 0; g < groups.size(); ++g)
+            for (const auto& [id, n] : groups[g].points_held) {
+                auto it = best.find(id);
+                if (it == best.end()) {
+                    best[id] = {n, g};
+                } else {
+                    partial_ = true;
+                    if (n > it->second.first) it->second = {n, g};
+                }
+            }
+        for (size_t g = 0; g < groups.size(); ++g) {
+            std::vector<int> kept;
+            for (int id : groups[g].stroke_ids)
+                if (best[id].second == g && std::find(kept.begin(), kept.end(), id) == kept.end()) kept.push_back(id);
+            groups[g].stroke_ids = std::move(kept);
+        }
+    }
+
+    Stroke stroke(const XMLElement* s) {
+        Stroke st;
+        st.id = int(integer(s, "id"));
+        const long size = integer(s, "size");
+        if (s->IntAttribute("invisible", 0) != 0) {
+            ++invisible_;
+            return st;
+        }
+        if (const char* c = s->Attribute("color")) {
+            // ARGB: "ffRRGGBB".
+            const unsigned long v = std::strtoul(c, nullptr, 16);
+            st.color = Color{uint8_t((v >> 16) & 255), uint8_t((v >> 8) & 255), uint8_t(v & 255), uint8_t((v >> 24) & 255)};
+        }
+        st.thickness = s->DoubleAttribute("thickness", 1.0);
+        const std::vector<double> v = numbers(s);
+        if (v.size() != size_t(size) * 4)
+            throw input_error(at(s), "stroke " + std::to_string(st.id) + " has " + std::to_string(v.size()) +
+                                         " numbers for size " + std::to_string(size) + " (x y interval pressure each)");
+        for (size_t i = 0; i + 3 < v.size(); i += 4) {
+            st.points.push_back(Vec2(v[i], v[i + 1]) + centre_);
+            st.pressure.push_back(std::max(0.0, v[i + 3]));
+        }
+        if (st.points.empty()) throw input_error(at(s), "stroke " + std::to_string(st.id) + " has no points");
+        return st;
+    }
+
+    FriteGroup group(const XMLElement* g) {
+        FriteGroup grp;
+        grp.id = int(integer(g, "id"));
+        if (const XMLElement* strokes = g->FirstChildElement("strokes")) {
+            for (const XMLElement* s = strokes->FirstChildElement("stroke"); s; s = s->NextSiblingElement("stroke")) {
+                const int id = int(integer(s, "id"));
+                const std::vector<double> iv = numbers(s);  // point intervals: from to [from to ...]
+                int held = 0;
+                for (size_t i = 0; i + 1 < iv.size(); i += 2) held += int(iv[i + 1] - iv[i]) + 1;
+                grp.stroke_ids.push_back(id);
+                grp.points_held[id] += held;
+            }
+        }
+        for (const XMLElement* e = g->FirstChildElement(); e; e = e->NextSiblingElement()) {
+            const std::string name = e->Name();
+            if (name == "strokes") continue;
+            if (name == "lattice") {
+                grp.has_lattice = lattice(e, grp.unit.lattice);
+            } else if (name == "spacing") {
+                grp.unit.spacing = spacing(e);
+            } else {
+                ignore(e);
+            }
+        }
+        return grp;
+    }
+
+    // Frite lattices: sparse grid, quad key = row * nbCols + col; a corner's
+    // quadKey_k names the quad it is corner k of, with k = 2 top-left,
+    // 3 top-right, 0 bottom-right, 1 bottom-left (checked against the grid
+    // positions in the shared Frite documents).
+    bool lattice(const XMLElement* e, Lattice& l) {
+        l.cell = number(e, "cellSize");
+        std::map<long, std::array<int, 4>> corners_of;  // quad key -> TL TR BR BL vertex
+        for (const XMLElement* q = e->FirstChildElement("quad"); q; q = q->NextSiblingElement("quad"))
+            corners_of[integer(q, "key")] = {-1, -1, -1, -1};
+        static const int kRole[4] = {2, 3, 0, 1};  // slot k -> position in TL TR BR BL
+        for (const XMLElement* c = e->FirstChildElement("corner"); c; c = c->NextSiblingElement("corner")) {
+            const int v = int(l.first.size());
+            l.first.push_back(Vec2(number(c, "coord_REF_POS_x"), number(c, "coord_REF_POS_y")) + centre_);
+            l.second.push_back(Vec2(number(c, "coord_TARGET_POS_x"), number(c, "coord_TARGET_POS_y")) + centre_);
+            for (int k = 0; k < 4; ++k) {
+                const std::string attr = "quadKey_" + std::to_string(k);
+                const long qk = c->Int64Attribute(attr.c_str(), 2147483647);
+                if (qk == 2147483647) continue;
+                auto it = corners_of.find(qk);
+                if (it != corners_of.end()) it->second[size_t(kRole[k])] = v;
+            }
+        }
+        for (const auto& [key, q] : corners_of) {
+            if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[3] < 0) {
+                warnings_.add(at(e).str() + ": lattice quad " + std::to_string(key) + " lacks corners; skipped");
+                continue;
+            }
+            l.quads.push_back({q[0], q[1], q[2], q[3]});
+        }
+        for (const XMLElement* x = e->FirstChildElement(); x; x = x->NextSiblingElement()) {
+            const std::string name = x->Name();
+            if (name != "quad" && name != "corner" && name != "transform") ignore(x);
+        }
+        return !l.quads.empty();
+    }
+
+    std::string file_;
+    Warnings& warnings_;
+    Vec2 centre_{0, 0};
+    std::set<std::string> ignored_;
+    bool partial_ = false;
+    int invisible_ = 0;
+};
+
+}  // namespace
+
+bool looks_like_frite(const std::string& text) {
+    const size_t head = std::min<size_t>(text.size(), 512);
+    const std::string start = text.substr(0, head);
+    return start.find("FriteDocument") != std::string::npos || start.find("<document>") != std::string::npos;
+}
+
+FriteDocument parse_frite(const std::string& text, const std::string& filename, Warnings& warnings) {
+    return Reader(filename, warnings).read(text);
+}
+
+FriteDocument read_frite(const std::string& path, Warnings& warnings) {
+    return parse_frite(read_text_file(path), path, warnings);
+}
+
+}  // namespace ib

@@ -1,0 +1,133 @@
+#include "io/warp_json.h"
+
+#include "io/number_format.h"
+#include "io/text_file.h"
+
+namespace ib {
+
+static std::vector<Vec2> read_points(const JsonValue& v) {
+    std::vector<Vec2> pts;
+    for (size_t i = 0; i < v.array_size(); ++i) {
+        const JsonValue p = v.at(i);
+        if (p.array_size() != 2) p.fail("expected a point [x, y]");
+        pts.emplace_back(p.at(0).number(), p.at(1).number());
+    }
+    return pts;
+}
+
+Spacing parse_spacing(const JsonValue& v) {
+    if (v.is_string()) {
+        auto s = spacing_from_name(v.string());
+        if (!s) v.fail("unknown timing \"" + v.string() + "\" (expected linear, ease-in, ease-out, ease-in-out or a curve)");
+        return *s;
+    }
+    JsonObject o(v);
+    const JsonValue k = o.get("knots");
+    std::vector<Vec2> knots = read_points(k);
+    std::vector<double> slopes;
+    if (o.has("slopes")) {
+        const JsonValue s = o.get("slopes");
+        for (size_t i = 0; i < s.array_size(); ++i) slopes.push_back(s.at(i).number());
+    }
+    o.finish();
+    const std::string err = check_spacing_knots(knots, slopes);
+    if (!err.empty()) k.fail(err);
+    if (knots.front() != Vec2(0, 0) || knots.back() != Vec2(1, 1)) k.fail("knots must run from [0, 0] to [1, 1]");
+    return Spacing::curve(std::move(knots), std::move(slopes));
+}
+
+std::string spacing_json(const Spacing& s) {
+    if (s.kind() != Spacing::Kind::Curve) return "\"" + s.name() + "\"";
+    std::string o = "{\"knots\": [";
+    for (size_t i = 0; i < s.knots().size(); ++i)
+        o += (i ? ", [" : "[") + format_shortest(s.knots()[i].x) + ", " + format_shortest(s.knots()[i].y) + "]";
+    o += "], \"slopes\": [";
+    for (size_t i = 0; i < s.slopes().size(); ++i) o += (i ? ", " : "") + format_shortest(s.slopes()[i]);
+    return o + "]}";
+}
+
+static std::vector<int> read_ids(const JsonValue& v) {
+    std::vector<int> ids;
+    for (size_t i = 0; i < v.array_size(); ++i) ids.push_back(int(v.at(i).integer()));
+    return ids;
+}
+
+static std::string ids_json(const std::vector<int>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+    return s + "]";
+}
+
+LatticeFile parse_lattice_json(const std::string& text, const std::string& filename) {
+    const nlohmann::json j = parse_json(text, filename);
+    JsonObject root(JsonValue(j, filename));
+    root.expect_format("inbetween-lattice", 1);
+    LatticeFile file;
+    std::vector<LatticeUnitFile>& out = file.units;
+    if (root.has("still_first_strokes")) file.still_strokes[0] = read_ids(root.get("still_first_strokes"));
+    if (root.has("still_second_strokes")) file.still_strokes[1] = read_ids(root.get("still_second_strokes"));
+    const JsonValue units = root.get("units");
+    for (size_t u = 0; u < units.array_size(); ++u) {
+        JsonObject o(units.at(u));
+        LatticeUnitFile f;
+        Lattice& l = f.unit.lattice;
+        l.cell = o.has("cell") ? o.get("cell").number_in(1e-3, 1e6) : 32.0;
+        if (o.has("first_strokes")) f.first_strokes = read_ids(o.get("first_strokes"));
+        if (o.has("second_strokes")) f.second_strokes = read_ids(o.get("second_strokes"));
+        const JsonValue first = o.get("first"), second = o.get("second");
+        l.first = read_points(first);
+        l.second = read_points(second);
+        if (l.second.size() != l.first.size())
+            second.fail("has " + std::to_string(l.second.size()) + " vertices, \"first\" has " +
+                        std::to_string(l.first.size()) + " (same topology on both keys)");
+        const JsonValue quads = o.get("quads");
+        for (size_t i = 0; i < quads.array_size(); ++i) {
+            const JsonValue q = quads.at(i);
+            if (q.array_size() != 4) q.fail("expected 4 vertex indices (top-left, top-right, bottom-right, bottom-left)");
+            Quad quad;
+            for (size_t k = 0; k < 4; ++k) quad[k] = int(q.at(k).integer_in(0, long(l.first.size()) - 1));
+            l.quads.push_back(quad);
+        }
+        if (o.has("spacing")) f.unit.spacing = parse_spacing(o.get("spacing"));
+        o.finish();
+        out.push_back(std::move(f));
+    }
+    root.finish();
+    return file;
+}
+
+LatticeFile read_lattice_file(const std::string& path) { return parse_lattice_json(read_text_file(path), path); }
+
+std::string write_lattice_json(const LatticeFile& file) {
+    const std::vector<LatticeUnitFile>& units = file.units;
+    std::string o = "{\n  \"format\": \"inbetween-lattice\",\n  \"version\": 1,\n";
+    if (!file.still_strokes[0].empty()) o += "  \"still_first_strokes\": " + ids_json(file.still_strokes[0]) + ",\n";
+    if (!file.still_strokes[1].empty()) o += "  \"still_second_strokes\": " + ids_json(file.still_strokes[1]) + ",\n";
+    o += "  \"units\": [";
+    auto points = [](const std::vector<Vec2>& pts) {
+        std::string s = "[";
+        for (size_t i = 0; i < pts.size(); ++i)
+            s += (i ? ", [" : "[") + format_shortest(pts[i].x) + ", " + format_shortest(pts[i].y) + "]";
+        return s + "]";
+    };
+    for (size_t u = 0; u < units.size(); ++u) {
+        const LatticeUnitFile& f = units[u];
+        const Lattice& l = f.unit.lattice;
+        o += u ? ",\n    {" : "\n    {";
+        o += "\"cell\": " + format_shortest(l.cell);
+        if (!f.first_strokes.empty()) o += ", \"first_strokes\": " + ids_json(f.first_strokes);
+        if (!f.second_strokes.empty()) o += ", \"second_strokes\": " + ids_json(f.second_strokes);
+        o += ", \"spacing\": " + spacing_json(f.unit.spacing);
+        o += ",\n     \"quads\": [";
+        for (size_t i = 0; i < l.quads.size(); ++i) {
+            const Quad& q = l.quads[i];
+            o += (i ? ", [" : "[") + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
+                 ", " + std::to_string(q[3]) + "]";
+        }
+        o += "],\n     \"first\": " + points(l.first) + ",\n     \"second\": " + points(l.second) + "}";
+    }
+    o += units.empty() ? "]\n}\n" : "\n  ]\n}\n";
+    return o;
+}
+
+}  // namespace ib
