@@ -76,15 +76,31 @@ LatticeCoords QuadLocator::nearest(const Vec2& p) const {
     if (found.quad >= 0) return found;
     LatticeCoords best;
     double best_d = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < lattice_.quads.size(); ++i) {
+    auto consider = [&](int i) {
         double u = 0, v = 0;
-        if (!inverse_bilinear(positions_, lattice_.quads[i], p, u, v)) continue;
+        if (!inverse_bilinear(positions_, lattice_.quads[size_t(i)], p, u, v)) return;
         const double d = outside_distance(u, v);
-        if (d < best_d) {
+        if (d < best_d || (d == best_d && i < best.quad)) {
             best_d = d;
-            best = {int(i), u, v};
+            best = {i, u, v};
         }
+    };
+    // Rings of buckets around p; one more ring after the first hit, since a
+    // quad of the next ring can still be nearer in (u, v).
+    const long bx = long(std::floor(p.x / bucket_)), by = long(std::floor(p.y / bucket_));
+    int stop_at = -1;
+    for (int r = 0; r <= 8 && (stop_at < 0 || r <= stop_at); ++r) {
+        for (long y = by - r; y <= by + r; ++y)
+            for (long x = bx - r; x <= bx + r; ++x) {
+                if (std::max(std::labs(x - bx), std::labs(y - by)) != r) continue;
+                auto it = buckets_.find({y, x});
+                if (it == buckets_.end()) continue;
+                for (int i : it->second) consider(i);
+            }
+        if (best.quad >= 0 && stop_at < 0) stop_at = r + 1;
     }
+    if (best.quad < 0)
+        for (size_t i = 0; i < lattice_.quads.size(); ++i) consider(int(i));
     return best;
 }
 

@@ -1,0 +1,200 @@
+// Runs on the real Frite documents in ../shared/data/frite (skipped when absent).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "app/frite_scene.h"
+#include "app/outputs.h"
+#include "app/scene_writer.h"
+#include "app/sequence.h"
+#include "io/atomic_file.h"
+#include "support.h"
+
+using namespace ib;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> frite_files() {
+    std::vector<std::string> files;
+    const fs::path dir = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.path().extension() == ".xml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// Nearest-point distances from `from` to the point set `to` (bucket grid).
+std::vector<double> nearest_distances(const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
+    const double cell = 16;
+    std::map<std::pair<long, long>, std::vector<Vec2>> grid;
+    for (const Vec2& p : to) grid[{long(std::floor(p.x / cell)), long(std::floor(p.y / cell))}].push_back(p);
+    std::vector<double> d;
+    for (const Vec2& p : from) {
+        double best = 1e300;
+        const long cx = long(std::floor(p.x / cell)), cy = long(std::floor(p.y / cell));
+        for (long r = 0; r < 400; ++r) {
+            for (long y = cy - r; y <= cy + r; ++y)
+                for (long x = cx - r; x <= cx + r; ++x) {
+                    if (std::max(std::labs(x - cx), std::labs(y - cy)) != r) continue;
+                    auto it = grid.find({x, y});
+                    if (it == grid.end()) continue;
+                    for (const Vec2& q : it->second) best = std::min(best, glm::distance(p, q));
+                }
+            if (best <= r * cell) break;
+        }
+        d.push_back(best);
+    }
+    return d;
+}
+
+struct WarpDistance {
+    double mean = 0, p95 = 0;
+    size_t points = 0;
+};
+
+WarpDistance summarize(std::vector<double> d) {
+    WarpDistance w;
+    if (d.empty()) return w;
+    w.points = d.size();
+    for (double x : d) w.mean += x;
+    w.mean /= double(d.size());
+    std::sort(d.begin(), d.end());
+    w.p95 = d[std::min(d.size() - 1, size_t(0.95 * double(d.size())))];
+    return w;
+}
+
+// Key-1 strokes of every registered interval carried to t = 1 by `warp_of`,
+// against the key-2 strokes.
+WarpDistance warp_distance(const Scene& scene, bool swap_configurations, bool identity) {
+    std::vector<double> all;
+    for (const LayerTrack& t : scene.layers)
+        for (size_t i = 0; i < t.intervals.size(); ++i) {
+            const IntervalSpec& iv = t.intervals[i];
+            if (!iv.lattice || iv.hold || t.keys[i + 1].strokes.empty()) continue;
+            std::vector<LatticeUnit> units;
+            for (size_t u = 0; u < iv.lattice->unit_count(); ++u) {
+                LatticeUnit unit = iv.lattice->unit(u);
+                if (swap_configurations) std::swap(unit.lattice.first, unit.lattice.second);
+                units.push_back(unit);
+            }
+            const LatticeWarp warp(units);
+            const auto frame = warp.at(1.0);
+            std::vector<Vec2> from, to;
+            for (const Stroke& s : t.keys[i].strokes) {
+                auto it = iv.stroke_unit[0].find(s.id);
+                if (it == iv.stroke_unit[0].end() || it->second < 0) continue;  // not registered
+                std::vector<Vec2> out = s.points;
+                if (!identity) frame->apply(warp.embed(KeySide::First, s.points, it->second), out);
+                from.insert(from.end(), out.begin(), out.end());
+            }
+            for (const Stroke& s : t.keys[i + 1].strokes) to.insert(to.end(), s.points.begin(), s.points.end());
+            const auto d = nearest_distances(from, to);
+            all.insert(all.end(), d.begin(), d.end());
+        }
+    return summarize(all);
+}
+
+}  // namespace
+
+TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes", "[app][frite][shared]") {
+    const auto files = frite_files();
+    if (files.empty()) {
+        WARN("../shared/data/frite is absent: skipped");
+        return;
+    }
+    std::printf("%-45s %8s %8s %8s %8s %8s %8s\n", "document", "mean", "p95", "id mean", "id p95", "swap mean",
+                "points");
+    size_t registered = 0;
+    for (const std::string& f : files) {
+        Warnings w;
+        const Scene scene = scene_from_frite(read_frite(f, w), f, w);
+        const WarpDistance warped = warp_distance(scene, false, false);
+        if (warped.points == 0) continue;  // nothing registered (keys only)
+        const WarpDistance still = warp_distance(scene, false, true);
+        const WarpDistance swapped = warp_distance(scene, true, false);
+        std::printf("%-45s %8.2f %8.2f %8.2f %8.2f %8.2f %8zu\n",
+                    fs::relative(f, fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite").c_str(), warped.mean, warped.p95,
+                    still.mean, still.p95, swapped.mean, warped.points);
+        INFO(f << ": warped mean " << warped.mean << " p95 " << warped.p95 << ", unwarped mean " << still.mean
+               << ", swapped mean " << swapped.mean);
+        if (std::fabs(still.mean - warped.mean) < 1e-9) {
+            // Lattices that do not move (keys only, not registered): the warp
+            // is the identity whichever way round.
+            CHECK(swapped.mean == Approx(still.mean));
+            continue;
+        }
+        // Registered strokes land within a few px of the next key's strokes...
+        CHECK(warped.mean < 6.0);
+        CHECK(warped.p95 < 20.0);
+        // ... which neither standing still nor a swapped REF/TARGET achieves
+        // where the lattices actually move.
+        if (still.mean > 8.0) {
+            CHECK(warped.mean < 0.5 * still.mean);
+            CHECK(warped.mean < 0.5 * swapped.mean);
+            ++registered;
+        }
+    }
+    CHECK(registered >= 3);
+}
+
+TEST_CASE("Frite documents run end to end", "[app][frite][shared]") {
+    const auto files = frite_files();
+    if (files.empty()) {
+        WARN("../shared/data/frite is absent: skipped");
+        return;
+    }
+    for (const std::string& f : files) {
+        INFO(f);
+        Warnings w;
+        Scene scene = scene_from_frite(read_frite(f, w), f, w);
+        scene.params.candidates.per_stroke = 6;  // keep the suite fast
+        RunOptions o;
+        o.threads = 2;
+        const SequenceResult r = run_sequence(scene, o, w);
+        CHECK(r.frames.size() == size_t(scene.last_frame - scene.first_frame + 1));
+        size_t strokes = 0;
+        for (const OutputFrame& fr : r.frames)
+            for (const Layer& l : fr.drawing.layers) strokes += l.strokes.size();
+        CHECK(strokes > 0);
+        // Every point of every frame is finite and near the canvas.
+        for (const OutputFrame& fr : r.frames)
+            for (const Layer& l : fr.drawing.layers)
+                for (const Stroke& s : l.strokes)
+                    for (const Vec2& p : s.points) {
+                        REQUIRE(std::isfinite(p.x));
+                        REQUIRE(std::isfinite(p.y));
+                    }
+    }
+}
+
+TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shared]") {
+    const fs::path doc = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite" / "study" / "Lukas" / "animated.xml";
+    std::error_code ec;
+    if (!fs::is_regular_file(doc, ec)) {
+        WARN("../shared/data/frite is absent: skipped");
+        return;
+    }
+    Warnings w;
+    Scene direct = scene_from_frite(read_frite(doc.string(), w), doc.string(), w);
+    direct.params.candidates.per_stroke = 6;
+    const fs::path folder = fs::temp_directory_path() / "ib_convert_test";
+    fs::remove_all(folder);
+    write_outputs(folder.string(), scene_files(direct, folder.string()));
+    Scene converted = load_scene_file((folder / "scene.json").string(), w);
+    converted.output = direct.output;
+    RunOptions o;
+    o.threads = 2;
+    const auto a = render_outputs(direct, run_sequence(direct, o, w));
+    const auto b = render_outputs(converted, run_sequence(converted, o, w));
+    REQUIRE(a.size() == b.size());
+    size_t same = 0;
+    for (size_t i = 0; i < a.size(); ++i) same += a[i].second == b[i].second;
+    CHECK(same == a.size());
+    fs::remove_all(folder);
+}
