@@ -123,7 +123,7 @@ TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes"
                     still.mean, still.p95, swapped.mean, warped.points);
         INFO(f << ": warped mean " << warped.mean << " p95 " << warped.p95 << ", unwarped mean " << still.mean
                << ", swapped mean " << swapped.mean);
-        if (std::fabs(still.mean - warped.mean) < 1e-9) {
+        if (std::fabs(still.mean - warped.mean) < 1e-6 * (1 + still.mean)) {
             // Lattices that do not move (keys only, not registered): the warp
             // is the identity whichever way round.
             CHECK(swapped.mean == Approx(still.mean));
