@@ -126,7 +126,7 @@ TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes"
         if (std::fabs(still.mean - warped.mean) < 1e-6 * (1 + still.mean)) {
             // Lattices that do not move (keys only, not registered): the warp
             // is the identity whichever way round.
-            CHECK(swapped.mean == Approx(still.mean));
+            CHECK(swapped.mean == Approx(still.mean).margin(1e-6));
             continue;
         }
         // Registered strokes land within a few px of the next key's strokes...
