@@ -25,6 +25,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     CLI::App* convert = app.add_subcommand("convert", "Write a Frite document as a JSON scene, drawings and lattices");
     convert->add_option("document", o.convert_input, "Frite document (.xml)")->required();
     convert->add_option("folder", o.convert_output, "Output folder for scene.json and its files")->required();
+    convert->fallthrough();  // -q and friends may follow the subcommand
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");

@@ -19,6 +19,12 @@
 //   thickness      base width px (default 2);  thickness_grad: d(width)/d(y/r) (default 0)
 //   thickness_gradx  d(width)/d(x/r) (default 0)
 //   seed           seed of the strokes (default 1)
+//
+// With --lattice FILE --move "rot=A,scale=S,dx=X,dy=Y,px=PX,py=PY", also
+// writes a lattice (docs/formats.md) covering the drawing, whose second
+// configuration is the first rotated by A degrees and scaled by S about
+// (PX, PY), then moved by (X, Y): the registration onto a key drawn with the
+// shape so transformed.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +40,8 @@
 #include "core/rng.h"
 #include "io/atomic_file.h"
 #include "io/drawing_json.h"
+#include "io/warp_json.h"
+#include "warp/lattice.h"
 
 namespace {
 
@@ -177,6 +185,11 @@ int main(int argc, char** argv) {
     app.add_option("output", out, "Output drawing (.json)")->required();
     app.add_option("--canvas", canvas, "Canvas WxH in px");
     app.add_option("--layer", layers, "Layer spec key=value,... (see the source header)")->required();
+    std::string lattice_out, move = "rot=0";
+    double cell = 32;
+    app.add_option("--lattice", lattice_out, "Also write a lattice covering the drawing");
+    app.add_option("--move", move, "Motion of the lattice's second configuration");
+    app.add_option("--cell", cell, "Lattice cell size, px");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -188,6 +201,25 @@ int main(int argc, char** argv) {
             throw std::invalid_argument("--canvas: expected WxH");
         for (const std::string& l : layers) d.layers.push_back(make_layer(parse_spec(l)));
         ib::write_file_atomic(out, ib::write_drawing_json(d));
+        if (!lattice_out.empty()) {
+            const Spec m = parse_spec(move);
+            const Spec first = parse_spec(layers.front());
+            const double a = m.num("rot", 0) * M_PI / 180, sc = m.num("scale", 1);
+            const Vec2 pivot(m.num("px", first.num("cx", 400)), m.num("py", first.num("cy", 300)));
+            const Vec2 shift(m.num("dx", 0), m.num("dy", 0));
+            std::vector<Vec2> pts;
+            for (const ib::Layer& l : d.layers)
+                for (const ib::Stroke& st : l.strokes) pts.insert(pts.end(), st.points.begin(), st.points.end());
+            ib::LatticeFile file;
+            ib::LatticeUnitFile unit;
+            unit.unit.lattice = ib::covering_lattice(pts, cell, 1);
+            for (Vec2& v : unit.unit.lattice.second) {
+                const Vec2 q = (v - pivot) * sc;
+                v = pivot + Vec2(std::cos(a) * q.x - std::sin(a) * q.y, std::sin(a) * q.x + std::cos(a) * q.y) + shift;
+            }
+            file.units.push_back(unit);
+            ib::write_file_atomic(lattice_out, ib::write_lattice_json(file));
+        }
     } catch (const std::exception& e) {
         std::cerr << "roughgen: " << e.what() << "\n";
         return 2;

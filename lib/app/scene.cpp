@@ -296,6 +296,7 @@ void load_interval_lattice(const std::string& path, IntervalSpec& spec) {
         for (int id : file.units[u].second_strokes) spec.stroke_unit[1][id] = int(u);
         units.push_back(std::move(file.units[u].unit));
     }
+    spec.require_unit = true;
     spec.lattice = std::make_shared<LatticeWarp>(std::move(units));
 }
 

@@ -42,6 +42,7 @@ struct IntervalSpec {
     std::shared_ptr<const LatticeWarp> lattice;  // null: no lattice (identity)
     std::map<int, int> stroke_unit[2];           // key stroke id -> lattice unit, per side
     bool allow_outside = false;                  // extrapolate key points outside the lattice
+    bool require_unit = false;                   // every unlisted key stroke must lie in a unit (lattice files)
     Spacing spacing;                             // frame time s -> interpolation time t
     // The second key is an end marker (Frite): the first key is shown, warped,
     // without synthesis.

@@ -162,6 +162,7 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
             reg.stroke_unit[0] = spec.stroke_unit[0];
             reg.stroke_unit[1] = spec.stroke_unit[1];
             reg.allow_outside = spec.allow_outside;
+            reg.require_unit = spec.require_unit;
             const uint64_t seed = hash_key({scene.seed, 0x696e7476u /* "intv" */, l, i});
             synthesized[l][i] = synthesize_interval(a, b, reg, grid, times, scene.params, seed);
         },

@@ -39,7 +39,15 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
         const KeySide side = KeySide(k);
         const std::vector<Stroke>& strokes = *sides[k].key->strokes;
         for (const Stroke& s : strokes) {
-            Embedding e = warp.embed(side, s.points, registration.unit_for(side, s.id));
+            const int wanted = registration.unit_for(side, s.id);
+            Embedding e = warp.embed(side, s.points, wanted);
+            if (e.unit < 0 && wanted == kAnyUnit && registration.require_unit) {
+                // No unit holds any of its points: extrapolate from the first
+                // unit, or report the stroke.
+                e = warp.embed(side, s.points, 0);
+                if (e.unit < 0) e.first_outside = -1;
+                else if (e.first_outside < 0) e.first_outside = 0;
+            }
             if (e.unit >= 0 && e.first_outside >= 0 && !registration.allow_outside) {
                 const Vec2 p = s.points[size_t(e.first_outside)];
                 throw input_error(FileLoc{sides[k].key->source},
@@ -72,6 +80,13 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
     frames.reserve(times.size());
     std::vector<FrameCandidate> cands(ncand);
     std::vector<Vec2> warped;
+    // Candidate positions at the previous frame, for the reference flow.
+    std::vector<std::vector<Vec2>> previous(ncand);
+    {
+        const std::unique_ptr<FrameWarp> at0 = warp.at(0.0);
+        for (size_t g = 0; g < ncand; ++g)
+            at0->apply(g < n0 ? sides[0].candidate_embeddings[g] : sides[1].candidate_embeddings[g - n0], previous[g]);
+    }
 
     for (size_t f = 0; f < times.size(); ++f) {
         const int fi = int(f);
@@ -164,6 +179,9 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
             s.thickness = max_width > 0 ? max_width : key.thickness;
             s.pressure.resize(pts.size());
             for (size_t i = 0; i < pts.size(); ++i) s.pressure[i] = max_width > 0 ? width[i] / max_width : key.pressure[i];
+            std::vector<Vec2> v(pts.size());
+            for (size_t i = 0; i < pts.size(); ++i) v[i] = cands[g].points[i] - previous[g][i];
+            out.flow.push_back(std::move(v));
             out.strokes.push_back(std::move(s));
             out.refs.push_back(ref_of(g));
             out.kept.push_back(kept ? 1 : 0);
@@ -191,6 +209,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
             }
             h.present = now[g] != 0;
         }
+        for (size_t g = 0; g < ncand; ++g) previous[g] = cands[g].points;
         frames.push_back(std::move(out));
     }
     return frames;

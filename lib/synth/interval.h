@@ -39,6 +39,9 @@ struct IntervalWarp {
     const Warp* warp = nullptr;
     std::map<int, int> stroke_unit[2];
     bool allow_outside = false;
+    // Strokes not listed must lie in some unit (lattice files); when false
+    // they may follow none and stay put (Frite's unregistered strokes).
+    bool require_unit = false;
 
     int unit_for(KeySide side, int stroke_id) const {
         const auto& m = stroke_unit[int(side)];
@@ -60,6 +63,10 @@ struct FrameSynthesis {
     std::vector<Stroke> strokes;         // Ŝ, output order: kept strokes first, then picks
     std::vector<CandidateRef> refs;      // candidate of each stroke
     std::vector<char> kept;              // 1 when carried by the strategy (Δa), 0 when picked
+    // Reference motion flow v(x_i) at each point of each stroke: the warp's
+    // motion of that point from the previous frame (the first key for the
+    // first inbetween) to this one (paper Sec. 4.2, Eq. 10).
+    std::vector<std::vector<Vec2>> flow;
     double key_length[2] = {0, 0};       // L(S1), L(S2) at t
     double L_star = 0;                   // L*
     double selected_length[2] = {0, 0};  // L(Ŝ1), L(Ŝ2)

@@ -114,5 +114,37 @@ printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "a"}, {
 run 3 "$work/typo.json"
 check "unknown scene key by pointer" grep -q "^inbetween: $work/typo.json:/sed: unknown key" "$work/stderr"
 
+# Lattices: a lattice that covers only part of the strokes is an input error
+# naming the stroke and point; --extend-lattice extrapolates instead.
+cat >"$work/small.lattice.json" <<JSON
+{"format": "inbetween-lattice", "version": 1,
+ "units": [{"cell": 64, "first": [[200, 100], [264, 100], [264, 164], [200, 164]],
+            "second": [[200, 100], [264, 100], [264, 164], [200, 164]], "quads": [[0, 1, 2, 3]]}]}
+JSON
+m1=$src/samples/04_moving/key1.json
+m2=$src/samples/04_moving/key2.json
+run 0 "$m1" "$m2" -n 4 -o "$work/m" --lattice "$src/samples/04_moving/lattice.json" --timing ease-in-out
+check "lattice run writes 6 frames" test "$(ls "$work/m" | wc -l)" -eq 6
+run 3 "$k1" "$k2" -n 2 -o "$work/n" --lattice "$work/small.lattice.json"
+check "uncovered point named" grep -q "^inbetween: $k1: stroke [0-9]* point [0-9]* (.*) lies outside every quad" "$work/stderr"
+check "uncovered: no output" no_files "$work/n"
+run 0 "$k1" "$k2" -n 2 -o "$work/n" --lattice "$work/small.lattice.json" --extend-lattice
+printf '{"format": "inbetween-lattice", "version": 1, "units": [{"first": [[0, 0]], "second": [], "quads": []}]}\n' >"$work/bad.lattice.json"
+run 3 "$k1" "$k2" -n 2 -o "$work/o" --lattice "$work/bad.lattice.json"
+check "lattice error by pointer" grep -q "^inbetween: $work/bad.lattice.json:/units/0/second: has 0 vertices" "$work/stderr"
+run 2 "$k1" "$k2" --timing bouncy
+
+# Frite documents (skipped without ../shared).
+frite=$src/../shared/data/frite/spiral/spiral.xml
+if [ -f "$frite" ]; then
+  run 0 "$frite" -o "$work/frite" -q
+  check "Frite frames 1..31" test "$(ls "$work/frite" | wc -l)" -eq 31
+  run 0 convert "$frite" "$work/converted" -q
+  check "converted scene" test -f "$work/converted/scene.json"
+  run 0 "$work/converted/scene.json" -o "$work/frite2" -q
+  check "converted scene gives the same frames" diff -r "$work/frite" "$work/frite2"
+  run 2 "$frite" -n 3
+fi
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0
