@@ -20,5 +20,6 @@ ib_module(density SOURCES density/grid.cpp density/density_map.cpp DEPS ib_geom)
 ib_module(synth SOURCES
   synth/candidates.cpp synth/selection.cpp synth/strategy.cpp synth/interval.cpp
   DEPS ib_density ib_warp ib_io)
-ib_module(metrics SOURCES metrics/density_error.cpp DEPS ib_synth)
-ib_module(app SOURCES app/scene.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp DEPS ib_metrics Threads::Threads)
+ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
+  metrics/report.cpp metrics/plot.cpp DEPS ib_synth)
+ib_module(app SOURCES app/scene.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp app/report.cpp app/evaluate.cpp DEPS ib_metrics Threads::Threads)

@@ -26,6 +26,14 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     convert->add_option("document", o.convert_input, "Frite document (.xml)")->required();
     convert->add_option("folder", o.convert_output, "Output folder for scene.json and its files")->required();
     convert->fallthrough();  // -q and friends may follow the subcommand
+    CLI::App* evaluate = app.add_subcommand(
+        "evaluate", "Run several temporal strategies on the same inputs and seed; print a summary, plot the metrics");
+    evaluate->add_option("inputs", o.inputs, "Key drawings, a scene file or a Frite document")->required();
+    evaluate->add_option("--strategies", o.strategies,
+                         "Semicolon-separated: Δd,Δa,β[,sync] or crossfade (default: the paper's set and crossfade)");
+    evaluate->add_option("--plot", o.plot, "SVG figure of the metrics over time (default OUTPUT/evaluate.svg)");
+    evaluate->add_option("--csv", o.eval_csv, "CSV of every row, with a strategy column");
+    evaluate->fallthrough();
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
@@ -52,11 +60,14 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--timing", o.timing, "Spacing of every interval: linear, ease-in, ease-out, ease-in-out");
     app.add_flag("--extend-lattice", o.extend_lattice,
                  "Extrapolate key-stroke points that lie outside their lattice instead of failing");
+    app.add_option("--metrics", o.metrics, "Write the metrics report as CSV to FILE (or - for stdout)");
+    app.add_flag("--timings", o.timings, "Add each frame's synthesis time to the metrics report (not reproducible)");
     app.add_flag("-q,--quiet", o.quiet, "No progress or warnings on stderr");
     app.add_flag("--stats", o.stats, "Print candidate counts and timings on stderr");
     try {
         app.parse(argc, argv);
         o.convert = convert->parsed();
+        o.evaluate = evaluate->parsed();
         if (!o.convert && o.inputs.empty()) throw CLI::RequiredError("inputs");
     } catch (const CLI::CallForHelp& e) {
         app.exit(e);  // prints the help of the (sub)command asked for

@@ -41,6 +41,14 @@ struct Options {
     // `inbetween convert IN OUT`: write a Frite document as a JSON scene.
     bool convert = false;
     std::string convert_input, convert_output;
+    // Metrics report.
+    std::string metrics;  // CSV path, or "-" for stdout
+    bool timings = false;
+    // `inbetween evaluate INPUTS --strategies ...`.
+    bool evaluate = false;
+    std::string strategies = "0,0,0;3,3,0;3,3,0.02;3,3,0.05;3,3,0,sync;crossfade";
+    std::string plot;      // SVG figure; default OUTPUT/evaluate.svg
+    std::string eval_csv;  // all rows, with a strategy column
 };
 
 // Parses argv. Returns true to go on; false when the run is over (help or

@@ -3,7 +3,11 @@
 #include <iostream>
 #include <unistd.h>
 
+#include <filesystem>
+
+#include "app/evaluate.h"
 #include "app/frite_scene.h"
+#include "app/report.h"
 #include "app/outputs.h"
 #include "app/scene_writer.h"
 #include "app/sequence.h"
@@ -43,6 +47,48 @@ int convert(const ib::cli::Options& options) {
     }
 }
 
+// `inbetween evaluate INPUTS --strategies ...`.
+int evaluate(const ib::cli::Options& options) {
+    ib::Warnings warnings;
+    try {
+        const ib::Scene scene = ib::cli::make_scene(options, warnings);
+        const auto strategies = ib::parse_strategy_list(options.strategies);
+        ib::RunOptions run_options;
+        run_options.threads = options.threads;
+        const auto runs = ib::evaluate_strategies(scene, strategies, run_options, warnings);
+        std::vector<std::pair<std::string, std::string>> files;
+        const std::string plot = options.plot.empty() ? scene.output.directory + "/evaluate.svg" : options.plot;
+        files.emplace_back(plot, ib::metrics_plot_svg(runs, "inbetween evaluate: seed " + std::to_string(scene.seed)));
+        if (!options.eval_csv.empty()) {
+            std::string csv;
+            for (size_t i = 0; i < runs.size(); ++i) {
+                const std::string part = ib::metrics_csv(runs[i].rows, options.timings);
+                const size_t eol = part.find('\n');
+                if (i == 0) csv += "strategy," + part.substr(0, eol + 1);
+                size_t pos = eol + 1;
+                while (pos < part.size()) {
+                    const size_t next = part.find('\n', pos);
+                    csv += "\"" + runs[i].label + "\"," + part.substr(pos, next - pos + 1);
+                    pos = next + 1;
+                }
+            }
+            files.emplace_back(options.eval_csv, csv);
+        }
+        const std::string folder = std::filesystem::path(plot).parent_path().string();
+        ib::write_outputs(folder.empty() ? "." : folder, files);
+        std::fputs(ib::summary_table(runs).c_str(), stdout);
+        if (!options.quiet)
+            for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
+        return ib::cli::kOk;
+    } catch (const ib::Error& e) {
+        std::cerr << "inbetween: " << e.what() << "\n";
+        return exit_code_for(e.kind());
+    } catch (const std::exception& e) {
+        std::cerr << "inbetween: internal error: " << e.what() << "\n";
+        return ib::cli::kInternal;
+    }
+}
+
 int run(const ib::cli::Options& options) {
     ib::Warnings warnings;
     const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO);
@@ -59,9 +105,17 @@ int run(const ib::cli::Options& options) {
                 std::fprintf(stderr, "\rinbetween: synthesizing %zu/%zu intervals", done, total);
                 if (done == total) std::fprintf(stderr, "\n");
             };
+        run_options.metrics = !options.metrics.empty();
         const ib::SequenceResult result = ib::run_sequence(scene, run_options, warnings);
-        const auto files = ib::render_outputs(scene, result);
+        auto files = ib::render_outputs(scene, result);
+        std::string report;
+        if (run_options.metrics) {
+            report = ib::metrics_csv(ib::metrics_rows(result), options.timings);
+            // A report file lands with the frames, all or nothing.
+            if (options.metrics != "-") files.emplace_back(options.metrics, report);
+        }
         const auto written = ib::write_outputs(scene.output.directory, files);
+        if (options.metrics == "-") std::fwrite(report.data(), 1, report.size(), stdout);
         flush_warnings();
         if (options.stats) {
             std::fprintf(stderr, "inbetween: %zu key strokes, %zu candidates, %zu inbetweens, candidates %.1f ms, "
@@ -91,5 +145,6 @@ int main(int argc, char** argv) {
     ib::cli::Options options;
     int exit_code = 0;
     if (!ib::cli::parse(argc, argv, options, exit_code)) return exit_code;
-    return options.convert ? convert(options) : run(options);
+    if (options.convert) return convert(options);
+    return options.evaluate ? evaluate(options) : run(options);
 }

@@ -8,6 +8,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "geom/resample.h"
+#include "metrics/density_error.h"
 #include "warp/warp.h"
 
 namespace ib {
@@ -55,6 +56,35 @@ void run_jobs(size_t n, int threads, const std::function<void(size_t)>& job,
 }
 
 }  // namespace
+
+std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, int side) {
+    std::vector<TrackedStroke> out;
+    for (size_t i = 0; i < prepared.size(); ++i)
+        out.push_back({side, int(i), prepared[i].points, {}, arc_length(prepared[i])});
+    return out;
+}
+
+std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
+    std::vector<TrackedStroke> out;
+    for (size_t i = 0; i < f.strokes.size(); ++i)
+        out.push_back({int(f.refs[i].side), f.refs[i].key_stroke, f.strokes[i].points, f.flow[i], arc_length(f.strokes[i])});
+    return out;
+}
+
+void measure_interval(const std::vector<Stroke>& first_key, const std::vector<Stroke>& second_key,
+                      const std::vector<FrameSynthesis>& frames, const GridSpec& grid, const SynthesisParams& params,
+                      std::vector<FrameMetrics>& metrics, std::vector<double>& density_errors) {
+    std::vector<MetricsFrame> seq;
+    seq.push_back({tracked_key_strokes(first_key, 0), false});
+    for (const FrameSynthesis& f : frames) seq.push_back({tracked_strokes(f), true});
+    seq.push_back({tracked_key_strokes(second_key, 1), false});
+    MetricsParams mp;
+    mp.neighbourhood = params.density.lattice_cell;
+    metrics = temporal_metrics(seq, mp);
+    density_errors.clear();
+    for (const FrameSynthesis& f : frames)
+        density_errors.push_back(density_error(f.target_integral, f.strokes, grid, params.density));
+}
 
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment) {
     std::vector<Stroke> out;
@@ -123,9 +153,13 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
     std::vector<IntervalWork> interval_jobs;
     std::vector<std::vector<std::vector<FrameSynthesis>>> synthesized(nlayers);
     std::vector<std::vector<std::vector<std::vector<Stroke>>>> held(nlayers);
+    std::vector<std::vector<std::vector<FrameMetrics>>> metrics(nlayers);
+    std::vector<std::vector<std::vector<double>>> density_errors(nlayers);
     for (size_t l = 0; l < nlayers; ++l) {
         synthesized[l].resize(scene.layers[l].intervals.size());
         held[l].resize(scene.layers[l].intervals.size());
+        metrics[l].resize(scene.layers[l].intervals.size());
+        density_errors[l].resize(scene.layers[l].intervals.size());
         for (size_t i = 0; i < scene.layers[l].intervals.size(); ++i) interval_jobs.push_back({l, i});
     }
     const IdentityWarp identity;
@@ -165,6 +199,8 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
             reg.require_unit = spec.require_unit;
             const uint64_t seed = hash_key({scene.seed, 0x696e7476u /* "intv" */, l, i});
             synthesized[l][i] = synthesize_interval(a, b, reg, grid, times, scene.params, seed);
+            if (options.metrics) measure_interval(prepared[l][i], prepared[l][i + 1], synthesized[l][i], grid,
+                                                  scene.params, metrics[l][i], density_errors[l][i]);
         },
         options.progress);
     result.stats.synthesis_seconds = std::chrono::duration<double>(Clock::now() - t1).count();
@@ -201,6 +237,11 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
                     } else {
                         lf.state = LayerState::Inbetween;
                         lf.synthesis = synthesized[l][k][index];
+                        if (options.metrics) {
+                            lf.has_metrics = true;
+                            lf.metrics = metrics[l][k][index];
+                            lf.E_d = density_errors[l][k][index];
+                        }
                         info.t = lf.synthesis.t;
                         layer.strokes = lf.synthesis.strokes;
                         any_inbetween = true;

@@ -10,6 +10,7 @@
 #include "app/scene.h"
 #include "core/diagnostics.h"
 #include "io/drawing_json.h"
+#include "metrics/temporal_metrics.h"
 #include "synth/interval.h"
 
 namespace ib {
@@ -26,6 +27,9 @@ struct LayerFrame {
     LayerState state = LayerState::None;
     int interval = -1;         // index of the layer's interval (Inbetween, Hold)
     FrameSynthesis synthesis;  // Inbetween only
+    bool has_metrics = false;  // Inbetween, when RunOptions::metrics
+    FrameMetrics metrics;
+    double E_d = 0;
 };
 
 // One output frame.
@@ -51,6 +55,7 @@ struct SequenceResult {
 
 struct RunOptions {
     int threads = 1;
+    bool metrics = false;  // compute E_f, E_p, E_s, E_m, E_d per inbetween (read-only)
     // Called from the calling thread as jobs finish: (done, total).
     std::function<void(size_t, size_t)> progress;
 };
@@ -60,5 +65,15 @@ struct RunOptions {
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment);
 
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings);
+
+// The metrics view of strokes: prepared key strokes of one side, or a synthesized frame's.
+std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, int side);
+std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& frame);
+
+// E_f, E_p, E_s, E_m and E_d of an interval's inbetweens; its keys take part
+// as the first and last frames.
+void measure_interval(const std::vector<Stroke>& first_key, const std::vector<Stroke>& second_key,
+                      const std::vector<FrameSynthesis>& frames, const GridSpec& grid, const SynthesisParams& params,
+                      std::vector<FrameMetrics>& metrics, std::vector<double>& density_errors);
 
 }  // namespace ib

@@ -1,6 +1,7 @@
 #include "synth/interval.h"
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 
 #include "core/error.h"
@@ -64,11 +65,13 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
     }
     const size_t n0 = first.candidates->size(), n1 = second.candidates->size();
     const size_t ncand = n0 + n1;
-    auto ref_of = [&](size_t g) {
-        return g < n0 ? CandidateRef{KeySide::First, int(g)} : CandidateRef{KeySide::Second, int(g - n0)};
-    };
     auto candidate_of = [&](size_t g) -> const Candidate& {
         return g < n0 ? (*first.candidates)[g] : (*second.candidates)[g - n0];
+    };
+    auto ref_of = [&](size_t g) {
+        const int key_stroke = candidate_of(g).key_stroke_index;
+        return g < n0 ? CandidateRef{KeySide::First, int(g), key_stroke}
+                      : CandidateRef{KeySide::Second, int(g - n0), key_stroke};
     };
     auto key_stroke_of = [&](size_t g) -> const Stroke& {
         const int side = g < n0 ? 0 : 1;
@@ -91,6 +94,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
     for (size_t f = 0; f < times.size(); ++f) {
         const int fi = int(f);
         const double t = times[f];
+        const auto started = std::chrono::steady_clock::now();
         FrameSynthesis out;
         out.t = t;
         const std::unique_ptr<FrameWarp> frame_warp = warp.at(t);
@@ -210,6 +214,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
             h.present = now[g] != 0;
         }
         for (size_t g = 0; g < ncand; ++g) previous[g] = cands[g].points;
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         frames.push_back(std::move(out));
     }
     return frames;

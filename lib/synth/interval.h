@@ -54,6 +54,7 @@ struct IntervalWarp {
 struct CandidateRef {
     KeySide side = KeySide::First;
     int index = 0;
+    int key_stroke = 0;  // index of its key stroke among that key's prepared strokes
     bool operator==(const CandidateRef& o) const { return side == o.side && index == o.index; }
 };
 
@@ -72,6 +73,7 @@ struct FrameSynthesis {
     double selected_length[2] = {0, 0};  // L(Ŝ1), L(Ŝ2)
     double target_integral = 0;          // I[D*] before synthesis
     double max_candidate_length = 0;     // longest candidate at this frame
+    double seconds = 0;                  // wall time of this frame's synthesis (not written unless asked)
 };
 
 // Synthesizes the frames at interpolation times `times` (each in (0, 1)), in

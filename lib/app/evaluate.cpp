@@ -1,0 +1,168 @@
+#include "app/evaluate.h"
+
+#include <cstdio>
+
+#include "app/report.h"
+#include "core/error.h"
+#include "metrics/density_error.h"
+#include "synth/selection.h"
+
+namespace ib {
+
+std::vector<EvaluatedStrategy> parse_strategy_list(const std::string& text) {
+    std::vector<EvaluatedStrategy> out;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t semi = text.find(';', start);
+        std::string item = text.substr(start, semi == std::string::npos ? std::string::npos : semi - start);
+        while (!item.empty() && item.front() == ' ') item.erase(item.begin());
+        while (!item.empty() && item.back() == ' ') item.pop_back();
+        if (!item.empty()) {
+            EvaluatedStrategy e;
+            e.label = item;
+            if (item == "crossfade") {
+                e.crossfade = true;
+            } else {
+                std::string error;
+                auto s = parse_strategy(item, error);
+                if (!s) throw Error(ErrorKind::Usage, "--strategies: " + error);
+                e.strategy = *s;
+                e.label = "{" + item + "}";
+            }
+            out.push_back(e);
+        }
+        if (semi == std::string::npos) break;
+        start = semi + 1;
+    }
+    if (out.empty()) throw Error(ErrorKind::Usage, "--strategies: no strategy given");
+    return out;
+}
+
+std::vector<MetricsRow> crossfade_rows(const Scene& scene, const RunOptions& options) {
+    (void)options;
+    const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+    const DensityParams& dp = scene.params.density;
+    const IdentityWarp identity;
+    std::vector<MetricsRow> rows;
+    for (size_t l = 0; l < scene.layers.size(); ++l) {
+        const LayerTrack& track = scene.layers[l];
+        for (size_t i = 0; i < track.intervals.size(); ++i) {
+            const IntervalSpec& spec = track.intervals[i];
+            if (spec.hold) continue;
+            const Warp& warp = spec.lattice ? static_cast<const Warp&>(*spec.lattice) : identity;
+            const std::vector<Stroke> key[2] = {prepare_key_strokes(track.keys[i].strokes, scene.max_segment),
+                                                prepare_key_strokes(track.keys[i + 1].strokes, scene.max_segment)};
+            std::vector<Embedding> emb[2];
+            for (int s = 0; s < 2; ++s)
+                for (const Stroke& st : key[s]) {
+                    auto it = spec.stroke_unit[s].find(st.id);
+                    emb[s].push_back(warp.embed(KeySide(s), st.points, it == spec.stroke_unit[s].end() ? kAnyUnit : it->second));
+                }
+            const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
+            std::vector<MetricsFrame> seq;
+            std::vector<double> times, targets, errors;
+            auto positions = [&](double t, int s) {
+                const auto fw = warp.at(t);
+                std::vector<std::vector<Vec2>> out(key[s].size());
+                for (size_t k = 0; k < key[s].size(); ++k) fw->apply(emb[s][k], out[k]);
+                return out;
+            };
+            seq.push_back({tracked_key_strokes(key[0], 0), false});
+            std::vector<std::vector<Vec2>> previous[2] = {positions(0.0, 0), positions(0.0, 1)};
+            for (long f = f0 + 1; f < f1; ++f) {
+                const double t = spec.spacing(double(f - f0) / double(f1 - f0));
+                MetricsFrame mf;
+                mf.measured = true;
+                DensityMap target(grid);
+                double drawn = 0;
+                for (int s = 0; s < 2; ++s) {
+                    const auto now = positions(t, s);
+                    DensityMap d(grid);
+                    for (size_t k = 0; k < now.size(); ++k) {
+                        stamp_polyline(now[k], dp, 1.0, d);
+                        drawn += integrated_density(now[k], grid, dp);
+                        std::vector<Vec2> flow(now[k].size());
+                        for (size_t p = 0; p < flow.size(); ++p) flow[p] = now[k][p] - previous[s][k][p];
+                        mf.strokes.push_back({s, int(k), now[k], flow, arc_length(now[k])});
+                    }
+                    const double w = s == 0 ? 1 - t : t;
+                    for (size_t c = 0; c < grid.size(); ++c) target.value[c] += w * d.value[c];
+                    previous[s] = now;
+                }
+                const double I = target.integral();
+                errors.push_back(I > 0 ? std::fabs(I - drawn) / I : 0.0);
+                times.push_back(t);
+                seq.push_back(std::move(mf));
+            }
+            seq.push_back({tracked_key_strokes(key[1], 1), false});
+            MetricsParams mp;
+            mp.neighbourhood = dp.lattice_cell;
+            const std::vector<FrameMetrics> m = temporal_metrics(seq, mp);
+            for (size_t k = 0; k < m.size(); ++k) {
+                MetricsRow r;
+                r.frame = f0 + long(k) + 1;
+                r.layer = int(l);
+                r.layer_name = track.name;
+                r.interval = int(i);
+                r.t = times[k];
+                r.strokes = m[k].strokes;
+                r.length = m[k].length;
+                r.L_star = (1 - times[k]) * total_length(key[0]) + times[k] * total_length(key[1]);
+                r.E_f = m[k].E_f;
+                r.E_p = m[k].E_p;
+                r.E_s = m[k].E_s;
+                r.E_m = m[k].E_m;
+                r.E_d = errors[k];
+                rows.push_back(r);
+            }
+        }
+    }
+    std::sort(rows.begin(), rows.end(), [](const MetricsRow& a, const MetricsRow& b) {
+        return a.frame != b.frame ? a.frame < b.frame : a.layer < b.layer;
+    });
+    return rows;
+}
+
+std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vector<EvaluatedStrategy>& strategies,
+                                            const RunOptions& options, Warnings& warnings) {
+    std::vector<PlotSeries> runs;
+    for (const EvaluatedStrategy& e : strategies) {
+        PlotSeries s;
+        s.label = e.label;
+        if (e.crossfade) {
+            s.rows = crossfade_rows(scene, options);
+        } else {
+            Scene copy = scene;
+            copy.params.strategy = e.strategy;
+            RunOptions o = options;
+            o.metrics = true;
+            s.rows = metrics_rows(run_sequence(copy, o, warnings));
+        }
+        runs.push_back(std::move(s));
+    }
+    return runs;
+}
+
+std::string summary_table(const std::vector<PlotSeries>& runs) {
+    std::string o;
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "%-18s %-4s %10s %10s %10s\n", "strategy", "", "mean", "median", "p95");
+    o += buf;
+    const char* names[] = {"E_f", "E_p", "E_s", "E_m", "E_d"};
+    for (const PlotSeries& r : runs) {
+        for (int m = 0; m < 5; ++m) {
+            std::vector<double> v;
+            for (const MetricsRow& row : r.rows) {
+                const double x[] = {row.E_f, row.E_p, row.E_s, row.E_m, row.E_d};
+                v.push_back(x[m]);
+            }
+            const Summary s = summarize(v);
+            std::snprintf(buf, sizeof buf, "%-18s %-4s %10.4f %10.4f %10.4f\n", m == 0 ? r.label.c_str() : "", names[m],
+                          s.mean, s.median, s.p95);
+            o += buf;
+        }
+    }
+    return o;
+}
+
+}  // namespace ib

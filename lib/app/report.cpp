@@ -1,0 +1,31 @@
+#include "app/report.h"
+
+namespace ib {
+
+std::vector<MetricsRow> metrics_rows(const SequenceResult& result) {
+    std::vector<MetricsRow> rows;
+    for (const OutputFrame& f : result.frames)
+        for (size_t l = 0; l < f.layers.size(); ++l) {
+            const LayerFrame& lf = f.layers[l];
+            if (lf.state != LayerState::Inbetween || !lf.has_metrics) continue;
+            MetricsRow r;
+            r.frame = f.info.frame;
+            r.layer = int(l);
+            r.layer_name = f.drawing.layers[l].name;
+            r.interval = lf.interval;
+            r.t = lf.synthesis.t;
+            r.strokes = lf.metrics.strokes;
+            r.length = lf.metrics.length;
+            r.L_star = lf.synthesis.L_star;
+            r.E_f = lf.metrics.E_f;
+            r.E_p = lf.metrics.E_p;
+            r.E_s = lf.metrics.E_s;
+            r.E_m = lf.metrics.E_m;
+            r.E_d = lf.E_d;
+            r.synthesis_ms = lf.synthesis.seconds * 1e3;
+            rows.push_back(r);
+        }
+    return rows;
+}
+
+}  // namespace ib

@@ -1,0 +1,34 @@
+// The metrics report: one CSV row per synthesized (frame, layer), and
+// summary statistics (docs/metrics.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ib {
+
+struct MetricsRow {
+    long frame = 0;
+    int layer = 0;
+    std::string layer_name;
+    int interval = 0;
+    double t = 0;
+    size_t strokes = 0;
+    double length = 0;  // L(Ŝ_t), px
+    double L_star = 0;  // L*, px
+    double E_f = 0, E_p = 0, E_s = 0, E_m = 0, E_d = 0;
+    double synthesis_ms = 0;
+};
+
+// RFC 4180 CSV with a header line; numbers with 6 decimals. The
+// synthesis_ms column only with `timings` (timings are not reproducible).
+std::string metrics_csv(const std::vector<MetricsRow>& rows, bool timings);
+
+struct Summary {
+    double mean = 0, median = 0, p95 = 0, max = 0;
+    size_t count = 0;
+};
+// Mean, median, 95th percentile (nearest rank) and maximum.
+Summary summarize(std::vector<double> values);
+
+}  // namespace ib
