@@ -11,8 +11,8 @@ add_executable(inbetween_tests
   synth/test_candidates.cpp synth/test_selection.cpp synth/test_strategy.cpp
   synth/test_interval.cpp
   warp/test_arap.cpp warp/test_lattice.cpp warp/test_timing.cpp
-  metrics/test_density_error.cpp
-  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp)
+  metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp
+  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp)
 target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
