@@ -19,6 +19,8 @@
 //   thickness      base width px (default 2);  thickness_grad: d(width)/d(y/r) (default 0)
 //   thickness_gradx  d(width)/d(x/r) (default 0)
 //   seed           seed of the strokes (default 1)
+//   count          number of strokes (default: coverage * curve length / len)
+// Layers with the same name are merged into one layer (several shapes).
 //
 // With --lattice FILE --move "rot=A,scale=S,dx=X,dy=Y,px=PX,py=PY", also
 // writes a lattice (docs/formats.md) covering the drawing, whose second
@@ -143,7 +145,8 @@ ib::Layer make_layer(const Spec& spec) {
     layer.name = spec.str("name", "");
     // Stroke starts are stratified along the curve (jittered), so coverage is
     // even without being regular.
-    const int count = std::max(1, int(std::ceil(coverage * total / len)));
+    const int count = spec.kv.count("count") ? int(spec.num("count", 1))
+                                             : std::max(1, int(std::ceil(coverage * total / len)));
     for (int k = 0; k < count; ++k) {
         const double L = std::max(8.0, len * (1 + len_jitter * rng.uniform(-1, 1)));
         const double slot = (k + rng.uniform()) / count;
@@ -199,7 +202,18 @@ int main(int argc, char** argv) {
         ib::Drawing d;
         if (std::sscanf(canvas.c_str(), "%lfx%lf", &d.width, &d.height) != 2 || d.width <= 0 || d.height <= 0)
             throw std::invalid_argument("--canvas: expected WxH");
-        for (const std::string& l : layers) d.layers.push_back(make_layer(parse_spec(l)));
+        for (const std::string& l : layers) {
+            ib::Layer layer = make_layer(parse_spec(l));
+            auto same = std::find_if(d.layers.begin(), d.layers.end(), [&](const ib::Layer& x) { return x.name == layer.name; });
+            if (same == d.layers.end()) {
+                d.layers.push_back(std::move(layer));
+                continue;
+            }
+            for (ib::Stroke& st : layer.strokes) {
+                st.id = int(same->strokes.size());
+                same->strokes.push_back(std::move(st));
+            }
+        }
         ib::write_file_atomic(out, ib::write_drawing_json(d));
         if (!lattice_out.empty()) {
             const Spec m = parse_spec(move);
