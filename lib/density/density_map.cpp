@@ -8,8 +8,9 @@ double DensityMap::integral() const {
     return sum * grid.cell_area();
 }
 
-void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double sign,
+void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
                     DensityMap& density, DensityMap* attribute, double attribute_value) {
+    const double sign = scale;
     std::vector<WeightedPoint> samples;
     resample_weighted(points, params.resample_step, samples);
     double* d = density.value.data();
@@ -24,6 +25,26 @@ void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params
     } else {
         for (const WeightedPoint& s : samples)
             for_each_stamp_cell(density.grid, params, s.p, sign * s.weight, [&](size_t c, double g) { d[c] += g; });
+    }
+}
+
+void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams& params, double scale,
+                           DensityMap& density) {
+    std::vector<WeightedPoint> samples;
+    resample_weighted(points, params.resample_step, samples);
+    const GridSpec& g = density.grid;
+    const double sigma = params.sigma(), r = params.support();
+    for (const WeightedPoint& s : samples) {
+        const int ix0 = std::max(0, int(std::ceil((s.p.x - r - g.origin.x) / g.h - 0.5)));
+        const int ix1 = std::min(g.nx - 1, int(std::floor((s.p.x + r - g.origin.x) / g.h - 0.5)));
+        const int iy0 = std::max(0, int(std::ceil((s.p.y - r - g.origin.y) / g.h - 0.5)));
+        const int iy1 = std::min(g.ny - 1, int(std::floor((s.p.y + r - g.origin.y) / g.h - 0.5)));
+        for (int iy = iy0; iy <= iy1; ++iy)
+            for (int ix = ix0; ix <= ix1; ++ix) {
+                const Vec2 d = g.center(ix, iy) - s.p;
+                density.value[size_t(iy) * size_t(g.nx) + size_t(ix)] +=
+                    scale * s.weight * std::exp(-glm::dot(d, d) / (2 * sigma * sigma)) / (2 * M_PI * sigma * sigma);
+            }
     }
 }
 

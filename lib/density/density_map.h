@@ -37,10 +37,17 @@ template <class F>
 void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
 
 // Stamps a polyline resampled every params.resample_step px: adds
-// sign * weight * G into `density` and, when `attribute` is not null,
-// sign * weight * attribute_value * G into `attribute`.
-void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double sign,
+// scale * w * G into `density` for every sample of weight w and, when
+// `attribute` is not null, scale * w * attribute_value * G into `attribute`
+// (scale -1 subtracts a stroke; 1 - t and t blend two keys).
+void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
                     DensityMap& density, DensityMap* attribute = nullptr, double attribute_value = 0.0);
+
+// The same stamp evaluated the straightforward way, one 2-D Gaussian per
+// cell (no separable recurrence): what a naive implementation computes, for
+// the naive reference of Algorithm 1 only.
+void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams& params, double scale,
+                           DensityMap& density);
 
 // The density D_S of one polyline alone.
 DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);
@@ -68,15 +75,26 @@ void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, cons
     }
     const double inv2s2 = 1.0 / (2.0 * sigma * sigma);
     const double norm = w / (2.0 * M_PI * sigma * sigma);
-    for (int i = 0; i < nx; ++i) {
-        const double dx = grid.origin.x + (ix0 + i + 0.5) * grid.h - p.x;
-        gx[i] = std::exp(-dx * dx * inv2s2);
+    // exp(-(d + kh)^2 / 2σ²) along a row by recurrence: each value is the
+    // previous times r, and r itself is multiplied by c = exp(-h² / σ²), so a
+    // stamp costs 5 exponentials instead of one per row and column.
+    const double h = grid.h, c = std::exp(-h * h * 2.0 * inv2s2);
+    {
+        const double d = grid.origin.x + (ix0 + 0.5) * h - p.x;
+        double g = std::exp(-d * d * inv2s2), r = std::exp(-(2 * d * h + h * h) * inv2s2);
+        for (int i = 0; i < nx; ++i) {
+            gx[i] = g;
+            g *= r;
+            r *= c;
+        }
     }
+    const double d = grid.origin.y + (iy0 + 0.5) * h - p.y;
+    double gy = norm * std::exp(-d * d * inv2s2), ry = std::exp(-(2 * d * h + h * h) * inv2s2);
     for (int iy = iy0; iy <= iy1; ++iy) {
-        const double dy = grid.origin.y + (iy + 0.5) * grid.h - p.y;
-        const double gy = norm * std::exp(-dy * dy * inv2s2);
         const size_t row = size_t(iy) * size_t(grid.nx);
         for (int i = 0; i < nx; ++i) f(row + size_t(ix0 + i), gy * gx[i]);
+        gy *= ry;
+        ry *= c;
     }
 }
 

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "synth/profile_timer.h"
 
 namespace ib {
 
@@ -29,7 +30,8 @@ struct SideData {
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
-                                                uint64_t seed) {
+                                                uint64_t seed, SynthesisProfile* profile) {
+    PhaseTimer timer(profile);
     const Strategy& strategy = params.strategy;
     const DensityParams& dp = params.density;
     SideData sides[2];
@@ -82,7 +84,8 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
     std::vector<FrameSynthesis> frames;
     frames.reserve(times.size());
     std::vector<FrameCandidate> cands(ncand);
-    std::vector<Vec2> warped;
+    std::vector<std::vector<Vec2>> warped_keys[2];
+    DensityMap target(grid), attribute(grid), initial_target(grid);
     // Candidate positions at the previous frame, for the reference flow.
     std::vector<std::vector<Vec2>> previous(ncand);
     {
@@ -97,32 +100,38 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
         const auto started = std::chrono::steady_clock::now();
         FrameSynthesis out;
         out.t = t;
+        timer.charge(&SynthesisProfile::other);
+        if (profile) ++profile->frames;
         const std::unique_ptr<FrameWarp> frame_warp = warp.at(t);
+        timer.charge(&SynthesisProfile::warping);
 
-        // D1(t), D2(t) and thickness attribute maps from warped key strokes (Sec. 3.2).
-        DensityMap D[2] = {DensityMap(grid), DensityMap(grid)};
-        DensityMap A[2] = {DensityMap(grid), DensityMap(grid)};
+        // D* = (1 - t) D1(t) + t D2(t) from warped key strokes (Sec. 3.2),
+        // stamped directly with weights 1 - t and t (the maps are linear in
+        // the stamps); the thickness attribute map likewise, normalized by D*
+        // when read.
+        std::fill(target.value.begin(), target.value.end(), 0.0);
+        std::fill(attribute.value.begin(), attribute.value.end(), 0.0);
         for (int k = 0; k < 2; ++k) {
+            const double weight = k == 0 ? 1 - t : t;
             const std::vector<Stroke>& strokes = *sides[k].key->strokes;
+            warped_keys[k].resize(strokes.size());
             for (size_t i = 0; i < strokes.size(); ++i) {
+                std::vector<Vec2>& warped = warped_keys[k][i];
                 frame_warp->apply(sides[k].stroke_embeddings[i], warped);
                 out.key_length[k] += arc_length(warped);
-                stamp_polyline(warped, dp, 1.0, D[k], &A[k], strokes[i].thickness);
+                timer.charge(&SynthesisProfile::warping);
+                if (weight > 0) stamp_polyline(warped, dp, weight, target, &attribute, strokes[i].thickness);
+                timer.charge(&SynthesisProfile::target_density);
             }
         }
-        // D* = (1 - t) D1(t) + t D2(t); attribute maps likewise, normalized by D* when read.
-        DensityMap target(grid), attribute(grid);
-        for (size_t c = 0; c < grid.size(); ++c) {
-            target.value[c] = (1 - t) * D[0].value[c] + t * D[1].value[c];
-            attribute.value[c] = (1 - t) * A[0].value[c] + t * A[1].value[c];
-        }
-        const DensityMap initial_target = target;
+        initial_target.value = target.value;
         out.target_integral = target.integral();
         SelectionTargets targets;
         targets.t = t;
         targets.key_length[0] = out.key_length[0];
         targets.key_length[1] = out.key_length[1];
         out.L_star = targets.L_star();
+        timer.charge(&SynthesisProfile::target_density);
 
         // Warp every candidate to t.
         for (size_t g = 0; g < ncand; ++g) {
@@ -134,6 +143,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
             fc.length = arc_length(fc.points);
             out.max_candidate_length = std::max(out.max_candidate_length, fc.length);
         }
+        timer.charge(&SynthesisProfile::warping);
 
         // Temporal strategy: kept strokes (Δa) enter Ŝ first, perturbed by β;
         // strokes that disappeared less than Δd frames ago are excluded.
@@ -160,8 +170,21 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
             }
         }
 
+        timer.charge(&SynthesisProfile::selection);
         // Algorithm 1.
-        const std::vector<int> picks = select_strokes(cands, eligible, targets, dp, target, out.selected_length);
+        const std::vector<int> picks =
+            params.selection == Selection::Naive
+                ? select_strokes_naive(cands, eligible, targets, dp, target, out.selected_length, profile,
+                                       [&](DensityMap& d) {
+                                           // D* from scratch: both keys' strokes, then Ŝ's kept strokes.
+                                           std::fill(d.value.begin(), d.value.end(), 0.0);
+                                           for (int k = 0; k < 2; ++k)
+                                               for (const auto& w : warped_keys[k])
+                                                   stamp_polyline_direct(w, dp, k == 0 ? 1 - t : t, d);
+                                           for (const auto& kp : kept_points) stamp_polyline_direct(kp, dp, -1.0, d);
+                                       })
+                : select_strokes(cands, eligible, targets, dp, target, out.selected_length, profile);
+        timer = PhaseTimer(profile);
 
         // Output strokes; thickness per point read from the interpolated map.
         auto emit = [&](size_t g, const std::vector<Vec2>& pts, bool kept) {
@@ -214,6 +237,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
             h.present = now[g] != 0;
         }
         for (size_t g = 0; g < ncand; ++g) previous[g] = cands[g].points;
+        timer.charge(&SynthesisProfile::other);
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         frames.push_back(std::move(out));
     }

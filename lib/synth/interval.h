@@ -16,10 +16,15 @@
 
 namespace ib {
 
+// Which implementation of Algorithm 1 runs: the incremental one, or the
+// naive reference (full recomputation after every pick; benchmark only).
+enum class Selection { Exact, Naive };
+
 struct SynthesisParams {
     DensityParams density;
     CandidateParams candidates;
     Strategy strategy;
+    Selection selection = Selection::Exact;
 };
 
 // One key's layer as synthesis sees it: its (prepared) strokes and their
@@ -81,6 +86,6 @@ struct FrameSynthesis {
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
-                                                uint64_t seed);
+                                                uint64_t seed, SynthesisProfile* profile = nullptr);
 
 }  // namespace ib

@@ -1,5 +1,7 @@
 #include "synth/selection.h"
 
+#include "synth/profile_timer.h"
+
 #include <limits>
 
 namespace ib {
@@ -25,7 +27,8 @@ int arg_max_coverage(const std::vector<FrameCandidate>& candidates, const std::v
 
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                 const SelectionTargets& targets, const DensityParams& params,
-                                DensityMap& target_density, double selected_length[2]) {
+                                DensityMap& target_density, double selected_length[2], SynthesisProfile* profile) {
+    PhaseTimer timer(profile);
     const GridSpec& grid = target_density.grid;
     const size_t ncells = grid.size();
     const double L_star = targets.L_star();
@@ -63,10 +66,13 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
     std::vector<double> delta(ncells, 0.0);
     std::vector<uint32_t> touched;
     std::vector<WeightedPoint> samples;
+    timer.charge(&SynthesisProfile::stroke_densities);
     while (selected_length[0] + selected_length[1] < L_star) {
         const KeySide side = targets.side_to_pick(selected_length);
         const int best = arg_max_coverage(candidates, available, covered, side);
+        timer.charge(&SynthesisProfile::selection);
         if (best < 0 || !(covered[size_t(best)] > 0)) break;  // fail-safes, Algorithm 1 lines 7, 10
+        if (profile) ++profile->picks;
         const FrameCandidate& s = candidates[size_t(best)];
         picks.push_back(best);
         available[size_t(best)] = 0;
@@ -88,13 +94,16 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
             for (uint32_t k = start[c]; k < start[c + 1]; ++k) covered[entry[k]] -= d;
             delta[c] = 0;
         }
+        timer.charge(&SynthesisProfile::density_update);
     }
     return picks;
 }
 
 std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                       const SelectionTargets& targets, const DensityParams& params,
-                                      DensityMap& target_density, double selected_length[2]) {
+                                      DensityMap& target_density, double selected_length[2], SynthesisProfile* profile,
+                                      const std::function<void(DensityMap&)>& rebuild_target) {
+    PhaseTimer timer(profile);
     const DensityMap initial = target_density;
     const double L_star = targets.L_star();
     std::vector<char> available(eligible);
@@ -102,8 +111,10 @@ std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candida
     std::vector<int> picks;
     while (selected_length[0] + selected_length[1] < L_star) {
         // Full recomputation of D* = D*_0 - sum of picked D_Ŝ ...
-        target_density = initial;
-        for (int p : picks) stamp_polyline(candidates[size_t(p)].points, params, -1.0, target_density);
+        if (rebuild_target) rebuild_target(target_density);
+        else target_density = initial;
+        for (int p : picks) stamp_polyline_direct(candidates[size_t(p)].points, params, -1.0, target_density);
+        timer.charge(&SynthesisProfile::density_update);
         // ... and of every C(S').
         for (size_t i = 0; i < candidates.size(); ++i) {
             if (!available[i]) continue;
@@ -111,15 +122,19 @@ std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candida
             for (const Vec2& x : candidates[i].points) sum += target_density.at(x);
             covered[i] = sum;
         }
+        timer.charge(&SynthesisProfile::stroke_densities);
         const KeySide side = targets.side_to_pick(selected_length);
         const int best = arg_max_coverage(candidates, available, covered, side);
+        timer.charge(&SynthesisProfile::selection);
         if (best < 0 || !(covered[size_t(best)] > 0)) break;
+        if (profile) ++profile->picks;
         picks.push_back(best);
         available[size_t(best)] = 0;
         selected_length[int(side)] += candidates[size_t(best)].length;
     }
-    target_density = initial;
-    for (int p : picks) stamp_polyline(candidates[size_t(p)].points, params, -1.0, target_density);
+    if (rebuild_target) rebuild_target(target_density);
+    else target_density = initial;
+    for (int p : picks) stamp_polyline_direct(candidates[size_t(p)].points, params, -1.0, target_density);
     return picks;
 }
 

@@ -1,12 +1,25 @@
 // Greedy stroke distribution synthesis (paper Sec. 3.3, Algorithm 1).
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "density/density_map.h"
 #include "warp/warp.h"
 
 namespace ib {
+
+// Where a frame's synthesis time goes (the rows of the paper's Table 2), in
+// seconds, accumulated over frames. Filled only when a profile is passed.
+struct SynthesisProfile {
+    double warping = 0;           // S_k(t): warping & resampling of key strokes and candidates
+    double target_density = 0;    // D*(t): stamping D_1, D_2, thickness maps, blending
+    double stroke_densities = 0;  // C(S') of every candidate: point index and initial sums
+    double selection = 0;         // arg-max picks (and the strategy's bookkeeping)
+    double density_update = 0;    // D* -= D_Ŝ and the C(S') it changes
+    double other = 0;             // output strokes, thickness lookups, histories
+    size_t frames = 0, picks = 0;
+};
 
 // A candidate warped to the current frame.
 struct FrameCandidate {
@@ -46,15 +59,19 @@ struct SelectionTargets {
 // its stamp footprint, so only candidate points in those cells are touched.
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                 const SelectionTargets& targets, const DensityParams& params,
-                                DensityMap& target_density, double selected_length[2]);
+                                DensityMap& target_density, double selected_length[2],
+                                SynthesisProfile* profile = nullptr);
 
-// The straightforward reference: after every pick, D* is recomputed from the
-// initial D* minus all picks so far, and every C(S') from scratch. Same
-// contract and (up to floating-point ties) the same picks; for tests and the
-// benchmark only.
+// The straightforward reference: after every pick, D* is recomputed in full
+// (by `rebuild_target`, which stamps the key strokes and the strokes already
+// in Ŝ; when empty, from a copy of the initial D*) minus all picks so far,
+// and every C(S') from scratch. Same contract and (up to floating-point ties)
+// the same picks; for tests and the benchmark only.
 std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                       const SelectionTargets& targets, const DensityParams& params,
-                                      DensityMap& target_density, double selected_length[2]);
+                                      DensityMap& target_density, double selected_length[2],
+                                      SynthesisProfile* profile = nullptr,
+                                      const std::function<void(DensityMap&)>& rebuild_target = {});
 
 // I[D_S] of one polyline, without building its map.
 double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);

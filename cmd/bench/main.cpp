@@ -1,0 +1,232 @@
+// inbetween_bench: the paper's Table 2 on our code. Per workload: candidate
+// generation (pre-process) time, the per-frame breakdown of synthesis
+// averaged over the interval's frames, the naive reference of Algorithm 1 in
+// the same process (same picks checked, speed ratio), and peak memory.
+// Medians over --reps repetitions, one thread.
+#include <algorithm>
+#include <cstdint>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <sys/resource.h>
+
+#include "app/outputs.h"
+#include "app/scene.h"
+#include "app/sequence.h"
+#include "core/error.h"
+#include "core/rng.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n == 0 ? 0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+long peak_rss_kb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return u.ru_maxrss;
+}
+
+struct Workload {
+    std::string name;
+    ib::Scene scene;
+    std::vector<ib::Stroke> strokes[2];
+    std::vector<ib::Candidate> candidates[2];
+    std::vector<double> times;
+    std::unique_ptr<ib::IdentityWarp> identity;
+    ib::GridSpec grid;
+};
+
+void make_candidates(Workload& w) {
+    for (int k = 0; k < 2; ++k) {
+        w.candidates[k].clear();
+        for (size_t i = 0; i < w.strokes[k].size(); ++i) {
+            const ib::Stroke& s = w.strokes[k][i];
+            auto c = ib::generate_candidates(s, int(i), w.grid, w.scene.params.density, w.scene.params.candidates,
+                                             ib::hash_key({w.scene.seed, 0x63616e64u, 0, uint64_t(k), uint64_t(s.id)}));
+            w.candidates[k].insert(w.candidates[k].end(), c.begin(), c.end());
+        }
+    }
+}
+
+Workload load(const std::string& name, const std::string& scene_path, int per_stroke) {
+    ib::Warnings warnings;
+    Workload w;
+    w.name = name;
+    w.scene = ib::load_scene_file(scene_path, warnings);
+    if (per_stroke >= 0) w.scene.params.candidates.per_stroke = per_stroke;
+    const ib::LayerTrack& t = w.scene.layers.at(0);
+    for (int k = 0; k < 2; ++k) w.strokes[k] = ib::prepare_key_strokes(t.keys[size_t(k)].strokes, w.scene.max_segment);
+    w.grid = ib::GridSpec::for_canvas(w.scene.width, w.scene.height, w.scene.params.density);
+    const long f0 = t.keys[0].frame, f1 = t.keys[1].frame;
+    for (long f = f0 + 1; f < f1; ++f) w.times.push_back(t.intervals[0].spacing(double(f - f0) / double(f1 - f0)));
+    w.identity = std::make_unique<ib::IdentityWarp>();
+    return w;
+}
+
+std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection selection, ib::SynthesisProfile* profile,
+                                           size_t max_frames = SIZE_MAX) {
+    const ib::LayerTrack& t = w.scene.layers.at(0);
+    const ib::IntervalSpec& spec = t.intervals[0];
+    ib::IntervalWarp reg;
+    reg.warp = spec.lattice ? static_cast<const ib::Warp*>(spec.lattice.get()) : w.identity.get();
+    reg.stroke_unit[0] = spec.stroke_unit[0];
+    reg.stroke_unit[1] = spec.stroke_unit[1];
+    reg.allow_outside = true;
+    ib::SynthesisParams params = w.scene.params;
+    params.selection = selection;
+    ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
+    ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};
+    std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
+    return ib::synthesize_interval(a, b, reg, w.grid, times, params, 7, profile);
+}
+
+struct Row {
+    const char* label;
+    double ib::SynthesisProfile::*field;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"inbetween_bench: Table 2 of the paper on this build (one thread, medians)", "inbetween_bench"};
+    std::string samples = std::string(INBETWEEN_SOURCE_DIR) + "/samples";
+    int reps = 5;
+    size_t naive_frames_large = 6;
+    app.add_option("--samples", samples, "The samples folder");
+    app.add_option("--reps", reps, "Repetitions (medians are reported)")->check(CLI::Range(1, 100));
+    app.add_option("--naive-frames-large", naive_frames_large,
+                   "Frames of the naive reference on the ~4,300 workload (it takes seconds per frame; 0: skip)");
+    CLI11_PARSE(app, argc, argv);
+
+    try {
+        std::vector<Workload> workloads;
+        workloads.push_back(load("table2", samples + "/06_table2/scene.json", -1));
+        workloads.push_back(load("table2_large", samples + "/07_table2_large/scene.json", -1));
+        workloads.push_back(load("x16k", samples + "/07_table2_large/scene.json", 36));
+
+        const Row rows[] = {
+            {"S_k(t): warping & resampling", &ib::SynthesisProfile::warping},
+            {"D*(t): target density interpolation", &ib::SynthesisProfile::target_density},
+            {"D(S): stroke (covered) densities", &ib::SynthesisProfile::stroke_densities},
+            {"S^: stroke selection", &ib::SynthesisProfile::selection},
+            {"D*: density map update", &ib::SynthesisProfile::density_update},
+            {"other", &ib::SynthesisProfile::other},
+        };
+        std::printf("inbetween_bench: %d repetitions, medians, one thread, CPU backend\n\n", reps);
+        std::vector<double> totals;
+        std::vector<std::vector<double>> table;  // row -> per workload (ms per frame)
+        std::vector<double> pre, naive_total, ratio;
+        std::vector<size_t> counts, frames;
+        std::vector<std::string> same;
+        for (Workload& w : workloads) {
+            std::vector<double> cand_times;
+            for (int r = 0; r < reps; ++r) {
+                const auto t0 = Clock::now();
+                make_candidates(w);
+                cand_times.push_back(seconds_since(t0));
+            }
+            pre.push_back(median(cand_times));
+            counts.push_back(w.candidates[0].size() + w.candidates[1].size());
+            frames.push_back(w.times.size());
+            std::vector<std::vector<double>> per_row(std::size(rows));
+            std::vector<double> total_times;
+            std::vector<ib::FrameSynthesis> exact;
+            for (int r = 0; r < reps; ++r) {
+                ib::SynthesisProfile p;
+                const auto t0 = Clock::now();
+                exact = synthesize(w, ib::Selection::Exact, &p);
+                const double total = seconds_since(t0);
+                total_times.push_back(total * 1e3 / double(p.frames));
+                for (size_t k = 0; k < std::size(rows); ++k) per_row[k].push_back(p.*(rows[k].field) * 1e3 / double(p.frames));
+            }
+            std::vector<double> col;
+            for (auto& v : per_row) col.push_back(median(v));
+            table.push_back(col);
+            totals.push_back(median(total_times));
+            const size_t naive_frames = w.name == "table2" ? w.times.size() : w.name == "table2_large" ? naive_frames_large : 0;
+            if (naive_frames > 0) {
+                const auto t0 = Clock::now();
+                // The first frames only on large workloads: the strategy's
+                // state makes frame k depend on frames before it, not after.
+                const auto naive = synthesize(w, ib::Selection::Naive, nullptr, naive_frames);
+                const double t = seconds_since(t0) * 1e3 / double(naive.size());
+                size_t equal = 0;
+                for (size_t f = 0; f < naive.size(); ++f) equal += naive[f].refs == exact[f].refs;
+                // Exact time on the same first frames, for a fair ratio.
+                std::vector<double> first;
+                for (int r = 0; r < reps; ++r) {
+                    const auto t1 = Clock::now();
+                    synthesize(w, ib::Selection::Exact, nullptr, naive_frames);
+                    first.push_back(seconds_since(t1) * 1e3 / double(naive_frames));
+                }
+                naive_total.push_back(t);
+                ratio.push_back(t / median(first));
+                same.push_back(std::to_string(equal) + "/" + std::to_string(naive.size()));
+            } else {
+                naive_total.push_back(0);
+                ratio.push_back(0);
+                same.push_back("-");
+            }
+        }
+        std::printf("%-40s", "workload");
+        for (const Workload& w : workloads) std::printf(" %14s", w.name.c_str());
+        std::printf("\n%-40s", "# candidate strokes");
+        for (size_t n : counts) std::printf(" %14zu", n);
+        std::printf("\n%-40s", "# inbetween frames");
+        for (size_t n : frames) std::printf(" %14zu", n);
+        std::printf("\n%-40s", "candidate generation (pre-process), ms");
+        for (double t : pre) std::printf(" %14.2f", t * 1e3);
+        std::printf("\n-- per frame, ms (CPU backend, exact selection) --\n");
+        for (size_t k = 0; k < std::size(rows); ++k) {
+            std::printf("%-40s", rows[k].label);
+            for (const auto& col : table) std::printf(" %14.3f", col[k]);
+            std::printf("\n");
+        }
+        std::printf("%-40s", "Total (per frame)");
+        for (double t : totals) std::printf(" %14.3f", t);
+        std::printf("\n-- naive reference of Algorithm 1 (full recomputation after every pick) --\n%-40s", "naive total per frame, ms");
+        for (double t : naive_total) std::printf(" %14.1f", t);
+        std::printf("\n%-40s", "speed-up (naive / exact)");
+        for (double r : ratio) std::printf(" %13.0fx", r);
+        std::printf("\n%-40s", "frames with identical picks");
+        for (const std::string& s : same) std::printf(" %14s", s.c_str());
+        std::printf("\n-- scaling --\n%-40s", "ms per frame per 1,000 candidates");
+        for (size_t i = 0; i < totals.size(); ++i) std::printf(" %14.3f", totals[i] / (double(counts[i]) / 1000));
+        std::printf("\n");
+
+        // The whole pipeline as the CLI runs it on the ~1,000 workload: load,
+        // synthesize, write SVG for every frame.
+        std::vector<double> whole;
+        const fs::path out = fs::temp_directory_path() / "inbetween_bench_out";
+        for (int r = 0; r < reps; ++r) {
+            fs::remove_all(out);
+            const auto t0 = Clock::now();
+            ib::Warnings warnings;
+            ib::Scene scene = ib::load_scene_file(samples + "/06_table2/scene.json", warnings);
+            scene.output.directory = out.string();
+            const ib::SequenceResult result = ib::run_sequence(scene, ib::RunOptions{}, warnings);
+            ib::write_outputs(scene.output.directory, ib::render_outputs(scene, result));
+            whole.push_back(seconds_since(t0));
+        }
+        fs::remove_all(out);
+        std::printf("%-40s %14.1f\n", "whole run of 06_table2 (load, synthesize, write 48 SVG), ms", median(whole) * 1e3);
+        std::printf("%-40s %14ld\n", "peak memory (max RSS), KiB", peak_rss_kb());
+    } catch (const ib::Error& e) {
+        std::fprintf(stderr, "inbetween_bench: %s\n", e.what());
+        return 3;
+    }
+    return 0;
+}
