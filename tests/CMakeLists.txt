@@ -25,3 +25,9 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_F
 # The JSON Schemas in docs/ accept the samples and what the binary writes.
 add_test(NAME schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.py
                               $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})
+
+# Regression suite over the samples (label "regression"); see
+# tests/regression/run_samples.py. INBETWEEN_UPDATE_GOLDENS=1 regenerates goldens.
+add_test(NAME regression COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_samples.py
+                                 $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(regression PROPERTIES LABELS regression)
