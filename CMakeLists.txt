@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.21)
 project(inbetween VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -23,6 +23,22 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# OpenImageIO through pkg-config: Debian's CMake package config also wants
+# the openimageio-tools binaries.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+# The OpenGL backend and raster outputs (lib/gl, lib/render) are optional:
+# the core builds and its tests pass without them.
+option(INBETWEEN_WITH_GL "Build the OpenGL (OSMesa / EGL) backend and PNG output" ON)
+if(INBETWEEN_WITH_GL)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+  pkg_check_modules(EGL IMPORTED_TARGET egl)
+  if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
+    message(STATUS "Neither OSMesa nor EGL found: building without the GL backend")
+    set(INBETWEEN_WITH_GL OFF)
+  endif()
+endif()
+include(cmake/EmbedShaders.cmake)
 
 add_subdirectory(lib)
 add_subdirectory(cmd)

@@ -23,3 +23,23 @@ ib_module(synth SOURCES
 ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
   metrics/report.cpp metrics/plot.cpp DEPS ib_synth)
 ib_module(app SOURCES app/scene.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp app/report.cpp app/evaluate.cpp DEPS ib_metrics Threads::Threads)
+
+# Optional: GL context (OSMesa and/or EGL), shaders, raster outputs.
+if(INBETWEEN_WITH_GL)
+  file(GLOB IB_SHADERS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+                       ${PROJECT_SOURCE_DIR}/shaders/*.comp)
+  ib_embed_shaders(${CMAKE_CURRENT_BINARY_DIR}/generated/shaders.h ${IB_SHADERS})
+  ib_module(gl SOURCES gl/context.cpp gl/program.cpp DEPS ib_core)
+  target_include_directories(ib_gl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  if(OSMESA_FOUND)
+    target_link_libraries(ib_gl PRIVATE PkgConfig::OSMESA)
+    target_compile_definitions(ib_gl PRIVATE IB_HAVE_OSMESA)
+  endif()
+  if(EGL_FOUND)
+    target_link_libraries(ib_gl PRIVATE PkgConfig::EGL)
+    target_compile_definitions(ib_gl PRIVATE IB_HAVE_EGL)
+  endif()
+  ib_module(render SOURCES render/image.cpp render/stroke_renderer.cpp DEPS ib_gl ib_geom PkgConfig::OIIO)
+  target_link_libraries(ib_app PUBLIC ib_render)
+  target_compile_definitions(ib_app PUBLIC INBETWEEN_HAVE_GL)
+endif()

@@ -17,6 +17,9 @@ target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 target_link_libraries(inbetween_tests PRIVATE ib_app Catch2::Catch2)
+if(INBETWEEN_WITH_GL)
+  target_sources(inbetween_tests PRIVATE render/test_render.cpp)
+endif()
 catch_discover_tests(inbetween_tests)
 
 # The command line, run as a user would (exit codes, messages, no partial files).

@@ -37,7 +37,10 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
-    app.add_option("--format", o.formats, "Comma-separated output formats: svg, json (default svg)");
+    app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png (default svg)");
+    app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(CLI::Range(0.01, 16.0));
+    app.add_option("--background", o.background, "PNG background: white (default) or transparent");
+    app.add_option("--gl", o.gl, "OpenGL context for PNG: auto (default), osmesa or egl");
     app.add_option("--name", o.name, "File name prefix: frames are NAME_NNNN.ext (default frame)");
     app.add_option("--frames", o.frames, "Only write frames in this range: A-B, A- or A (all are still synthesized)");
     app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
@@ -105,10 +108,22 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
             const std::string f = o.formats.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
             if (f == "svg") out.svg = true;
             else if (f == "json") out.json = true;
-            else throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json)");
+            else if (f == "png") out.png = true;
+            else throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json, png)");
             if (comma == std::string::npos) break;
             start = comma + 1;
         }
+    }
+    if (o.scale > 0) out.scale = o.scale;
+    if (!o.background.empty()) {
+        if (o.background != "white" && o.background != "transparent")
+            throw Error(ErrorKind::Usage, "--background: expected white or transparent");
+        out.transparent = o.background == "transparent";
+    }
+    if (!o.gl.empty()) {
+        if (o.gl != "auto" && o.gl != "osmesa" && o.gl != "egl")
+            throw Error(ErrorKind::Usage, "--gl: expected auto, osmesa or egl");
+        out.gl = o.gl;
     }
     if (!o.name.empty()) {
         if (o.name.find('/') != std::string::npos) throw Error(ErrorKind::Usage, "--name: must not contain '/'");

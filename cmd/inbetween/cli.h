@@ -43,6 +43,9 @@ struct Options {
     std::string convert_input, convert_output;
     // Metrics report.
     std::string metrics;  // CSV path, or "-" for stdout
+    double scale = -1;
+    std::string background;
+    std::string gl;
     bool timings = false;
     // `inbetween evaluate INPUTS --strategies ...`.
     bool evaluate = false;

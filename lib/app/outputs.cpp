@@ -4,6 +4,11 @@
 
 #include "io/atomic_file.h"
 #include "io/svg_writer.h"
+#include "core/error.h"
+#ifdef INBETWEEN_HAVE_GL
+#include "gl/context.h"
+#include "render/stroke_renderer.h"
+#endif
 
 namespace ib {
 
@@ -29,6 +34,24 @@ std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& sce
         if (o.json)
             files.emplace_back((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(),
                                write_drawing_json(f.drawing, &f.info));
+    }
+    if (o.png) {
+#ifdef INBETWEEN_HAVE_GL
+        gl::ContextKind kind = gl::ContextKind::Auto;
+        gl::parse_context_kind(o.gl, kind);
+        const std::unique_ptr<gl::Context> context = gl::create_context(kind);
+        StrokeRenderer renderer(*context);
+        RenderOptions ro;
+        ro.scale = o.scale;
+        if (o.transparent) ro.background = Color{255, 255, 255, 0};
+        for (const OutputFrame& f : result.frames) {
+            if (f.info.frame < o.first_frame || f.info.frame > o.last_frame) continue;
+            const std::string path = (fs::path(o.directory) / frame_file_name(o, f.info.frame, max_frame, "png")).string();
+            files.emplace_back(path, encode_png(renderer.render(f.drawing, ro), path));
+        }
+#else
+        throw Error(ErrorKind::Usage, "PNG output needs the GL backend, which this build does not have");
+#endif
     }
     return files;
 }

@@ -87,10 +87,17 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
             const std::string name = f.at(i).string();
             if (name == "svg") scene.output.svg = true;
             else if (name == "json") scene.output.json = true;
-            else f.at(i).fail("unknown output format \"" + name + "\" (expected \"svg\" or \"json\")");
+            else if (name == "png") scene.output.png = true;
+            else f.at(i).fail("unknown output format \"" + name + "\" (expected \"svg\", \"json\" or \"png\")");
         }
     }
     if (o.has("name")) scene.output.name = o.get("name").string();
+    if (o.has("scale")) scene.output.scale = o.get("scale").number_in(0.01, 16);
+    if (o.has("background")) {
+        const JsonValue b = o.get("background");
+        if (b.string() != "white" && b.string() != "transparent") b.fail("expected \"white\" or \"transparent\"");
+        scene.output.transparent = b.string() == "transparent";
+    }
     o.finish();
 }
 

@@ -22,6 +22,10 @@ struct OutputOptions {
     std::string directory = "out";
     bool svg = true;
     bool json = false;
+    bool png = false;
+    double scale = 1.0;              // PNG size = canvas x scale
+    bool transparent = false;        // PNG background: white, or transparent
+    std::string gl = "auto";         // GL context for PNG: auto | osmesa | egl
     std::string name = "frame";  // files are NAME_NNNN.ext
     // Only frames in [first_frame, last_frame] are written; the others are
     // still synthesized, so what is written does not depend on the range.

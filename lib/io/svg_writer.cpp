@@ -1,6 +1,8 @@
 #include "io/svg_writer.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "io/number_format.h"
 
@@ -33,23 +35,45 @@ std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
              " fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
         for (const Stroke& s : l.strokes) {
             if (s.points.empty()) continue;
-            // SVG has one width per path: the stroke's mean drawn width.
-            double mean_width = 0;
-            for (size_t i = 0; i < s.size(); ++i) mean_width += s.width(i);
-            mean_width /= double(s.size());
-            o += "    <path data-id=\"" + std::to_string(s.id) + "\"";
-            if (s.from.key >= 0)
-                o += " data-key=\"" + std::to_string(s.from.key) + "\" data-key-stroke=\"" +
-                     std::to_string(s.from.key_stroke) + "\" data-candidate=\"" + std::to_string(s.from.candidate) + "\"";
-            o += " stroke=\"" + format_color(Color{s.color.r, s.color.g, s.color.b, 255}) + "\"";
-            if (s.color.a != 255) o += " stroke-opacity=\"" + format_fixed(s.color.a / 255.0, 4) + "\"";
-            o += " stroke-width=\"" + format_fixed(mean_width, 3) + "\" d=\"M";
-            for (size_t i = 0; i < s.size(); ++i) {
-                if (i == 1) o += " L";
-                o += " " + format_fixed(s.points[i].x, 3) + " " + format_fixed(s.points[i].y, 3);
+            // SVG has one width per path: a stroke whose width varies along it
+            // (pressure, thickness map) is written as runs of points whose
+            // widths stay within 20% of the run's first, each run with its
+            // mean width, sharing end points with the next run.
+            std::vector<std::pair<size_t, size_t>> runs;
+            size_t a = 0;
+            for (size_t i = 1; i < s.size(); ++i) {
+                const double w0 = s.width(a), wi = s.width(i);
+                if (std::fabs(wi - w0) > 0.2 * w0 + 0.1) {
+                    runs.emplace_back(a, i);
+                    a = i;
+                }
             }
-            if (s.size() == 1) o += " Z";
-            o += "\"/>\n";
+            if (runs.empty() || a + 1 < s.size()) runs.emplace_back(a, s.size() - 1);
+            std::string attrs;
+            if (s.from.key >= 0)
+                attrs += " data-key=\"" + std::to_string(s.from.key) + "\" data-key-stroke=\"" +
+                         std::to_string(s.from.key_stroke) + "\" data-candidate=\"" + std::to_string(s.from.candidate) + "\"";
+            attrs += " stroke=\"" + format_color(Color{s.color.r, s.color.g, s.color.b, 255}) + "\"";
+            if (s.color.a != 255) attrs += " stroke-opacity=\"" + format_fixed(s.color.a / 255.0, 4) + "\"";
+            auto path = [&](size_t from, size_t to) {
+                double w = 0;
+                for (size_t i = from; i <= to; ++i) w += s.width(i);
+                w /= double(to - from + 1);
+                std::string d = "M";
+                for (size_t i = from; i <= to; ++i) {
+                    if (i == from + 1) d += " L";
+                    d += " " + format_fixed(s.points[i].x, 3) + " " + format_fixed(s.points[i].y, 3);
+                }
+                if (to == from) d += " Z";
+                return "stroke-width=\"" + format_fixed(w, 3) + "\" d=\"" + d + "\"";
+            };
+            if (runs.size() == 1) {
+                o += "    <path data-id=\"" + std::to_string(s.id) + "\"" + attrs + " " + path(runs[0].first, runs[0].second) + "/>\n";
+            } else {
+                o += "    <g data-id=\"" + std::to_string(s.id) + "\"" + attrs + ">\n";
+                for (const auto& [from, to] : runs) o += "      <path " + path(from, to) + "/>\n";
+                o += "    </g>\n";
+            }
         }
         o += "  </g>\n";
     }

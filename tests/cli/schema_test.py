@@ -29,6 +29,8 @@ def check(kind, path):
 
 for sample in sorted((source / "samples").glob("*/")):
     for f in sorted(sample.glob("*.json")):
+        if f.name == "bounds.json":  # the regression suite's own file
+            continue
         doc = json.loads(f.read_text())
         kind = {"inbetween-scene": "scene", "inbetween-lattice": "lattice"}.get(doc.get("format"), "drawing")
         check(kind, f)

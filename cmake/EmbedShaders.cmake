@@ -1,0 +1,27 @@
+# Writes OUTPUT, a header defining one `constexpr const char* kName` per GLSL
+# file (stroke.vert -> kStrokeVert), so that installed binaries need no
+# shader files. Re-run when a shader changes (CMAKE_CONFIGURE_DEPENDS).
+function(ib_embed_shaders OUTPUT)
+  set(text "// Generated from shaders/ by cmake/EmbedShaders.cmake; do not edit.\n#pragma once\n\nnamespace ib::shaders {\n")
+  foreach(file ${ARGN})
+    get_filename_component(name ${file} NAME)
+    string(REPLACE "." "_" id ${name})
+    string(MAKE_C_IDENTIFIER ${id} id)
+    # stroke_vert -> StrokeVert
+    string(REPLACE "_" ";" parts ${id})
+    set(camel "")
+    foreach(p ${parts})
+      string(SUBSTRING ${p} 0 1 first)
+      string(TOUPPER ${first} first)
+      string(SUBSTRING ${p} 1 -1 rest)
+      string(APPEND camel "${first}${rest}")
+    endforeach()
+    file(READ ${file} body)
+    string(APPEND text "constexpr const char* k${camel} = R\"GLSL(${body})GLSL\";\n")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${file})
+  endforeach()
+  string(APPEND text "\n}  // namespace ib::shaders\n")
+  file(WRITE ${OUTPUT}.tmp "${text}")
+  file(COPY_FILE ${OUTPUT}.tmp ${OUTPUT} ONLY_IF_DIFFERENT)
+  file(REMOVE ${OUTPUT}.tmp)
+endfunction()

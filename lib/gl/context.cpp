@@ -1,0 +1,169 @@
+#include "gl/context.h"
+
+#include <vector>
+
+#include "core/error.h"
+
+#ifdef IB_HAVE_OSMESA
+#include <GL/osmesa.h>
+#endif
+#ifdef IB_HAVE_EGL
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#endif
+
+namespace ib::gl {
+
+namespace {
+
+template <class Loader>
+bool load_functions(Functions& f, Loader&& load, std::string& missing) {
+#define IB_GL_LOAD(type, name)                                        \
+    f.name = reinterpret_cast<type>(load("gl" #name));                \
+    if (!f.name) {                                                    \
+        missing = "gl" #name;                                         \
+        return false;                                                 \
+    }
+    IB_GL_FUNCTIONS(IB_GL_LOAD)
+#undef IB_GL_LOAD
+    return true;
+}
+
+#ifdef IB_HAVE_OSMESA
+class OSMesaGLContext final : public Context {
+public:
+    OSMesaGLContext() {
+        const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                               OSMESA_CONTEXT_MAJOR_VERSION, 4, OSMESA_CONTEXT_MINOR_VERSION, 5, 0};
+        ctx_ = OSMesaCreateContextAttribs(attribs, nullptr);
+        if (!ctx_) throw Error(ErrorKind::Internal, "OSMesa: cannot create a GL 4.5 core context");
+        if (!make_current()) throw Error(ErrorKind::Internal, "OSMesa: cannot make the context current");
+        std::string missing;
+        if (!load_functions(gl_, [](const char* n) { return reinterpret_cast<void*>(OSMesaGetProcAddress(n)); }, missing))
+            throw Error(ErrorKind::Internal, "OSMesa: missing GL function " + missing);
+    }
+    ~OSMesaGLContext() override {
+        if (ctx_) OSMesaDestroyContext(ctx_);
+    }
+    std::string kind() const override { return "OSMesa"; }
+    bool make_current() override {
+        // A 1x1 buffer: all rendering goes to framebuffer objects.
+        return OSMesaMakeCurrent(ctx_, pixel_, GL_UNSIGNED_BYTE, 1, 1) == GL_TRUE;
+    }
+
+private:
+    OSMesaContext ctx_ = nullptr;
+    unsigned char pixel_[4] = {0, 0, 0, 0};
+};
+#endif
+
+#ifdef IB_HAVE_EGL
+class EGLGLContext final : public Context {
+public:
+    EGLGLContext() {
+        auto get_platform_display =
+            reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        if (get_platform_display) dpy_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        if (dpy_ == EGL_NO_DISPLAY) throw Error(ErrorKind::Internal, "EGL: no surfaceless display");
+        EGLint major = 0, minor = 0;
+        if (!eglInitialize(dpy_, &major, &minor)) {
+            dpy_ = EGL_NO_DISPLAY;
+            throw Error(ErrorKind::Internal, "EGL: eglInitialize failed");
+        }
+        if (!eglBindAPI(EGL_OPENGL_API)) throw Error(ErrorKind::Internal, "EGL: no desktop OpenGL");
+        const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+        EGLConfig config = nullptr;
+        EGLint count = 0;
+        eglChooseConfig(dpy_, config_attribs, &config, 1, &count);
+        const EGLint ctx_attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
+                                      EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+        ctx_ = eglCreateContext(dpy_, count > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, ctx_attribs);
+        if (ctx_ == EGL_NO_CONTEXT) throw Error(ErrorKind::Internal, "EGL: cannot create a GL 4.5 core context");
+        if (!make_current()) throw Error(ErrorKind::Internal, "EGL: cannot make the context current");
+        std::string missing;
+        if (!load_functions(gl_, [](const char* n) { return reinterpret_cast<void*>(eglGetProcAddress(n)); }, missing))
+            throw Error(ErrorKind::Internal, "EGL: missing GL function " + missing);
+    }
+    ~EGLGLContext() override {
+        if (dpy_ != EGL_NO_DISPLAY) {
+            eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            if (ctx_ != EGL_NO_CONTEXT) eglDestroyContext(dpy_, ctx_);
+            eglTerminate(dpy_);
+        }
+    }
+    std::string kind() const override { return "EGL"; }
+    bool make_current() override { return eglMakeCurrent(dpy_, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx_) == EGL_TRUE; }
+
+private:
+    EGLDisplay dpy_ = EGL_NO_DISPLAY;
+    EGLContext ctx_ = EGL_NO_CONTEXT;
+};
+#endif
+
+}  // namespace
+
+std::string Context::renderer() const {
+    const GLubyte* r = gl_.GetString ? gl_.GetString(GL_RENDERER) : nullptr;
+    return r ? reinterpret_cast<const char*>(r) : "unknown";
+}
+
+bool have_osmesa() {
+#ifdef IB_HAVE_OSMESA
+    return true;
+#else
+    return false;
+#endif
+}
+
+bool have_egl() {
+#ifdef IB_HAVE_EGL
+    return true;
+#else
+    return false;
+#endif
+}
+
+bool parse_context_kind(const std::string& s, ContextKind& kind) {
+    if (s == "auto") kind = ContextKind::Auto;
+    else if (s == "osmesa") kind = ContextKind::OSMesa;
+    else if (s == "egl") kind = ContextKind::EGL;
+    else return false;
+    return true;
+}
+
+std::unique_ptr<Context> create_context(ContextKind kind) {
+    std::vector<std::string> failures;
+    auto try_egl = [&]() -> std::unique_ptr<Context> {
+#ifdef IB_HAVE_EGL
+        try {
+            return std::make_unique<EGLGLContext>();
+        } catch (const Error& e) {
+            failures.push_back(e.what());
+        }
+#else
+        failures.push_back("EGL: not built");
+#endif
+        return nullptr;
+    };
+    auto try_osmesa = [&]() -> std::unique_ptr<Context> {
+#ifdef IB_HAVE_OSMESA
+        try {
+            return std::make_unique<OSMesaGLContext>();
+        } catch (const Error& e) {
+            failures.push_back(e.what());
+        }
+#else
+        failures.push_back("OSMesa: not built");
+#endif
+        return nullptr;
+    };
+    std::unique_ptr<Context> c;
+    if (kind == ContextKind::EGL || kind == ContextKind::Auto) c = try_egl();
+    if (!c && (kind == ContextKind::OSMesa || kind == ContextKind::Auto)) c = try_osmesa();
+    if (c) return c;
+    std::string what = "no OpenGL context";
+    for (const std::string& f : failures) what += "; " + f;
+    throw Error(ErrorKind::Internal, what);
+}
+
+}  // namespace ib::gl
