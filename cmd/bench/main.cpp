@@ -126,8 +126,8 @@ int main(int argc, char** argv) {
             {"other", &ib::SynthesisProfile::other},
         };
         std::printf("inbetween_bench: %d repetitions, medians, one thread, CPU backend\n\n", reps);
-        std::vector<double> totals;
-        std::vector<std::vector<double>> table;  // row -> per workload (ms per frame)
+        std::vector<double> totals, batched_totals;
+        std::vector<std::vector<double>> table, batched_table;  // per workload, per row (ms per frame)
         std::vector<double> pre, naive_total, ratio;
         std::vector<size_t> counts, frames;
         std::vector<std::string> same;
@@ -156,6 +156,21 @@ int main(int argc, char** argv) {
             for (auto& v : per_row) col.push_back(median(v));
             table.push_back(col);
             totals.push_back(median(total_times));
+            {
+                std::vector<std::vector<double>> rows_b(std::size(rows));
+                std::vector<double> totals_b;
+                for (int r = 0; r < reps; ++r) {
+                    ib::SynthesisProfile p;
+                    const auto t0 = Clock::now();
+                    synthesize(w, ib::Selection::Batched, &p);
+                    totals_b.push_back(seconds_since(t0) * 1e3 / double(p.frames));
+                    for (size_t k = 0; k < std::size(rows); ++k) rows_b[k].push_back(p.*(rows[k].field) * 1e3 / double(p.frames));
+                }
+                std::vector<double> colb;
+                for (auto& v : rows_b) colb.push_back(median(v));
+                batched_table.push_back(colb);
+                batched_totals.push_back(median(totals_b));
+            }
             const size_t naive_frames = w.name == "table2" ? w.times.size() : w.name == "table2_large" ? naive_frames_large : 0;
             if (naive_frames > 0) {
                 const auto t0 = Clock::now();
@@ -197,6 +212,14 @@ int main(int argc, char** argv) {
         }
         std::printf("%-40s", "Total (per frame)");
         for (double t : totals) std::printf(" %14.3f", t);
+        std::printf("\n-- per frame, ms (CPU backend, batched selection: Algorithm 2, gamma 1/2, omega 1/4) --\n");
+        for (size_t k = 0; k < std::size(rows); ++k) {
+            std::printf("%-40s", rows[k].label);
+            for (const auto& col : batched_table) std::printf(" %14.3f", col[k]);
+            std::printf("\n");
+        }
+        std::printf("%-40s", "Total (per frame)");
+        for (double t : batched_totals) std::printf(" %14.3f", t);
         std::printf("\n-- naive reference of Algorithm 1 (full recomputation after every pick) --\n%-40s", "naive total per frame, ms");
         for (double t : naive_total) std::printf(" %14.1f", t);
         std::printf("\n%-40s", "speed-up (naive / exact)");

@@ -44,6 +44,7 @@ struct Options {
     // Metrics report.
     std::string metrics;  // CSV path, or "-" for stdout
     double scale = -1;
+    std::string selection;
     std::string background;
     std::string gl;
     bool timings = false;

@@ -71,6 +71,14 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
     if (o.has("slide_fraction")) p.candidates.slide_fraction = o.get("slide_fraction").number_in(0, 1);
     if (o.has("min_coverage")) p.candidates.min_coverage = o.get("min_coverage").number_in(0, 1);
     if (o.has("max_segment")) scene.max_segment = o.get("max_segment").number_in(0.1, 1000);
+    if (o.has("selection")) {
+        const JsonValue s = o.get("selection");
+        if (s.string() == "exact") p.selection = Selection::Exact;
+        else if (s.string() == "batched") p.selection = Selection::Batched;
+        else s.fail("expected \"exact\" or \"batched\"");
+    }
+    if (o.has("batch_gamma")) p.batch.gamma = o.get("batch_gamma").number_in(0, 1);
+    if (o.has("batch_omega")) p.batch.omega = o.get("batch_omega").number_in(1e-3, 1);
     o.finish();
 }
 

@@ -35,7 +35,9 @@ std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene,
          ", \"perturbation\": " + format_shortest(p.candidates.linear_range) +
          ", \"slide_fraction\": " + format_shortest(p.candidates.slide_fraction) +
          ", \"min_coverage\": " + format_shortest(p.candidates.min_coverage) +
-         ", \"max_segment\": " + format_shortest(scene.max_segment) + "},\n";
+         ", \"max_segment\": " + format_shortest(scene.max_segment) +
+         ", \"selection\": \"" + (p.selection == Selection::Batched ? "batched" : "exact") + "\"" +
+         ", \"batch_gamma\": " + format_shortest(p.batch.gamma) + ", \"batch_omega\": " + format_shortest(p.batch.omega) + "},\n";
     o += "  \"layers\": [";
     for (size_t l = 0; l < scene.layers.size(); ++l) {
         const LayerTrack& t = scene.layers[l];

@@ -183,7 +183,9 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
                                                    stamp_polyline_direct(w, dp, k == 0 ? 1 - t : t, d);
                                            for (const auto& kp : kept_points) stamp_polyline_direct(kp, dp, -1.0, d);
                                        })
-                : select_strokes(cands, eligible, targets, dp, target, out.selected_length, profile);
+                : params.selection == Selection::Batched
+                      ? select_strokes_batched(cands, eligible, targets, dp, params.batch, target, out.selected_length, profile)
+                      : select_strokes(cands, eligible, targets, dp, target, out.selected_length, profile);
         timer = PhaseTimer(profile);
 
         // Output strokes; thickness per point read from the interpolated map.

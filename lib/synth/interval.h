@@ -18,13 +18,14 @@ namespace ib {
 
 // Which implementation of Algorithm 1 runs: the incremental one, or the
 // naive reference (full recomputation after every pick; benchmark only).
-enum class Selection { Exact, Naive };
+enum class Selection { Exact, Batched, Naive };
 
 struct SynthesisParams {
     DensityParams density;
     CandidateParams candidates;
     Strategy strategy;
     Selection selection = Selection::Exact;
+    BatchParams batch;  // γ, ω of Algorithm 2
 };
 
 // One key's layer as synthesis sees it: its (prepared) strokes and their

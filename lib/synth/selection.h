@@ -62,6 +62,23 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
                                 DensityMap& target_density, double selected_length[2],
                                 SynthesisProfile* profile = nullptr);
 
+// Algorithm 2 (Appendix A): picks in batches without updating D* and C
+// inside a batch. A candidate joins the batch when the number of strokes
+// already in the batch (same side) whose axis-aligned bounding boxes overlap
+// its own is below γ C̄(S'), where C̄(S') = σ√(2π) C(S') / |S'| is its
+// covered density expressed as the mean number of target strokes along it
+// (the paper compares the count with γ C(S') in its GPU's density units;
+// docs/method.md). A batch ends when its length reaches ω L* or Ŝ reaches
+// L*; then D* and C are updated for the whole batch.
+struct BatchParams {
+    double gamma = 0.5;   // γ
+    double omega = 0.25;  // ω
+};
+std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
+                                        const SelectionTargets& targets, const DensityParams& params,
+                                        const BatchParams& batch, DensityMap& target_density,
+                                        double selected_length[2], SynthesisProfile* profile = nullptr);
+
 // The straightforward reference: after every pick, D* is recomputed in full
 // (by `rebuild_target`, which stamps the key strokes and the strokes already
 // in Ŝ; when empty, from a copy of the initial D*) minus all picks so far,

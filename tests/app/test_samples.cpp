@@ -18,9 +18,11 @@ TEST_CASE("bundled samples meet their bounds on every inbetween", "[app][samples
         if (fs::is_regular_file(e.path() / "scene.json")) scenes.push_back(e.path() / "scene.json");
     std::sort(scenes.begin(), scenes.end());
     REQUIRE(scenes.size() >= 4);
-    for (const fs::path& p : scenes) {
+    for (const fs::path& p : scenes)
+    for (const Selection selection : {Selection::Exact, Selection::Batched}) {
         Warnings w;
-        const Scene scene = load_scene_file(p.string(), w);
+        Scene scene = load_scene_file(p.string(), w);
+        scene.params.selection = selection;
         CHECK(w.list().empty());  // registered samples: no "no lattice" warning
         RunOptions o;
         o.threads = 2;
@@ -31,7 +33,7 @@ TEST_CASE("bundled samples meet their bounds on every inbetween", "[app][samples
             for (const LayerFrame& lf : f.layers) {
                 if (lf.state != LayerState::Inbetween) continue;
                 const FrameSynthesis& s = lf.synthesis;
-                INFO(p.string() << " frame " << f.info.frame);
+                INFO(p.string() << (selection == Selection::Batched ? " batched" : " exact") << " frame " << f.info.frame);
                 const double L = total_length(s.strokes);
                 CHECK(std::fabs(L - s.L_star) <= s.max_candidate_length);
                 const double E_d = density_error(s.target_integral, s.strokes, r.grid, scene.params.density);
@@ -41,6 +43,7 @@ TEST_CASE("bundled samples meet their bounds on every inbetween", "[app][samples
             }
         INFO(p.string());
         CHECK(checked >= 24);
-        std::printf("%-28s inbetweens %3zu  max E_d %.4f\n", p.parent_path().filename().c_str(), checked, worst);
+        std::printf("%-28s %-8s inbetweens %3zu  max E_d %.4f\n", p.parent_path().filename().c_str(),
+                    selection == Selection::Batched ? "batched" : "exact", checked, worst);
     }
 }
