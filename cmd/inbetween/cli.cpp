@@ -41,6 +41,9 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(CLI::Range(0.01, 16.0));
     app.add_option("--background", o.background, "PNG background: white (default) or transparent");
     app.add_option("--gl", o.gl, "OpenGL context for PNG: auto (default), osmesa or egl");
+    app.add_flag("--sheet", o.sheet, "Also write NAME_sheet.png: an onion-skin contact sheet (keys grey, frames black)");
+    app.add_option("--gif", o.gif_fps, "Also write NAME.gif, the frames as an animated GIF at this frame rate")
+        ->check(CLI::Range(1, 100));
     app.add_option("--name", o.name, "File name prefix: frames are NAME_NNNN.ext (default frame)");
     app.add_option("--frames", o.frames, "Only write frames in this range: A-B, A- or A (all are still synthesized)");
     app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
@@ -116,6 +119,8 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         }
     }
     if (o.scale > 0) out.scale = o.scale;
+    if (o.sheet) out.sheet = true;
+    if (o.gif_fps > 0) out.gif_fps = o.gif_fps;
     if (!o.background.empty()) {
         if (o.background != "white" && o.background != "transparent")
             throw Error(ErrorKind::Usage, "--background: expected white or transparent");

@@ -45,6 +45,8 @@ struct Options {
     std::string metrics;  // CSV path, or "-" for stdout
     double scale = -1;
     std::string selection;
+    bool sheet = false;
+    int gif_fps = 0;
     std::string background;
     std::string gl;
     bool timings = false;

@@ -1,5 +1,7 @@
 #include "app/outputs.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "io/atomic_file.h"
@@ -21,6 +23,57 @@ std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, 
     return o.name + "_" + n + "." + extension;
 }
 
+#ifdef INBETWEEN_HAVE_GL
+namespace {
+
+// The keys around frame f in each layer (the last key at or before f, and the
+// first at or after it), as one drawing: the onion skin of frame f.
+Drawing onion_keys(const Scene& scene, long f) {
+    Drawing d;
+    d.width = scene.width;
+    d.height = scene.height;
+    for (const LayerTrack& t : scene.layers) {
+        Layer l;
+        for (size_t k = 0; k < t.keys.size(); ++k) {
+            const bool before = t.keys[k].frame <= f && (k + 1 == t.keys.size() || t.keys[k + 1].frame > f);
+            const bool after = t.keys[k].frame >= f && (k == 0 || t.keys[k - 1].frame < f);
+            if (before || after) l.strokes.insert(l.strokes.end(), t.keys[k].strokes.begin(), t.keys[k].strokes.end());
+        }
+        d.layers.push_back(std::move(l));
+    }
+    return d;
+}
+
+}  // namespace
+
+Image contact_sheet(StrokeRenderer& renderer, const Scene& scene, const std::vector<const OutputFrame*>& frames) {
+    // Thumbnails about 320 px wide, 6 per row, 8 px apart: keys in light grey,
+    // each frame in black over its surrounding keys (paper Fig. 1).
+    const double s = std::min(1.0, 320.0 / scene.width);
+    const int tw = std::max(1, int(std::lround(scene.width * s))), th = std::max(1, int(std::lround(scene.height * s)));
+    const int columns = int(std::min<size_t>(6, frames.size())), gap = 8;
+    const int rows = int((frames.size() + size_t(columns) - 1) / size_t(columns));
+    Image sheet(columns * tw + (columns + 1) * gap, rows * th + (rows + 1) * gap, 255, 255, 255, 255);
+    RenderOptions ro;
+    ro.scale = s;
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const Drawing keys = onion_keys(scene, frames[i]->info.frame);
+        std::vector<RenderPass> passes = {{&keys, Color{200, 200, 200, 255}, 1.0},
+                                          {&frames[i]->drawing, Color{0, 0, 0, 255}, 1.0}};
+        const Image thumb = renderer.render(passes, scene.width, scene.height, ro);
+        const int x0 = gap + int(i % size_t(columns)) * (tw + gap), y0 = gap + int(i / size_t(columns)) * (th + gap);
+        for (int y = 0; y < th; ++y)
+            for (int x = 0; x < tw; ++x) std::copy_n(thumb.pixel(x, y), 4, sheet.pixel(x0 + x, y0 + y));
+        // A thin frame around each thumbnail.
+        for (int x = -1; x <= tw; ++x)
+            for (int y : {y0 - 1, y0 + th}) std::fill_n(sheet.pixel(x0 + x, y), 3, uint8_t(225));
+        for (int y = -1; y <= th; ++y)
+            for (int x : {x0 - 1, x0 + tw}) std::fill_n(sheet.pixel(x, y0 + y), 3, uint8_t(225));
+    }
+    return sheet;
+}
+#endif
+
 std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result) {
     std::vector<std::pair<std::string, std::string>> files;
     const OutputOptions& o = scene.output;
@@ -35,7 +88,7 @@ std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& sce
             files.emplace_back((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(),
                                write_drawing_json(f.drawing, &f.info));
     }
-    if (o.png) {
+    if (o.png || o.sheet || o.gif_fps > 0) {
 #ifdef INBETWEEN_HAVE_GL
         gl::ContextKind kind = gl::ContextKind::Auto;
         gl::parse_context_kind(o.gl, kind);
@@ -44,13 +97,27 @@ std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& sce
         RenderOptions ro;
         ro.scale = o.scale;
         if (o.transparent) ro.background = Color{255, 255, 255, 0};
-        for (const OutputFrame& f : result.frames) {
-            if (f.info.frame < o.first_frame || f.info.frame > o.last_frame) continue;
-            const std::string path = (fs::path(o.directory) / frame_file_name(o, f.info.frame, max_frame, "png")).string();
-            files.emplace_back(path, encode_png(renderer.render(f.drawing, ro), path));
+        std::vector<const OutputFrame*> shown;
+        for (const OutputFrame& f : result.frames)
+            if (f.info.frame >= o.first_frame && f.info.frame <= o.last_frame) shown.push_back(&f);
+        std::vector<Image> gif_frames;
+        for (const OutputFrame* f : shown) {
+            if (o.png) {
+                const std::string path = (fs::path(o.directory) / frame_file_name(o, f->info.frame, max_frame, "png")).string();
+                files.emplace_back(path, encode_png(renderer.render(f->drawing, ro), path));
+            }
+            if (o.gif_fps > 0) gif_frames.push_back(renderer.render(f->drawing, ro));
+        }
+        if (o.gif_fps > 0 && !gif_frames.empty()) {
+            const std::string path = (fs::path(o.directory) / (o.name + ".gif")).string();
+            files.emplace_back(path, encode_gif(gif_frames, o.gif_fps, path));
+        }
+        if (o.sheet && !shown.empty()) {
+            const std::string path = (fs::path(o.directory) / (o.name + "_sheet.png")).string();
+            files.emplace_back(path, encode_png(contact_sheet(renderer, scene, shown), path));
         }
 #else
-        throw Error(ErrorKind::Usage, "PNG output needs the GL backend, which this build does not have");
+        throw Error(ErrorKind::Usage, "PNG, GIF and contact-sheet outputs need the GL backend, which this build does not have");
 #endif
     }
     return files;

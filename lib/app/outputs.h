@@ -18,6 +18,14 @@ std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, 
 // requested range are skipped.
 std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result);
 
+#ifdef INBETWEEN_HAVE_GL
+class StrokeRenderer;
+struct Image;
+// The onion-skin contact sheet: a thumbnail per frame, keys in light grey,
+// frames in black (paper Fig. 1).
+Image contact_sheet(StrokeRenderer& renderer, const Scene& scene, const std::vector<const OutputFrame*>& frames);
+#endif
+
 // Writes the files atomically; on any failure, files already written by this
 // call are removed and an Output error is thrown. Returns the paths written.
 std::vector<std::string> write_outputs(const std::string& directory,

@@ -26,6 +26,8 @@ struct OutputOptions {
     double scale = 1.0;              // PNG size = canvas x scale
     bool transparent = false;        // PNG background: white, or transparent
     std::string gl = "auto";         // GL context for PNG: auto | osmesa | egl
+    bool sheet = false;              // NAME_sheet.png: onion-skin contact sheet of the frames
+    int gif_fps = 0;                 // > 0: NAME.gif, the frames as an animated GIF
     std::string name = "frame";  // files are NAME_NNNN.ext
     // Only frames in [first_frame, last_frame] are written; the others are
     // still synthesized, so what is written does not depend on the range.

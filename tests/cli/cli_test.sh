@@ -153,6 +153,18 @@ check "evaluate plot" grep -q "<polyline" "$work/ev/plot.svg"
 check "evaluate csv" test "$(wc -l <"$work/ev/all.csv")" -eq 19
 run 2 evaluate "$k1" "$k2" --strategies "3,3"
 
+# Raster outputs (GL build): PNG per frame, contact sheet, GIF.
+if "$bin" --help | grep -q -- "--sheet"; then
+  run 0 "$k1" "$k2" -n 3 -o "$work/p" --format svg,png --sheet --gif 12 --scale 0.5 -q
+  check "PNG per frame" test "$(ls "$work/p"/frame_[0-9]*.png | wc -l)" -eq 5
+  check "PNG signature" bash -c "head -c 4 '$work/p/frame_0002.png' | grep -q PNG"
+  check "contact sheet" test -s "$work/p/frame_sheet.png"
+  check "GIF with 5 frames" python3 -c "import sys; d=open(sys.argv[1],'rb').read(); sys.exit(0 if d[:6]==b'GIF89a' and d.count(b'\x21\xf9\x04')==5 else 1)" "$work/p/frame.gif"
+  run 0 "$k1" "$k2" -n 3 -o "$work/p2" --format png --scale 0.5 --gl osmesa -q
+  check "PNG identical across runs and contexts" cmp -s "$work/p/frame_0002.png" "$work/p2/frame_0002.png"
+  run 2 "$k1" "$k2" --gl vulkan
+fi
+
 # Frite documents (skipped without ../shared).
 frite=$src/../shared/data/frite/spiral/spiral.xml
 if [ -f "$frite" ]; then
