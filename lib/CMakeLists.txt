@@ -16,7 +16,7 @@ ib_module(io SOURCES
   io/drawing_json.cpp io/svg_path.cpp io/svg_transform.cpp io/svg_reader.cpp
   io/svg_writer.cpp io/atomic_file.cpp io/warp_json.cpp io/frite_reader.cpp
   DEPS ib_warp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
-ib_module(density SOURCES density/grid.cpp density/density_map.cpp DEPS ib_geom)
+ib_module(density SOURCES density/grid.cpp density/density_map.cpp density/density_engine.cpp DEPS ib_geom)
 ib_module(synth SOURCES
   synth/candidates.cpp synth/selection.cpp synth/strategy.cpp synth/interval.cpp
   DEPS ib_density ib_warp ib_io)

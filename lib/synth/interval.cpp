@@ -30,8 +30,12 @@ struct SideData {
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
-                                                uint64_t seed, SynthesisProfile* profile) {
+                                                uint64_t seed, SynthesisProfile* profile, DensityEngine* engine_in) {
     PhaseTimer timer(profile);
+    // The CPU reference unless the caller brings another engine (GL).
+    std::unique_ptr<DensityEngine> own_engine;
+    if (!engine_in) own_engine = std::make_unique<CpuDensityEngine>(grid, params.density);
+    DensityEngine& engine = engine_in ? *engine_in : *own_engine;
     const Strategy& strategy = params.strategy;
     const DensityParams& dp = params.density;
     SideData sides[2];
@@ -85,7 +89,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
     frames.reserve(times.size());
     std::vector<FrameCandidate> cands(ncand);
     std::vector<std::vector<Vec2>> warped_keys[2];
-    DensityMap target(grid), attribute(grid), initial_target(grid);
+    DensityMap target(grid), attribute(grid), initial_target(grid), naive_attribute(grid);
     // Candidate positions at the previous frame, for the reference flow.
     std::vector<std::vector<Vec2>> previous(ncand);
     {
@@ -109,8 +113,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
         // stamped directly with weights 1 - t and t (the maps are linear in
         // the stamps); the thickness attribute map likewise, normalized by D*
         // when read.
-        std::fill(target.value.begin(), target.value.end(), 0.0);
-        std::fill(attribute.value.begin(), attribute.value.end(), 0.0);
+        engine.clear();
         for (int k = 0; k < 2; ++k) {
             const double weight = k == 0 ? 1 - t : t;
             const std::vector<Stroke>& strokes = *sides[k].key->strokes;
@@ -120,12 +123,12 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
                 frame_warp->apply(sides[k].stroke_embeddings[i], warped);
                 out.key_length[k] += arc_length(warped);
                 timer.charge(&SynthesisProfile::warping);
-                if (weight > 0) stamp_polyline(warped, dp, weight, target, &attribute, strokes[i].thickness);
+                if (weight > 0) engine.stamp(warped, weight, strokes[i].thickness);
                 timer.charge(&SynthesisProfile::target_density);
             }
         }
-        initial_target.value = target.value;
-        out.target_integral = target.integral();
+        engine.read(initial_target, attribute);  // D* before synthesis, A*
+        out.target_integral = initial_target.integral();
         SelectionTargets targets;
         targets.t = t;
         targets.key_length[0] = out.key_length[0];
@@ -161,7 +164,7 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
                     const double L[4] = {rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b)};
                     pts = linear_perturbation(pts, L);
                 }
-                stamp_polyline(pts, dp, -1.0, target);
+                engine.stamp(pts, -1.0, 0.0);
                 out.selected_length[g < n0 ? 0 : 1] += arc_length(pts);
                 kept_points.push_back(std::move(pts));
                 kept_ids.push_back(g);
@@ -174,7 +177,8 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
         // Algorithm 1.
         const std::vector<int> picks =
             params.selection == Selection::Naive
-                ? select_strokes_naive(cands, eligible, targets, dp, target, out.selected_length, profile,
+                ? (engine.read(target, naive_attribute),
+                   select_strokes_naive(cands, eligible, targets, dp, target, out.selected_length, profile,
                                        [&](DensityMap& d) {
                                            // D* from scratch: both keys' strokes, then Ŝ's kept strokes.
                                            std::fill(d.value.begin(), d.value.end(), 0.0);
@@ -182,10 +186,10 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
                                                for (const auto& w : warped_keys[k])
                                                    stamp_polyline_direct(w, dp, k == 0 ? 1 - t : t, d);
                                            for (const auto& kp : kept_points) stamp_polyline_direct(kp, dp, -1.0, d);
-                                       })
+                                       }))
                 : params.selection == Selection::Batched
-                      ? select_strokes_batched(cands, eligible, targets, dp, params.batch, target, out.selected_length, profile)
-                      : select_strokes(cands, eligible, targets, dp, target, out.selected_length, profile);
+                      ? select_strokes_batched(cands, eligible, targets, dp, params.batch, engine, out.selected_length, profile)
+                      : select_strokes(cands, eligible, targets, engine, out.selected_length, profile);
         timer = PhaseTimer(profile);
 
         // Output strokes; thickness per point read from the interpolated map.

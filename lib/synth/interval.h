@@ -87,6 +87,7 @@ struct FrameSynthesis {
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
-                                                uint64_t seed, SynthesisProfile* profile = nullptr);
+                                                uint64_t seed, SynthesisProfile* profile = nullptr,
+                                                DensityEngine* engine = nullptr);
 
 }  // namespace ib

@@ -27,100 +27,36 @@ int arg_max_coverage(const std::vector<FrameCandidate>& candidates, const std::v
 
 }  // namespace
 
-namespace {
-
-// Covered densities C(S') kept exact under D* updates: a cell -> candidate
-// points index (CSR, one entry per point) is built once; subtracting a
-// stroke's stamp from D* updates only the candidates with points in the
-// touched cells.
-class CoverageTracker {
-public:
-    CoverageTracker(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                    const DensityParams& params, DensityMap& target)
-        : candidates_(candidates), params_(params), target_(target), covered(candidates.size(), 0.0) {
-        const GridSpec& grid = target.grid;
-        const size_t ncells = grid.size();
-        start_.assign(ncells + 1, 0);
-        for (size_t i = 0; i < candidates.size(); ++i) {
-            if (!eligible[i]) continue;
-            for (const Vec2& p : candidates[i].points) {
-                const long c = grid.cell_of(p);
-                if (c >= 0) ++start_[size_t(c) + 1];
-            }
-        }
-        for (size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
-        entry_.resize(start_[ncells]);
-        std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
-        // C(S') = sum_i D*(x'_i) (Algorithm 1 line 4), computed once here.
-        const std::vector<double>& D = target.value;
-        for (size_t i = 0; i < candidates.size(); ++i) {
-            if (!eligible[i]) continue;
-            double sum = 0;
-            for (const Vec2& p : candidates[i].points) {
-                const long c = grid.cell_of(p);
-                if (c < 0) continue;
-                entry_[fill[size_t(c)]++] = uint32_t(i);
-                sum += D[size_t(c)];
-            }
-            covered[i] = sum;
-        }
-        delta_.assign(ncells, 0.0);
-    }
-
-    // D* <- D* - D_Ŝ (Algorithm 1 line 13), and C(S') -= D_Ŝ(x'_i) for the touched points.
-    void subtract(const std::vector<Vec2>& stroke) {
-        samples_.clear();
-        resample_weighted(stroke, params_.resample_step, samples_);
-        touched_.clear();
-        for (const WeightedPoint& wp : samples_)
-            for_each_stamp_cell(target_.grid, params_, wp.p, wp.weight, [&](size_t c, double g) {
-                if (delta_[c] == 0) touched_.push_back(uint32_t(c));
-                delta_[c] += g;
-            });
-        std::vector<double>& D = target_.value;
-        for (uint32_t c : touched_) {
-            const double d = delta_[c];
-            D[c] -= d;
-            for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) covered[entry_[k]] -= d;
-            delta_[c] = 0;
-        }
-    }
-
-private:
-    const std::vector<FrameCandidate>& candidates_;
-    const DensityParams& params_;
-    DensityMap& target_;
-    std::vector<uint32_t> start_, entry_, touched_;
-    std::vector<double> delta_;
-    std::vector<WeightedPoint> samples_;
-
-public:
-    std::vector<double> covered;
-};
-
-}  // namespace
+static std::vector<const std::vector<Vec2>*> point_sets(const std::vector<FrameCandidate>& candidates) {
+    std::vector<const std::vector<Vec2>*> p;
+    for (const FrameCandidate& c : candidates) p.push_back(&c.points);
+    return p;
+}
 
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                const SelectionTargets& targets, const DensityParams& params,
-                                DensityMap& target_density, double selected_length[2], SynthesisProfile* profile) {
+                                const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
+                                SynthesisProfile* profile) {
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     std::vector<int> picks;
     if (selected_length[0] + selected_length[1] >= L_star) return picks;
     std::vector<char> available(eligible);
-    CoverageTracker coverage(candidates, eligible, params, target_density);
+    const std::unique_ptr<Coverage> coverage = engine.coverage(point_sets(candidates), eligible);
+    coverage->covered();
     timer.charge(&SynthesisProfile::stroke_densities);
     while (selected_length[0] + selected_length[1] < L_star) {
         const KeySide side = targets.side_to_pick(selected_length);
-        const int best = arg_max_coverage(candidates, available, coverage.covered, side);
+        const std::vector<double>& covered = coverage->covered();
+        timer.charge(&SynthesisProfile::stroke_densities);
+        const int best = arg_max_coverage(candidates, available, covered, side);
         timer.charge(&SynthesisProfile::selection);
-        if (best < 0 || !(coverage.covered[size_t(best)] > 0)) break;  // fail-safes, Algorithm 1 lines 7, 10
+        if (best < 0 || !(covered[size_t(best)] > 0)) break;  // fail-safes, Algorithm 1 lines 7, 10
         if (profile) ++profile->picks;
         const FrameCandidate& s = candidates[size_t(best)];
         picks.push_back(best);
         available[size_t(best)] = 0;
         selected_length[int(side)] += s.length;
-        coverage.subtract(s.points);
+        coverage->subtract(s.points);  // D* <- D* - D_Ŝ (line 13)
         timer.charge(&SynthesisProfile::density_update);
     }
     return picks;
@@ -128,14 +64,14 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
 
 std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                         const SelectionTargets& targets, const DensityParams& params,
-                                        const BatchParams& batch, DensityMap& target_density,
-                                        double selected_length[2], SynthesisProfile* profile) {
+                                        const BatchParams& batch, DensityEngine& engine, double selected_length[2],
+                                        SynthesisProfile* profile) {
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     std::vector<int> picks;
     if (selected_length[0] + selected_length[1] >= L_star) return picks;
     std::vector<char> available(eligible);
-    CoverageTracker coverage(candidates, eligible, params, target_density);
+    const std::unique_ptr<Coverage> coverage = engine.coverage(point_sets(candidates), eligible);
     std::vector<BBox> box(candidates.size());
     for (size_t i = 0; i < candidates.size(); ++i)
         if (available[i]) box[i] = bbox(candidates[i].points);
@@ -146,6 +82,9 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
     std::vector<int> in_batch[2];
     std::vector<int> order[2];  // per side: candidates by decreasing C (C is constant within a batch)
     while (selected_length[0] + selected_length[1] < L_star) {
+        timer.charge(&SynthesisProfile::selection);
+        const std::vector<double>& covered = coverage->covered();  // line 3, once per batch
+        timer.charge(&SynthesisProfile::stroke_densities);
         std::fill(considered.begin(), considered.end(), 0);  // S'_r
         for (int k = 0; k < 2; ++k) {
             order[k].clear();
@@ -155,7 +94,7 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
             if (available[i]) order[int(candidates[i].side)].push_back(int(i));
         for (int k = 0; k < 2; ++k)
             std::sort(order[k].begin(), order[k].end(), [&](int a, int b) {
-                const double ca = coverage.covered[size_t(a)], cb = coverage.covered[size_t(b)];
+                const double ca = covered[size_t(a)], cb = covered[size_t(b)];
                 return ca != cb ? ca > cb : a < b;  // the arg-max, ties to the lowest index
             });
         size_t cursor[2] = {0, 0};
@@ -173,7 +112,7 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
                     ++cursor[k];
                 if (cursor[k] >= order[k].size()) break;
                 const int best = order[k][cursor[k]];
-                const double best_c = coverage.covered[size_t(best)];
+                const double best_c = covered[size_t(best)];
                 considered[size_t(best)] = 1;
                 int overlaps = 0;  // OverlapCount(Ŝ, Ŝ_b)
                 for (int j : in_batch[k]) overlaps += box[size_t(best)].overlaps(box[size_t(j)]);
@@ -183,7 +122,7 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
                     break;
                 }
             }
-            if (found < 0 || !(coverage.covered[size_t(found)] > 0)) break;
+            if (found < 0 || !(covered[size_t(found)] > 0)) break;
             batch_picks.push_back(found);
             in_batch[int(side)].push_back(found);
             available[size_t(found)] = 0;
@@ -196,7 +135,7 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
         if (batch_picks.empty()) break;
         for (int p : batch_picks) {
             selected_length[int(candidates[size_t(p)].side)] += candidates[size_t(p)].length;
-            coverage.subtract(candidates[size_t(p)].points);
+            coverage->subtract(candidates[size_t(p)].points);
             picks.push_back(p);
             if (profile) ++profile->picks;
         }

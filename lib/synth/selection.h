@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "density/density_engine.h"
 #include "density/density_map.h"
 #include "warp/warp.h"
 
@@ -47,19 +48,19 @@ struct SelectionTargets {
     }
 };
 
-// Algorithm 1 from a given start: `target_density` is D* with the strokes
-// already in Ŝ subtracted, `selected_length` is L(Ŝ1), L(Ŝ2) of those strokes.
+// Algorithm 1 from a given start: the engine's D* has the strokes already in
+// Ŝ subtracted, `selected_length` is L(Ŝ1), L(Ŝ2) of those strokes.
 // Picks, among candidates with eligible[i] != 0, the arg-max of the covered
 // density C(S') = sum_i D*(x'_i) on the side chosen by the length ratio, adds
 // it to Ŝ, subtracts D_Ŝ from D*, and repeats until L(Ŝ) >= L* or the chosen
 // side has no candidate with C > 0 left. Returns the picks in order;
-// `target_density` and `selected_length` are updated.
+// The engine's D* and `selected_length` are updated.
 //
-// Covered densities are maintained incrementally: a pick changes D* only in
-// its stamp footprint, so only candidate points in those cells are touched.
+// On the CPU engine covered densities are maintained incrementally: a pick
+// changes D* only in its stamp footprint, so only candidate points in those
+// cells are touched.
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                const SelectionTargets& targets, const DensityParams& params,
-                                DensityMap& target_density, double selected_length[2],
+                                const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
                                 SynthesisProfile* profile = nullptr);
 
 // Algorithm 2 (Appendix A): picks in batches without updating D* and C
@@ -76,8 +77,8 @@ struct BatchParams {
 };
 std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                         const SelectionTargets& targets, const DensityParams& params,
-                                        const BatchParams& batch, DensityMap& target_density,
-                                        double selected_length[2], SynthesisProfile* profile = nullptr);
+                                        const BatchParams& batch, DensityEngine& engine, double selected_length[2],
+                                        SynthesisProfile* profile = nullptr);
 
 // The straightforward reference: after every pick, D* is recomputed in full
 // (by `rebuild_target`, which stamps the key strokes and the strokes already

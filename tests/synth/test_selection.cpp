@@ -12,7 +12,8 @@ struct Fixture {
     DensityParams dp;
     GridSpec grid = GridSpec::for_canvas(400, 400, dp);
     std::vector<FrameCandidate> cands;
-    DensityMap target{grid};
+    DensityMap target{grid};           // for the naive reference
+    CpuDensityEngine engine{grid, dp};  // the same D*, for the exact selection
 
     explicit Fixture(double t) {
         for (int i = 0; i < 12; ++i) {
@@ -27,7 +28,10 @@ struct Fixture {
         for (size_t i = 0; i < cands.size(); ++i) {
             const bool first = cands[i].side == KeySide::First;
             const int local = first ? int(i) : int(i) - 12;
-            if (local < 4) stamp_polyline(cands[i].points, dp, first ? 1 - t : t, target);
+            if (local < 4) {
+                stamp_polyline(cands[i].points, dp, first ? 1 - t : t, target);
+                engine.stamp(cands[i].points, first ? 1 - t : t, 0.0);
+            }
         }
         targets.t = t;
         targets.key_length[0] = 4 * 200;
@@ -50,7 +54,7 @@ TEST_CASE("Algorithm 1 stops within one stroke above L*", "[synth][selection]") 
         Fixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.dp, fx.target, sel);
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
         REQUIRE(!picks.empty());
         const double L = sel[0] + sel[1];
         INFO("t = " << t << " L = " << L << " L* = " << fx.targets.L_star());
@@ -68,7 +72,7 @@ TEST_CASE("the length ratio decides the side, without dividing by zero near t = 
         Fixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.dp, fx.target, sel);
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
         INFO("t = " << t);
         REQUIRE(!picks.empty());
         const KeySide expected = t < 0.5 ? KeySide::First : KeySide::Second;
@@ -87,27 +91,28 @@ TEST_CASE("the incremental selection picks what the naive reference picks", "[sy
         std::vector<char> eligible(a.cands.size(), 1);
         eligible[3] = 0;  // an excluded candidate stays excluded
         double sa[2] = {0, 0}, sb[2] = {0, 0};
-        const auto fast = select_strokes(a.cands, eligible, a.targets, a.dp, a.target, sa);
+        const auto fast = select_strokes(a.cands, eligible, a.targets, a.engine, sa);
         const auto naive = select_strokes_naive(b.cands, eligible, b.targets, b.dp, b.target, sb);
         CHECK(fast == naive);
         CHECK(std::find(fast.begin(), fast.end(), 3) == fast.end());
         // Both leave the same D* behind.
+        DensityMap left(a.grid), attr(a.grid);
+        a.engine.read(left, attr);
         double max_diff = 0;
-        for (size_t c = 0; c < a.target.value.size(); ++c)
-            max_diff = std::max(max_diff, std::fabs(a.target.value[c] - b.target.value[c]));
+        for (size_t c = 0; c < left.value.size(); ++c) max_diff = std::max(max_diff, std::fabs(left.value[c] - b.target.value[c]));
         CHECK(max_diff < 1e-12);
     }
 }
 
 TEST_CASE("nothing is picked where no candidate covers positive density", "[synth][selection]") {
     Fixture fx(0.5);
-    DensityMap empty(fx.grid);
+    CpuDensityEngine empty(fx.grid, fx.dp);
     std::vector<char> eligible(fx.cands.size(), 1);
     double sel[2] = {0, 0};
-    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.dp, empty, sel).empty());
+    CHECK(select_strokes(fx.cands, eligible, fx.targets, empty, sel).empty());
     // Already at L*: nothing to add.
     double full[2] = {1e6, 1e6};
-    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.dp, fx.target, full).empty());
+    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.engine, full).empty());
 }
 
 TEST_CASE("I[D_S] of a polyline matches its map", "[synth][selection]") {

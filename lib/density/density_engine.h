@@ -1,0 +1,56 @@
+// Where a frame's density work happens (paper Sec. 3.2-3.3): the target
+// density D* and thickness attribute map A*, and the covered densities C(S')
+// of the candidates as D* loses the strokes picked. CpuDensityEngine is the
+// reference; the GL backend (lib/density/gl) computes the same quantities.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "density/density_map.h"
+
+namespace ib {
+
+// C(S') = sum_i D*(x'_i) for a set of candidates, kept current as strokes are
+// subtracted from D*.
+class Coverage {
+public:
+    virtual ~Coverage() = default;
+    // C of every candidate (those not eligible: 0), after all subtractions so far.
+    virtual const std::vector<double>& covered() = 0;
+    // D* <- D* - D_S.
+    virtual void subtract(const std::vector<Vec2>& stroke) = 0;
+};
+
+class DensityEngine {
+public:
+    virtual ~DensityEngine() = default;
+    virtual const GridSpec& grid() const = 0;
+    // D* = A* = 0.
+    virtual void clear() = 0;
+    // D* += scale D_S and A* += scale attribute D_S for the polyline S.
+    virtual void stamp(const std::vector<Vec2>& polyline, double scale, double attribute) = 0;
+    // The current D* and A*.
+    virtual void read(DensityMap& density, DensityMap& attribute) = 0;
+    // Covered densities of the candidates (their points) against the current
+    // D*; subtracting through it changes this engine's D*.
+    virtual std::unique_ptr<Coverage> coverage(const std::vector<const std::vector<Vec2>*>& candidates,
+                                               const std::vector<char>& eligible) = 0;
+};
+
+class CpuDensityEngine final : public DensityEngine {
+public:
+    CpuDensityEngine(const GridSpec& grid, const DensityParams& params);
+    const GridSpec& grid() const override { return density_.grid; }
+    void clear() override;
+    void stamp(const std::vector<Vec2>& polyline, double scale, double attribute) override;
+    void read(DensityMap& density, DensityMap& attribute) override;
+    std::unique_ptr<Coverage> coverage(const std::vector<const std::vector<Vec2>*>& candidates,
+                                       const std::vector<char>& eligible) override;
+
+private:
+    DensityParams params_;
+    DensityMap density_, attribute_;
+};
+
+}  // namespace ib
