@@ -19,6 +19,10 @@
 #include "app/sequence.h"
 #include "core/error.h"
 #include "core/rng.h"
+#ifdef INBETWEEN_HAVE_GL
+#include "density/gl/gl_density.h"
+#include "gl/context.h"
+#endif
 
 namespace {
 
@@ -77,7 +81,7 @@ Workload load(const std::string& name, const std::string& scene_path, int per_st
 }
 
 std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection selection, ib::SynthesisProfile* profile,
-                                           size_t max_frames = SIZE_MAX) {
+                                           size_t max_frames = SIZE_MAX, ib::DensityEngine* engine = nullptr) {
     const ib::LayerTrack& t = w.scene.layers.at(0);
     const ib::IntervalSpec& spec = t.intervals[0];
     ib::IntervalWarp reg;
@@ -90,7 +94,7 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
     ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
     ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};
     std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
-    return ib::synthesize_interval(a, b, reg, w.grid, times, params, 7, profile);
+    return ib::synthesize_interval(a, b, reg, w.grid, times, params, 7, profile, engine);
 }
 
 struct Row {
@@ -220,6 +224,55 @@ int main(int argc, char** argv) {
         }
         std::printf("%-40s", "Total (per frame)");
         for (double t : batched_totals) std::printf(" %14.3f", t);
+#ifdef INBETWEEN_HAVE_GL
+        // The GL backend (one context, made current here).
+        const std::unique_ptr<ib::gl::Context> context = ib::gl::create_context(ib::gl::ContextKind::Auto);
+        std::printf("\n-- GL backend (%s, %s) --\n", context->kind().c_str(), context->renderer().c_str());
+        for (const ib::Selection sel : {ib::Selection::Exact, ib::Selection::Batched}) {
+            std::vector<std::vector<double>> gl_table;
+            std::vector<double> gl_totals;
+            std::vector<std::string> gl_same;
+            for (const Workload& w : workloads) {
+                ib::GlDensityEngine engine(*context, w.grid, w.scene.params.density);
+                std::vector<std::vector<double>> per(std::size(rows));
+                std::vector<double> tot;
+                std::vector<ib::FrameSynthesis> frames;
+                for (int r = 0; r < reps; ++r) {
+                    ib::SynthesisProfile p;
+                    const auto t0 = Clock::now();
+                    frames = synthesize(w, sel, &p, SIZE_MAX, &engine);
+                    tot.push_back(seconds_since(t0) * 1e3 / double(p.frames));
+                    for (size_t k = 0; k < std::size(rows); ++k) per[k].push_back(p.*(rows[k].field) * 1e3 / double(p.frames));
+                }
+                std::vector<double> col;
+                for (auto& v : per) col.push_back(median(v));
+                gl_table.push_back(col);
+                gl_totals.push_back(median(tot));
+                // Same picks as the CPU backend with the same selection?
+                const auto cpu = synthesize(w, sel, nullptr);
+                size_t picks = 0, same = 0;
+                for (size_t f = 0; f < cpu.size(); ++f) {
+                    const size_t n = std::min(cpu[f].refs.size(), frames[f].refs.size());
+                    picks += std::max(cpu[f].refs.size(), frames[f].refs.size());
+                    for (size_t k = 0; k < n; ++k) same += cpu[f].refs[k] == frames[f].refs[k];
+                }
+                char buf[64];
+                std::snprintf(buf, sizeof buf, "%.1f%%", picks ? 100.0 * double(same) / double(picks) : 100.0);
+                gl_same.push_back(buf);
+            }
+            std::printf("   %s selection\n", sel == ib::Selection::Exact ? "exact" : "batched");
+            for (size_t k = 0; k < std::size(rows); ++k) {
+                std::printf("%-40s", rows[k].label);
+                for (const auto& col : gl_table) std::printf(" %14.3f", col[k]);
+                std::printf("\n");
+            }
+            std::printf("%-40s", "Total (per frame)");
+            for (double t : gl_totals) std::printf(" %14.3f", t);
+            std::printf("\n%-40s", "picks identical to the CPU backend");
+            for (const std::string& s2 : gl_same) std::printf(" %14s", s2.c_str());
+            std::printf("\n");
+        }
+#endif
         std::printf("\n-- naive reference of Algorithm 1 (full recomputation after every pick) --\n%-40s", "naive total per frame, ms");
         for (double t : naive_total) std::printf(" %14.1f", t);
         std::printf("\n%-40s", "speed-up (naive / exact)");

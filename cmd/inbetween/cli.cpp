@@ -52,6 +52,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--beta", o.beta, "β: perturbation of kept strokes")->check(CLI::Range(0.0, 1.0));
     app.add_flag("--sync", o.sync, "Synchronized initial lifetimes (the paper's sync variant)");
     app.add_option("--seed", o.seed, "Random seed (default 1)")->check(CLI::Range(0LL, (1LL << 53)));
+    app.add_option("--backend", o.backend, "Density maps and covered densities on the cpu (default) or with OpenGL (gl)");
     app.add_option("--selection", o.selection, "Algorithm 1 (exact, default) or its batched variant Algorithm 2 (batched)");
     app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
         ->check(CLI::Range(0, 10000));
@@ -159,6 +160,11 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.sync) st.sync = true;
     if (o.seed >= 0) seed = uint64_t(o.seed);
     if (o.candidates >= 0) params.candidates.per_stroke = o.candidates;
+    if (!o.backend.empty()) {
+        if (o.backend == "cpu") params.backend = Backend::Cpu;
+        else if (o.backend == "gl") params.backend = Backend::Gl;
+        else throw Error(ErrorKind::Usage, "--backend: expected cpu or gl");
+    }
     if (!o.selection.empty()) {
         if (o.selection == "exact") params.selection = Selection::Exact;
         else if (o.selection == "batched") params.selection = Selection::Batched;

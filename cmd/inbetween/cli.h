@@ -45,6 +45,7 @@ struct Options {
     std::string metrics;  // CSV path, or "-" for stdout
     double scale = -1;
     std::string selection;
+    std::string backend;
     bool sheet = false;
     int gif_fps = 0;
     std::string background;

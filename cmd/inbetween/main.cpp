@@ -100,6 +100,7 @@ int run(const ib::cli::Options& options) {
         ib::Scene scene = ib::cli::make_scene(options, warnings);
         ib::RunOptions run_options;
         run_options.threads = options.threads;
+        run_options.gl = scene.output.gl;
         if (show_progress)
             run_options.progress = [](size_t done, size_t total) {
                 std::fprintf(stderr, "\rinbetween: synthesizing %zu/%zu intervals", done, total);

@@ -9,6 +9,10 @@
 #include "core/rng.h"
 #include "geom/resample.h"
 #include "metrics/density_error.h"
+#ifdef INBETWEEN_HAVE_GL
+#include "density/gl/gl_density.h"
+#include "gl/context.h"
+#endif
 #include "warp/warp.h"
 
 namespace ib {
@@ -164,7 +168,7 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
     }
     const IdentityWarp identity;
     run_jobs(
-        interval_jobs.size(), options.threads,
+        interval_jobs.size(), scene.params.backend == Backend::Gl ? 1 : options.threads,
         [&](size_t job) {
             const size_t l = interval_jobs[job].layer, i = interval_jobs[job].interval;
             const LayerTrack& track = scene.layers[l];
@@ -198,7 +202,20 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
             reg.allow_outside = spec.allow_outside;
             reg.require_unit = spec.require_unit;
             const uint64_t seed = hash_key({scene.seed, 0x696e7476u /* "intv" */, l, i});
-            synthesized[l][i] = synthesize_interval(a, b, reg, grid, times, scene.params, seed);
+            if (scene.params.backend == Backend::Gl) {
+#ifdef INBETWEEN_HAVE_GL
+                // One context per job, current on this thread only.
+                gl::ContextKind kind = gl::ContextKind::Auto;
+                gl::parse_context_kind(options.gl, kind);
+                const std::unique_ptr<gl::Context> context = gl::create_context(kind);
+                GlDensityEngine engine(*context, grid, scene.params.density);
+                synthesized[l][i] = synthesize_interval(a, b, reg, grid, times, scene.params, seed, nullptr, &engine);
+#else
+                throw Error(ErrorKind::Usage, "--backend gl: this build has no GL backend");
+#endif
+            } else {
+                synthesized[l][i] = synthesize_interval(a, b, reg, grid, times, scene.params, seed);
+            }
             if (options.metrics) measure_interval(prepared[l][i], prepared[l][i + 1], synthesized[l][i], grid,
                                                   scene.params, metrics[l][i], density_errors[l][i]);
         },

@@ -55,6 +55,7 @@ struct SequenceResult {
 
 struct RunOptions {
     int threads = 1;
+    std::string gl = "auto";  // GL context kind for Backend::Gl: auto | osmesa | egl
     bool metrics = false;  // compute E_f, E_p, E_s, E_m, E_d per inbetween (read-only)
     // Called from the calling thread as jobs finish: (done, total).
     std::function<void(size_t, size_t)> progress;

@@ -20,7 +20,11 @@ namespace ib {
 // naive reference (full recomputation after every pick; benchmark only).
 enum class Selection { Exact, Batched, Naive };
 
+// Where density maps and covered densities are computed.
+enum class Backend { Cpu, Gl };
+
 struct SynthesisParams {
+    Backend backend = Backend::Cpu;
     DensityParams density;
     CandidateParams candidates;
     Strategy strategy;
