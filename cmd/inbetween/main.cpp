@@ -26,35 +26,49 @@ int exit_code_for(ib::ErrorKind kind) {
     return ib::cli::kInternal;
 }
 
-// `inbetween convert DOCUMENT FOLDER`.
-int convert(const ib::cli::Options& options) {
+// Runs `body(warnings)` with the error handling every command shares: an
+// ib::Error becomes its one line and exit code; warnings are printed after a
+// success (unless --quiet), never after a failure.
+template <class Body>
+int guarded(const ib::cli::Options& options, Body&& body) {
     ib::Warnings warnings;
     try {
-        if (!ib::is_frite_file(options.convert_input))
-            throw ib::Error(ib::ErrorKind::Input, ib::FileLoc{options.convert_input}, "not a Frite document (.xml)");
-        const ib::Scene scene =
-            ib::scene_from_frite(ib::read_frite(options.convert_input, warnings), options.convert_input, warnings);
-        ib::write_outputs(options.convert_output, ib::scene_files(scene, options.convert_output));
+        const int code = body(warnings);
         if (!options.quiet)
             for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
-        return ib::cli::kOk;
+        return code;
     } catch (const ib::Error& e) {
         std::cerr << "inbetween: " << e.what() << "\n";
         return exit_code_for(e.kind());
+    } catch (const std::bad_alloc&) {
+        std::cerr << "inbetween: out of memory\n";
+        return ib::cli::kInternal;
     } catch (const std::exception& e) {
         std::cerr << "inbetween: internal error: " << e.what() << "\n";
         return ib::cli::kInternal;
     }
 }
 
+// `inbetween convert DOCUMENT FOLDER`.
+int convert(const ib::cli::Options& options) {
+    return guarded(options, [&](ib::Warnings& warnings) {
+        if (!ib::is_frite_file(options.convert_input))
+            throw ib::Error(ib::ErrorKind::Input, ib::FileLoc{options.convert_input}, "not a Frite document (.xml)");
+        const ib::Scene scene =
+            ib::scene_from_frite(ib::read_frite(options.convert_input, warnings), options.convert_input, warnings);
+        ib::write_outputs(options.convert_output, ib::scene_files(scene, options.convert_output));
+        return int(ib::cli::kOk);
+    });
+}
+
 // `inbetween evaluate INPUTS --strategies ...`.
 int evaluate(const ib::cli::Options& options) {
-    ib::Warnings warnings;
-    try {
+    return guarded(options, [&](ib::Warnings& warnings) {
         const ib::Scene scene = ib::cli::make_scene(options, warnings);
         const auto strategies = ib::parse_strategy_list(options.strategies);
         ib::RunOptions run_options;
         run_options.threads = options.threads;
+        run_options.gl = scene.output.gl;
         const auto runs = ib::evaluate_strategies(scene, strategies, run_options, warnings);
         std::vector<std::pair<std::string, std::string>> files;
         const std::string plot = options.plot.empty() ? scene.output.directory + "/evaluate.svg" : options.plot;
@@ -77,26 +91,13 @@ int evaluate(const ib::cli::Options& options) {
         const std::string folder = std::filesystem::path(plot).parent_path().string();
         ib::write_outputs(folder.empty() ? "." : folder, files);
         std::fputs(ib::summary_table(runs).c_str(), stdout);
-        if (!options.quiet)
-            for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
-        return ib::cli::kOk;
-    } catch (const ib::Error& e) {
-        std::cerr << "inbetween: " << e.what() << "\n";
-        return exit_code_for(e.kind());
-    } catch (const std::exception& e) {
-        std::cerr << "inbetween: internal error: " << e.what() << "\n";
-        return ib::cli::kInternal;
-    }
+        return int(ib::cli::kOk);
+    });
 }
 
 int run(const ib::cli::Options& options) {
-    ib::Warnings warnings;
     const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO);
-    auto flush_warnings = [&] {
-        if (options.quiet) return;
-        for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
-    };
-    try {
+    return guarded(options, [&](ib::Warnings& warnings) {
         ib::Scene scene = ib::cli::make_scene(options, warnings);
         ib::RunOptions run_options;
         run_options.threads = options.threads;
@@ -117,7 +118,6 @@ int run(const ib::cli::Options& options) {
         }
         const auto written = ib::write_outputs(scene.output.directory, files);
         if (options.metrics == "-") std::fwrite(report.data(), 1, report.size(), stdout);
-        flush_warnings();
         if (options.stats) {
             std::fprintf(stderr, "inbetween: %zu key strokes, %zu candidates, %zu inbetweens, candidates %.1f ms, "
                                  "synthesis %.2f ms/frame (%d threads), %zu files\n",
@@ -126,18 +126,8 @@ int run(const ib::cli::Options& options) {
                          result.stats.inbetween_frames ? result.stats.synthesis_seconds * 1e3 / double(result.stats.inbetween_frames) : 0.0,
                          options.threads, written.size());
         }
-        return ib::cli::kOk;
-    } catch (const ib::Error& e) {
-        // One line for the failure; warnings of a failed run are not printed.
-        std::cerr << "inbetween: " << e.what() << "\n";
-        return exit_code_for(e.kind());
-    } catch (const std::bad_alloc&) {
-        std::cerr << "inbetween: out of memory\n";
-        return ib::cli::kInternal;
-    } catch (const std::exception& e) {
-        std::cerr << "inbetween: internal error: " << e.what() << "\n";
-        return ib::cli::kInternal;
-    }
+        return int(ib::cli::kOk);
+    });
 }
 
 }  // namespace

@@ -130,7 +130,11 @@ std::vector<std::string> write_outputs(const std::string& directory,
     OutputSet out;
     try {
         make_directories(directory);
-        for (const auto& [path, content] : files) out.write(path, content);
+        for (const auto& [path, content] : files) {
+            const fs::path parent = fs::path(path).parent_path();
+            if (!parent.empty()) make_directories(parent.string());  // e.g. a report beside the frames
+            out.write(path, content);
+        }
     } catch (...) {
         out.rollback();
         if (!existed) fs::remove(directory, ec);  // only when we created it and it is empty

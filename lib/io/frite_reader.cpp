@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "io/text_file.h"
+#include "io/xml_error.h"
 
 namespace ib {
 
@@ -23,12 +24,8 @@ public:
 
     FriteDocument read(const std::string& text) {
         tinyxml2::XMLDocument doc;
-        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-            std::string what = tinyxml2::XMLDocument::ErrorIDToName(doc.ErrorID());
-            if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
-            for (char& c : what) c = c == '_' ? ' ' : char(std::tolower(static_cast<unsigned char>(c)));
-            throw input_error({file_, doc.ErrorLineNum(), 0}, "malformed XML: " + what);
-        }
+        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+            throw input_error({file_, doc.ErrorLineNum(), 0}, xml_error_text(doc));
         const XMLElement* root = doc.RootElement();
         if (!root || std::strcmp(root->Name(), "document") != 0)
             throw input_error({file_, root ? root->GetLineNum() : 1}, "not a Frite document (no <document> root)");

@@ -13,6 +13,7 @@
 #include "io/svg_path.h"
 #include "io/svg_transform.h"
 #include "io/text_file.h"
+#include "io/xml_error.h"
 
 namespace ib {
 namespace {
@@ -47,13 +48,8 @@ public:
 
     Drawing read(const std::string& text) {
         tinyxml2::XMLDocument doc;
-        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-            // "XML_ERROR_MISMATCHED_ELEMENT" -> "mismatched element".
-            std::string what = tinyxml2::XMLDocument::ErrorIDToName(doc.ErrorID());
-            if (what.rfind("XML_ERROR_", 0) == 0) what = what.substr(10);
-            for (char& c : what) c = c == '_' ? ' ' : char(std::tolower(static_cast<unsigned char>(c)));
-            throw input_error({file_, doc.ErrorLineNum(), 0}, "malformed XML: " + what);
-        }
+        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+            throw input_error({file_, doc.ErrorLineNum(), 0}, xml_error_text(doc));
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (!root || std::strcmp(local_name(root), "svg") != 0)
             throw input_error({file_, root ? root->GetLineNum() : 1, 0}, "root element is not <svg>");
