@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -248,13 +249,20 @@ int main(int argc, char** argv) {
                 for (auto& v : per) col.push_back(median(v));
                 gl_table.push_back(col);
                 gl_totals.push_back(median(tot));
-                // Same picks as the CPU backend with the same selection?
+                // The same strokes as the CPU backend with the same selection,
+                // frame by frame (sets; with the strategy on, one differing pick
+                // also changes the frames after it).
                 const auto cpu = synthesize(w, sel, nullptr);
                 size_t picks = 0, same = 0;
                 for (size_t f = 0; f < cpu.size(); ++f) {
-                    const size_t n = std::min(cpu[f].refs.size(), frames[f].refs.size());
-                    picks += std::max(cpu[f].refs.size(), frames[f].refs.size());
-                    for (size_t k = 0; k < n; ++k) same += cpu[f].refs[k] == frames[f].refs[k];
+                    std::vector<std::pair<int, int>> a, b, common;
+                    for (const auto& r : cpu[f].refs) a.emplace_back(int(r.side), r.index);
+                    for (const auto& r : frames[f].refs) b.emplace_back(int(r.side), r.index);
+                    std::sort(a.begin(), a.end());
+                    std::sort(b.begin(), b.end());
+                    std::set_intersection(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(common));
+                    picks += std::max(a.size(), b.size());
+                    same += common.size();
                 }
                 char buf[64];
                 std::snprintf(buf, sizeof buf, "%.1f%%", picks ? 100.0 * double(same) / double(picks) : 100.0);
@@ -268,7 +276,7 @@ int main(int argc, char** argv) {
             }
             std::printf("%-40s", "Total (per frame)");
             for (double t : gl_totals) std::printf(" %14.3f", t);
-            std::printf("\n%-40s", "picks identical to the CPU backend");
+            std::printf("\n%-40s", "strokes shared with the CPU backend");
             for (const std::string& s2 : gl_same) std::printf(" %14s", s2.c_str());
             std::printf("\n");
         }
