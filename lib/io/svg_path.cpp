@@ -290,7 +290,7 @@ std::vector<std::vector<Vec2>> flatten_path(const std::vector<PathCommand>& comm
         // SVG: after Z a new segment without moveto starts at the subpath start.
         if (c.kind == PathCommand::Close) subpaths.push_back({c.p});
     }
-    // Drop degenerate subpaths (a lone moveto, or the stub after a final Z).
+    // Drop degenerate subpaths (a lone moveto, or the empty remainder after a final Z).
     std::vector<std::vector<Vec2>> kept;
     for (auto& s : subpaths)
         if (s.size() >= 2) kept.push_back(std::move(s));
