@@ -49,7 +49,9 @@ struct Scanner {
         // from_chars rejects a leading '+'.
         const size_t from = s[start] == '+' ? start + 1 : start;
         auto r = std::from_chars(s.data() + from, s.data() + j, out);
-        if (r.ec != std::errc() || !std::isfinite(out)) return false;
+        // Coordinates beyond 1e15 px are not drawings, and would overflow
+        // the arc and flattening arithmetic.
+        if (r.ec != std::errc() || !std::isfinite(out) || std::fabs(out) > 1e15) return false;
         i = j;
         skip_space_comma();
         return true;

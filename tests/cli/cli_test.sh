@@ -59,6 +59,12 @@ run 0 "$k1" "$k2" -n 5 -o "$work/d" --frames 2-3 --format svg,json
 check "range writes 4 files" test "$(ls "$work/d" | wc -l)" -eq 4
 check "range frames identical" cmp -s "$work/a/frame_0002.svg" "$work/d/frame_0002.svg"
 
+# A density grid too large for memory is refused up front, not crashed into.
+printf '{"format": "inbetween-drawing", "version": 1, "canvas": {"width": 900000, "height": 900000}, "layers": [{"strokes": [{"points": [[1, 1], [50, 50]]}]}]}\n' >"$work/huge.json"
+run 2 "$work/huge.json" "$work/huge.json" -n 1 -o "$work/huge"
+check "huge canvas: one line" one_line
+check "huge canvas: says why" grep -q "use a larger --cell" "$work/stderr"
+
 # Strategy options.
 run 0 "$k1" "$k2" -n 3 -o "$work/e" --strategy 0,0,0
 run 2 "$k1" "$k2" -o "$work/f" --strategy 3,3

@@ -91,6 +91,8 @@ TEST_CASE("path data: errors keep what came before and say where", "[io][svg]") 
     CHECK(r.commands.empty());
     r = parse_svg_path("M0 0 A10 10 0 2 1 20 0");  // flag must be 0 or 1
     CHECK_FALSE(r.ok);
+    r = parse_svg_path("M0 0 A9e300 9e300 0 0 1 9e307 0");  // absurd magnitudes are errors, not infinities
+    CHECK_FALSE(r.ok);
 }
 
 TEST_CASE("flattening: subpaths become separate polylines, curves within tolerance", "[io][svg]") {
@@ -105,4 +107,25 @@ TEST_CASE("flattening: subpaths become separate polylines, curves within toleran
     double best = 1e9;
     for (const Vec2& p : polys[0]) best = std::min(best, glm::distance(p, Vec2(50, 75)));
     CHECK(best < 2.0);
+}
+
+TEST_CASE("random path data never crashes, hangs or yields non-finite points", "[io][svg][fuzz]") {
+    const std::string alphabet = "MmLlHhVvCcSsQqTtAaZz0123456789.-+eE, \n";
+    uint64_t state = 12345;
+    auto next = [&] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return size_t(state >> 33);
+    };
+    size_t parsed = 0;
+    for (int n = 0; n < 3000; ++n) {
+        std::string data;
+        const size_t len = next() % 40;
+        for (size_t i = 0; i < len; ++i) data += alphabet[next() % alphabet.size()];
+        const auto r = parse_svg_path(data);
+        parsed += r.ok;
+        CHECK(r.error_offset <= data.size());
+        for (const auto& poly : flatten_path(r.commands, 0.1))
+            for (const Vec2& p : poly) REQUIRE((std::isfinite(p.x) && std::isfinite(p.y)));
+    }
+    CHECK(parsed > 0);
 }
