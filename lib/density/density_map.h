@@ -58,11 +58,13 @@ template <class F>
 void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f) {
     const double sigma = params.sigma(), r = params.support();
     const double inv_h = 1.0 / grid.h;
-    // Cells whose centres origin + (i + 1/2) h lie in [p - r, p + r].
-    const int ix0 = std::max(0, int(std::ceil((p.x - r - grid.origin.x) * inv_h - 0.5)));
-    const int ix1 = std::min(grid.nx - 1, int(std::floor((p.x + r - grid.origin.x) * inv_h - 0.5)));
-    const int iy0 = std::max(0, int(std::ceil((p.y - r - grid.origin.y) * inv_h - 0.5)));
-    const int iy1 = std::min(grid.ny - 1, int(std::floor((p.y + r - grid.origin.y) * inv_h - 0.5)));
+    // Cells whose centres origin + (i + 1/2) h lie in [p - r, p + r] (clamped
+    // as doubles first, so far-away points cannot overflow an int).
+    auto index = [](double v, int hi) { return int(std::clamp(v, -1.0, double(hi))); };
+    const int ix0 = std::max(0, index(std::ceil((p.x - r - grid.origin.x) * inv_h - 0.5), grid.nx));
+    const int ix1 = std::min(grid.nx - 1, index(std::floor((p.x + r - grid.origin.x) * inv_h - 0.5), grid.nx));
+    const int iy0 = std::max(0, index(std::ceil((p.y - r - grid.origin.y) * inv_h - 0.5), grid.ny));
+    const int iy1 = std::min(grid.ny - 1, index(std::floor((p.y + r - grid.origin.y) * inv_h - 0.5), grid.ny));
     if (ix0 > ix1 || iy0 > iy1) return;
     constexpr int kStack = 64;
     double gx_stack[kStack];

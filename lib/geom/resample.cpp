@@ -10,7 +10,8 @@ namespace ib {
 void resample_weighted(const std::vector<Vec2>& points, double step, std::vector<WeightedPoint>& out) {
     const double length = arc_length(points);
     if (points.size() < 2 || !(length > 0)) return;
-    const int segments = std::max(1, int(std::ceil(length / step - 1e-9)));
+    // At most 1e7 samples, whatever the stroke (inputs are bounded to ±1e7 px).
+    const int segments = int(std::clamp(std::ceil(length / step - 1e-9), 1.0, 1e7));
     const double spacing = length / segments;
     size_t seg = 0;        // current polyline segment [seg, seg+1]
     double seg_start = 0;  // arc length at points[seg]

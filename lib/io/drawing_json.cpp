@@ -23,7 +23,8 @@ static Stroke parse_stroke(const JsonValue& v, int default_id) {
     for (size_t i = 0; i < n; ++i) {
         const JsonValue p = pts.at(i);
         if (p.array_size() != 2) p.fail("expected a point [x, y]");
-        s.points.emplace_back(p.at(0).number(), p.at(1).number());
+        // Canvas coordinates beyond ±1e7 px are not drawings (and would overflow the grid arithmetic).
+        s.points.emplace_back(p.at(0).number_in(-1e7, 1e7), p.at(1).number_in(-1e7, 1e7));
     }
     if (o.has("pressure")) {
         const JsonValue pr = o.get("pressure");

@@ -193,6 +193,8 @@ private:
             throw input_error(at(s), "stroke " + std::to_string(st.id) + " has " + std::to_string(v.size()) +
                                          " numbers for size " + std::to_string(size) + " (x y interval pressure each)");
         for (size_t i = 0; i + 3 < v.size(); i += 4) {
+            if (!(std::fabs(v[i]) <= 1e7 && std::fabs(v[i + 1]) <= 1e7))
+                throw input_error(at(s), "stroke " + std::to_string(st.id) + ": coordinates beyond ±1e7 px");
             st.points.push_back(Vec2(v[i], v[i + 1]) + centre_);
             st.pressure.push_back(std::max(0.0, v[i + 3]));
         }

@@ -215,7 +215,11 @@ private:
         for (auto& poly : polys) {
             Stroke s;
             s.id = int(layer.strokes.size());
-            for (Vec2& p : poly) p = m.apply(p);
+            for (Vec2& p : poly) {
+                p = m.apply(p);
+                if (!(std::fabs(p.x) <= 1e7 && std::fabs(p.y) <= 1e7))
+                    throw input_error(at(e), "coordinates beyond ±1e7 px after transforms");
+            }
             s.points = std::move(poly);
             if (!(arc_length(s.points) > 0)) continue;  // zero-length: nothing to draw
             s.pressure.assign(s.points.size(), 1.0);
@@ -223,7 +227,6 @@ private:
             s.color = st.stroke;
             layer.strokes.push_back(std::move(s));
         }
-        (void)e;
     }
 
     void walk(const tinyxml2::XMLElement* e, const Affine& parent, Style style, Layer& layer) {
