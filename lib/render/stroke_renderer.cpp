@@ -56,22 +56,8 @@ Image StrokeRenderer::render(const std::vector<RenderPass>& passes, double width
     const int H = std::max(1, int(std::lround(height * options.scale)));
     if (W > 16384 || H > 16384) throw Error(ErrorKind::Usage, "image larger than 16384 px: lower --scale");
     if (W != s.width || H != s.height) {
-        auto make = [&](GLuint& tex, GLuint& fbo, GLint internal, GLenum format, GLenum type) {
-            if (fbo) gl.DeleteFramebuffers(1, &fbo);
-            if (tex) gl.DeleteTextures(1, &tex);
-            gl.GenTextures(1, &tex);
-            gl.BindTexture(GL_TEXTURE_2D, tex);
-            gl.TexImage2D(GL_TEXTURE_2D, 0, internal, W, H, 0, format, type, nullptr);
-            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-            gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-            gl.GenFramebuffers(1, &fbo);
-            gl.BindFramebuffer(GL_FRAMEBUFFER, fbo);
-            gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, tex, 0);
-            if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-                throw Error(ErrorKind::Internal, "GL framebuffer incomplete");
-        };
-        make(s.coverage_tex, s.coverage_fbo, GL_R8, GL_RED, GL_UNSIGNED_BYTE);
-        make(s.image_tex, s.image_fbo, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE);
+        gl::make_render_target(gl, W, H, GL_R8, GL_RED, GL_UNSIGNED_BYTE, s.coverage_tex, s.coverage_fbo);
+        gl::make_render_target(gl, W, H, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, s.image_tex, s.image_fbo);
         s.width = W;
         s.height = H;
     }

@@ -71,16 +71,7 @@ GlDensityEngine::GlDensityEngine(gl::Context& context, const GridSpec& grid, con
     const gl::Functions& gl = context_.gl();
     stamp_ = gl::Program(gl, shaders::kStampVert, shaders::kStampFrag);
     covered_ = gl::Program::compute(gl, shaders::kCoveredComp);
-    gl.GenTextures(1, &texture_);
-    gl.BindTexture(GL_TEXTURE_2D, texture_);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RG32F, grid.nx, grid.ny, 0, GL_RG, GL_FLOAT, nullptr);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl.GenFramebuffers(1, &fbo_);
-    gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, texture_, 0);
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw Error(ErrorKind::Internal, "GL: RG32F framebuffer incomplete");
+    gl::make_render_target(gl, grid.nx, grid.ny, GL_RG32F, GL_RG, GL_FLOAT, texture_, fbo_);  // D*, A*
     gl.GenVertexArrays(1, &vao_);
     gl.GenBuffers(1, &vbo_);
     gl.BindVertexArray(vao_);
