@@ -54,6 +54,16 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--seed", o.seed, "Random seed (default 1)")->check(CLI::Range(0LL, (1LL << 53)));
     app.add_option("--backend", o.backend, "Density maps and covered densities on the cpu (default) or with OpenGL (gl)");
     app.add_option("--selection", o.selection, "Algorithm 1 (exact, default) or its batched variant Algorithm 2 (batched)");
+    app.add_option("--coverage", o.coverage,
+                   "Algorithm 1's criterion: share (default: C/C0, one candidate per key stroke) or paper (C)");
+    app.add_option("--budget", o.budget,
+                   "Length budget: balanced (default: each pick brings L closer to L*) or paper (stop at L >= L*)");
+    app.add_option("--key-fade", o.key_fade, "Time over which candidates fade in from their key stroke (default 0.25; 0: the paper's)")
+        ->check(CLI::Range(0.0, 1.0));
+    app.add_option("--filter-level", o.filter_level,
+                   "Candidate filter: share of the key stroke's peak density counted as covered (default 0.45; 0: the paper's)")
+        ->check(CLI::Range(0.0, 0.99));
+    app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0");
     app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
         ->check(CLI::Range(0, 10000));
     app.add_option("--cell", o.cell, "Lattice cell size l in px; sets the density kernel sigma = 3/4 l (default 32)")
@@ -171,6 +181,23 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         else throw Error(ErrorKind::Usage, "--selection: expected exact or batched");
     }
     if (o.cell > 0) params.density.lattice_cell = o.cell;
+    if (o.paper) {
+        params.rule = PaperRules::rule();
+        params.key_fade = PaperRules::key_fade;
+        params.candidates.filter_level = PaperRules::filter_level;
+    }
+    if (!o.coverage.empty()) {
+        const auto c = parse_coverage_criterion(o.coverage);
+        if (!c) throw Error(ErrorKind::Usage, "--coverage: expected share or paper");
+        params.rule.criterion = *c;
+    }
+    if (!o.budget.empty()) {
+        const auto b = parse_length_budget(o.budget);
+        if (!b) throw Error(ErrorKind::Usage, "--budget: expected balanced or paper");
+        params.rule.budget = *b;
+    }
+    if (o.key_fade >= 0) params.key_fade = o.key_fade;
+    if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
 }
 
 Scene make_scene(const Options& o, Warnings& warnings) {

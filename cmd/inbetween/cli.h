@@ -45,6 +45,9 @@ struct Options {
     std::string metrics;  // CSV path, or "-" for stdout
     double scale = -1;
     std::string selection;
+    std::string coverage, budget;
+    double key_fade = -1, filter_level = -1;
+    bool paper = false;
     std::string backend;
     bool sheet = false;
     int gif_fps = 0;

@@ -22,6 +22,9 @@ std::vector<MetricsRow> metrics_rows(const SequenceResult& result) {
             r.E_s = lf.metrics.E_s;
             r.E_m = lf.metrics.E_m;
             r.E_d = lf.E_d;
+            r.key_coverage = lf.synthesis.key_coverage;
+            r.median_length = lf.synthesis.median_length;
+            r.key_median_length = lf.synthesis.key_median_length;
             r.synthesis_ms = lf.synthesis.seconds * 1e3;
             rows.push_back(r);
         }

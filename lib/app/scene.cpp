@@ -78,6 +78,20 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
         else if (s.string() == "batched") p.selection = Selection::Batched;
         else s.fail("expected \"exact\" or \"batched\"");
     }
+    if (o.has("coverage")) {
+        const JsonValue c = o.get("coverage");
+        const auto parsed = parse_coverage_criterion(c.string());
+        if (!parsed) c.fail("expected \"share\" or \"paper\"");
+        p.rule.criterion = *parsed;
+    }
+    if (o.has("budget")) {
+        const JsonValue b = o.get("budget");
+        const auto parsed = parse_length_budget(b.string());
+        if (!parsed) b.fail("expected \"balanced\" or \"paper\"");
+        p.rule.budget = *parsed;
+    }
+    if (o.has("key_fade")) p.key_fade = o.get("key_fade").number_in(0, 1);
+    if (o.has("filter_level")) p.candidates.filter_level = o.get("filter_level").number_in(0, 0.99);
     if (o.has("batch_gamma")) p.batch.gamma = o.get("batch_gamma").number_in(0, 1);
     if (o.has("batch_omega")) p.batch.omega = o.get("batch_omega").number_in(1e-3, 1);
     o.finish();

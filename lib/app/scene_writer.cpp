@@ -35,6 +35,10 @@ std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene,
          ", \"perturbation\": " + format_shortest(p.candidates.linear_range) +
          ", \"slide_fraction\": " + format_shortest(p.candidates.slide_fraction) +
          ", \"min_coverage\": " + format_shortest(p.candidates.min_coverage) +
+         ", \"filter_level\": " + format_shortest(p.candidates.filter_level) +
+         ", \"coverage\": \"" + coverage_criterion_name(p.rule.criterion) + "\"" +
+         ", \"budget\": \"" + length_budget_name(p.rule.budget) + "\"" +
+         ", \"key_fade\": " + format_shortest(p.key_fade) +
          ", \"max_segment\": " + format_shortest(scene.max_segment) +
          ", \"selection\": \"" + (p.selection == Selection::Batched ? "batched" : "exact") + "\"" +
          ", \"batch_gamma\": " + format_shortest(p.batch.gamma) + ", \"batch_omega\": " + format_shortest(p.batch.omega) + "},\n";

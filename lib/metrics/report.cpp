@@ -18,14 +18,16 @@ static std::string csv_field(const std::string& s) {
 }
 
 std::string metrics_csv(const std::vector<MetricsRow>& rows, bool timings) {
-    std::string o = "frame,layer,layer_name,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d";
+    std::string o =
+        "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
+        "key_median_length";
     o += timings ? ",synthesis_ms\n" : "\n";
     auto num = [](double v) { return format_fixed(v, 6); };
     for (const MetricsRow& r : rows) {
         o += std::to_string(r.frame) + "," + std::to_string(r.layer) + "," + csv_field(r.layer_name) + "," +
-             std::to_string(r.interval) + "," + num(r.t) + "," + std::to_string(r.strokes) + "," + num(r.length) + "," +
+             (r.key ? "key," : "inbetween,") + std::to_string(r.interval) + "," + num(r.t) + "," + std::to_string(r.strokes) + "," + num(r.length) + "," +
              num(r.L_star) + "," + num(r.E_f) + "," + num(r.E_p) + "," + num(r.E_s) + "," + num(r.E_m) + "," +
-             num(r.E_d);
+             num(r.E_d) + "," + num(r.key_coverage) + "," + num(r.median_length) + "," + num(r.key_median_length);
         if (timings) o += "," + format_fixed(r.synthesis_ms, 3);
         o += "\n";
     }

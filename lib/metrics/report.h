@@ -17,6 +17,12 @@ struct MetricsRow {
     double length = 0;  // L(Ŝ_t), px
     double L_star = 0;  // L*, px
     double E_f = 0, E_p = 0, E_s = 0, E_m = 0, E_d = 0;
+    // Fidelity diagnostics (docs/metrics.md): share of the keys' ink (warped
+    // to t, weighted by 1 - t and t) near a synthesized stroke, and the
+    // frame's median stroke length against the keys' interpolated median.
+    double key_coverage = 1;
+    double median_length = 0, key_median_length = 0;
+    bool key = false;  // a key frame's row: the pop from the last inbetween into it
     double synthesis_ms = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "synth/candidates.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -58,6 +59,8 @@ std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_str
 
     // D_S of the key stroke, for the filter; only its bounding box is stamped.
     const DensityMap key_density = polyline_density(key_stroke.points, grid, density);
+    const double threshold =
+        params.filter_level * *std::max_element(key_density.value.begin(), key_density.value.end());
 
     Rng rng(seed);
     for (int k = 0; k < params.per_stroke; ++k) {
@@ -76,10 +79,10 @@ std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_str
         const size_t j = reachable.empty() ? m : reachable[rng.below(reachable.size())];
         if (j != m) pts = slide(pts, j);
 
-        // (c) density filtering: enough points on non-zero D_S.
+        // (c) density filtering: enough points where D_S exceeds the level.
         size_t covered = 0;
         for (const Vec2& p : pts)
-            if (key_density.at(p) > 0) ++covered;
+            if (key_density.at(p) > threshold) ++covered;
         if (double(covered) >= params.min_coverage * double(pts.size()))
             out.push_back({key_stroke_index, key_stroke.id, k + 1, std::move(pts)});
     }

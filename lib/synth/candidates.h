@@ -15,7 +15,11 @@ struct CandidateParams {
     int per_stroke = 20;           // N linear perturbations per key stroke
     double linear_range = 0.1;     // entries of L uniform in [-0.1, 0.1] (Eq. 1)
     double slide_fraction = 0.25;  // sliding restricted to a quarter of the length (Eq. 2)
-    double min_coverage = 0.95;    // share of points on non-zero key-stroke density
+    double min_coverage = 0.95;    // share of points that must lie on the key stroke's density
+    // Where D_S counts as "non-zero" (Sec. 3.1, Fig. 3c): D_S(x) > level * max D_S.
+    // 0 is the paper's literal rule, which with a 3-sigma stamp keeps nearly
+    // every perturbation; the default keeps about 44% of them, as in the paper's Table 2 (docs/method.md).
+    double filter_level = 0.45;
 };
 
 // One candidate stroke in the configuration of its key; it has the key

@@ -6,6 +6,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "geom/proximity.h"
 #include "synth/profile_timer.h"
 
 namespace ib {
@@ -14,16 +15,392 @@ namespace {
 
 // A candidate's state across the frames of the interval (Sec. 3.4).
 struct History {
-    bool present = false;     // selected at the previous frame
+    bool present = false;            // selected at the previous frame
     int last_present = INT_MIN / 2;  // last frame index it was selected at
-    int forced_until = -1;    // kept (Δa) through this frame index
+    int forced_until = -1;           // kept (Δa) through this frame index
 };
 
+// One key of the interval, embedded in the warp once.
 struct SideData {
     const KeyLayerInput* key = nullptr;
     std::vector<Embedding> stroke_embeddings;
     std::vector<Embedding> candidate_embeddings;
 };
+
+// Key strokes that follow one warp unit, and their candidates (global ids:
+// key 1's candidates first, then key 2's).
+struct Part {
+    int unit = -1;
+    std::vector<size_t> strokes[2];
+    std::vector<size_t> candidates;
+};
+
+// Stage 1 (once per interval): a key stroke's embedding. Strokes in no unit
+// follow the nearest unit, extrapolated, rather than stay at their key
+// position while the drawing moves; with a lattice file (require_unit),
+// points outside their lattice are an error unless extrapolation is allowed.
+Embedding embed_key_stroke(const IntervalWarp& reg, KeySide side, const Stroke& s, const std::string& source) {
+    const Warp& warp = *reg.warp;
+    const int wanted = reg.unit_for(side, s.id);
+    Embedding e = warp.embed(side, s.points, wanted);
+    if (e.unit < 0) {
+        const int nearest = warp.nearest_unit(side, s.points);
+        if (nearest >= 0) {
+            e = warp.embed(side, s.points, nearest);
+            if (!reg.require_unit) return e;  // unassigned (Frite): follows the nearest unit
+            if (e.first_outside < 0) e.first_outside = 0;
+        }
+    }
+    if (e.unit >= 0 && e.first_outside >= 0 && !reg.allow_outside) {
+        const Vec2 p = s.points[size_t(e.first_outside)];
+        throw input_error(FileLoc{source}, "stroke " + std::to_string(s.id) + " point " +
+                                               std::to_string(e.first_outside) + " (" + std::to_string(p.x) + ", " +
+                                               std::to_string(p.y) +
+                                               ") lies outside every quad of its lattice (use --extend-lattice to extrapolate)");
+    }
+    return e;
+}
+
+SideData embed_side(const KeyLayerInput& key, KeySide side, const IntervalWarp& reg) {
+    SideData d;
+    d.key = &key;
+    for (const Stroke& s : *key.strokes) d.stroke_embeddings.push_back(embed_key_stroke(reg, side, s, key.source));
+    // Candidates are embedded like their key strokes, in the same unit.
+    for (const Candidate& c : *key.candidates)
+        d.candidate_embeddings.push_back(
+            reg.warp->embed(side, c.points, d.stroke_embeddings[size_t(c.key_stroke_index)].unit));
+    return d;
+}
+
+// Stage 2 (once per interval): the parts, in increasing unit order.
+std::vector<Part> make_parts(const SideData sides[2]) {
+    std::vector<Part> parts;
+    auto part_of = [&](int unit) -> Part& {
+        for (Part& p : parts)
+            if (p.unit == unit) return p;
+        auto it = std::lower_bound(parts.begin(), parts.end(), unit, [](const Part& p, int u) { return p.unit < u; });
+        Part fresh;
+        fresh.unit = unit;
+        return *parts.insert(it, std::move(fresh));
+    };
+    for (int k = 0; k < 2; ++k)
+        for (size_t i = 0; i < sides[k].stroke_embeddings.size(); ++i)
+            part_of(sides[k].stroke_embeddings[i].unit).strokes[k].push_back(i);
+    size_t g = 0;
+    for (int k = 0; k < 2; ++k)
+        for (const Candidate& c : *sides[k].key->candidates) {
+            part_of(sides[k].stroke_embeddings[size_t(c.key_stroke_index)].unit).candidates.push_back(g);
+            ++g;
+        }
+    return parts;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return 0;
+    const size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + long(m), v.end());
+    const double hi = v[m];
+    if (v.size() % 2) return hi;
+    return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + long(m)));
+}
+
+// The frame loop of one interval, stage by stage.
+class IntervalSynthesis {
+public:
+    IntervalSynthesis(const KeyLayerInput& first, const KeyLayerInput& second, const IntervalWarp& reg,
+                      const SynthesisParams& params, uint64_t seed, DensityEngine& engine, SynthesisProfile* profile)
+        : params_(params), seed_(seed), engine_(engine), profile_(profile), warp_(*reg.warp) {
+        sides_[0] = embed_side(first, KeySide::First, reg);
+        sides_[1] = embed_side(second, KeySide::Second, reg);
+        parts_ = make_parts(sides_);
+        n0_ = first.candidates->size();
+        const size_t n = n0_ + second.candidates->size();
+        history_.resize(n);
+        cands_.resize(n);
+        // Candidate positions at the previous frame, for the reference flow.
+        warp_to(0.0);
+        previous_.resize(n);
+        for (size_t g = 0; g < n; ++g) previous_[g] = cands_[g].points;
+    }
+
+    FrameSynthesis frame(int fi, double t);
+
+private:
+    const Candidate& candidate_of(size_t g) const {
+        return g < n0_ ? (*sides_[0].key->candidates)[g] : (*sides_[1].key->candidates)[g - n0_];
+    }
+    int side_of(size_t g) const { return g < n0_ ? 0 : 1; }
+    const Stroke& key_stroke_of(size_t g) const {
+        return (*sides_[side_of(g)].key->strokes)[size_t(candidate_of(g).key_stroke_index)];
+    }
+    double fade(int side, double t) const;
+    void warp_to(double t);
+    void stamp_target(const Part& part, double t, FrameSynthesis& out, SelectionTargets& targets);
+    void keep_strokes(const Part& part, int fi, const SelectionTargets& targets, std::vector<char>& eligible,
+                      double selected[2]);
+    std::vector<int> select(const Part& part, const std::vector<char>& eligible, const SelectionTargets& targets,
+                            double selected[2]);
+    void emit(size_t g, const std::vector<Vec2>& pts, bool kept, FrameSynthesis& out) const;
+    void update_histories(int fi, const std::vector<char>& now);
+    void measure_key_coverage(double t, FrameSynthesis& out) const;
+
+    const SynthesisParams& params_;
+    uint64_t seed_;
+    DensityEngine& engine_;
+    SynthesisProfile* profile_;
+    const Warp& warp_;
+    SideData sides_[2];
+    std::vector<Part> parts_;
+    size_t n0_ = 0;
+    std::vector<History> history_;
+    std::vector<FrameCandidate> cands_;
+    std::vector<std::vector<Vec2>> previous_;
+    std::vector<std::vector<Vec2>> warped_keys_[2];
+    // Per frame and part: D* before synthesis and A*, read for thickness.
+    DensityMap initial_target_, attribute_;
+    // Per part: strokes kept by the strategy (Δa), as perturbed by β.
+    std::vector<std::vector<Vec2>> kept_points_;
+    std::vector<size_t> kept_ids_;
+};
+
+double IntervalSynthesis::fade(int side, double t) const {
+    if (!(params_.key_fade > 0)) return 1.0;
+    const double d = side == 0 ? t : 1 - t;
+    return std::min(1.0, d / params_.key_fade);
+}
+
+// Stage 3: key strokes and candidates warped to t (S_k(t), Sec. 3.2); near a
+// key, its candidates approach their key stroke (SynthesisParams::key_fade).
+void IntervalSynthesis::warp_to(double t) {
+    const std::unique_ptr<FrameWarp> frame_warp = warp_.at(t);
+    for (int k = 0; k < 2; ++k) {
+        const std::vector<Embedding>& emb = sides_[k].stroke_embeddings;
+        warped_keys_[k].resize(emb.size());
+        for (size_t i = 0; i < emb.size(); ++i) frame_warp->apply(emb[i], warped_keys_[k][i]);
+    }
+    for (size_t g = 0; g < cands_.size(); ++g) {
+        const int side = side_of(g);
+        FrameCandidate& fc = cands_[g];
+        fc.side = KeySide(side);
+        fc.key_stroke = candidate_of(g).key_stroke_index;
+        frame_warp->apply(sides_[side].candidate_embeddings[side == 0 ? g : g - n0_], fc.points);
+        const double a = fade(side, t);
+        if (a < 1) {
+            const std::vector<Vec2>& key = warped_keys_[side][size_t(fc.key_stroke)];
+            for (size_t i = 0; i < fc.points.size() && i < key.size(); ++i)
+                fc.points[i] = key[i] + a * (fc.points[i] - key[i]);
+        }
+        fc.length = arc_length(fc.points);
+    }
+}
+
+// Stage 4: a part's D* = (1 - t) D1(t) + t D2(t) from its warped key strokes
+// (Sec. 3.2), stamped directly with weights 1 - t and t (the maps are linear
+// in the stamps); the thickness attribute map likewise, normalized by D*
+// when read. L(S1), L(S2) of the part give L* and L*_{1/2}.
+void IntervalSynthesis::stamp_target(const Part& part, double t, FrameSynthesis& out, SelectionTargets& targets) {
+    engine_.clear();
+    targets.t = t;
+    for (int k = 0; k < 2; ++k) {
+        const double weight = k == 0 ? 1 - t : t;
+        for (size_t i : part.strokes[k]) {
+            const std::vector<Vec2>& warped = warped_keys_[k][i];
+            targets.key_length[k] += arc_length(warped);
+            if (weight > 0) engine_.stamp(warped, weight, (*sides_[k].key->strokes)[i].thickness);
+        }
+        out.key_length[k] += targets.key_length[k];
+    }
+    engine_.read(initial_target_, attribute_);
+    out.target_integral += initial_target_.integral();
+    out.L_star += targets.L_star();
+}
+
+// Stage 5: the temporal strategy (Sec. 3.4). Kept strokes (Δa) enter Ŝ
+// first, perturbed by β, and are subtracted from D*; strokes that
+// disappeared less than Δd frames ago are excluded. Under the share
+// criterion a kept stroke also takes its key stroke's other candidates out;
+// under the balanced budget a kept stroke is let go when its side already
+// holds its share of L* (so frames near a key are not held by the other key).
+void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTargets& targets,
+                                     std::vector<char>& eligible, double selected[2]) {
+    const Strategy& strategy = params_.strategy;
+    kept_points_.clear();
+    kept_ids_.clear();
+    for (size_t g : part.candidates) {
+        const History& h = history_[g];
+        if (h.present && h.forced_until >= fi) {
+            std::vector<Vec2> pts = cands_[g].points;
+            if (strategy.beta > 0) {
+                Rng rng(hash_key({seed_, 0x6265u /* "be" */, uint64_t(fi), g}));
+                const double b = strategy.beta;
+                const double L[4] = {rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b)};
+                pts = linear_perturbation(pts, L);
+            }
+            const int side = side_of(g);
+            const double length = arc_length(pts);
+            if (params_.rule.budget == LengthBudget::Balanced && selected[side] + length > targets.side_target(side))
+                continue;
+            engine_.stamp(pts, -1.0, 0.0);
+            selected[side] += length;
+            kept_points_.push_back(std::move(pts));
+            kept_ids_.push_back(g);
+        } else if (!h.present && fi - 1 - h.last_present < strategy.delta_d) {
+            eligible[g] = 0;  // gap so far shorter than Δd
+        }
+    }
+    for (size_t g : kept_ids_) {
+        eligible[g] = 0;
+        if (params_.rule.criterion != CoverageCriterion::Share) continue;
+        for (size_t o : part.candidates)
+            if (side_of(o) == side_of(g) && cands_[o].key_stroke == cands_[g].key_stroke) eligible[o] = 0;
+    }
+}
+
+// Stage 6: Algorithm 1 (or its batched / naive variants) on the part's candidates.
+std::vector<int> IntervalSynthesis::select(const Part& part, const std::vector<char>& eligible,
+                                           const SelectionTargets& targets, double selected[2]) {
+    const DensityParams& dp = params_.density;
+    if (params_.selection == Selection::Batched)
+        return select_strokes_batched(cands_, eligible, targets, dp, params_.batch, engine_, selected, profile_);
+    if (params_.selection == Selection::Exact)
+        return select_strokes(cands_, eligible, targets, engine_, selected, profile_, params_.rule);
+    DensityMap target, attribute;
+    engine_.read(target, attribute);
+    const double t = targets.t;
+    return select_strokes_naive(cands_, eligible, targets, dp, target, selected, profile_, [&](DensityMap& d) {
+        // D* from scratch: the part's key strokes, then its kept strokes.
+        std::fill(d.value.begin(), d.value.end(), 0.0);
+        for (int k = 0; k < 2; ++k)
+            for (size_t i : part.strokes[k]) stamp_polyline_direct(warped_keys_[k][i], dp, k == 0 ? 1 - t : t, d);
+        for (const auto& kp : kept_points_) stamp_polyline_direct(kp, dp, -1.0, d);
+    });
+}
+
+// Stage 7: an output stroke, its thickness per point read from the part's
+// interpolated thickness map, and its reference flow (Sec. 4.2).
+void IntervalSynthesis::emit(size_t g, const std::vector<Vec2>& pts, bool kept, FrameSynthesis& out) const {
+    const Stroke& key = key_stroke_of(g);
+    const Candidate& cand = candidate_of(g);
+    Stroke s;
+    s.id = int(out.strokes.size());
+    s.points = pts;
+    s.color = key.color;
+    s.from = {sides_[side_of(g)].key->key_index, cand.key_stroke_id, cand.index};
+    std::vector<double> width(pts.size());
+    double max_width = 0;
+    for (size_t i = 0; i < pts.size(); ++i) {
+        const double d = initial_target_.at(pts[i]);
+        const double thickness = d > 1e-12 ? attribute_.at(pts[i]) / d : key.thickness;
+        width[i] = thickness * key.pressure[i];
+        max_width = std::max(max_width, width[i]);
+    }
+    s.thickness = max_width > 0 ? max_width : key.thickness;
+    s.pressure.resize(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) s.pressure[i] = max_width > 0 ? width[i] / max_width : key.pressure[i];
+    std::vector<Vec2> v(pts.size());
+    for (size_t i = 0; i < pts.size(); ++i) v[i] = cands_[g].points[i] - previous_[g][i];
+    out.flow.push_back(std::move(v));
+    out.strokes.push_back(std::move(s));
+    out.refs.push_back(g < n0_ ? CandidateRef{KeySide::First, int(g), cand.key_stroke_index}
+                               : CandidateRef{KeySide::Second, int(g - n0_), cand.key_stroke_index});
+    out.kept.push_back(kept ? 1 : 0);
+}
+
+// Stage 8: histories; appearing strokes get their lifetime (Δa).
+void IntervalSynthesis::update_histories(int fi, const std::vector<char>& now) {
+    const Strategy& strategy = params_.strategy;
+    for (size_t g = 0; g < history_.size(); ++g) {
+        History& h = history_[g];
+        if (now[g]) {
+            if (!h.present) {
+                int lifetime = strategy.delta_a - 1;  // further frames it must stay
+                if (fi == 0 && !strategy.sync && strategy.delta_a > 0) {
+                    // Desynchronized start: initial lifetimes in [0, Δa).
+                    Rng rng(hash_key({seed_, 0x6c69u /* "li" */, g}));
+                    lifetime = int(rng.below(uint64_t(strategy.delta_a)));
+                }
+                h.forced_until = fi + lifetime;
+            }
+            h.last_present = fi;
+        }
+        h.present = now[g] != 0;
+    }
+    for (size_t g = 0; g < cands_.size(); ++g) previous_[g] = cands_[g].points;
+}
+
+// Stage 9: diagnostics. Key coverage (weighted by 1 - t and t) overall and
+// per part, and the frame's median stroke length against the keys'.
+void IntervalSynthesis::measure_key_coverage(double t, FrameSynthesis& out) const {
+    std::vector<const std::vector<Vec2>*> lines;
+    std::vector<double> lengths;
+    for (const Stroke& s : out.strokes) {
+        lines.push_back(&s.points);
+        lengths.push_back(arc_length(s));
+    }
+    const SegmentIndex index(lines, kCoverageRadius);
+    double all_near = 0, all_total = 0;
+    for (const Part& part : parts_) {
+        double near = 0, total = 0;
+        for (int k = 0; k < 2; ++k) {
+            const double w = k == 0 ? 1 - t : t;
+            for (size_t i : part.strokes[k])
+                for (const Vec2& p : warped_keys_[k][i]) {
+                    total += w;
+                    if (index.near(p)) near += w;
+                }
+        }
+        out.part_coverage.push_back(total > 0 ? near / total : 1.0);
+        all_near += near;
+        all_total += total;
+    }
+    out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
+    out.median_length = median(lengths);
+    double key_median[2];
+    for (int k = 0; k < 2; ++k) {
+        std::vector<double> l;
+        for (const auto& w : warped_keys_[k]) l.push_back(arc_length(w));
+        key_median[k] = median(l);
+    }
+    out.key_median_length = (1 - t) * key_median[0] + t * key_median[1];
+}
+
+FrameSynthesis IntervalSynthesis::frame(int fi, double t) {
+    PhaseTimer timer(profile_);
+    FrameSynthesis out;
+    out.t = t;
+    if (profile_) ++profile_->frames;
+    warp_to(t);
+    out.min_candidate_length = cands_.empty() ? 0 : cands_[0].length;
+    for (const FrameCandidate& c : cands_) {
+        out.max_candidate_length = std::max(out.max_candidate_length, c.length);
+        out.min_candidate_length = std::min(out.min_candidate_length, c.length);
+    }
+    timer.charge(&SynthesisProfile::warping);
+    std::vector<char> now(cands_.size(), 0);
+    std::vector<char> eligible(cands_.size(), 0);
+    for (const Part& part : parts_) {
+        SelectionTargets targets;
+        stamp_target(part, t, out, targets);
+        timer.charge(&SynthesisProfile::target_density);
+        for (size_t g : part.candidates) eligible[g] = 1;
+        double selected[2] = {0, 0};
+        keep_strokes(part, fi, targets, eligible, selected);
+        timer.charge(&SynthesisProfile::selection);
+        const std::vector<int> picks = select(part, eligible, targets, selected);
+        timer = PhaseTimer(profile_);
+        for (size_t k = 0; k < kept_ids_.size(); ++k) emit(kept_ids_[k], kept_points_[k], true, out);
+        for (int p : picks) emit(size_t(p), cands_[size_t(p)].points, false, out);
+        for (size_t g : kept_ids_) now[g] = 1;
+        for (int p : picks) now[size_t(p)] = 1;
+        for (size_t g : part.candidates) eligible[g] = 0;
+        out.selected_length[0] += selected[0];
+        out.selected_length[1] += selected[1];
+    }
+    update_histories(fi, now);
+    measure_key_coverage(t, out);
+    timer.charge(&SynthesisProfile::other);
+    return out;
+}
 
 }  // namespace
 
@@ -31,221 +408,17 @@ std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, cons
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
                                                 uint64_t seed, SynthesisProfile* profile, DensityEngine* engine_in) {
-    PhaseTimer timer(profile);
     // The CPU reference unless the caller brings another engine (GL).
     std::unique_ptr<DensityEngine> own_engine;
     if (!engine_in) own_engine = std::make_unique<CpuDensityEngine>(grid, params.density);
     DensityEngine& engine = engine_in ? *engine_in : *own_engine;
-    const Strategy& strategy = params.strategy;
-    const DensityParams& dp = params.density;
-    SideData sides[2];
-    sides[0].key = &first;
-    sides[1].key = &second;
-    const Warp& warp = *registration.warp;
-    for (int k = 0; k < 2; ++k) {
-        const KeySide side = KeySide(k);
-        const std::vector<Stroke>& strokes = *sides[k].key->strokes;
-        for (const Stroke& s : strokes) {
-            const int wanted = registration.unit_for(side, s.id);
-            Embedding e = warp.embed(side, s.points, wanted);
-            if (e.unit < 0 && wanted == kAnyUnit && registration.require_unit) {
-                // No unit holds any of its points: extrapolate from the first
-                // unit, or report the stroke.
-                e = warp.embed(side, s.points, 0);
-                if (e.unit < 0) e.first_outside = -1;
-                else if (e.first_outside < 0) e.first_outside = 0;
-            }
-            if (e.unit >= 0 && e.first_outside >= 0 && !registration.allow_outside) {
-                const Vec2 p = s.points[size_t(e.first_outside)];
-                throw input_error(FileLoc{sides[k].key->source},
-                                  "stroke " + std::to_string(s.id) + " point " + std::to_string(e.first_outside) +
-                                      " (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
-                                      ") lies outside every quad of its lattice (use --extend-lattice to extrapolate)");
-            }
-            sides[k].stroke_embeddings.push_back(std::move(e));
-        }
-        // Candidates are embedded like their key strokes, in the same unit.
-        for (const Candidate& c : *sides[k].key->candidates)
-            sides[k].candidate_embeddings.push_back(
-                warp.embed(side, c.points, sides[k].stroke_embeddings[size_t(c.key_stroke_index)].unit));
-    }
-    const size_t n0 = first.candidates->size(), n1 = second.candidates->size();
-    const size_t ncand = n0 + n1;
-    auto candidate_of = [&](size_t g) -> const Candidate& {
-        return g < n0 ? (*first.candidates)[g] : (*second.candidates)[g - n0];
-    };
-    auto ref_of = [&](size_t g) {
-        const int key_stroke = candidate_of(g).key_stroke_index;
-        return g < n0 ? CandidateRef{KeySide::First, int(g), key_stroke}
-                      : CandidateRef{KeySide::Second, int(g - n0), key_stroke};
-    };
-    auto key_stroke_of = [&](size_t g) -> const Stroke& {
-        const int side = g < n0 ? 0 : 1;
-        return (*sides[side].key->strokes)[size_t(candidate_of(g).key_stroke_index)];
-    };
-
-    std::vector<History> history(ncand);
+    IntervalSynthesis synthesis(first, second, registration, params, seed, engine, profile);
     std::vector<FrameSynthesis> frames;
     frames.reserve(times.size());
-    std::vector<FrameCandidate> cands(ncand);
-    std::vector<std::vector<Vec2>> warped_keys[2];
-    DensityMap target(grid), attribute(grid), initial_target(grid), naive_attribute(grid);
-    // Candidate positions at the previous frame, for the reference flow.
-    std::vector<std::vector<Vec2>> previous(ncand);
-    {
-        const std::unique_ptr<FrameWarp> at0 = warp.at(0.0);
-        for (size_t g = 0; g < ncand; ++g)
-            at0->apply(g < n0 ? sides[0].candidate_embeddings[g] : sides[1].candidate_embeddings[g - n0], previous[g]);
-    }
-
     for (size_t f = 0; f < times.size(); ++f) {
-        const int fi = int(f);
-        const double t = times[f];
         const auto started = std::chrono::steady_clock::now();
-        FrameSynthesis out;
-        out.t = t;
-        timer.charge(&SynthesisProfile::other);
-        if (profile) ++profile->frames;
-        const std::unique_ptr<FrameWarp> frame_warp = warp.at(t);
-        timer.charge(&SynthesisProfile::warping);
-
-        // D* = (1 - t) D1(t) + t D2(t) from warped key strokes (Sec. 3.2),
-        // stamped directly with weights 1 - t and t (the maps are linear in
-        // the stamps); the thickness attribute map likewise, normalized by D*
-        // when read.
-        engine.clear();
-        for (int k = 0; k < 2; ++k) {
-            const double weight = k == 0 ? 1 - t : t;
-            const std::vector<Stroke>& strokes = *sides[k].key->strokes;
-            warped_keys[k].resize(strokes.size());
-            for (size_t i = 0; i < strokes.size(); ++i) {
-                std::vector<Vec2>& warped = warped_keys[k][i];
-                frame_warp->apply(sides[k].stroke_embeddings[i], warped);
-                out.key_length[k] += arc_length(warped);
-                timer.charge(&SynthesisProfile::warping);
-                if (weight > 0) engine.stamp(warped, weight, strokes[i].thickness);
-                timer.charge(&SynthesisProfile::target_density);
-            }
-        }
-        engine.read(initial_target, attribute);  // D* before synthesis, A*
-        out.target_integral = initial_target.integral();
-        SelectionTargets targets;
-        targets.t = t;
-        targets.key_length[0] = out.key_length[0];
-        targets.key_length[1] = out.key_length[1];
-        out.L_star = targets.L_star();
-        timer.charge(&SynthesisProfile::target_density);
-
-        // Warp every candidate to t.
-        for (size_t g = 0; g < ncand; ++g) {
-            const int side = g < n0 ? 0 : 1;
-            const size_t local = side == 0 ? g : g - n0;
-            FrameCandidate& fc = cands[g];
-            fc.side = KeySide(side);
-            frame_warp->apply(sides[side].candidate_embeddings[local], fc.points);
-            fc.length = arc_length(fc.points);
-            out.max_candidate_length = std::max(out.max_candidate_length, fc.length);
-        }
-        timer.charge(&SynthesisProfile::warping);
-
-        // Temporal strategy: kept strokes (Δa) enter Ŝ first, perturbed by β;
-        // strokes that disappeared less than Δd frames ago are excluded.
-        std::vector<char> eligible(ncand, 1);
-        std::vector<std::vector<Vec2>> kept_points;
-        std::vector<size_t> kept_ids;
-        for (size_t g = 0; g < ncand; ++g) {
-            const History& h = history[g];
-            if (h.present && h.forced_until >= fi) {
-                eligible[g] = 0;
-                std::vector<Vec2> pts = cands[g].points;
-                if (strategy.beta > 0) {
-                    Rng rng(hash_key({seed, 0x6265u /* "be" */, uint64_t(fi), g}));
-                    const double b = strategy.beta;
-                    const double L[4] = {rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b)};
-                    pts = linear_perturbation(pts, L);
-                }
-                engine.stamp(pts, -1.0, 0.0);
-                out.selected_length[g < n0 ? 0 : 1] += arc_length(pts);
-                kept_points.push_back(std::move(pts));
-                kept_ids.push_back(g);
-            } else if (!h.present && fi - 1 - h.last_present < strategy.delta_d) {
-                eligible[g] = 0;  // gap so far shorter than Δd
-            }
-        }
-
-        timer.charge(&SynthesisProfile::selection);
-        // Algorithm 1.
-        const std::vector<int> picks =
-            params.selection == Selection::Naive
-                ? (engine.read(target, naive_attribute),
-                   select_strokes_naive(cands, eligible, targets, dp, target, out.selected_length, profile,
-                                       [&](DensityMap& d) {
-                                           // D* from scratch: both keys' strokes, then Ŝ's kept strokes.
-                                           std::fill(d.value.begin(), d.value.end(), 0.0);
-                                           for (int k = 0; k < 2; ++k)
-                                               for (const auto& w : warped_keys[k])
-                                                   stamp_polyline_direct(w, dp, k == 0 ? 1 - t : t, d);
-                                           for (const auto& kp : kept_points) stamp_polyline_direct(kp, dp, -1.0, d);
-                                       }))
-                : params.selection == Selection::Batched
-                      ? select_strokes_batched(cands, eligible, targets, dp, params.batch, engine, out.selected_length, profile)
-                      : select_strokes(cands, eligible, targets, engine, out.selected_length, profile);
-        timer = PhaseTimer(profile);
-
-        // Output strokes; thickness per point read from the interpolated map.
-        auto emit = [&](size_t g, const std::vector<Vec2>& pts, bool kept) {
-            const Stroke& key = key_stroke_of(g);
-            const Candidate& cand = candidate_of(g);
-            Stroke s;
-            s.id = int(out.strokes.size());
-            s.points = pts;
-            s.color = key.color;
-            s.from = {sides[g < n0 ? 0 : 1].key->key_index, cand.key_stroke_id, cand.index};
-            std::vector<double> width(pts.size());
-            double max_width = 0;
-            for (size_t i = 0; i < pts.size(); ++i) {
-                const double d = initial_target.at(pts[i]);
-                const double thickness = d > 1e-12 ? attribute.at(pts[i]) / d : key.thickness;
-                width[i] = thickness * key.pressure[i];
-                max_width = std::max(max_width, width[i]);
-            }
-            s.thickness = max_width > 0 ? max_width : key.thickness;
-            s.pressure.resize(pts.size());
-            for (size_t i = 0; i < pts.size(); ++i) s.pressure[i] = max_width > 0 ? width[i] / max_width : key.pressure[i];
-            std::vector<Vec2> v(pts.size());
-            for (size_t i = 0; i < pts.size(); ++i) v[i] = cands[g].points[i] - previous[g][i];
-            out.flow.push_back(std::move(v));
-            out.strokes.push_back(std::move(s));
-            out.refs.push_back(ref_of(g));
-            out.kept.push_back(kept ? 1 : 0);
-        };
-        for (size_t k = 0; k < kept_ids.size(); ++k) emit(kept_ids[k], kept_points[k], true);
-        for (int p : picks) emit(size_t(p), cands[size_t(p)].points, false);
-
-        // Update histories: appearing strokes get their lifetime (Δa).
-        std::vector<char> now(ncand, 0);
-        for (size_t g : kept_ids) now[g] = 1;
-        for (int p : picks) now[size_t(p)] = 1;
-        for (size_t g = 0; g < ncand; ++g) {
-            History& h = history[g];
-            if (now[g]) {
-                if (!h.present) {
-                    int lifetime = strategy.delta_a - 1;  // further frames it must stay
-                    if (f == 0 && !strategy.sync && strategy.delta_a > 0) {
-                        // Desynchronized start: initial lifetimes in [0, Δa).
-                        Rng rng(hash_key({seed, 0x6c69u /* "li" */, g}));
-                        lifetime = int(rng.below(uint64_t(strategy.delta_a)));
-                    }
-                    h.forced_until = fi + lifetime;
-                }
-                h.last_present = fi;
-            }
-            h.present = now[g] != 0;
-        }
-        for (size_t g = 0; g < ncand; ++g) previous[g] = cands[g].points;
-        timer.charge(&SynthesisProfile::other);
-        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-        frames.push_back(std::move(out));
+        frames.push_back(synthesis.frame(int(f), times[f]));
+        frames.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     }
     return frames;
 }

@@ -30,6 +30,12 @@ struct SynthesisParams {
     Strategy strategy;
     Selection selection = Selection::Exact;
     BatchParams batch;  // γ, ω of Algorithm 2
+    SelectionRule rule;  // criterion and length budget of Algorithm 1 (exact selection)
+    // Near a key, that key's candidates approach their key stroke: a candidate
+    // is K + a (S' - K) with a = min(1, d / key_fade), d the time to its key
+    // (t for key 1, 1 - t for key 2), so frames meet their keys without a jump
+    // (docs/method.md). 0: the paper's fixed candidates.
+    double key_fade = 0.25;
 };
 
 // One key's layer as synthesis sees it: its (prepared) strokes and their
@@ -81,13 +87,28 @@ struct FrameSynthesis {
     double key_length[2] = {0, 0};       // L(S1), L(S2) at t
     double L_star = 0;                   // L*
     double selected_length[2] = {0, 0};  // L(Ŝ1), L(Ŝ2)
-    double target_integral = 0;          // I[D*] before synthesis
+    double target_integral = 0;          // I[D*] before synthesis (all parts)
     double max_candidate_length = 0;     // longest candidate at this frame
+    double min_candidate_length = 0;     // shortest candidate at this frame
+    // Diagnostics (docs/metrics.md): key coverage is the share of both keys'
+    // points, warped to t and weighted by 1 - t and t, within
+    // kCoverageRadius of a synthesized stroke; per part likewise.
+    double key_coverage = 1;
+    std::vector<double> part_coverage;
+    double median_length = 0;            // median L of the frame's strokes
+    double key_median_length = 0;        // (1-t) median L(S1) + t median L(S2), at t
     double seconds = 0;                  // wall time of this frame's synthesis (not written unless asked)
 };
 
+// Radius of the key-coverage diagnostic, px.
+constexpr double kCoverageRadius = 8.0;
+
 // Synthesizes the frames at interpolation times `times` (each in (0, 1)), in
 // order; `seed` keys every random decision of this interval and layer.
+// Each part (the key strokes that follow one warp unit: a Frite group, a
+// lattice of a multi-lattice file) is synthesized on its own, with its own
+// D*, L* and L*_{1/2}, as the paper's layers are (Sec. 5, Fig. 13); the frame
+// is their union. Key strokes in no unit follow the nearest one.
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,

@@ -33,28 +33,85 @@ static std::vector<const std::vector<Vec2>*> point_sets(const std::vector<FrameC
     return p;
 }
 
+namespace {
+
+// The arg-max of Algorithm 1 line 9 under a SelectionRule: the score is C or
+// C / C_0; under the balanced budget a candidate longer than twice the
+// remaining length L* - L(Ŝ) would leave L(Ŝ) further from L* and is passed
+// over. Ties go to the larger C, then the lowest index. -1 if none is left.
+int arg_max_under_rule(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
+                       const std::vector<double>& covered, const std::vector<double>& initial, KeySide side,
+                       const SelectionRule& rule, double remaining) {
+    int best = -1;
+    double best_score = 0, best_c = 0;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        if (!available[i] || candidates[i].side != side) continue;
+        const double c = covered[i];
+        // Share: any candidate on the target (C_0 > 0) may fill the budget,
+        // ranked by what is left along it; Paper: C > 0 (line 10).
+        const bool share = rule.criterion == CoverageCriterion::Share;
+        if (share ? !(initial[i] > 0) : !(c > 0)) continue;
+        if (rule.budget == LengthBudget::Balanced && candidates[i].length > 2 * remaining) continue;
+        const double score = share ? c / initial[i] : c;
+        if (best < 0 || score > best_score || (score == best_score && c > best_c)) {
+            best = int(i);
+            best_score = score;
+            best_c = c;
+        }
+    }
+    return best;
+}
+
+// One candidate per key stroke and frame: the pick's siblings leave the pool.
+void remove_siblings(const std::vector<FrameCandidate>& candidates, size_t pick, std::vector<char>& available) {
+    for (size_t i = 0; i < candidates.size(); ++i)
+        if (candidates[i].side == candidates[pick].side && candidates[i].key_stroke == candidates[pick].key_stroke)
+            available[i] = 0;
+}
+
+}  // namespace
+
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                 const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
-                                SynthesisProfile* profile) {
+                                SynthesisProfile* profile, const SelectionRule& rule) {
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     std::vector<int> picks;
     if (selected_length[0] + selected_length[1] >= L_star) return picks;
     std::vector<char> available(eligible);
     const std::unique_ptr<Coverage> coverage = engine.coverage(point_sets(candidates), eligible);
-    coverage->covered();
+    const std::vector<double> initial = coverage->covered();  // C_0
+    const bool paper = rule.criterion == CoverageCriterion::Paper && rule.budget == LengthBudget::Paper;
     timer.charge(&SynthesisProfile::stroke_densities);
     while (selected_length[0] + selected_length[1] < L_star) {
-        const KeySide side = targets.side_to_pick(selected_length);
+        KeySide side = targets.side_for(rule.budget, selected_length);
         const std::vector<double>& covered = coverage->covered();
         timer.charge(&SynthesisProfile::stroke_densities);
-        const int best = arg_max_coverage(candidates, available, covered, side);
+        int best = -1;
+        if (paper) {
+            best = arg_max_coverage(candidates, available, covered, side);
+        } else {
+            // The balanced budget: a pick must bring its side closer to its
+            // share of L*, else (both sides) L(Ŝ) closer to L*; the side
+            // furthest below its share first.
+            const double total_left = L_star - selected_length[0] - selected_length[1];
+            const KeySide order[2] = {side, side == KeySide::First ? KeySide::Second : KeySide::First};
+            for (int pass = 0; pass < 4 && best < 0; ++pass) {
+                const KeySide k = order[pass % 2];
+                const double left = pass < 2 ? std::min(total_left, targets.side_target(int(k)) - selected_length[int(k)])
+                                             : total_left;
+                best = arg_max_under_rule(candidates, available, covered, initial, k, rule, left);
+                side = k;
+            }
+        }
         timer.charge(&SynthesisProfile::selection);
-        if (best < 0 || !(covered[size_t(best)] > 0)) break;  // fail-safes, Algorithm 1 lines 7, 10
+        if (best < 0) break;  // fail-safe, Algorithm 1 line 7
+        if (rule.criterion == CoverageCriterion::Paper && !(covered[size_t(best)] > 0)) break;  // line 10
         if (profile) ++profile->picks;
         const FrameCandidate& s = candidates[size_t(best)];
         picks.push_back(best);
         available[size_t(best)] = 0;
+        if (rule.criterion == CoverageCriterion::Share) remove_siblings(candidates, size_t(best), available);
         selected_length[int(side)] += s.length;
         coverage->subtract(s.points);  // D* <- D* - D_Ŝ (line 13)
         timer.charge(&SynthesisProfile::density_update);

@@ -6,6 +6,7 @@
 
 #include "density/density_engine.h"
 #include "density/density_map.h"
+#include "synth/selection_rule.h"
 #include "warp/warp.h"
 
 namespace ib {
@@ -25,9 +26,11 @@ struct SynthesisProfile {
 // A candidate warped to the current frame.
 struct FrameCandidate {
     KeySide side = KeySide::First;
+    int key_stroke = -1;  // index of its key stroke on its side (one-per-key-stroke rule)
     std::vector<Vec2> points;
     double length = 0;  // L(S') at this frame
 };
+
 
 // Targets of one frame: L* = (1-t) L(S1) + t L(S2) and the ratio
 // L*_{1/2} = (1-t) L(S1) / (t L(S2)), kept as its two factors so that t = 0
@@ -46,6 +49,16 @@ struct SelectionTargets {
         if (lhs != rhs) return lhs < rhs ? KeySide::First : KeySide::Second;
         return (1 - t) * key_length[0] >= t * key_length[1] ? KeySide::First : KeySide::Second;
     }
+    // Each side's share of L*: (1-t) L(S1) and t L(S2).
+    double side_target(int k) const { return k == 0 ? (1 - t) * key_length[0] : t * key_length[1]; }
+    // The balanced budget's side: the larger deficit target - selected (ties: first).
+    KeySide side_with_deficit(const double selected_length[2]) const {
+        return side_target(0) - selected_length[0] >= side_target(1) - selected_length[1] ? KeySide::First
+                                                                                           : KeySide::Second;
+    }
+    KeySide side_for(LengthBudget budget, const double selected_length[2]) const {
+        return budget == LengthBudget::Paper ? side_to_pick(selected_length) : side_with_deficit(selected_length);
+    }
 };
 
 // Algorithm 1 from a given start: the engine's D* has the strokes already in
@@ -59,9 +72,13 @@ struct SelectionTargets {
 // On the CPU engine covered densities are maintained incrementally: a pick
 // changes D* only in its stamp footprint, so only candidate points in those
 // cells are touched.
+//
+// `rule` changes the arg-max score and the budget (SelectionRule); with
+// CoverageCriterion::Share, picking a candidate removes the other candidates
+// of its key stroke for this frame.
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                 const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
-                                SynthesisProfile* profile = nullptr);
+                                SynthesisProfile* profile = nullptr, const SelectionRule& rule = {});
 
 // Algorithm 2 (Appendix A): picks in batches without updating D* and C
 // inside a batch. A candidate joins the batch when the number of strokes

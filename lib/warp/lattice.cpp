@@ -104,6 +104,31 @@ LatticeCoords QuadLocator::nearest(const Vec2& p) const {
     return best;
 }
 
+LatticeCoords QuadLocator::closest_boundary_point(const Vec2& p) const {
+    LatticeCoords best;
+    double best_d2 = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < lattice_.quads.size(); ++i) {
+        const BBox& b = boxes_[i];
+        const double bx = std::max({b.lo.x - p.x, 0.0, p.x - b.hi.x}), by = std::max({b.lo.y - p.y, 0.0, p.y - b.hi.y});
+        if (bx * bx + by * by >= best_d2) continue;
+        const Quad& q = lattice_.quads[i];
+        // Edges c0c1 (v = 0), c1c2 (u = 1), c2c3 (v = 1), c3c0 (u = 0); bilinear is linear along them.
+        for (int e = 0; e < 4; ++e) {
+            const Vec2 a = positions_[size_t(q[size_t(e)])], c = positions_[size_t(q[size_t((e + 1) % 4)])];
+            const Vec2 ac = c - a;
+            const double len2 = glm::dot(ac, ac);
+            const double s = len2 > 0 ? std::clamp(glm::dot(p - a, ac) / len2, 0.0, 1.0) : 0.0;
+            const Vec2 d = p - (a + s * ac);
+            const double d2 = glm::dot(d, d);
+            if (d2 >= best_d2) continue;
+            best_d2 = d2;
+            const double uv[4][2] = {{s, 0}, {1, s}, {1 - s, 1}, {0, 1 - s}};
+            best = {int(i), uv[e][0], uv[e][1]};
+        }
+    }
+    return best;
+}
+
 Lattice covering_lattice(const std::vector<Vec2>& points, double cell, int margin) {
     Lattice l;
     l.cell = cell;

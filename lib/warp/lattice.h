@@ -51,6 +51,10 @@ public:
     // The quad whose (u, v) is closest to [0, 1]^2, coordinates extrapolated
     // (for points just outside the lattice); quad -1 for an empty lattice.
     LatticeCoords nearest(const Vec2& p) const;
+    // For a point outside the lattice: the closest point of any quad's
+    // boundary (Euclidean), as coordinates in [0, 1]^2 of that quad; quad -1
+    // for an empty lattice.
+    LatticeCoords closest_boundary_point(const Vec2& p) const;
 
 private:
     const Lattice& lattice_;

@@ -1,8 +1,31 @@
 #include "warp/lattice_warp.h"
 
+#include <algorithm>
+
 namespace ib {
 
 namespace {
+
+// The similarity (scale and rotation, as a 2x2 matrix [a -b; b a]) that
+// best carries quad q from `rest` to `now`, from its two mean edge vectors.
+void quad_similarity(const std::vector<Vec2>& rest, const std::vector<Vec2>& now, const Quad& q, double& a, double& b) {
+    auto edges = [&](const std::vector<Vec2>& P, Vec2& eu, Vec2& ev) {
+        eu = 0.5 * ((P[size_t(q[1])] - P[size_t(q[0])]) + (P[size_t(q[2])] - P[size_t(q[3])]));
+        ev = 0.5 * ((P[size_t(q[3])] - P[size_t(q[0])]) + (P[size_t(q[2])] - P[size_t(q[1])]));
+    };
+    Vec2 ru, rv, nu, nv;
+    edges(rest, ru, rv);
+    edges(now, nu, nv);
+    // Least squares over the two edge pairs: minimize sum |S r - n|^2.
+    const double den = glm::dot(ru, ru) + glm::dot(rv, rv);
+    if (!(den > 0)) {
+        a = 1;
+        b = 0;
+        return;
+    }
+    a = (glm::dot(ru, nu) + glm::dot(rv, nv)) / den;
+    b = (ru.x * nu.y - ru.y * nu.x + rv.x * nv.y - rv.y * nv.x) / den;
+}
 
 class LatticeFrame final : public FrameWarp {
 public:
@@ -17,8 +40,19 @@ public:
         }
         const Lattice& l = *lattices_[size_t(e.unit)];
         const std::vector<Vec2>& V = vertices_[size_t(e.unit)];
-        for (size_t i = 0; i < e.coords.size(); ++i)
-            out[i] = e.cell[i] < 0 ? e.coords[i] : bilinear(V, l.quads[size_t(e.cell[i])], e.coords[i].x, e.coords[i].y);
+        for (size_t i = 0; i < e.coords.size(); ++i) {
+            if (e.cell[i] < 0) {
+                out[i] = e.coords[i];
+                continue;
+            }
+            const Quad& q = l.quads[size_t(e.cell[i])];
+            out[i] = bilinear(V, q, e.coords[i].x, e.coords[i].y);
+            if (e.offset.empty() || (e.offset[i].x == 0 && e.offset[i].y == 0)) continue;
+            double a = 1, b = 0;
+            quad_similarity(l.config(int(e.side)), V, q, a, b);
+            const Vec2 d = e.offset[i];
+            out[i] += Vec2(a * d.x - b * d.y, b * d.x + a * d.y);
+        }
     }
 
 private:
@@ -68,19 +102,51 @@ Embedding LatticeWarp::embed(KeySide side, const std::vector<Vec2>& points, int 
     e.coords.resize(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
         LatticeCoords c = loc.locate(points[i]);
+        bool outside = false;
         if (c.quad < 0) {
             if (e.first_outside < 0) e.first_outside = int(i);
-            c = loc.nearest(points[i]);
+            c = loc.closest_boundary_point(points[i]);
+            outside = c.quad >= 0;
         }
         if (c.quad < 0) {  // no quad can hold it at all: leave it in place
             e.cell[i] = -1;
             e.coords[i] = points[i];
-        } else {
-            e.cell[i] = c.quad;
-            e.coords[i] = Vec2(c.u, c.v);
+            continue;
         }
+        e.cell[i] = c.quad;
+        if (!outside) {
+            e.coords[i] = Vec2(c.u, c.v);
+            continue;
+        }
+        // Anchored on the closest point of the lattice, the rest carried by
+        // that quad's similarity (so a stroke's outside part keeps its shape).
+        const double u = std::clamp(c.u, 0.0, 1.0), v = std::clamp(c.v, 0.0, 1.0);
+        const Quad& q = units_[size_t(unit)]->unit.lattice.quads[size_t(c.quad)];
+        e.coords[i] = Vec2(u, v);
+        e.offset.resize(points.size(), Vec2(0, 0));
+        e.offset[i] = points[i] - bilinear(units_[size_t(unit)]->unit.lattice.config(s), q, u, v);
     }
     return e;
+}
+
+int LatticeWarp::nearest_unit(KeySide side, const std::vector<Vec2>& points) const {
+    int best = -1;
+    double best_d2 = 0;
+    const size_t step = std::max<size_t>(1, points.size() / 16);  // a few points of the stroke suffice
+    for (size_t u = 0; u < units_.size(); ++u) {
+        const Lattice& l = units_[u]->unit.lattice;
+        const std::vector<Vec2>& V = side == KeySide::First ? l.first : l.second;
+        for (size_t i = 0; i < points.size(); i += step)
+            for (const Vec2& v : V) {
+                const Vec2 d = v - points[i];
+                const double d2 = glm::dot(d, d);
+                if (best < 0 || d2 < best_d2) {
+                    best = int(u);
+                    best_d2 = d2;
+                }
+            }
+    }
+    return best;
 }
 
 const LatticeUnit& LatticeWarp::unit(size_t i) const { return units_[i]->unit; }

@@ -22,6 +22,11 @@ struct Embedding {
     std::vector<int> cell;       // per point: quad, or -1
     std::vector<Vec2> coords;    // per point: (u, v) in the quad, or the point itself
     int first_outside = -1;      // first point outside every quad of its unit (extrapolated), or -1
+    // Points outside their unit: (u, v) is clamped to the nearest quad's
+    // edge and `offset` (rest configuration, px) is carried by that quad's
+    // similarity transform, so extrapolated parts of a stroke keep their
+    // shape. Empty when every point lies inside.
+    std::vector<Vec2> offset;
 };
 
 // Let the warp choose the unit that holds most of the points.
@@ -42,6 +47,10 @@ public:
     // `unit` (kAnyUnit: the warp chooses; -1: none).
     virtual Embedding embed(KeySide side, const std::vector<Vec2>& points, int unit = kAnyUnit) const = 0;
     virtual std::unique_ptr<FrameWarp> at(double t) const = 0;
+    // The unit nearest to the points in key `side`'s configuration, for
+    // strokes that lie in none (they then follow it, extrapolated); -1 when
+    // the warp has no units.
+    virtual int nearest_unit(KeySide, const std::vector<Vec2>&) const { return -1; }
 };
 
 // Key drawings already registered (paper Fig. 6, 7): every point stays put.

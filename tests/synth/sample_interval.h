@@ -27,9 +27,18 @@ struct SampleInterval {
     }
 };
 
-inline SampleInterval load_sample_interval(const std::string& sample, const Strategy& strategy) {
+// The paper's literal rules (criterion, budget, no key fade) on synthesis
+// parameters; candidates are generated with the parameters as given.
+inline SynthesisParams with_paper_rules(SynthesisParams p) {
+    p.rule = PaperRules::rule();
+    p.key_fade = PaperRules::key_fade;
+    return p;
+}
+
+inline SampleInterval load_sample_interval(const std::string& sample, const Strategy& strategy, bool paper = false) {
     SampleInterval s;
     Warnings w;
+    if (paper) s.params = with_paper_rules(s.params);
     const Drawing a = load_drawing(source_path("samples/" + sample + "/key1.json"), w);
     const Drawing b = load_drawing(source_path("samples/" + sample + "/key2.json"), w);
     s.params.strategy = strategy;

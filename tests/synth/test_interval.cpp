@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <set>
 
 #include "metrics/density_error.h"
 #include "synth/sample_interval.h"
@@ -32,66 +33,100 @@ double length_of_side(const FrameSynthesis& f, KeySide side) {
 }  // namespace
 
 TEST_CASE("synthesized frames meet L*, the length ratio and E_d < 0.05", "[synth][interval][sample]") {
+    for (bool paper : {false, true})
     for (const char* name : {"01_style", "02_style_change", "03_thickness"})
     for (const Strategy& st : {Strategy{0, 0, 0, false}, Strategy{3, 3, 0.05, false}, Strategy{3, 3, 0, true}}) {
-        const auto sample = test::load_sample_interval(name, st);
+        const auto sample = test::load_sample_interval(name, st, paper);
         const auto frames = sample.run(24);
         REQUIRE(frames.size() == 24);
         for (size_t f = 0; f < frames.size(); ++f) {
             const FrameSynthesis& fr = frames[f];
-            INFO(name << " strategy " << format_strategy(st) << " frame " << f + 1 << " t " << fr.t);
+            INFO((paper ? "paper rules " : "default rules ") << name << " strategy " << format_strategy(st) << " frame "
+                                                               << f + 1 << " t " << fr.t);
             const double L = length_of_side(fr, KeySide::First) + length_of_side(fr, KeySide::Second);
-            // Total length within one stroke of L*.
-            CHECK(std::fabs(L - fr.L_star) <= fr.max_candidate_length);
             const double E_d = density_error(fr.target_integral, fr.strokes, sample.grid, sample.params.density);
             CHECK(E_d < 0.05);
-            if (st.delta_a == 0) {
-                // Without kept strokes, L(Ŝ1) / L(Ŝ) follows (1-t) L(S1) / L* within one stroke.
-                CHECK(L >= fr.L_star);
-                const double target_first = (1 - fr.t) * fr.key_length[0] / fr.L_star * L;
-                CHECK(std::fabs(length_of_side(fr, KeySide::First) - target_first) <= fr.max_candidate_length);
+            if (paper) {
+                // Total length within one stroke of L*.
+                CHECK(std::fabs(L - fr.L_star) <= fr.max_candidate_length);
+                if (st.delta_a == 0) {
+                    // Without kept strokes, L(Ŝ1) / L(Ŝ) follows (1-t) L(S1) / L* within one stroke.
+                    CHECK(L >= fr.L_star);
+                    const double target_first = (1 - fr.t) * fr.key_length[0] / fr.L_star * L;
+                    CHECK(std::fabs(length_of_side(fr, KeySide::First) - target_first) <= fr.max_candidate_length);
+                }
+            } else {
+                // The balanced budget: within half a stroke of L*, and each
+                // key's share within one stroke of (1-t) L(S1), t L(S2).
+                CHECK(std::fabs(L - fr.L_star) <= 0.5 * fr.max_candidate_length);
+                CHECK(std::fabs(length_of_side(fr, KeySide::First) - (1 - fr.t) * fr.key_length[0]) <=
+                      fr.max_candidate_length);
+                // One candidate per key stroke.
+                std::set<std::pair<int, int>> key_strokes;
+                for (const CandidateRef& r : fr.refs) CHECK(key_strokes.insert({int(r.side), r.key_stroke}).second);
             }
         }
     }
 }
 
-TEST_CASE("every output stroke is a candidate of the interval, or its β-perturbation", "[synth][interval][sample]") {
+TEST_CASE("every output stroke is a candidate of the interval, faded near the keys, or its β-perturbation",
+          "[synth][interval][sample]") {
     const Strategy st{3, 3, 0.05, false};
-    const auto sample = test::load_sample_interval("01_style", st);
-    const auto frames = sample.run(12);
-    size_t kept = 0;
-    for (const FrameSynthesis& fr : frames) {
-        for (size_t i = 0; i < fr.strokes.size(); ++i) {
-            const CandidateRef r = fr.refs[i];
-            const Candidate& c = sample.candidates[int(r.side)][size_t(r.index)];
-            const Stroke& s = fr.strokes[i];
-            CHECK(s.from.key == int(r.side));
-            CHECK(s.from.key_stroke == c.key_stroke_id);
-            CHECK(s.from.candidate == c.index);
-            REQUIRE(s.points.size() == c.points.size());
-            if (!fr.kept[i]) {
-                CHECK(s.points == c.points);  // identity warp
-                continue;
-            }
-            ++kept;
-            // (I + L)(x - x_m) + x_m with |L_ij| <= β.
-            const size_t m = c.points.size() / 2;
-            CHECK(s.points[m] == c.points[m]);
-            for (size_t k = 0; k < c.points.size(); ++k) {
-                const Vec2 d = c.points[k] - c.points[m];
-                const double bound = st.beta * (std::fabs(d.x) + std::fabs(d.y)) + 1e-9;
-                CHECK(std::fabs(s.points[k].x - c.points[k].x) <= bound);
-                CHECK(std::fabs(s.points[k].y - c.points[k].y) <= bound);
+    for (double fade : {0.0, 0.25}) {
+        auto sample = test::load_sample_interval("01_style", st);
+        sample.params.key_fade = fade;
+        const auto frames = sample.run(12);
+        size_t kept = 0, faded = 0;
+        for (const FrameSynthesis& fr : frames) {
+            // a = min(1, d / key_fade), d the time to the candidate's own key.
+            auto amount = [&](KeySide side) {
+                const double d = side == KeySide::First ? fr.t : 1 - fr.t;
+                return fade > 0 ? std::min(1.0, d / fade) : 1.0;
+            };
+            for (size_t i = 0; i < fr.strokes.size(); ++i) {
+                const CandidateRef r = fr.refs[i];
+                const Candidate& c = sample.candidates[int(r.side)][size_t(r.index)];
+                const Stroke& key = sample.strokes[int(r.side)][size_t(c.key_stroke_index)];
+                const Stroke& s = fr.strokes[i];
+                CHECK(s.from.key == int(r.side));
+                CHECK(s.from.key_stroke == c.key_stroke_id);
+                CHECK(s.from.candidate == c.index);
+                REQUIRE(s.points.size() == c.points.size());
+                const double a = amount(r.side);
+                faded += a < 1;
+                std::vector<Vec2> expected(c.points.size());
+                for (size_t k = 0; k < c.points.size(); ++k) expected[k] = key.points[k] + a * (c.points[k] - key.points[k]);
+                if (!fr.kept[i]) {
+                    for (size_t k = 0; k < c.points.size(); ++k) {
+                        CHECK(s.points[k].x == Approx(expected[k].x).margin(1e-9));  // identity warp
+                        CHECK(s.points[k].y == Approx(expected[k].y).margin(1e-9));
+                    }
+                    continue;
+                }
+                ++kept;
+                // (I + L)(x - x_m) + x_m with |L_ij| <= β.
+                const size_t m = c.points.size() / 2;
+                CHECK(s.points[m].x == Approx(expected[m].x).margin(1e-9));
+                for (size_t k = 0; k < c.points.size(); ++k) {
+                    const Vec2 d = expected[k] - expected[m];
+                    const double bound = st.beta * (std::fabs(d.x) + std::fabs(d.y)) + 1e-9;
+                    CHECK(std::fabs(s.points[k].x - expected[k].x) <= bound);
+                    CHECK(std::fabs(s.points[k].y - expected[k].y) <= bound);
+                }
             }
         }
+        INFO("fade " << fade);
+        CHECK(kept > 0);
+        CHECK((faded > 0) == (fade > 0));
     }
-    CHECK(kept > 0);
 }
 
 TEST_CASE("Δa keeps appearing strokes, Δd keeps disappearing ones away", "[synth][interval][sample]") {
     for (int delta : {2, 3, 5}) {
+        // Δa is the paper's guarantee; the balanced budget may let a kept
+        // stroke go when its key already holds its share of L*.
         const Strategy st{delta, delta, 0.0, false};
-        const auto sample = test::load_sample_interval("01_style", st);
+        const auto sample = test::load_sample_interval("01_style", st, true);
         const auto frames = sample.run(24);
         const auto p = presence(frames);
         size_t runs_checked = 0, gaps_checked = 0;

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <set>
+
 #include "synth/selection.h"
 #include "support.h"
 
@@ -37,9 +39,10 @@ struct Fixture {
         targets.key_length[0] = 4 * 200;
         targets.key_length[1] = 4 * 40;
     }
-    void add(KeySide side, Vec2 a, Vec2 b) {
+    void add(KeySide side, Vec2 a, Vec2 b, int key_stroke = -1) {
         FrameCandidate c;
         c.side = side;
+        c.key_stroke = key_stroke >= 0 ? key_stroke : int(cands.size());
         for (int k = 0; k <= 20; ++k) c.points.push_back(a + (b - a) * (k / 20.0));
         c.length = arc_length(c.points);
         cands.push_back(c);
@@ -49,12 +52,12 @@ struct Fixture {
 
 }  // namespace
 
-TEST_CASE("Algorithm 1 stops within one stroke above L*", "[synth][selection]") {
+TEST_CASE("Algorithm 1 (paper rules) stops within one stroke above L*", "[synth][selection]") {
     for (double t : {0.2, 0.5, 0.8}) {
         Fixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
         REQUIRE(!picks.empty());
         const double L = sel[0] + sel[1];
         INFO("t = " << t << " L = " << L << " L* = " << fx.targets.L_star());
@@ -72,7 +75,7 @@ TEST_CASE("the length ratio decides the side, without dividing by zero near t = 
         Fixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
         INFO("t = " << t);
         REQUIRE(!picks.empty());
         const KeySide expected = t < 0.5 ? KeySide::First : KeySide::Second;
@@ -91,7 +94,7 @@ TEST_CASE("the incremental selection picks what the naive reference picks", "[sy
         std::vector<char> eligible(a.cands.size(), 1);
         eligible[3] = 0;  // an excluded candidate stays excluded
         double sa[2] = {0, 0}, sb[2] = {0, 0};
-        const auto fast = select_strokes(a.cands, eligible, a.targets, a.engine, sa);
+        const auto fast = select_strokes(a.cands, eligible, a.targets, a.engine, sa, nullptr, PaperRules::rule());
         const auto naive = select_strokes_naive(b.cands, eligible, b.targets, b.dp, b.target, sb);
         CHECK(fast == naive);
         CHECK(std::find(fast.begin(), fast.end(), 3) == fast.end());
@@ -113,6 +116,85 @@ TEST_CASE("nothing is picked where no candidate covers positive density", "[synt
     // Already at L*: nothing to add.
     double full[2] = {1e6, 1e6};
     CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.engine, full).empty());
+}
+
+TEST_CASE("the balanced budget never moves L away from L*", "[synth][selection]") {
+    for (double t : {0.2, 0.5, 0.8}) {
+        Fixture fx(t);
+        std::vector<char> eligible(fx.cands.size(), 1);
+        double sel[2] = {0, 0};
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
+        REQUIRE(!picks.empty());
+        const double L_star = fx.targets.L_star();
+        double L = 0;
+        for (int p : picks) {
+            const double before = std::fabs(L - L_star);
+            L += fx.cands[size_t(p)].length;
+            INFO("t = " << t << " L = " << L << " L* = " << L_star);
+            CHECK(std::fabs(L - L_star) < before);
+        }
+        CHECK(L == Approx(sel[0] + sel[1]));
+    }
+    // L* under half of every candidate: no pick at all (the paper's rule
+    // would overshoot by a whole stroke).
+    Fixture fx(0.5);
+    fx.targets.key_length[0] = fx.targets.key_length[1] = 15;  // L* = 15; candidates are 40 and 200 long
+    std::vector<char> eligible(fx.cands.size(), 1);
+    double sel[2] = {0, 0};
+    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel).empty());
+    double paper_sel[2] = {0, 0};
+    Fixture fp(0.5);
+    fp.targets = fx.targets;
+    CHECK(select_strokes(fp.cands, eligible, fp.targets, fp.engine, paper_sel, nullptr, PaperRules::rule()).size() == 1);
+}
+
+TEST_CASE("the balanced budget takes nothing from a key whose share is zero", "[synth][selection]") {
+    for (double t : {1e-9, 1.0 - 1e-9}) {
+        Fixture fx(t);
+        std::vector<char> eligible(fx.cands.size(), 1);
+        double sel[2] = {0, 0};
+        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
+        REQUIRE(!picks.empty());
+        const KeySide expected = t < 0.5 ? KeySide::First : KeySide::Second;
+        for (int p : picks) CHECK(fx.cands[size_t(p)].side == expected);
+    }
+}
+
+TEST_CASE("the share criterion picks one candidate per key stroke and reaches sparse strokes", "[synth][selection]") {
+    // Key 1: a dense bundle of 10 long strokes along y = 100 (each key stroke
+    // with 3 candidates) and one short isolated stroke at y = 300. D* is key
+    // 1 alone (t = 0); L* is half of key 1's length.
+    DensityParams dp;
+    const GridSpec grid = GridSpec::for_canvas(400, 400, dp);
+    Fixture fx(0.0);
+    fx.cands.clear();
+    CpuDensityEngine engine(grid, dp);
+    for (int k = 0; k < 10; ++k)
+        for (int c = 0; c < 3; ++c) fx.add(KeySide::First, {50, 95.0 + k + c}, {350, 96.0 + k + c}, k);
+    fx.add(KeySide::First, {180, 300}, {220, 300}, 10);
+    double key_length = 0;
+    for (const FrameCandidate& c : fx.cands)
+        if (c.key_stroke == 10 || (&c - fx.cands.data()) % 3 == 0) {
+            engine.stamp(c.points, 1.0, 0.0);
+            key_length += c.length;
+        }
+    fx.targets.t = 0;
+    fx.targets.key_length[0] = key_length / 2;
+    fx.targets.key_length[1] = 0;
+    auto run = [&](const SelectionRule& rule) {
+        CpuDensityEngine e = engine;
+        std::vector<char> eligible(fx.cands.size(), 1);
+        double sel[2] = {0, 0};
+        return select_strokes(fx.cands, eligible, fx.targets, e, sel, nullptr, rule);
+    };
+    const auto share = run(SelectionRule{});
+    std::set<int> strokes;
+    for (int p : share) CHECK(strokes.insert(fx.cands[size_t(p)].key_stroke).second);
+    CHECK(strokes.count(10) == 1);
+    // The paper's C = sum D* spends L* on the long bundle first.
+    int isolated = 0;
+    for (int p : run(PaperRules::rule())) isolated += fx.cands[size_t(p)].key_stroke == 10;
+    CHECK(isolated == 0);
 }
 
 TEST_CASE("I[D_S] of a polyline matches its map", "[synth][selection]") {

@@ -1,0 +1,21 @@
+#include "synth/selection_rule.h"
+
+namespace ib {
+
+std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name) {
+    if (name == "paper") return CoverageCriterion::Paper;
+    if (name == "share") return CoverageCriterion::Share;
+    return std::nullopt;
+}
+
+std::optional<LengthBudget> parse_length_budget(const std::string& name) {
+    if (name == "paper") return LengthBudget::Paper;
+    if (name == "balanced") return LengthBudget::Balanced;
+    return std::nullopt;
+}
+
+const char* coverage_criterion_name(CoverageCriterion c) { return c == CoverageCriterion::Paper ? "paper" : "share"; }
+
+const char* length_budget_name(LengthBudget b) { return b == LengthBudget::Paper ? "paper" : "balanced"; }
+
+}  // namespace ib

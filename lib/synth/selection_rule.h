@@ -1,0 +1,45 @@
+// The rules of Algorithm 1 that the paper leaves literal and this tool makes
+// selectable (docs/method.md, "Selection rule"), with their names as the CLI
+// and scene files spell them.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace ib {
+
+// How Algorithm 1 ranks candidates (line 9) and spends the length budget
+// (lines 6 and 16). The paper's literal rules are selectable; the defaults
+// were chosen by measurement on the samples and the Frite documents
+// (docs/method.md, "Selection rule").
+enum class CoverageCriterion {
+    Paper,  // arg max C(S') = sum_i D*(x'_i); any number of candidates per key stroke
+    Share,  // arg max C(S') / C_0(S'), C_0 before the frame's first pick; at most one
+            // candidate per key stroke and frame
+};
+enum class LengthBudget {
+    Paper,     // line 6's ratio test picks the side; stop once L(Ŝ) >= L*
+    Balanced,  // the side furthest below its share of L* picks; a pick must bring
+               // L(Ŝ) closer to L* (so short L* cannot be overshot by a long stroke)
+};
+struct SelectionRule {
+    CoverageCriterion criterion = CoverageCriterion::Share;
+    LengthBudget budget = LengthBudget::Balanced;
+};
+
+// Parameters that make the whole method the paper's literal one: its
+// criterion and budget, fixed candidates (no key fade), and the density
+// filter's "non-zero" (level 0).
+struct PaperRules {
+    static SelectionRule rule() { return {CoverageCriterion::Paper, LengthBudget::Paper}; }
+    static constexpr double key_fade = 0.0;
+    static constexpr double filter_level = 0.0;
+};
+
+// "paper" | "share"; "paper" | "balanced".
+std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name);
+std::optional<LengthBudget> parse_length_budget(const std::string& name);
+const char* coverage_criterion_name(CoverageCriterion c);
+const char* length_budget_name(LengthBudget b);
+
+}  // namespace ib
