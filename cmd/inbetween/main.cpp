@@ -76,7 +76,7 @@ int evaluate(const ib::cli::Options& options) {
         if (!options.eval_csv.empty()) {
             std::string csv;
             for (size_t i = 0; i < runs.size(); ++i) {
-                const std::string part = ib::metrics_csv(runs[i].rows, options.timings);
+                const std::string part = ib::metrics_csv(ib::all_rows(runs[i]), options.timings);
                 const size_t eol = part.find('\n');
                 if (i == 0) csv += "strategy," + part.substr(0, eol + 1);
                 size_t pos = eol + 1;

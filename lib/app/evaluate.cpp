@@ -1,5 +1,8 @@
 #include "app/evaluate.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstdio>
 
 #include "app/report.h"
@@ -136,28 +139,44 @@ std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vecto
             copy.params.strategy = e.strategy;
             RunOptions o = options;
             o.metrics = true;
-            s.rows = metrics_rows(run_sequence(copy, o, warnings));
+            for (const MetricsRow& r : metrics_rows(run_sequence(copy, o, warnings)))
+                (r.key ? s.key_rows : s.rows).push_back(r);
         }
         runs.push_back(std::move(s));
     }
     return runs;
 }
 
+std::vector<MetricsRow> all_rows(const PlotSeries& s) {
+    std::vector<MetricsRow> rows = s.rows;
+    rows.insert(rows.end(), s.key_rows.begin(), s.key_rows.end());
+    std::stable_sort(rows.begin(), rows.end(), [](const MetricsRow& a, const MetricsRow& b) {
+        return a.frame != b.frame ? a.frame < b.frame : a.layer < b.layer;
+    });
+    return rows;
+}
+
 std::string summary_table(const std::vector<PlotSeries>& runs) {
     std::string o;
     char buf[256];
-    std::snprintf(buf, sizeof buf, "%-18s %-4s %10s %10s %10s\n", "strategy", "", "mean", "median", "p95");
+    std::snprintf(buf, sizeof buf, "%-18s %-7s %10s %10s %10s\n", "strategy", "", "mean", "median", "p95");
     o += buf;
-    const char* names[] = {"E_f", "E_p", "E_s", "E_m", "E_d"};
+    // The paper's metrics over the inbetweens; E_p into the keys over the key
+    // rows; the fidelity diagnostics as errors: 1 - key coverage, and the
+    // median stroke length's relative distance to the keys' interpolated median.
+    const char* names[] = {"E_f", "E_p", "E_s", "E_m", "E_d", "E_p key", "uncover", "length"};
     for (const PlotSeries& r : runs) {
-        for (int m = 0; m < 5; ++m) {
+        for (int m = 0; m < 8; ++m) {
             std::vector<double> v;
-            for (const MetricsRow& row : r.rows) {
-                const double x[] = {row.E_f, row.E_p, row.E_s, row.E_m, row.E_d};
+            for (const MetricsRow& row : m == 5 ? r.key_rows : r.rows) {
+                const double ratio = row.key_median_length > 0 ? row.median_length / row.key_median_length - 1 : 0;
+                const double x[] = {row.E_f, row.E_p, row.E_s, row.E_m, row.E_d, row.E_p, 1 - row.key_coverage,
+                                    std::fabs(ratio)};
                 v.push_back(x[m]);
             }
+            if (v.empty()) continue;
             const Summary s = summarize(v);
-            std::snprintf(buf, sizeof buf, "%-18s %-4s %10.4f %10.4f %10.4f\n", m == 0 ? r.label.c_str() : "", names[m],
+            std::snprintf(buf, sizeof buf, "%-18s %-7s %10.4f %10.4f %10.4f\n", m == 0 ? r.label.c_str() : "", names[m],
                           s.mean, s.median, s.p95);
             o += buf;
         }

@@ -30,6 +30,9 @@ std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vecto
                                             const RunOptions& options, Warnings& warnings);
 
 // The summary table: mean, median and 95th percentile per metric per strategy.
+// Inbetween and key rows of a run, by frame then layer.
+std::vector<MetricsRow> all_rows(const PlotSeries& s);
+
 std::string summary_table(const std::vector<PlotSeries>& runs);
 
 }  // namespace ib

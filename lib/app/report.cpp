@@ -7,18 +7,26 @@ std::vector<MetricsRow> metrics_rows(const SequenceResult& result) {
     for (const OutputFrame& f : result.frames)
         for (size_t l = 0; l < f.layers.size(); ++l) {
             const LayerFrame& lf = f.layers[l];
-            if (lf.state != LayerState::Inbetween || !lf.has_metrics) continue;
+            if (!lf.has_metrics) continue;
             MetricsRow r;
             r.frame = f.info.frame;
             r.layer = int(l);
             r.layer_name = f.drawing.layers[l].name;
             r.interval = lf.interval;
-            r.t = lf.synthesis.t;
             r.strokes = lf.metrics.strokes;
             r.length = lf.metrics.length;
-            r.L_star = lf.synthesis.L_star;
             r.E_f = lf.metrics.E_f;
             r.E_p = lf.metrics.E_p;
+            if (lf.state == LayerState::Key) {
+                r.key = true;
+                r.t = 1;
+                r.L_star = r.length;
+                r.median_length = r.key_median_length = lf.key_median_length;
+                rows.push_back(r);
+                continue;
+            }
+            r.t = lf.synthesis.t;
+            r.L_star = lf.synthesis.L_star;
             r.E_s = lf.metrics.E_s;
             r.E_m = lf.metrics.E_m;
             r.E_d = lf.E_d;

@@ -1,5 +1,6 @@
 #include "app/sequence.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -75,13 +76,22 @@ std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
     return out;
 }
 
+double median_stroke_length(const std::vector<Stroke>& strokes) {
+    std::vector<double> l;
+    for (const Stroke& s : strokes) l.push_back(arc_length(s));
+    if (l.empty()) return 0;
+    std::sort(l.begin(), l.end());
+    const size_t n = l.size();
+    return n % 2 ? l[n / 2] : 0.5 * (l[n / 2 - 1] + l[n / 2]);
+}
+
 void measure_interval(const std::vector<Stroke>& first_key, const std::vector<Stroke>& second_key,
                       const std::vector<FrameSynthesis>& frames, const GridSpec& grid, const SynthesisParams& params,
                       std::vector<FrameMetrics>& metrics, std::vector<double>& density_errors) {
     std::vector<MetricsFrame> seq;
     seq.push_back({tracked_key_strokes(first_key, 0), false});
     for (const FrameSynthesis& f : frames) seq.push_back({tracked_strokes(f), true});
-    seq.push_back({tracked_key_strokes(second_key, 1), false});
+    seq.push_back({tracked_key_strokes(second_key, 1), true});
     MetricsParams mp;
     mp.neighbourhood = params.density.lattice_cell;
     metrics = temporal_metrics(seq, mp);
@@ -241,6 +251,13 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
                     info.is_key = true;
                     info.t = k == 0 ? 0.0 : 1.0;
                     layer.strokes = track.keys[k].strokes;
+                    if (options.metrics && k > 0 && !metrics[l][k - 1].empty()) {
+                        // The pop into this key, from its interval's last inbetween.
+                        lf.interval = int(k - 1);
+                        lf.has_metrics = true;
+                        lf.metrics = metrics[l][k - 1].back();
+                        lf.key_median_length = median_stroke_length(prepared[l][k]);
+                    }
                     break;
                 }
                 if (k + 1 < track.keys.size() && track.keys[k].frame < f && f < track.keys[k + 1].frame) {

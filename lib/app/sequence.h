@@ -27,9 +27,10 @@ struct LayerFrame {
     LayerState state = LayerState::None;
     int interval = -1;         // index of the layer's interval (Inbetween, Hold)
     FrameSynthesis synthesis;  // Inbetween only
-    bool has_metrics = false;  // Inbetween, when RunOptions::metrics
-    FrameMetrics metrics;
+    bool has_metrics = false;  // Inbetween, and a Key that ends a synthesized interval, when RunOptions::metrics
+    FrameMetrics metrics;      // at a Key: E_f and E_p of the step from the last inbetween into it
     double E_d = 0;
+    double key_median_length = 0;  // Key with metrics: median length of its strokes
 };
 
 // One output frame.
@@ -63,6 +64,9 @@ struct RunOptions {
 
 // The key strokes synthesis works with: zero-length strokes dropped, long
 // segments subdivided to `max_segment` px.
+// Median arc length of the strokes (0 for none).
+double median_stroke_length(const std::vector<Stroke>& strokes);
+
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment);
 
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings);
@@ -72,7 +76,8 @@ std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepar
 std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& frame);
 
 // E_f, E_p, E_s, E_m and E_d of an interval's inbetweens; its keys take part
-// as the first and last frames.
+// as the first and last frames, and `metrics` ends with one more entry: the
+// second key's, which measures the pop from the last inbetween into it.
 void measure_interval(const std::vector<Stroke>& first_key, const std::vector<Stroke>& second_key,
                       const std::vector<FrameSynthesis>& frames, const GridSpec& grid, const SynthesisParams& params,
                       std::vector<FrameMetrics>& metrics, std::vector<double>& density_errors);

@@ -11,7 +11,8 @@ namespace ib {
 
 struct PlotSeries {
     std::string label;
-    std::vector<MetricsRow> rows;  // x = frame
+    std::vector<MetricsRow> rows;      // inbetween rows; x = frame
+    std::vector<MetricsRow> key_rows;  // key rows: the pop into each key
 };
 
 // Panels E_f, E_p, E_s, E_m (normalized by its maximum over all series, as the

@@ -26,8 +26,12 @@ std::string metrics_csv(const std::vector<MetricsRow>& rows, bool timings) {
     for (const MetricsRow& r : rows) {
         o += std::to_string(r.frame) + "," + std::to_string(r.layer) + "," + csv_field(r.layer_name) + "," +
              (r.key ? "key," : "inbetween,") + std::to_string(r.interval) + "," + num(r.t) + "," + std::to_string(r.strokes) + "," + num(r.length) + "," +
-             num(r.L_star) + "," + num(r.E_f) + "," + num(r.E_p) + "," + num(r.E_s) + "," + num(r.E_m) + "," +
-             num(r.E_d) + "," + num(r.key_coverage) + "," + num(r.median_length) + "," + num(r.key_median_length);
+             num(r.L_star) + "," + num(r.E_f) + "," + num(r.E_p) + ",";
+        // A key row measures the pop into the key: E_s, E_m, E_d and the
+        // coverage are left empty (nothing was synthesized there).
+        if (!r.key) o += num(r.E_s) + "," + num(r.E_m) + "," + num(r.E_d) + "," + num(r.key_coverage);
+        else o += ",,,";
+        o += "," + num(r.median_length) + "," + num(r.key_median_length);
         if (timings) o += "," + format_fixed(r.synthesis_ms, 3);
         o += "\n";
     }

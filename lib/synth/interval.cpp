@@ -117,10 +117,11 @@ public:
         const size_t n = n0_ + second.candidates->size();
         history_.resize(n);
         cands_.resize(n);
+        warped_.resize(n);
         // Candidate positions at the previous frame, for the reference flow.
         warp_to(0.0);
         previous_.resize(n);
-        for (size_t g = 0; g < n; ++g) previous_[g] = cands_[g].points;
+        for (size_t g = 0; g < n; ++g) previous_[g] = warped_[g];
     }
 
     FrameSynthesis frame(int fi, double t);
@@ -154,7 +155,9 @@ private:
     size_t n0_ = 0;
     std::vector<History> history_;
     std::vector<FrameCandidate> cands_;
-    std::vector<std::vector<Vec2>> previous_;
+    // Candidates as the warp alone places them (no key fade), now and at the
+    // previous frame: the reference flow is the contour's motion.
+    std::vector<std::vector<Vec2>> warped_, previous_;
     std::vector<std::vector<Vec2>> warped_keys_[2];
     // Per frame and part: D* before synthesis and A*, read for thickness.
     DensityMap initial_target_, attribute_;
@@ -184,6 +187,7 @@ void IntervalSynthesis::warp_to(double t) {
         fc.side = KeySide(side);
         fc.key_stroke = candidate_of(g).key_stroke_index;
         frame_warp->apply(sides_[side].candidate_embeddings[side == 0 ? g : g - n0_], fc.points);
+        warped_[g] = fc.points;
         const double a = fade(side, t);
         if (a < 1) {
             const std::vector<Vec2>& key = warped_keys_[side][size_t(fc.key_stroke)];
@@ -277,7 +281,9 @@ std::vector<int> IntervalSynthesis::select(const Part& part, const std::vector<c
 }
 
 // Stage 7: an output stroke, its thickness per point read from the part's
-// interpolated thickness map, and its reference flow (Sec. 4.2).
+// interpolated thickness map, and its reference flow (Sec. 4.2): the warp's
+// motion of its candidate since the previous frame (the key fade is the
+// stroke's own motion, not the contour's).
 void IntervalSynthesis::emit(size_t g, const std::vector<Vec2>& pts, bool kept, FrameSynthesis& out) const {
     const Stroke& key = key_stroke_of(g);
     const Candidate& cand = candidate_of(g);
@@ -298,7 +304,7 @@ void IntervalSynthesis::emit(size_t g, const std::vector<Vec2>& pts, bool kept, 
     s.pressure.resize(pts.size());
     for (size_t i = 0; i < pts.size(); ++i) s.pressure[i] = max_width > 0 ? width[i] / max_width : key.pressure[i];
     std::vector<Vec2> v(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) v[i] = cands_[g].points[i] - previous_[g][i];
+    for (size_t i = 0; i < pts.size(); ++i) v[i] = warped_[g][i] - previous_[g][i];
     out.flow.push_back(std::move(v));
     out.strokes.push_back(std::move(s));
     out.refs.push_back(g < n0_ ? CandidateRef{KeySide::First, int(g), cand.key_stroke_index}
@@ -325,7 +331,7 @@ void IntervalSynthesis::update_histories(int fi, const std::vector<char>& now) {
         }
         h.present = now[g] != 0;
     }
-    for (size_t g = 0; g < cands_.size(); ++g) previous_[g] = cands_[g].points;
+    for (size_t g = 0; g < cands_.size(); ++g) previous_[g] = warped_[g];
 }
 
 // Stage 9: diagnostics. Key coverage (weighted by 1 - t and t) overall and

@@ -106,8 +106,10 @@ TEST_CASE("the CSV report is RFC 4180 with stable numbers", "[metrics]") {
     r.layer_name = "arm, left";
     r.E_f = 1.0 / 3;
     const std::string csv = metrics_csv({r}, false);
-    CHECK(csv == "frame,layer,layer_name,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d\n"
-                 "3,0,\"arm, left\",0,0,0,0,0,0.333333,0,0,0,0\n");
+    CHECK(csv ==
+          "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
+          "key_median_length\n"
+          "3,0,\"arm, left\",inbetween,0,0,0,0,0,0.333333,0,0,0,0,1,0,0\n");
     CHECK_THAT(metrics_csv({r}, true), Catch::Contains(",synthesis_ms\n"));
     const Summary s = summarize({4, 1, 3, 2, 100});
     CHECK(s.mean == Approx(22));
