@@ -142,21 +142,22 @@ run 2 "$k1" "$k2" --timing bouncy
 
 # Metrics report: valid CSV, reproducible, read-only for the frames.
 run 0 "$k1" "$k2" -n 5 -o "$work/r" --metrics "$work/r.csv" --threads 1
-check "report header" test "$(head -1 "$work/r.csv")" = "frame,layer,layer_name,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d"
-check "one row per inbetween" test "$(wc -l <"$work/r.csv")" -eq 6
+check "report header" test "$(head -1 "$work/r.csv")" = "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,key_median_length"
+check "one row per inbetween, one for the key" test "$(wc -l <"$work/r.csv")" -eq 7
+check "key row last" test "$(tail -1 "$work/r.csv" | cut -d, -f1,4)" = "6,key"
 check "metrics do not change frames" diff -r "$work/a" "$work/r"
 run 0 "$k1" "$k2" -n 5 -o "$work/r2" --metrics - --threads 2
 check "stdout report identical" test "$out" = "$(cat "$work/r.csv")"
 run 0 "$k1" "$k2" -n 5 -o "$work/r3" --metrics - --timings
 check "timings column" grep -q ",synthesis_ms$" "$work/stdout"
-python3 -c "import csv,sys; rows=list(csv.DictReader(open(sys.argv[1]))); assert all(0 <= float(r['E_d']) < 0.05 for r in rows)" "$work/r.csv"
-check "report parses, E_d < 0.05" test $? -eq 0
+python3 -c "import csv,sys; rows=[r for r in csv.DictReader(open(sys.argv[1])) if r['kind'] == 'inbetween']; assert len(rows) == 5 and all(0 <= float(r['E_d']) < 0.05 and float(r['key_coverage']) > 0.9 for r in rows)" "$work/r.csv"
+check "report parses, E_d < 0.05, key coverage > 0.9" test $? -eq 0
 
 # evaluate: table on stdout, plot and CSV files.
 run 0 evaluate "$k1" "$k2" -n 6 --strategies "0,0,0;3,3,0.05;crossfade" --plot "$work/ev/plot.svg" --csv "$work/ev/all.csv" -q
 check "evaluate table" grep -q "^crossfade *E_f" "$work/stdout"
 check "evaluate plot" grep -q "<polyline" "$work/ev/plot.svg"
-check "evaluate csv" test "$(wc -l <"$work/ev/all.csv")" -eq 19
+check "evaluate csv (inbetween rows of 3 strategies, key rows of 2)" test "$(wc -l <"$work/ev/all.csv")" -eq 21
 run 2 evaluate "$k1" "$k2" --strategies "3,3"
 
 # Raster outputs (GL build): PNG per frame, contact sheet, GIF.

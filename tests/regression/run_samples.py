@@ -26,7 +26,8 @@ import zlib
 binary, source, build = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys.argv[3])
 only = set(sys.argv[4:])
 update = os.environ.get("INBETWEEN_UPDATE_GOLDENS") == "1"
-HEADER = "frame,layer,layer_name,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d".split(",")
+HEADER = ("frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
+          "key_median_length").split(",")
 passed = failed = 0
 PNG_TOLERANCE = 16        # per channel
 PNG_MAX_DIFFERENT = 0.002  # share of pixels allowed beyond the tolerance
@@ -125,12 +126,16 @@ for sample in sorted(p for p in (source / "samples").iterdir() if (p / "scene.js
         reader = csv.DictReader(fh)
         check(f"{sample.name}: CSV columns", reader.fieldnames == HEADER, str(reader.fieldnames))
         rows = list(reader)
-    check(f"{sample.name}: CSV rows", len(rows) == bounds["metric_rows"], f"{len(rows)} != {bounds['metric_rows']}")
+    keys = [r for r in rows if r["kind"] == "key"]
+    rows = [r for r in rows if r["kind"] == "inbetween"]
+    check(f"{sample.name}: CSV inbetween rows", len(rows) == bounds["inbetween_rows"], f"{len(rows)} != {bounds['inbetween_rows']}")
+    check(f"{sample.name}: CSV key rows", len(keys) == bounds["key_rows"], f"{len(keys)} != {bounds['key_rows']}")
     worst = max(float(r["E_d"]) for r in rows)
     check(f"{sample.name}: E_d < {bounds['E_d_max']}", worst < bounds["E_d_max"], f"max {worst}")
-    if "E_f_mean_max" in bounds:
-        mean_f = sum(float(r["E_f"]) for r in rows) / len(rows)
-        check(f"{sample.name}: mean E_f <= {bounds['E_f_mean_max']}", mean_f <= bounds["E_f_mean_max"], f"{mean_f}")
+    mean_f = sum(float(r["E_f"]) for r in rows) / len(rows)
+    check(f"{sample.name}: mean E_f <= {bounds['E_f_mean_max']}", mean_f <= bounds["E_f_mean_max"], f"{mean_f}")
+    least = min(float(r["key_coverage"]) for r in rows)
+    check(f"{sample.name}: key coverage >= {bounds['key_coverage_min']}", least >= bounds["key_coverage_min"], f"min {least}")
     # A PNG of the middle golden frame, at half size (GL builds only).
     png_frame = bounds["golden_frames"][len(bounds["golden_frames"]) // 2]
     png_name = f"frame_{png_frame:04d}.png"
