@@ -42,12 +42,12 @@ public:
 
     const std::vector<double>& covered() override { return covered_; }
 
-    void subtract(const std::vector<Vec2>& stroke) override {
+    void subtract(const std::vector<Vec2>& stroke, double scale) override {
         samples_.clear();
         resample_weighted(stroke, params_.resample_step, samples_);
         touched_.clear();
         for (const WeightedPoint& wp : samples_)
-            for_each_stamp_cell(target_.grid, params_, wp.p, wp.weight, [&](size_t c, double g) {
+            for_each_stamp_cell(target_.grid, params_, wp.p, scale * wp.weight, [&](size_t c, double g) {
                 if (delta_[c] == 0) touched_.push_back(uint32_t(c));
                 delta_[c] += g;
             });

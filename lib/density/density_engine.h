@@ -18,8 +18,8 @@ public:
     virtual ~Coverage() = default;
     // C of every candidate (those not eligible: 0), after all subtractions so far.
     virtual const std::vector<double>& covered() = 0;
-    // D* <- D* - D_S.
-    virtual void subtract(const std::vector<Vec2>& stroke) = 0;
+    // D* <- D* - scale D_S (scale -1 puts a stroke back).
+    virtual void subtract(const std::vector<Vec2>& stroke, double scale = 1.0) = 0;
 };
 
 class DensityEngine {

@@ -69,6 +69,42 @@ void remove_siblings(const std::vector<FrameCandidate>& candidates, size_t pick,
             available[i] = 0;
 }
 
+// The balanced budget's last step: L(Ŝ) is a sum of whole strokes, so a
+// pick may be swapped for a sibling (another candidate of its key stroke,
+// eligible and unpicked) of another length when that brings L(Ŝ) closer to
+// L*, and it lies on the target about as well (C_0 at least 90% of the
+// pick's). Picks are visited in order, each swapped at most once.
+void refine_lengths(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
+                    const std::vector<double>& initial, const SelectionTargets& targets, std::vector<int>& picks,
+                    double selected_length[2], Coverage& coverage) {
+    std::vector<char> picked(candidates.size(), 0);
+    for (int p : picks) picked[size_t(p)] = 1;
+    for (int& p : picks) {
+        const double gap = targets.L_star() - selected_length[0] - selected_length[1];
+        const FrameCandidate& a = candidates[size_t(p)];
+        int best = -1;
+        double best_gap = std::fabs(gap);
+        for (size_t i = 0; i < candidates.size(); ++i) {
+            const FrameCandidate& b = candidates[i];
+            if (!eligible[i] || picked[i] || b.side != a.side || b.key_stroke != a.key_stroke) continue;
+            if (initial[i] < 0.9 * initial[size_t(p)]) continue;
+            const double g = std::fabs(gap - (b.length - a.length));
+            if (g < best_gap) {
+                best_gap = g;
+                best = int(i);
+            }
+        }
+        if (best < 0) continue;
+        const FrameCandidate& b = candidates[size_t(best)];
+        selected_length[int(a.side)] += b.length - a.length;
+        coverage.subtract(a.points, -1.0);
+        coverage.subtract(b.points);
+        picked[size_t(p)] = 0;
+        picked[size_t(best)] = 1;
+        p = best;
+    }
+}
+
 }  // namespace
 
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
@@ -116,6 +152,9 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
         coverage->subtract(s.points);  // D* <- D* - D_Ŝ (line 13)
         timer.charge(&SynthesisProfile::density_update);
     }
+    if (rule.budget == LengthBudget::Balanced && rule.criterion == CoverageCriterion::Share)
+        refine_lengths(candidates, eligible, initial, targets, picks, selected_length, *coverage);
+    timer.charge(&SynthesisProfile::selection);
     return picks;
 }
 

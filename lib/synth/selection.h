@@ -75,7 +75,9 @@ struct SelectionTargets {
 //
 // `rule` changes the arg-max score and the budget (SelectionRule); with
 // CoverageCriterion::Share, picking a candidate removes the other candidates
-// of its key stroke for this frame.
+// of its key stroke for this frame, and with both Share and the balanced
+// budget a last pass swaps picks for siblings of another length where that
+// brings L(Ŝ) closer to L* (whole strokes rarely add up to L* exactly).
 std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                 const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
                                 SynthesisProfile* profile = nullptr, const SelectionRule& rule = {});

@@ -54,8 +54,8 @@ public:
         return covered_;
     }
 
-    void subtract(const std::vector<Vec2>& stroke) override {
-        e_.stamp(stroke, -1.0, 0.0);
+    void subtract(const std::vector<Vec2>& stroke, double scale) override {
+        e_.stamp(stroke, -scale, 0.0);
         dirty_ = true;
     }
 
