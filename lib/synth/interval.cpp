@@ -13,6 +13,11 @@ namespace ib {
 
 namespace {
 
+// Under the balanced budget, kept strokes of a key may exceed that key's share
+// of L* by this share of L* before they are let go (a little slack keeps
+// Δa's lifetimes; none would release strokes every frame as the share shrinks).
+constexpr double kKeptSlack = 0.1;
+
 // A candidate's state across the frames of the interval (Sec. 3.4).
 struct History {
     bool present = false;            // selected at the previous frame
@@ -116,6 +121,7 @@ public:
         n0_ = first.candidates->size();
         const size_t n = n0_ + second.candidates->size();
         history_.resize(n);
+        for (int k = 0; k < 2; ++k) key_history_[k].resize(sides_[k].key->strokes->size());
         cands_.resize(n);
         warped_.resize(n);
         // Candidate positions at the previous frame, for the reference flow.
@@ -154,6 +160,10 @@ private:
     std::vector<Part> parts_;
     size_t n0_ = 0;
     std::vector<History> history_;
+    // Under the share criterion a key stroke is the unit the strategy tracks
+    // (its candidates take turns): Δd keeps a key stroke away once none of
+    // its candidates is shown.
+    std::vector<History> key_history_[2];
     std::vector<FrameCandidate> cands_;
     // Candidates as the warp alone places them (no key fade), now and at the
     // previous frame: the reference flow is the contour's motion.
@@ -242,7 +252,8 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
             }
             const int side = side_of(g);
             const double length = arc_length(pts);
-            if (params_.rule.budget == LengthBudget::Balanced && selected[side] + length > targets.side_target(side))
+            if (params_.rule.budget == LengthBudget::Balanced &&
+                selected[side] + length > targets.side_target(side) + kKeptSlack * targets.L_star())
                 continue;
             engine_.stamp(pts, -1.0, 0.0);
             selected[side] += length;
@@ -250,6 +261,9 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
             kept_ids_.push_back(g);
         } else if (!h.present && fi - 1 - h.last_present < strategy.delta_d) {
             eligible[g] = 0;  // gap so far shorter than Δd
+        } else if (params_.rule.criterion == CoverageCriterion::Share) {
+            const History& kh = key_history_[side_of(g)][size_t(cands_[g].key_stroke)];
+            if (!kh.present && fi - 1 - kh.last_present < strategy.delta_d) eligible[g] = 0;
         }
     }
     for (size_t g : kept_ids_) {
@@ -330,6 +344,14 @@ void IntervalSynthesis::update_histories(int fi, const std::vector<char>& now) {
             h.last_present = fi;
         }
         h.present = now[g] != 0;
+    }
+    for (int k = 0; k < 2; ++k)
+        for (History& kh : key_history_[k]) kh.present = false;
+    for (size_t g = 0; g < history_.size(); ++g) {
+        if (!now[g]) continue;
+        History& kh = key_history_[side_of(g)][size_t(cands_[g].key_stroke)];
+        kh.present = true;
+        kh.last_present = fi;
     }
     for (size_t g = 0; g < cands_.size(); ++g) previous_[g] = warped_[g];
 }

@@ -57,10 +57,11 @@ TEST_CASE("synthesized frames meet L*, the length ratio and E_d < 0.05", "[synth
                 }
             } else {
                 // The balanced budget: within half a stroke of L*, and each
-                // key's share within one stroke of (1-t) L(S1), t L(S2).
+                // key's share within one stroke of (1-t) L(S1), t L(S2),
+                // plus the slack kept strokes have (10% of L*).
                 CHECK(std::fabs(L - fr.L_star) <= 0.5 * fr.max_candidate_length);
                 CHECK(std::fabs(length_of_side(fr, KeySide::First) - (1 - fr.t) * fr.key_length[0]) <=
-                      fr.max_candidate_length);
+                      fr.max_candidate_length + 0.1 * fr.L_star);
                 // One candidate per key stroke.
                 std::set<std::pair<int, int>> key_strokes;
                 for (const CandidateRef& r : fr.refs) CHECK(key_strokes.insert({int(r.side), r.key_stroke}).second);
