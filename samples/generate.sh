@@ -46,7 +46,7 @@ $gen "$d/arm_key2.json" --layer "$arm,cx=519.101,cy=438.329,rot=80,seed=62"
 
 # 06: the paper's Table 2 workload: two keys of 70 and 48 rough strokes (one
 # layer, several shapes), a lattice turning the drawing by 12 degrees, 46
-# inbetweens; candidates_per_stroke 8 gives about 1,000 candidates.
+# inbetweens; N = 20 and the density filter give about 1,170 candidates.
 d=$here/06_table2
 a="name=figure,shape=blob,shape_seed=11,cx=420,cy=300,r=170"
 b="name=figure,shape=wave,cx=420,cy=520,r=200,bend=30"
@@ -56,8 +56,7 @@ $gen "$d/key2.json" --canvas 900x700 \
   --layer "name=figure,shape=blob,shape_seed=11,cx=456.633,cy=301.748,r=170,rot=12,len=115,count=33,offset=4,seed=73" \
   --layer "name=figure,shape=wave,cx=410.892,cy=516.941,r=200,bend=30,rot=12,len=100,count=15,offset=4,seed=74"
 
-# 07: the large Table 2 variant: 215 and 218 strokes (about 4,300 candidates
-# with candidates_per_stroke 9).
+# 07: the large Table 2 variant: 215 and 218 strokes (about 5,600 candidates).
 d=$here/07_table2_large
 $gen "$d/key1.json" --canvas 1200x900 \
   --layer "name=figure,shape=blob,shape_seed=21,cx=600,cy=420,r=300,len=70,count=120,offset=4,seed=81" \

@@ -81,8 +81,11 @@ Workload load(const std::string& name, const std::string& scene_path, int per_st
     return w;
 }
 
+// `paper`: the paper's selection rule and fixed candidates (what the naive
+// reference implements), else the scene's (the defaults).
 std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection selection, ib::SynthesisProfile* profile,
-                                           size_t max_frames = SIZE_MAX, ib::DensityEngine* engine = nullptr) {
+                                           size_t max_frames = SIZE_MAX, ib::DensityEngine* engine = nullptr,
+                                           bool paper = false) {
     const ib::LayerTrack& t = w.scene.layers.at(0);
     const ib::IntervalSpec& spec = t.intervals[0];
     ib::IntervalWarp reg;
@@ -92,6 +95,10 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
     reg.allow_outside = true;
     ib::SynthesisParams params = w.scene.params;
     params.selection = selection;
+    if (paper || selection == ib::Selection::Naive) {
+        params.rule = ib::PaperRules::rule();
+        params.key_fade = ib::PaperRules::key_fade;
+    }
     ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
     ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};
     std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
@@ -183,13 +190,14 @@ int main(int argc, char** argv) {
                 // state makes frame k depend on frames before it, not after.
                 const auto naive = synthesize(w, ib::Selection::Naive, nullptr, naive_frames);
                 const double t = seconds_since(t0) * 1e3 / double(naive.size());
+                const auto exact_paper = synthesize(w, ib::Selection::Exact, nullptr, naive_frames, nullptr, true);
                 size_t equal = 0;
-                for (size_t f = 0; f < naive.size(); ++f) equal += naive[f].refs == exact[f].refs;
+                for (size_t f = 0; f < naive.size(); ++f) equal += naive[f].refs == exact_paper[f].refs;
                 // Exact time on the same first frames, for a fair ratio.
                 std::vector<double> first;
                 for (int r = 0; r < reps; ++r) {
                     const auto t1 = Clock::now();
-                    synthesize(w, ib::Selection::Exact, nullptr, naive_frames);
+                    synthesize(w, ib::Selection::Exact, nullptr, naive_frames, nullptr, true);
                     first.push_back(seconds_since(t1) * 1e3 / double(naive_frames));
                 }
                 naive_total.push_back(t);

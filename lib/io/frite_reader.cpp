@@ -187,7 +187,9 @@ private:
             const unsigned long v = std::strtoul(c, nullptr, 16);
             st.color = Color{uint8_t((v >> 16) & 255), uint8_t((v >> 8) & 255), uint8_t(v & 255), uint8_t((v >> 24) & 255)};
         }
-        st.thickness = s->DoubleAttribute("thickness", 1.0);
+        st.thickness = s->Attribute("thickness") ? number(s, "thickness") : 1.0;
+        if (!(st.thickness >= 0 && st.thickness <= 1e4))
+            throw input_error(at(s), "stroke " + std::to_string(st.id) + ": thickness must be in [0, 1e4] px");
         const std::vector<double> v = numbers(s);
         if (v.size() != size_t(size) * 4)
             throw input_error(at(s), "stroke " + std::to_string(st.id) + " has " + std::to_string(v.size()) +

@@ -1,6 +1,7 @@
 // Every bundled sample scene, run as the CLI runs it, meets the bounds its
-// README promises: on every inbetween, total length within one stroke of L*
-// and E_d < 0.05.
+// README promises: on every inbetween, total length within half a stroke of
+// L* (the balanced budget; one stroke with batched selection, which keeps the
+// paper's rule) and E_d < 0.05.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -35,7 +36,8 @@ TEST_CASE("bundled samples meet their bounds on every inbetween", "[app][samples
                 const FrameSynthesis& s = lf.synthesis;
                 INFO(p.string() << (selection == Selection::Batched ? " batched" : " exact") << " frame " << f.info.frame);
                 const double L = total_length(s.strokes);
-                CHECK(std::fabs(L - s.L_star) <= s.max_candidate_length);
+                const double slack = selection == Selection::Exact ? 0.5 : 1.0;
+                CHECK(std::fabs(L - s.L_star) <= slack * s.max_candidate_length);
                 const double E_d = density_error(s.target_integral, s.strokes, r.grid, scene.params.density);
                 CHECK(E_d < 0.05);
                 worst = std::max(worst, E_d);

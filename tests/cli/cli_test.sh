@@ -182,6 +182,11 @@ if [ -f "$frite" ]; then
   run 0 "$work/converted/scene.json" -o "$work/frite2" -q
   check "converted scene gives the same frames" diff -r "$work/frite" "$work/frite2"
   run 2 "$frite" -n 3
+  # A NaN thickness is refused at the reader, not written as stroke-width="nan".
+  sed '0,/thickness="[^"]*"/s//thickness="nan"/' "$frite" >"$work/nan.xml"
+  run 3 "$work/nan.xml" -o "$work/nan" -q
+  check "NaN thickness: one line naming the file and line" bash -c "grep -q '^inbetween: .*nan.xml:[0-9]*: .*thickness' '$work/stderr'"
+  check "NaN thickness: no files" no_files "$work/nan"
 fi
 
 echo "$passed passed, $failed failed"
