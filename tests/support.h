@@ -1,8 +1,10 @@
 // Helpers shared by the tests.
 #pragma once
 
-#include <string>
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -12,6 +14,20 @@
 namespace ib::test {
 
 inline std::string source_path(const std::string& relative) { return std::string(INBETWEEN_SOURCE_DIR) + "/" + relative; }
+
+// The Frite documents (.xml) under ../shared/data/frite, sorted; empty when
+// it is absent (tests then skip with a warning).
+inline std::vector<std::string> frite_documents() {
+    namespace fs = std::filesystem;
+    std::vector<std::string> files;
+    const fs::path dir = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) return files;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.path().extension() == ".xml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    return files;
+}
 
 // A straight stroke from a to b with n points and constant pressure.
 inline Stroke line_stroke(int id, Vec2 a, Vec2 b, int n, double thickness = 2.0) {

@@ -79,17 +79,6 @@ double ink_near(const std::vector<Stroke>& key, const std::vector<Stroke>& frame
     return total ? double(near) / double(total) : 1.0;
 }
 
-std::vector<std::string> frite_documents() {
-    std::vector<std::string> files;
-    const fs::path dir = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite";
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.path().extension() == ".xml") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 }  // namespace
 
 TEST_CASE("every sample keeps its parts, its stroke lengths and its density", "[app][fidelity][samples]") {
@@ -146,7 +135,7 @@ TEST_CASE("the pop into each key is in the report and small", "[app][fidelity][s
 }
 
 TEST_CASE("every Frite document keeps its groups, stroke lengths and density", "[app][fidelity][frite]") {
-    const auto docs = frite_documents();
+    const auto docs = test::frite_documents();
     if (docs.empty()) {
         WARN("../shared/data/frite is absent: skipped");
         return;

@@ -18,17 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<std::string> frite_files() {
-    std::vector<std::string> files;
-    const fs::path dir = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite";
-    std::error_code ec;
-    if (!fs::is_directory(dir, ec)) return files;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.path().extension() == ".xml") files.push_back(e.path().string());
-    std::sort(files.begin(), files.end());
-    return files;
-}
-
 // Nearest-point distances from `from` to the point set `to` (bucket grid).
 std::vector<double> nearest_distances(const std::vector<Vec2>& from, const std::vector<Vec2>& to) {
     const double cell = 16;
@@ -103,7 +92,7 @@ WarpDistance warp_distance(const Scene& scene, bool swap_configurations, bool id
 }  // namespace
 
 TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes", "[app][frite][shared]") {
-    const auto files = frite_files();
+    const auto files = test::frite_documents();
     if (files.empty()) {
         WARN("../shared/data/frite is absent: skipped");
         return;
@@ -144,7 +133,7 @@ TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes"
 }
 
 TEST_CASE("Frite documents run end to end", "[app][frite][shared]") {
-    const auto files = frite_files();
+    const auto files = test::frite_documents();
     if (files.empty()) {
         WARN("../shared/data/frite is absent: skipped");
         return;
