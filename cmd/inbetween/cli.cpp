@@ -143,7 +143,8 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         out.gl = o.gl;
     }
     if (!o.name.empty()) {
-        if (o.name.find('/') != std::string::npos) throw Error(ErrorKind::Usage, "--name: must not contain '/'");
+        const std::string problem = file_prefix_problem(o.name);
+        if (!problem.empty()) throw Error(ErrorKind::Usage, "--name: " + problem);
         out.name = o.name;
     }
     if (!o.frames.empty()) {

@@ -116,6 +116,10 @@ int run(const ib::cli::Options& options) {
             // A report file lands with the frames, all or nothing.
             if (options.metrics != "-") files.emplace_back(options.metrics, report);
         }
+        std::vector<std::string> inputs = ib::scene_inputs(scene);
+        inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
+        inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
+        ib::refuse_overwriting_inputs(files, inputs);
         const auto written = ib::write_outputs(scene.output.directory, files);
         if (options.metrics == "-") std::fwrite(report.data(), 1, report.size(), stdout);
         if (options.stats) {

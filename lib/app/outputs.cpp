@@ -144,4 +144,28 @@ std::vector<std::string> write_outputs(const std::string& directory,
     return out.written();
 }
 
+void refuse_overwriting_inputs(const std::vector<std::pair<std::string, std::string>>& files,
+                               const std::vector<std::string>& inputs) {
+    for (const auto& f : files) {
+        std::error_code ec;
+        if (!fs::exists(f.first, ec)) continue;
+        for (const std::string& in : inputs)
+            if (fs::equivalent(f.first, in, ec))
+                throw Error(ErrorKind::Usage, FileLoc{f.first}, "this output would overwrite the input " + in);
+    }
+}
+
+std::vector<std::string> scene_inputs(const Scene& scene) {
+    std::vector<std::string> paths;
+    std::error_code ec;
+    for (const LayerTrack& t : scene.layers)
+        for (const LayerKey& k : t.keys) {
+            std::string p = k.source;
+            const size_t colon = p.rfind(':');
+            if (!fs::exists(p, ec) && colon != std::string::npos) p.resize(colon);
+            if (std::find(paths.begin(), paths.end(), p) == paths.end()) paths.push_back(p);
+        }
+    return paths;
+}
+
 }  // namespace ib

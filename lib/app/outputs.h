@@ -26,9 +26,18 @@ struct Image;
 Image contact_sheet(StrokeRenderer& renderer, const Scene& scene, const std::vector<const OutputFrame*>& frames);
 #endif
 
-// Writes the files atomically; on any failure, files already written by this
-// call are removed and an Output error is thrown. Returns the paths written.
+// Writes the files as one OutputSet: all land, or none does and the folder
+// keeps what it held; an Output error is thrown. Returns the paths written.
 std::vector<std::string> write_outputs(const std::string& directory,
                                        const std::vector<std::pair<std::string, std::string>>& files);
+
+// Throws a Usage error when an output file is one of the inputs (the same
+// file, through any path or link), before anything is written.
+void refuse_overwriting_inputs(const std::vector<std::pair<std::string, std::string>>& files,
+                               const std::vector<std::string>& inputs);
+
+// The files a scene was read from: its keys' sources (a Frite key's
+// "path:line" counts as its path).
+std::vector<std::string> scene_inputs(const Scene& scene);
 
 }  // namespace ib

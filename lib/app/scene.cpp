@@ -114,7 +114,12 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
             else f.at(i).fail("unknown output format \"" + name + "\" (expected \"svg\", \"json\" or \"png\")");
         }
     }
-    if (o.has("name")) scene.output.name = o.get("name").string();
+    if (o.has("name")) {
+        const JsonValue n = o.get("name");
+        const std::string problem = file_prefix_problem(n.string());
+        if (!problem.empty()) n.fail(problem);
+        scene.output.name = n.string();
+    }
     if (o.has("scale")) scene.output.scale = o.get("scale").number_in(0.01, 16);
     if (o.has("background")) {
         const JsonValue b = o.get("background");
@@ -122,6 +127,15 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
         scene.output.transparent = b.string() == "transparent";
     }
     o.finish();
+}
+
+std::string file_prefix_problem(const std::string& name) {
+    if (name.empty()) return "the file name prefix is empty";
+    if (name == "." || name == "..") return "the file name prefix must not be \".\" or \"..\"";
+    for (unsigned char c : name)
+        if (c == '/' || c == '\\' || c < 0x20 || c == 0x7f)
+            return "the file name prefix must be a plain name (no '/', '\\' or control characters)";
+    return "";
 }
 
 static std::string relative_to(const fs::path& base, const std::string& p) {

@@ -117,6 +117,10 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings);
 // Loads a lattice file into an interval (its warp and stroke assignments).
 void load_interval_lattice(const std::string& path, IntervalSpec& spec);
 
+// Why `name` cannot prefix output files (empty when it can): it must be a
+// plain file name, no '/', '\\', NUL or control characters, not "." or "..".
+std::string file_prefix_problem(const std::string& name);
+
 // Checks what a scene needs before running; throws a Usage or Input error.
 void validate_scene(const Scene& scene);
 

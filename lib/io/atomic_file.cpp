@@ -5,49 +5,60 @@
 #include <cstring>
 #include <filesystem>
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "core/error.h"
 
 namespace ib {
 
-static Error output_error(const std::string& path, const std::string& what) {
+namespace fs = std::filesystem;
+
+namespace {
+
+Error output_error(const std::string& path, const std::string& what) {
     return Error(ErrorKind::Output, FileLoc{path}, what);
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (fd < 0) throw output_error(path, std::string("cannot write: ") + std::strerror(errno));
+// Writes all of `content` to an open descriptor; errno on failure.
+bool write_all(int fd, const std::string& content) {
     size_t done = 0;
     while (done < content.size()) {
         const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
         if (n < 0) {
             if (errno == EINTR) continue;
-            const int err = errno;
-            ::close(fd);
-            ::unlink(tmp.c_str());
-            throw output_error(path, std::string("cannot write: ") + std::strerror(err));
+            return false;
         }
         done += size_t(n);
     }
-    if (::close(fd) != 0) {
-        const int err = errno;
-        ::unlink(tmp.c_str());
-        throw output_error(path, std::string("cannot write: ") + std::strerror(err));
+    return true;
+}
+
+// A symlink's final target (relative links resolved against their folder).
+std::string resolve_links(const std::string& path) {
+    std::error_code ec;
+    fs::path p = path;
+    for (int depth = 0; depth < 32 && fs::is_symlink(fs::symlink_status(p, ec)); ++depth) {
+        const fs::path to = fs::read_symlink(p, ec);
+        if (ec) break;
+        p = to.is_absolute() ? to : p.parent_path() / to;
     }
-    if (::rename(tmp.c_str(), path.c_str()) != 0) {
-        const int err = errno;
-        ::unlink(tmp.c_str());
-        throw output_error(path, std::string("cannot write: ") + std::strerror(err));
-    }
+    return p.string();
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+    OutputSet set;
+    set.write(path, content);
+    set.commit();
 }
 
 void make_directories(const std::string& path) {
     std::error_code ec;
-    std::filesystem::create_directories(path, ec);
+    fs::create_directories(path, ec);
     if (ec) throw output_error(path, "cannot create folder: " + ec.message());
-    if (!std::filesystem::is_directory(path, ec)) throw output_error(path, "exists and is not a folder");
+    if (!fs::is_directory(path, ec)) throw output_error(path, "exists and is not a folder");
 }
 
 OutputSet::~OutputSet() {
@@ -55,13 +66,63 @@ OutputSet::~OutputSet() {
 }
 
 void OutputSet::write(const std::string& path, const std::string& content) {
-    write_file_atomic(path, content);
-    written_.push_back(path);
+    Staged s;
+    s.path = path;
+    s.target = resolve_links(path);
+    struct stat st {};
+    if (::stat(s.target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+        if (!S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode))
+            throw output_error(path, S_ISDIR(st.st_mode) ? "is a folder, not a file" : "is not a regular file");
+        s.in_place = true;  // a pipe or device: streamed at commit
+        s.content = content;
+        staged_.push_back(std::move(s));
+        return;
+    }
+    s.temporary = s.target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(staged_.size());
+    const int fd = ::open(s.temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (fd < 0) throw output_error(path, std::string("cannot write: ") + std::strerror(errno));
+    const bool ok = write_all(fd, content);
+    const int err = errno;
+    if (::close(fd) != 0 || !ok) {
+        ::unlink(s.temporary.c_str());
+        throw output_error(path, std::string("cannot write: ") + std::strerror(ok ? errno : err));
+    }
+    staged_.push_back(std::move(s));
+}
+
+void OutputSet::commit() {
+    for (size_t i = 0; i < staged_.size(); ++i) {
+        Staged& s = staged_[i];
+        if (!s.in_place) {
+            if (::rename(s.temporary.c_str(), s.target.c_str()) != 0) {
+                const int err = errno;
+                staged_.erase(staged_.begin(), staged_.begin() + long(i));
+                rollback();
+                throw output_error(s.path, std::string("cannot write: ") + std::strerror(err));
+            }
+            s.temporary.clear();
+            written_.push_back(s.path);
+        }
+    }
+    for (Staged& s : staged_) {
+        if (!s.in_place) continue;
+        const int fd = ::open(s.target.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd < 0 || !write_all(fd, s.content)) {
+            const int err = errno;
+            if (fd >= 0) ::close(fd);
+            throw output_error(s.path, std::string("cannot write: ") + std::strerror(err));
+        }
+        ::close(fd);
+        written_.push_back(s.path);
+    }
+    staged_.clear();
+    committed_ = true;
 }
 
 void OutputSet::rollback() {
-    for (const std::string& p : written_) ::unlink(p.c_str());
-    written_.clear();
+    for (const Staged& s : staged_)
+        if (!s.temporary.empty()) ::unlink(s.temporary.c_str());
+    staged_.clear();
 }
 
 }  // namespace ib

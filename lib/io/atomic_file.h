@@ -1,6 +1,9 @@
-// Writing outputs so that a failure never leaves a half-written file
-// (oiiotool's way): each file goes to a temporary name in the same folder and
-// is renamed into place; an OutputSet removes what it wrote unless committed.
+// Writing outputs so that a failure never leaves a half-written file and
+// never destroys what was there (oiiotool's way): each regular file goes to a
+// temporary name beside it; only when every file of a run is written are the
+// temporaries renamed into place. Symbolic links are followed (the link
+// stays, its target is replaced); FIFOs and devices (`/dev/null`,
+// `/dev/stdout`) are written in place at commit, never renamed over.
 #pragma once
 
 #include <string>
@@ -8,13 +11,15 @@
 
 namespace ib {
 
-// Writes `content` to `path` atomically; throws an Output error naming the path.
+// Writes `content` to `path` as a one-file OutputSet; throws an Output error
+// naming the path.
 void write_file_atomic(const std::string& path, const std::string& content);
 
 // Creates a folder (and its parents); throws an Output error when impossible.
 void make_directories(const std::string& path);
 
-// The files of one run: all of them land, or none is left behind.
+// The files of one run: all of them land, or none does and the folder keeps
+// what it held.
 class OutputSet {
 public:
     OutputSet() = default;
@@ -22,14 +27,27 @@ public:
     OutputSet& operator=(const OutputSet&) = delete;
     ~OutputSet();
 
+    // Stages a file: a temporary beside a regular (or new) file, the content
+    // kept for a FIFO or device. An existing folder or other non-file at
+    // `path` is an Output error.
     void write(const std::string& path, const std::string& content);
-    void commit() { committed_ = true; }
-    // Removes every file written so far (also done by the destructor when
-    // commit() was not called).
+    // Renames every temporary into place, then writes the in-place targets.
+    // A failure there removes the temporaries not yet renamed and throws.
+    void commit();
+    // Removes every temporary (also done by the destructor without commit()).
     void rollback();
+    // The paths written, once committed.
     const std::vector<std::string>& written() const { return written_; }
 
 private:
+    struct Staged {
+        std::string path;       // as given
+        std::string target;     // where the bytes land (a symlink's target)
+        std::string temporary;  // regular files: the staged bytes
+        bool in_place = false;  // a FIFO or device: `content` written at commit
+        std::string content;
+    };
+    std::vector<Staged> staged_;
     std::vector<std::string> written_;
     bool committed_ = false;
 };

@@ -10,17 +10,28 @@
 
 namespace ib {
 
-std::string read_text_file(const std::string& path) {
+std::string read_text_file(const std::string& path, size_t max_bytes) {
     struct stat st {};
     if (::stat(path.c_str(), &st) != 0)
         throw input_error({path}, std::string("cannot open: ") + std::strerror(errno));
     if (S_ISDIR(st.st_mode)) throw input_error({path}, "is a directory, not a file");
+    const auto too_large = [&] {
+        return input_error({path}, "larger than the input limit of " + std::to_string(max_bytes >> 20) + " MiB");
+    };
+    if (S_ISREG(st.st_mode) && size_t(st.st_size) > max_bytes) throw too_large();
     std::ifstream in(path, std::ios::binary);
     if (!in) throw input_error({path}, std::string("cannot open: ") + std::strerror(errno));
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    // Read in chunks, so a pipe or device stops at the limit.
+    std::string text;
+    char chunk[1 << 16];
+    while (in) {
+        in.read(chunk, sizeof chunk);
+        const size_t n = size_t(in.gcount());
+        if (text.size() + n > max_bytes) throw too_large();
+        text.append(chunk, n);
+    }
     if (in.bad()) throw input_error({path}, "read error");
-    return ss.str();
+    return text;
 }
 
 void line_column(const std::string& text, size_t offset, int& line, int& column) {

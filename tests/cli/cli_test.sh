@@ -172,6 +172,27 @@ if "$bin" --help | grep -q -- "--sheet"; then
   run 2 "$k1" "$k2" --gl vulkan
 fi
 
+# Hostile paths: a device as input is read with a cap, never forever; a
+# device as report stays a device; an output never overwrites an input; a
+# scene's file-name prefix cannot leave the output folder.
+run 3 /dev/zero "$k2" -o "$work/zero"
+check "/dev/zero: one line" one_line
+check "/dev/zero: names the limit" bash -c "grep -q 'input limit' '$work/stderr'"
+check "/dev/zero: no files" no_files "$work/zero"
+run 0 "$k1" "$k2" -n 2 -o "$work/devnull" --metrics /dev/null -q
+check "/dev/null is still a device" test -c /dev/null
+mkdir -p "$work/ow" && cp "$k1" "$work/ow/frame_0000.json" && cp "$k2" "$work/ow/k2.json"
+sum=$(cksum <"$work/ow/frame_0000.json")
+run 2 "$work/ow/frame_0000.json" "$work/ow/k2.json" -n 2 -o "$work/ow" --format json
+check "output = input: refused, one line" one_line
+check "output = input: input unchanged" test "$(cksum <"$work/ow/frame_0000.json")" = "$sum"
+check "output = input: nothing else written" test "$(ls "$work/ow" | wc -l)" -eq 2
+mkdir -p "$work/esc"
+printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "%s", "frame": 0}, {"drawing": "%s", "frame": 3}], "output": {"name": "../escaped"}}' "$k1" "$k2" >"$work/esc/scene.json"
+run 3 "$work/esc/scene.json" -o "$work/esc/out"
+check "output.name with ../: refused at its JSON pointer" bash -c "grep -q '/output/name' '$work/stderr'"
+check "output.name with ../: nothing outside" test -z "$(ls "$work" | grep escaped)"
+
 # Frite documents (skipped without ../shared).
 frite=$src/../shared/data/frite/spiral/spiral.xml
 if [ -f "$frite" ]; then
