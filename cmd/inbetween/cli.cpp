@@ -1,6 +1,8 @@
 #include "cli.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <thread>
 
@@ -13,6 +15,15 @@
 namespace ib::cli {
 
 static const char* kVersion = "inbetween 0.1.0";
+
+// CLI11's Range lets NaN through (every comparison with it is false).
+static const CLI::Validator kFinite(
+    [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return std::isfinite(v) ? std::string() : "not a finite number: " + text;
+    },
+    "FINITE");
 
 bool parse(int argc, char** argv, Options& o, int& exit_code) {
     CLI::App app{"inbetween: synthesizes rough inbetween frames between rough key drawings\n"
@@ -38,7 +49,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
     app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png (default svg)");
-    app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(CLI::Range(0.01, 16.0));
+    app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(kFinite)->check(CLI::Range(0.01, 16.0));
     app.add_option("--background", o.background, "PNG background: white (default) or transparent");
     app.add_option("--gl", o.gl, "OpenGL context for PNG: auto (default), osmesa or egl");
     app.add_flag("--sheet", o.sheet, "Also write NAME_sheet.png: an onion-skin contact sheet (keys grey, frames black)");
@@ -49,7 +60,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
     app.add_option("--delta-d", o.delta_d, "Δd: frames a disappearing stroke stays away")->check(CLI::Range(0, 10000));
     app.add_option("--delta-a", o.delta_a, "Δa: frames an appearing stroke is kept")->check(CLI::Range(0, 10000));
-    app.add_option("--beta", o.beta, "β: perturbation of kept strokes")->check(CLI::Range(0.0, 1.0));
+    app.add_option("--beta", o.beta, "β: perturbation of kept strokes")->check(kFinite)->check(CLI::Range(0.0, 1.0));
     app.add_flag("--sync", o.sync, "Synchronized initial lifetimes (the paper's sync variant)");
     app.add_option("--seed", o.seed, "Random seed (default 1)")->check(CLI::Range(0LL, (1LL << 53)));
     app.add_option("--backend", o.backend, "Density maps and covered densities on the cpu (default) or with OpenGL (gl)");
@@ -59,15 +70,15 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--budget", o.budget,
                    "Length budget: balanced (default: each pick brings L closer to L*) or paper (stop at L >= L*)");
     app.add_option("--key-fade", o.key_fade, "Time over which candidates fade in from their key stroke (default 0.25; 0: the paper's)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(kFinite)->check(CLI::Range(0.0, 1.0));
     app.add_option("--filter-level", o.filter_level,
                    "Candidate filter: share of the key stroke's peak density counted as covered (default 0.45; 0: the paper's)")
-        ->check(CLI::Range(0.0, 0.99));
+        ->check(kFinite)->check(CLI::Range(0.0, 0.99));
     app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0");
     app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
         ->check(CLI::Range(0, 10000));
     app.add_option("--cell", o.cell, "Lattice cell size l in px; sets the density kernel sigma = 3/4 l (default 32)")
-        ->check(CLI::Range(1.0, 4096.0));
+        ->check(kFinite)->check(CLI::Range(1.0, 4096.0));
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     o.threads = int(hw);
     app.add_option("-j,--threads", o.threads, "Worker threads (default: all cores); output does not depend on it")
