@@ -88,10 +88,7 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
                                            bool paper = false) {
     const ib::LayerTrack& t = w.scene.layers.at(0);
     const ib::IntervalSpec& spec = t.intervals[0];
-    ib::IntervalWarp reg;
-    reg.warp = spec.lattice ? static_cast<const ib::Warp*>(spec.lattice.get()) : w.identity.get();
-    reg.stroke_unit[0] = spec.stroke_unit[0];
-    reg.stroke_unit[1] = spec.stroke_unit[1];
+    ib::IntervalWarp reg = ib::interval_warp(spec, *w.identity);
     reg.allow_outside = true;
     ib::SynthesisParams params = w.scene.params;
     params.selection = selection;

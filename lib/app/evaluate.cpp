@@ -1,5 +1,7 @@
 #include "app/evaluate.h"
 
+#include "synth/key_embedding.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -52,22 +54,18 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene, const RunOptions& opt
         for (size_t i = 0; i < track.intervals.size(); ++i) {
             const IntervalSpec& spec = track.intervals[i];
             if (spec.hold) continue;
-            const Warp& warp = spec.lattice ? static_cast<const Warp&>(*spec.lattice) : identity;
+            const IntervalWarp reg = interval_warp(spec, identity);
             const std::vector<Stroke> key[2] = {prepare_key_strokes(track.keys[i].strokes, scene.max_segment),
                                                 prepare_key_strokes(track.keys[i + 1].strokes, scene.max_segment)};
-            std::vector<Embedding> emb[2];
-            for (int s = 0; s < 2; ++s)
-                for (const Stroke& st : key[s]) {
-                    auto it = spec.stroke_unit[s].find(st.id);
-                    emb[s].push_back(warp.embed(KeySide(s), st.points, it == spec.stroke_unit[s].end() ? kAnyUnit : it->second));
-                }
+            const std::vector<Embedding> emb[2] = {
+                embed_key_strokes(reg, KeySide::First, key[0], track.keys[i].source),
+                embed_key_strokes(reg, KeySide::Second, key[1], track.keys[i + 1].source)};
             const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
             std::vector<MetricsFrame> seq;
             std::vector<double> times, targets, errors;
             auto positions = [&](double t, int s) {
-                const auto fw = warp.at(t);
-                std::vector<std::vector<Vec2>> out(key[s].size());
-                for (size_t k = 0; k < key[s].size(); ++k) fw->apply(emb[s][k], out[k]);
+                std::vector<std::vector<Vec2>> out;
+                warp_embedded(*reg.warp->at(t), emb[s], out);
                 return out;
             };
             seq.push_back({tracked_key_strokes(key[0], 0), false});

@@ -14,6 +14,7 @@
 #include "density/gl/gl_density.h"
 #include "gl/context.h"
 #endif
+#include "synth/key_embedding.h"
 #include "warp/warp.h"
 
 namespace ib {
@@ -74,6 +75,16 @@ std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
     for (size_t i = 0; i < f.strokes.size(); ++i)
         out.push_back({int(f.refs[i].side), f.refs[i].key_stroke, f.strokes[i].points, f.flow[i], arc_length(f.strokes[i])});
     return out;
+}
+
+IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {
+    IntervalWarp reg;
+    reg.warp = spec.lattice ? static_cast<const Warp*>(spec.lattice.get()) : &identity;
+    reg.stroke_unit[0] = spec.stroke_unit[0];
+    reg.stroke_unit[1] = spec.stroke_unit[1];
+    reg.allow_outside = spec.allow_outside;
+    reg.require_unit = spec.require_unit;
+    return reg;
 }
 
 double median_stroke_length(const std::vector<Stroke>& strokes) {
@@ -186,31 +197,22 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
             const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
             std::vector<double> times;
             for (long f = f0 + 1; f < f1; ++f) times.push_back(spec.spacing(double(f - f0) / double(f1 - f0)));
-            const Warp& warp = spec.lattice ? static_cast<const Warp&>(*spec.lattice) : identity;
+            const IntervalWarp reg = interval_warp(spec, identity);
             if (spec.hold) {
                 // Frite's end marker: the key's own strokes follow the lattice.
                 const std::vector<Stroke>& strokes = track.keys[i].strokes;
-                std::vector<Embedding> emb;
-                for (const Stroke& s : strokes) {
-                    auto it = spec.stroke_unit[0].find(s.id);
-                    emb.push_back(warp.embed(KeySide::First, s.points, it == spec.stroke_unit[0].end() ? kAnyUnit : it->second));
-                }
+                const std::vector<Embedding> emb = embed_key_strokes(reg, KeySide::First, strokes, track.keys[i].source);
+                std::vector<std::vector<Vec2>> warped;
                 for (double t : times) {
-                    const auto fw = warp.at(t);
+                    warp_embedded(*reg.warp->at(t), emb, warped);
                     std::vector<Stroke> frame = strokes;
-                    for (size_t k = 0; k < frame.size(); ++k) fw->apply(emb[k], frame[k].points);
+                    for (size_t k = 0; k < frame.size(); ++k) frame[k].points = warped[k];
                     held[l][i].push_back(std::move(frame));
                 }
                 return;
             }
             KeyLayerInput a{int(i), track.keys[i].source, &prepared[l][i], &candidates[l][i]};
             KeyLayerInput b{int(i + 1), track.keys[i + 1].source, &prepared[l][i + 1], &candidates[l][i + 1]};
-            IntervalWarp reg;
-            reg.warp = &warp;
-            reg.stroke_unit[0] = spec.stroke_unit[0];
-            reg.stroke_unit[1] = spec.stroke_unit[1];
-            reg.allow_outside = spec.allow_outside;
-            reg.require_unit = spec.require_unit;
             const uint64_t seed = hash_key({scene.seed, 0x696e7476u /* "intv" */, l, i});
             if (scene.params.backend == Backend::Gl) {
 #ifdef INBETWEEN_HAVE_GL

@@ -64,6 +64,10 @@ struct RunOptions {
 
 // The key strokes synthesis works with: zero-length strokes dropped, long
 // segments subdivided to `max_segment` px.
+// How synthesis sees an interval's registration: its lattice (or `identity`
+// when it has none) and stroke assignments. `identity` must outlive it.
+IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity);
+
 // Median arc length of the strokes (0 for none).
 double median_stroke_length(const std::vector<Stroke>& strokes);
 

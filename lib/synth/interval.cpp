@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "geom/proximity.h"
+#include "synth/key_embedding.h"
 #include "synth/profile_timer.h"
 
 namespace ib {
@@ -40,36 +41,11 @@ struct Part {
     std::vector<size_t> candidates;
 };
 
-// Stage 1 (once per interval): a key stroke's embedding. Strokes in no unit
-// follow the nearest unit, extrapolated, rather than stay at their key
-// position while the drawing moves; with a lattice file (require_unit),
-// points outside their lattice are an error unless extrapolation is allowed.
-Embedding embed_key_stroke(const IntervalWarp& reg, KeySide side, const Stroke& s, const std::string& source) {
-    const Warp& warp = *reg.warp;
-    const int wanted = reg.unit_for(side, s.id);
-    Embedding e = warp.embed(side, s.points, wanted);
-    if (e.unit < 0) {
-        const int nearest = warp.nearest_unit(side, s.points);
-        if (nearest >= 0) {
-            e = warp.embed(side, s.points, nearest);
-            if (!reg.require_unit) return e;  // unassigned (Frite): follows the nearest unit
-            if (e.first_outside < 0) e.first_outside = 0;
-        }
-    }
-    if (e.unit >= 0 && e.first_outside >= 0 && !reg.allow_outside) {
-        const Vec2 p = s.points[size_t(e.first_outside)];
-        throw input_error(FileLoc{source}, "stroke " + std::to_string(s.id) + " point " +
-                                               std::to_string(e.first_outside) + " (" + std::to_string(p.x) + ", " +
-                                               std::to_string(p.y) +
-                                               ") lies outside every quad of its lattice (use --extend-lattice to extrapolate)");
-    }
-    return e;
-}
-
+// Stage 1 (once per interval): key strokes and candidates embedded in the warp.
 SideData embed_side(const KeyLayerInput& key, KeySide side, const IntervalWarp& reg) {
     SideData d;
     d.key = &key;
-    for (const Stroke& s : *key.strokes) d.stroke_embeddings.push_back(embed_key_stroke(reg, side, s, key.source));
+    d.stroke_embeddings = embed_key_strokes(reg, side, *key.strokes, key.source);
     // Candidates are embedded like their key strokes, in the same unit.
     for (const Candidate& c : *key.candidates)
         d.candidate_embeddings.push_back(
@@ -186,11 +162,7 @@ double IntervalSynthesis::fade(int side, double t) const {
 // key, its candidates approach their key stroke (SynthesisParams::key_fade).
 void IntervalSynthesis::warp_to(double t) {
     const std::unique_ptr<FrameWarp> frame_warp = warp_.at(t);
-    for (int k = 0; k < 2; ++k) {
-        const std::vector<Embedding>& emb = sides_[k].stroke_embeddings;
-        warped_keys_[k].resize(emb.size());
-        for (size_t i = 0; i < emb.size(); ++i) frame_warp->apply(emb[i], warped_keys_[k][i]);
-    }
+    for (int k = 0; k < 2; ++k) warp_embedded(*frame_warp, sides_[k].stroke_embeddings, warped_keys_[k]);
     for (size_t g = 0; g < cands_.size(); ++g) {
         const int side = side_of(g);
         FrameCandidate& fc = cands_[g];
