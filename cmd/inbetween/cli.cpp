@@ -222,9 +222,13 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     }
     Scene scene;
     if (o.inputs.size() == 1) {
-        if (!is_scene_file(o.inputs[0]))
+        if (!is_scene_file(o.inputs[0])) {
+            // A malformed file: its own parse error (line:col) says more than
+            // the usage message.
+            load_drawing(o.inputs[0], warnings);
             throw Error(ErrorKind::Usage,
                         o.inputs[0] + ": give two or more key drawings, one scene file or one Frite document");
+        }
         scene = load_scene_file(o.inputs[0], warnings);
         if (o.inbetweens >= 0) respace_keys(scene, o.inbetweens);
         if (o.extend_lattice)

@@ -11,14 +11,7 @@ namespace ib {
 
 namespace fs = std::filesystem;
 
-static std::string quoted(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') o += '\\';
-        o += c;
-    }
-    return o + "\"";
-}
+static std::string quoted(const std::string& s) { return json_quoted(s); }
 
 std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene, const std::string& folder) {
     std::vector<std::pair<std::string, std::string>> files;

@@ -109,6 +109,12 @@ static void append_json_string(std::string& out, const std::string& s) {
     out += '"';
 }
 
+std::string json_quoted(const std::string& s) {
+    std::string out;
+    append_json_string(out, s);
+    return out;
+}
+
 std::string write_drawing_json(const Drawing& d, const FrameInfo* info) {
     std::string o;
     o += "{\n  \"format\": \"";

@@ -27,6 +27,9 @@ struct FrameInfo {
 
 std::string write_drawing_json(const Drawing& d, const FrameInfo* info = nullptr);
 
+// `s` as a JSON string literal (quotes, backslashes and control characters escaped).
+std::string json_quoted(const std::string& s);
+
 // True when a parsed JSON text declares the given "format" value.
 bool json_declares_format(const std::string& text, const std::string& format);
 

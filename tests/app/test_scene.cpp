@@ -3,7 +3,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "app/scene.h"
+#include "app/scene_writer.h"
 #include "core/error.h"
 #include "support.h"
 
@@ -111,4 +114,24 @@ TEST_CASE("keys that do not line up without a lattice get a warning", "[app][sce
     s.keys = {a, a};
     assemble_scene(s, quiet);
     CHECK(quiet.list().empty());
+}
+
+TEST_CASE("convert writes valid JSON whatever the layer names hold", "[app][scene]") {
+    Scene scene;
+    scene.width = scene.height = 100;
+    scene.last_frame = 2;
+    LayerTrack t;
+    t.name = "arm\tleft \"front\" \\ \x01";
+    for (long f : {0L, 2L}) {
+        LayerKey k;
+        k.frame = f;
+        k.strokes.push_back(test::line_stroke(0, {10, 10}, {90, 90}, 5));
+        t.keys.push_back(k);
+    }
+    t.intervals.resize(1);
+    scene.layers.push_back(t);
+    const auto files = scene_files(scene, "out");
+    REQUIRE(!files.empty());
+    const nlohmann::json j = nlohmann::json::parse(files[0].second);  // throws on invalid JSON
+    CHECK(j["layers"][0]["name"] == t.name);
 }

@@ -193,6 +193,10 @@ run 3 "$work/esc/scene.json" -o "$work/esc/out"
 check "output.name with ../: refused at its JSON pointer" bash -c "grep -q '/output/name' '$work/stderr'"
 check "output.name with ../: nothing outside" test -z "$(ls "$work" | grep escaped)"
 
+printf '{"format": "inbetween-scene", "keys": [' >"$work/bad_scene.json"
+run 3 "$work/bad_scene.json" -o "$work/bad_scene"
+check "malformed scene: its parse error with line:col" bash -c "grep -q 'bad_scene.json:1:[0-9]*: malformed JSON' '$work/stderr'"
+
 for opt in "--cell nan" "--beta nan" "--scale inf" "--key-fade nan" "--filter-level -nan"; do
   run 2 "$k1" "$k2" -n 1 -o "$work/nan_opt" $opt
   check "$opt: one line naming the option" bash -c "grep -q -- '${opt%% *}: not a finite number' '$work/stderr'"
