@@ -42,23 +42,35 @@ static double outside_distance(double u, double v) {
 }
 
 QuadLocator::QuadLocator(const Lattice& lattice, const std::vector<Vec2>& positions)
-    : lattice_(lattice), positions_(positions), bucket_(lattice.cell > 0 ? lattice.cell : 32.0) {
+    : lattice_(lattice), positions_(positions) {
+    // Buckets the size of a typical quad in this configuration (the file's
+    // `cell` is informative and may not match the vertices).
+    std::vector<double> extents;
     for (size_t i = 0; i < lattice.quads.size(); ++i) {
         BBox b;
         for (int k : lattice.quads[i]) b.add(positions[size_t(k)]);
         boxes_.push_back(b);
-        const long x0 = long(std::floor(b.lo.x / bucket_)), x1 = long(std::floor(b.hi.x / bucket_));
-        const long y0 = long(std::floor(b.lo.y / bucket_)), y1 = long(std::floor(b.hi.y / bucket_));
+        const double e = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
+        if (std::isfinite(e) && e > 0) extents.push_back(e);
+    }
+    if (!extents.empty()) {
+        std::nth_element(extents.begin(), extents.begin() + long(extents.size() / 2), extents.end());
+        bucket_ = extents[extents.size() / 2];
+    }
+    for (size_t i = 0; i < lattice.quads.size(); ++i) {
+        const BBox& b = boxes_[i];
+        const long x0 = bucket_of(b.lo.x), x1 = bucket_of(b.hi.x);
+        const long y0 = bucket_of(b.lo.y), y1 = bucket_of(b.hi.y);
         // A degenerate (collapsed) quad spanning absurdly many buckets is only
         // found by nearest().
-        if ((x1 - x0 + 1) * (y1 - y0 + 1) > 4096) continue;
+        if (x1 - x0 >= 4096 || y1 - y0 >= 4096 || (x1 - x0 + 1) * (y1 - y0 + 1) > 4096) continue;
         for (long y = y0; y <= y1; ++y)
             for (long x = x0; x <= x1; ++x) buckets_[{y, x}].push_back(int(i));
     }
 }
 
 LatticeCoords QuadLocator::locate(const Vec2& p) const {
-    auto it = buckets_.find({long(std::floor(p.y / bucket_)), long(std::floor(p.x / bucket_))});
+    auto it = buckets_.find({bucket_of(p.y), bucket_of(p.x)});
     if (it == buckets_.end()) return {};
     for (int i : it->second) {
         const BBox& b = boxes_[size_t(i)];
@@ -87,7 +99,7 @@ LatticeCoords QuadLocator::nearest(const Vec2& p) const {
     };
     // Rings of buckets around p; one more ring after the first hit, since a
     // quad of the next ring can still be nearer in (u, v).
-    const long bx = long(std::floor(p.x / bucket_)), by = long(std::floor(p.y / bucket_));
+    const long bx = bucket_of(p.x), by = bucket_of(p.y);
     int stop_at = -1;
     for (int r = 0; r <= 8 && (stop_at < 0 || r <= stop_at); ++r) {
         for (long y = by - r; y <= by + r; ++y)

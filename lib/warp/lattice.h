@@ -3,7 +3,9 @@
 // (quad, bilinear coordinates) and follow the quads' corners.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <vector>
 
@@ -60,6 +62,11 @@ private:
     const Lattice& lattice_;
     const std::vector<Vec2>& positions_;
     double bucket_ = 1;
+    // Bucket index of a coordinate, clamped so that no coordinate overflows it.
+    long bucket_of(double v) const {
+        const double b = std::floor(v / bucket_);
+        return long(std::isfinite(b) ? std::clamp(b, -1e15, 1e15) : 0.0);
+    }
     std::vector<BBox> boxes_;
     std::map<std::pair<long, long>, std::vector<int>> buckets_;
 };

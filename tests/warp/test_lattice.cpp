@@ -69,3 +69,19 @@ TEST_CASE("a covering lattice holds every point", "[warp][lattice]") {
     for (const Vec2& p : pts) CHECK(loc.locate(p).quad >= 0);
     CHECK(l.first == l.second);
 }
+
+TEST_CASE("point location does not depend on the lattice's informative cell size", "[warp][lattice]") {
+    Lattice l = covering_lattice({{100, 100}, {160, 130}}, 32, 1);
+    for (double cell : {32.0, 0.01, 1e9}) {
+        l.cell = cell;
+        const QuadLocator locate(l, l.first);
+        INFO("cell " << cell);
+        CHECK(locate.locate({100, 100}).quad >= 0);
+        CHECK(locate.locate({160, 130}).quad >= 0);
+        CHECK(locate.locate({1000, 1000}).quad < 0);
+    }
+    // Far-away coordinates neither overflow nor hang.
+    const QuadLocator locate(l, l.first);
+    CHECK(locate.locate({1e300, -1e300}).quad < 0);
+    CHECK(locate.nearest({1e300, 5}).quad >= 0);
+}
