@@ -74,6 +74,9 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--filter-level", o.filter_level,
                    "Candidate filter: share of the key stroke's peak density counted as covered (default 0.45; 0: the paper's)")
         ->check(kFinite)->check(CLI::Range(0.0, 0.99));
+    app.add_option("--limit", o.limits,
+                   "Raise or lower a resource limit: NAME=N (points-per-stroke, strokes-per-key, frames, "
+                   "candidate-points-per-key, lattice-quads; docs/cli.md)");
     app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0");
     app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
         ->check(CLI::Range(0, 10000));

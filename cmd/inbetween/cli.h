@@ -15,6 +15,7 @@ enum ExitCode {
     kUsage = 2,
     kInput = 3,
     kOutput = 4,
+    kLimit = 5,
 };
 
 struct Options {
@@ -46,6 +47,7 @@ struct Options {
     double scale = -1;
     std::string selection;
     std::string coverage, budget;
+    std::vector<std::string> limits;  // NAME=VALUE
     double key_fade = -1, filter_level = -1;
     bool paper = false;
     std::string backend;

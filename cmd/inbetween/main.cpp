@@ -22,6 +22,7 @@ int exit_code_for(ib::ErrorKind kind) {
         case ib::ErrorKind::Input: return ib::cli::kInput;
         case ib::ErrorKind::Output: return ib::cli::kOutput;
         case ib::ErrorKind::Internal: return ib::cli::kInternal;
+        case ib::ErrorKind::Limit: return ib::cli::kLimit;
     }
     return ib::cli::kInternal;
 }
@@ -41,8 +42,8 @@ int guarded(const ib::cli::Options& options, Body&& body) {
         std::cerr << "inbetween: " << e.what() << "\n";
         return exit_code_for(e.kind());
     } catch (const std::bad_alloc&) {
-        std::cerr << "inbetween: out of memory\n";
-        return ib::cli::kInternal;
+        std::cerr << "inbetween: out of memory (a resource limit: use smaller inputs, fewer frames or --candidates)\n";
+        return ib::cli::kLimit;
     } catch (const std::exception& e) {
         std::cerr << "inbetween: internal error: " << e.what() << "\n";
         return ib::cli::kInternal;
@@ -68,6 +69,7 @@ int evaluate(const ib::cli::Options& options) {
         const auto strategies = ib::parse_strategy_list(options.strategies);
         ib::RunOptions run_options;
         run_options.threads = options.threads;
+        for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
         run_options.gl = scene.output.gl;
         const auto runs = ib::evaluate_strategies(scene, strategies, run_options, warnings);
         std::vector<std::pair<std::string, std::string>> files;
@@ -101,6 +103,7 @@ int run(const ib::cli::Options& options) {
         ib::Scene scene = ib::cli::make_scene(options, warnings);
         ib::RunOptions run_options;
         run_options.threads = options.threads;
+        for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
         run_options.gl = scene.output.gl;
         if (show_progress)
             run_options.progress = [](size_t done, size_t total) {

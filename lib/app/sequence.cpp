@@ -122,9 +122,9 @@ std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, doub
     return out;
 }
 
-SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings) {
-    (void)warnings;
+SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings&) {
     validate_scene(scene);
+    check_limits(scene, options.limits);
     SequenceResult result;
     result.grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     const GridSpec& grid = result.grid;

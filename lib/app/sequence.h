@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "app/limits.h"
 #include "app/scene.h"
 #include "core/diagnostics.h"
 #include "io/drawing_json.h"
@@ -56,6 +57,7 @@ struct SequenceResult {
 
 struct RunOptions {
     int threads = 1;
+    ResourceLimits limits;  // checked before any candidate is made
     std::string gl = "auto";  // GL context kind for Backend::Gl: auto | osmesa | egl
     bool metrics = false;  // compute E_f, E_p, E_s, E_m, E_d per inbetween (read-only)
     // Called from the calling thread as jobs finish: (done, total).

@@ -28,6 +28,7 @@ enum class ErrorKind {
     Input,     // an input file is missing, unreadable, malformed or invalid
     Output,    // an output file or folder could not be written
     Internal,  // a bug: an invariant did not hold
+    Limit,     // a resource limit would be exceeded (memory, frames, sizes: docs/cli.md)
 };
 
 class Error : public std::runtime_error {

@@ -197,6 +197,17 @@ printf '{"format": "inbetween-scene", "keys": [' >"$work/bad_scene.json"
 run 3 "$work/bad_scene.json" -o "$work/bad_scene"
 check "malformed scene: its parse error with line:col" bash -c "grep -q 'bad_scene.json:1:[0-9]*: malformed JSON' '$work/stderr'"
 
+# Resource limits: exit code 5, one line naming the limit and how to raise it, no files.
+run 5 "$k1" "$k2" -n 100000 --candidates 1 -o "$work/limit"
+check "frame limit: one line with the option to raise it" bash -c "grep -q -- '--limit frames=N' '$work/stderr'"
+check "frame limit: no files" no_files "$work/limit"
+run 0 "$k1" "$k2" -n 3 --limit frames=5 -o "$work/limit_ok" -q
+run 5 "$k1" "$k2" -n 3 --limit candidate-points-per-key=100 -o "$work/limit2"
+run 2 "$k1" "$k2" -n 3 --limit frames=0
+python3 -c "import json; print(json.dumps({'format': 'inbetween-drawing', 'version': 1, 'canvas': {'width': 100, 'height': 100}, 'layers': [{'strokes': [{'points': [[i * 1e-4, 0] for i in range(200001)]}]}]}))" >"$work/long_stroke.json"
+run 5 "$work/long_stroke.json" "$k2" -n 1 -o "$work/limit3"
+check "points-per-stroke limit named" bash -c "grep -q 'points-per-stroke' '$work/stderr'"
+
 for opt in "--cell nan" "--beta nan" "--scale inf" "--key-fade nan" "--filter-level -nan"; do
   run 2 "$k1" "$k2" -n 1 -o "$work/nan_opt" $opt
   check "$opt: one line naming the option" bash -c "grep -q -- '${opt%% *}: not a finite number' '$work/stderr'"

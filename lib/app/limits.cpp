@@ -1,0 +1,93 @@
+#include "app/limits.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "app/scene.h"
+#include "core/error.h"
+
+namespace ib {
+
+namespace {
+
+struct Named {
+    const char* name;
+    long ResourceLimits::*field;
+};
+constexpr Named kLimits[] = {
+    {"points-per-stroke", &ResourceLimits::points_per_stroke},
+    {"strokes-per-key", &ResourceLimits::strokes_per_key},
+    {"frames", &ResourceLimits::frames},
+    {"candidate-points-per-key", &ResourceLimits::candidate_points_per_key},
+    {"lattice-quads", &ResourceLimits::lattice_quads},
+};
+
+Error exceeded(const std::string& where, const std::string& what, double value, long limit, const char* name) {
+    return Error(ErrorKind::Limit, FileLoc{where},
+                 what + " (" + std::to_string(long(std::min(value, 9e18))) + ") exceeds the limit of " +
+                     std::to_string(limit) + " (raise it with --limit " + name + "=N)");
+}
+
+// Points a stroke has once its long segments are subdivided to max_segment.
+double subdivided_points(const Stroke& s, double max_segment) {
+    double n = double(s.points.size());
+    for (size_t i = 1; i < s.points.size(); ++i)
+        n += std::floor(glm::distance(s.points[i - 1], s.points[i]) / max_segment);
+    return n;
+}
+
+}  // namespace
+
+void set_limit(ResourceLimits& limits, const std::string& assignment) {
+    const size_t eq = assignment.find('=');
+    const std::string name = assignment.substr(0, eq);
+    for (const Named& n : kLimits) {
+        if (name != n.name) continue;
+        char* end = nullptr;
+        const std::string value = eq == std::string::npos ? "" : assignment.substr(eq + 1);
+        const long v = std::strtol(value.c_str(), &end, 10);
+        if (value.empty() || *end != '\0' || v <= 0)
+            throw Error(ErrorKind::Usage, "--limit " + name + ": expected a positive integer, got \"" + value + "\"");
+        limits.*n.field = v;
+        return;
+    }
+    throw Error(ErrorKind::Usage, "--limit: unknown limit \"" + name +
+                                      "\" (points-per-stroke, strokes-per-key, frames, candidate-points-per-key, lattice-quads)");
+}
+
+void check_limits(const Scene& scene, const ResourceLimits& limits) {
+    const double frames = double(scene.last_frame) - double(scene.first_frame) + 1;
+    if (frames > double(limits.frames)) throw exceeded("", "the run's frame count", frames, limits.frames, "frames");
+    const double n = double(scene.params.candidates.per_stroke) + 1;
+    for (const LayerTrack& t : scene.layers) {
+        for (const LayerKey& k : t.keys) {
+            if (double(k.strokes.size()) > double(limits.strokes_per_key))
+                throw exceeded(k.source, "layer \"" + t.name + "\": stroke count", double(k.strokes.size()),
+                               limits.strokes_per_key, "strokes-per-key");
+            double points = 0;
+            for (const Stroke& s : k.strokes) {
+                const double p = subdivided_points(s, scene.max_segment);
+                if (p > double(limits.points_per_stroke))
+                    throw exceeded(k.source, "stroke " + std::to_string(s.id) + ": points after subdivision", p,
+                                   limits.points_per_stroke, "points-per-stroke");
+                points += p;
+            }
+            if (n * points > double(limits.candidate_points_per_key))
+                throw exceeded(k.source, "layer \"" + t.name + "\": candidate points (N + 1 = " + std::to_string(long(n)) +
+                                             " per key point)",
+                               n * points, limits.candidate_points_per_key, "candidate-points-per-key");
+        }
+        for (const IntervalSpec& iv : t.intervals) {
+            if (!iv.lattice) continue;
+            for (size_t u = 0; u < iv.lattice->unit_count(); ++u) {
+                const double quads = double(iv.lattice->unit(u).lattice.quads.size());
+                if (quads > double(limits.lattice_quads))
+                    throw exceeded("", "layer \"" + t.name + "\": lattice quads", quads, limits.lattice_quads,
+                                   "lattice-quads");
+            }
+        }
+    }
+}
+
+}  // namespace ib

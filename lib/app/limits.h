@@ -1,0 +1,28 @@
+// Resource limits (docs/cli.md, "Limits"): checked on a scene before any
+// candidate or frame memory is committed, so a hostile or careless input
+// gets a Limit error (exit code 5) naming the limit, not a hang or an
+// out-of-memory kill. Each can be raised with --limit NAME=VALUE.
+#pragma once
+
+#include <string>
+
+namespace ib {
+
+struct Scene;
+
+struct ResourceLimits {
+    long points_per_stroke = 100000;           // points of one key stroke, after subdivision
+    long strokes_per_key = 50000;              // strokes of one layer of one key
+    long frames = 10000;                       // frames of one run (first to last)
+    long candidate_points_per_key = 10000000;  // N x points of one layer of one key
+    long lattice_quads = 40000;                // quads of one lattice unit
+};
+
+// Sets one limit from "NAME=VALUE" (names as in the struct, '-' for '_');
+// a Usage error for an unknown name or a value that is not a positive integer.
+void set_limit(ResourceLimits& limits, const std::string& assignment);
+
+// Throws a Limit error naming the first limit the scene would exceed.
+void check_limits(const Scene& scene, const ResourceLimits& limits);
+
+}  // namespace ib
