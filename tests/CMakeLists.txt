@@ -25,6 +25,11 @@ catch_discover_tests(inbetween_tests)
 # The command line, run as a user would (exit codes, messages, no partial files).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})
 
+# The bad-input corpus (tests/data/bad): each case's exit code, one-line
+# message and no files left behind; none over 10 s or 1 GiB.
+add_test(NAME bad_inputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/data/bad/run_corpus.py
+                                 $<TARGET_FILE:inbetween>)
+
 # The JSON Schemas in docs/ accept the samples and what the binary writes.
 add_test(NAME schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/schema_test.py
                               $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})

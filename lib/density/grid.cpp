@@ -1,5 +1,8 @@
 #include "density/grid.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace ib {
 
 GridSpec GridSpec::for_canvas(double width, double height, const DensityParams& params) {
@@ -7,8 +10,14 @@ GridSpec GridSpec::for_canvas(double width, double height, const DensityParams& 
     g.h = params.cell();
     const double margin = params.support();
     g.origin = Vec2(-margin, -margin);
-    g.nx = std::max(1, int(std::ceil((width + 2 * margin) / g.h)));
-    g.ny = std::max(1, int(std::ceil((height + 2 * margin) / g.h)));
+    // Clamped as doubles first: a canvas of 1e10 px must not wrap an int
+    // (validate_scene then refuses the grid as too large).
+    auto cells = [&](double extent) {
+        const double n = std::ceil((extent + 2 * margin) / g.h);
+        return std::isfinite(n) ? int(std::clamp(n, 1.0, 1e9)) : 1;
+    };
+    g.nx = cells(width);
+    g.ny = cells(height);
     return g;
 }
 

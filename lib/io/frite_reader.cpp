@@ -67,6 +67,13 @@ private:
             throw input_error(at(e), std::string("<") + e->Name() + "> needs a numeric attribute " + name);
         return v;
     }
+    // A canvas coordinate: within ±1e7 px, as every reader bounds them.
+    double coordinate(const XMLElement* e, const char* name) {
+        const double v = number(e, name);
+        if (!(std::fabs(v) <= 1e7))
+            throw input_error(at(e), std::string("<") + e->Name() + "> " + name + " is beyond ±1e7 px");
+        return v;
+    }
     long integer(const XMLElement* e, const char* name) {
         int64_t v = 0;
         if (e->QueryInt64Attribute(name, &v) != tinyxml2::XML_SUCCESS)
@@ -243,8 +250,8 @@ private:
         static const int kRole[4] = {2, 3, 0, 1};  // slot k -> position in TL TR BR BL
         for (const XMLElement* c = e->FirstChildElement("corner"); c; c = c->NextSiblingElement("corner")) {
             const int v = int(l.first.size());
-            l.first.push_back(Vec2(number(c, "coord_REF_POS_x"), number(c, "coord_REF_POS_y")) + centre_);
-            l.second.push_back(Vec2(number(c, "coord_TARGET_POS_x"), number(c, "coord_TARGET_POS_y")) + centre_);
+            l.first.push_back(Vec2(coordinate(c, "coord_REF_POS_x"), coordinate(c, "coord_REF_POS_y")) + centre_);
+            l.second.push_back(Vec2(coordinate(c, "coord_TARGET_POS_x"), coordinate(c, "coord_TARGET_POS_y")) + centre_);
             for (int k = 0; k < 4; ++k) {
                 const std::string attr = "quadKey_" + std::to_string(k);
                 const long qk = c->Int64Attribute(attr.c_str(), 2147483647);

@@ -10,7 +10,8 @@ static std::vector<Vec2> read_points(const JsonValue& v) {
     for (size_t i = 0; i < v.array_size(); ++i) {
         const JsonValue p = v.at(i);
         if (p.array_size() != 2) p.fail("expected a point [x, y]");
-        pts.emplace_back(p.at(0).number(), p.at(1).number());
+        // Beyond ±1e7 px a lattice is no registration (and its ARAP system cannot be factored).
+        pts.emplace_back(p.at(0).number_in(-1e7, 1e7), p.at(1).number_in(-1e7, 1e7));
     }
     return pts;
 }
