@@ -87,9 +87,9 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
 
 Drawing read_drawing_json(const std::string& path) { return parse_drawing_json(read_text_file(path), path); }
 
-static void append_json_string(std::string& out, const std::string& s) {
+static void append_json_string(std::string& out, const std::string& text) {
     out += '"';
-    for (char c : s) {
+    for (char c : printable_utf8(text, true)) {
         switch (c) {
             case '"': out += "\\\""; break;
             case '\\': out += "\\\\"; break;

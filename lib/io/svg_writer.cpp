@@ -5,11 +5,12 @@
 #include <vector>
 
 #include "io/number_format.h"
+#include "io/text_file.h"
 
 namespace ib {
 
-static void append_escaped(std::string& out, const std::string& s) {
-    for (char c : s) {
+static void append_escaped(std::string& out, const std::string& text) {
+    for (char c : printable_utf8(text)) {
         switch (c) {
             case '&': out += "&amp;"; break;
             case '<': out += "&lt;"; break;

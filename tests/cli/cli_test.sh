@@ -197,6 +197,16 @@ printf '{"format": "inbetween-scene", "keys": [' >"$work/bad_scene.json"
 run 3 "$work/bad_scene.json" -o "$work/bad_scene"
 check "malformed scene: its parse error with line:col" bash -c "grep -q 'bad_scene.json:1:[0-9]*: malformed JSON' '$work/stderr'"
 
+# A layer name with invalid UTF-8 and a control character: frames stay well-formed.
+printf '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><g id="arm\xff\x01left"><path d="M 10 10 L 90 90"/></g></svg>' >"$work/utf8.svg"
+run 0 "$work/utf8.svg" "$work/utf8.svg" -n 1 -o "$work/utf8" --format svg,json -q
+python3 -c "
+import glob, json, sys, xml.etree.ElementTree as ET
+for f in glob.glob(sys.argv[1] + '/*.svg'): ET.parse(f)
+for f in glob.glob(sys.argv[1] + '/*.json'): json.load(open(f, encoding='utf-8'))
+" "$work/utf8"
+check "invalid UTF-8 in a layer name: SVG and JSON frames parse" test $? -eq 0
+
 # Resource limits: exit code 5, one line naming the limit and how to raise it, no files.
 run 5 "$k1" "$k2" -n 100000 --candidates 1 -o "$work/limit"
 check "frame limit: one line with the option to raise it" bash -c "grep -q -- '--limit frames=N' '$work/stderr'"
