@@ -136,6 +136,8 @@ private:
     FriteKey keyframe(const XMLElement* k) {
         FriteKey key;
         key.frame = integer(k, "frame");
+        if (key.frame < 0 || key.frame > 99999999)
+            throw input_error(at(k), "keyframe " + std::to_string(key.frame) + ": frame numbers must be in [0, 99999999]");
         key.line = k->GetLineNum();
         for (const XMLElement* e = k->FirstChildElement(); e; e = e->NextSiblingElement()) {
             const std::string name = e->Name();
@@ -219,7 +221,8 @@ private:
                 const int id = int(integer(s, "id"));
                 const std::vector<double> iv = numbers(s);  // point intervals: from to [from to ...]
                 int held = 0;
-                for (size_t i = 0; i + 1 < iv.size(); i += 2) held += int(iv[i + 1] - iv[i]) + 1;
+                for (size_t i = 0; i + 1 < iv.size(); i += 2)
+                    held += int(std::clamp(iv[i + 1] - iv[i] + 1, 0.0, 1e6));  // counts only: clamped, never overflows
                 grp.stroke_ids.push_back(id);
                 grp.points_held[id] += held;
             }

@@ -141,6 +141,8 @@ case("frite_truncated.xml", FRITE[:80], 3, "", partner=False)
 case("frite_nan_thickness.xml", FRITE.replace('thickness="2"', 'thickness="nan"', 1), 3, "thickness", partner=False)
 case("frite_size_mismatch.xml", FRITE.replace('size="3"', 'size="4"', 1), 3, "numbers for size", partner=False)
 case("frite_far.xml", FRITE.replace("10 10 0 1", "1e300 10 0 1", 1), 3, "1e7", partner=False)
+case("frite_negative_frame.xml", FRITE.replace('frame="0"', 'frame="-10"', 1), 3, "frame numbers", partner=False)
+case("frite_huge_frame.xml", FRITE.replace('frame="4"', 'frame="3000000000"', 1), 3, "frame numbers", partner=False)
 case("frite_no_editor.xml", FRITE.replace("<editor", "<editr").replace("</editor>", "</editr>"), 3, "", partner=False)
 case("frite_no_keys.xml", '<!DOCTYPE FriteDocument>\n<document><editor width="100" height="100">'
      '<layer name="l" id="1"></layer></editor></document>', 3, "keyframes", partner=False)
