@@ -43,8 +43,7 @@ std::vector<EvaluatedStrategy> parse_strategy_list(const std::string& text) {
     return out;
 }
 
-std::vector<MetricsRow> crossfade_rows(const Scene& scene, const RunOptions& options) {
-    (void)options;
+std::vector<MetricsRow> crossfade_rows(const Scene& scene) {
     const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     const DensityParams& dp = scene.params.density;
     const IdentityWarp identity;
@@ -131,7 +130,7 @@ std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vecto
         PlotSeries s;
         s.label = e.label;
         if (e.crossfade) {
-            s.rows = crossfade_rows(scene, options);
+            s.rows = crossfade_rows(scene);
         } else {
             Scene copy = scene;
             copy.params.strategy = e.strategy;

@@ -23,7 +23,7 @@ std::vector<EvaluatedStrategy> parse_strategy_list(const std::string& text);
 // The cross-fade baseline's metrics: at t, every key-1 stroke warped forward
 // with width x (1-t) and every key-2 stroke warped backward with width x t.
 // Strokes count fully in E_d (a faint stroke is still a stroke: ghosting).
-std::vector<MetricsRow> crossfade_rows(const Scene& scene, const RunOptions& options);
+std::vector<MetricsRow> crossfade_rows(const Scene& scene);
 
 // Runs every strategy; same scene, same seed.
 std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vector<EvaluatedStrategy>& strategies,

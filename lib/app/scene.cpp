@@ -143,7 +143,7 @@ static std::string relative_to(const fs::path& base, const std::string& p) {
     return (path.is_absolute() ? path : base / path).string();
 }
 
-static Scene load_layered_scene(JsonObject& root, const fs::path& base, const std::string& path, Warnings& warnings);
+static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings);
 
 Scene load_scene_file(const std::string& path, Warnings& warnings) {
     const std::string text = read_text_file(path);
@@ -151,7 +151,7 @@ Scene load_scene_file(const std::string& path, Warnings& warnings) {
     JsonObject root(JsonValue(j, path));
     root.expect_format("inbetween-scene", 1);
     const fs::path base = fs::path(path).parent_path();
-    if (root.has("layers")) return load_layered_scene(root, base, path, warnings);
+    if (root.has("layers")) return load_layered_scene(root, base, warnings);
     SceneSpec scene;
     const JsonValue keys = root.get("keys");
     if (keys.array_size() < 2) keys.fail("a scene needs at least 2 keys");
@@ -221,7 +221,7 @@ Scene load_scene_file(const std::string& path, Warnings& warnings) {
     return assemble_scene(scene, warnings);
 }
 
-static Scene load_layered_scene(JsonObject& root, const fs::path& base, const std::string& path, Warnings& warnings) {
+static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings) {
     Scene scene;
     {
         JsonObject canvas(root.get("canvas"));
@@ -296,7 +296,6 @@ static Scene load_layered_scene(JsonObject& root, const fs::path& base, const st
     scene.max_segment = common.max_segment;
     scene.seed = common.seed;
     scene.output = common.output;
-    (void)path;
     return scene;
 }
 

@@ -1,5 +1,5 @@
 // Invariant checks: IB_CHECK is always on and throws an Internal error (the
-// library never aborts or exits the process); IB_DCHECK only in debug builds.
+// library never aborts or exits the process).
 #pragma once
 
 #include "core/error.h"
@@ -12,10 +12,3 @@
                                   __FILE__ + ":" + std::to_string(__LINE__)); \
     } while (0)
 
-#ifndef NDEBUG
-#define IB_DCHECK(cond) IB_CHECK(cond)
-#else
-#define IB_DCHECK(cond) \
-    do {                \
-    } while (0)
-#endif

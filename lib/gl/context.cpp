@@ -107,21 +107,6 @@ std::string Context::renderer() const {
     return r ? reinterpret_cast<const char*>(r) : "unknown";
 }
 
-bool have_osmesa() {
-#ifdef IB_HAVE_OSMESA
-    return true;
-#else
-    return false;
-#endif
-}
-
-bool have_egl() {
-#ifdef IB_HAVE_EGL
-    return true;
-#else
-    return false;
-#endif
-}
 
 bool parse_context_kind(const std::string& s, ContextKind& kind) {
     if (s == "auto") kind = ContextKind::Auto;

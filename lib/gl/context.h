@@ -32,10 +32,6 @@ protected:
 // available in this build) with what failed.
 std::unique_ptr<Context> create_context(ContextKind kind);
 
-// Which kinds this build has.
-bool have_osmesa();
-bool have_egl();
-
 // "auto" | "osmesa" | "egl".
 bool parse_context_kind(const std::string& s, ContextKind& kind);
 

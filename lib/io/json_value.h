@@ -31,7 +31,6 @@ public:
     bool is_object() const { return j_->is_object(); }
     bool is_array() const { return j_->is_array(); }
     bool is_string() const { return j_->is_string(); }
-    bool is_number() const { return j_->is_number(); }
 
     double number() const;                  // finite number
     double number_in(double lo, double hi) const;

@@ -25,8 +25,8 @@ std::vector<int> match_strokes(const std::vector<TrackedStroke>& a, const std::v
     std::sort(pairs.begin(), pairs.end());
     std::vector<int> match(a.size(), -1);
     std::vector<char> used(b.size(), 0);
-    for (const auto& [d, i, j] : pairs) {
-        (void)d;
+    for (const auto& pair : pairs) {
+        const int i = std::get<1>(pair), j = std::get<2>(pair);
         if (match[size_t(i)] >= 0 || used[size_t(j)]) continue;
         match[size_t(i)] = j;
         used[size_t(j)] = 1;

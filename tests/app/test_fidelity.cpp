@@ -42,14 +42,12 @@ SequenceResult run(const Scene& scene) {
 // detail (no frame can hold both keys' lines within 8 px), whose small
 // late frames also miss E_d.
 void check_inbetweens(const SequenceResult& r, const std::string& name, bool median_exempt, bool coverage_exempt) {
-    size_t frames = 0;
     for (const OutputFrame& f : r.frames)
         for (size_t l = 0; l < f.layers.size(); ++l) {
             const LayerFrame& lf = f.layers[l];
             if (lf.state != LayerState::Inbetween) continue;
             const FrameSynthesis& s = lf.synthesis;
             INFO(name << " frame " << f.info.frame << " layer " << l << " t " << s.t << " L* " << s.L_star);
-            ++frames;
             // Frames whose L* is below the shortest candidate cannot be met
             // by whole strokes (listed in docs/method.md).
             if (s.L_star < s.min_candidate_length) continue;
@@ -59,7 +57,6 @@ void check_inbetweens(const SequenceResult& r, const std::string& name, bool med
             if (!median_exempt && s.strokes.size() >= 20)
                 CHECK(std::fabs(s.median_length / s.key_median_length - 1) <= 0.25);
         }
-    (void)frames;
 }
 
 // Share of the points of `key` (resampled every 2 px) within `radius` of `frame`.

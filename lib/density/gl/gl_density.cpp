@@ -48,7 +48,6 @@ public:
         std::vector<float> out(count_);
         gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, e_.buffers_[2]);
         if (count_) gl.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(count_ * sizeof(float)), out.data());
-        ++e_.readbacks_;
         for (size_t i = 0; i < count_; ++i) covered_[i] = out[i];
         dirty_ = false;
         return covered_;
@@ -137,7 +136,6 @@ void GlDensityEngine::read(DensityMap& density, DensityMap& attribute) {
     gl.BindFramebuffer(GL_FRAMEBUFFER, fbo_);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 4);
     gl.ReadPixels(0, 0, grid_.nx, grid_.ny, GL_RG, GL_FLOAT, rg.data());
-    ++readbacks_;
     density = DensityMap(grid_);
     attribute = DensityMap(grid_);
     for (size_t c = 0; c < grid_.size(); ++c) {

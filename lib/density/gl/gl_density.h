@@ -29,7 +29,6 @@ public:
 
     // Draws queued stamps (they are batched until something reads the maps).
     void flush();
-    size_t readbacks() const { return readbacks_; }
 
 private:
     friend class GlCoverage;
@@ -40,7 +39,6 @@ private:
     GLuint texture_ = 0, fbo_ = 0, vao_ = 0, vbo_ = 0;
     GLuint buffers_[3] = {0, 0, 0};
     std::vector<float> pending_;  // queued samples: x, y, weight, attribute
-    size_t readbacks_ = 0;
 };
 
 }  // namespace ib
