@@ -146,9 +146,11 @@ std::unique_ptr<Context> create_context(ContextKind kind) {
     if (kind == ContextKind::EGL || kind == ContextKind::Auto) c = try_egl();
     if (!c && (kind == ContextKind::OSMesa || kind == ContextKind::Auto)) c = try_osmesa();
     if (c) return c;
+    // No driver here is the machine's limit, not a bug: a Usage error, with
+    // what each kind said and what still works.
     std::string what = "no OpenGL context";
     for (const std::string& f : failures) what += "; " + f;
-    throw Error(ErrorKind::Internal, what);
+    throw Error(ErrorKind::Usage, what + " (PNG, GIF, sheets and --backend gl need one; SVG and JSON do not)");
 }
 
 }  // namespace ib::gl

@@ -170,6 +170,10 @@ if "$bin" --help | grep -q -- "--sheet"; then
   run 0 "$k1" "$k2" -n 3 -o "$work/p2" --format png --scale 0.5 --gl osmesa -q
   check "PNG identical across runs and contexts" cmp -s "$work/p/frame_0002.png" "$work/p2/frame_0002.png"
   run 2 "$k1" "$k2" --gl vulkan
+  # No driver found is a usage error naming what needs one, not a bug.
+  __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json run 2 "$k1" "$k2" -n 1 --format png --gl egl -o "$work/nogl"
+  check "no GL driver: one line" one_line
+  check "no GL driver: says what needs one" bash -c "grep -q 'SVG and JSON do not' '$work/stderr'"
 fi
 
 # Hostile paths: a device as input is read with a cap, never forever; a
