@@ -87,15 +87,6 @@ IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {
     return reg;
 }
 
-double median_stroke_length(const std::vector<Stroke>& strokes) {
-    std::vector<double> l;
-    for (const Stroke& s : strokes) l.push_back(arc_length(s));
-    if (l.empty()) return 0;
-    std::sort(l.begin(), l.end());
-    const size_t n = l.size();
-    return n % 2 ? l[n / 2] : 0.5 * (l[n / 2 - 1] + l[n / 2]);
-}
-
 void measure_interval(const std::vector<Stroke>& first_key, const std::vector<Stroke>& second_key,
                       const std::vector<FrameSynthesis>& frames, const GridSpec& grid, const SynthesisParams& params,
                       std::vector<FrameMetrics>& metrics, std::vector<double>& density_errors) {
@@ -258,7 +249,9 @@ SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warni
                         lf.interval = int(k - 1);
                         lf.has_metrics = true;
                         lf.metrics = metrics[l][k - 1].back();
-                        lf.key_median_length = median_stroke_length(prepared[l][k]);
+                        std::vector<double> lengths;
+                        for (const Stroke& s : prepared[l][k]) lengths.push_back(arc_length(s));
+                        lf.key_median_length = median_of(lengths);
                     }
                     break;
                 }

@@ -70,9 +70,6 @@ struct RunOptions {
 // when it has none) and stroke assignments. `identity` must outlive it.
 IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity);
 
-// Median arc length of the strokes (0 for none).
-double median_stroke_length(const std::vector<Stroke>& strokes);
-
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment);
 
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings);

@@ -18,6 +18,15 @@ double total_length(const std::vector<Stroke>& strokes) {
     return len;
 }
 
+double median_of(std::vector<double> v) {
+    if (v.empty()) return 0;
+    const size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + long(m), v.end());
+    const double hi = v[m];
+    if (v.size() % 2) return hi;
+    return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + long(m)));
+}
+
 std::vector<double> cumulative_length(const std::vector<Vec2>& points) {
     std::vector<double> s(points.size(), 0.0);
     for (size_t i = 1; i < points.size(); ++i) s[i] = s[i - 1] + glm::distance(points[i - 1], points[i]);

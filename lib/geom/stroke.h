@@ -55,6 +55,9 @@ inline double arc_length(const Stroke& s) { return arc_length(s.points); }
 // Total arc length L(S) of a set of strokes.
 double total_length(const std::vector<Stroke>& strokes);
 
+// Median of a list of lengths (mean of the middle two for an even count; 0 for none).
+double median_of(std::vector<double> lengths);
+
 // Cumulative arc length at each point (first is 0).
 std::vector<double> cumulative_length(const std::vector<Vec2>& points);
 

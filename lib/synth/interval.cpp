@@ -76,15 +76,6 @@ std::vector<Part> make_parts(const SideData sides[2]) {
     return parts;
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    const size_t m = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + long(m), v.end());
-    const double hi = v[m];
-    if (v.size() % 2) return hi;
-    return 0.5 * (hi + *std::max_element(v.begin(), v.begin() + long(m)));
-}
-
 // The frame loop of one interval, stage by stage.
 class IntervalSynthesis {
 public:
@@ -94,6 +85,11 @@ public:
         sides_[0] = embed_side(first, KeySide::First, reg);
         sides_[1] = embed_side(second, KeySide::Second, reg);
         parts_ = make_parts(sides_);
+        for (size_t g = 0, k = 0; k < 2; ++k) {
+            candidates_of_key_stroke_[k].resize(sides_[k].key->strokes->size());
+            for (const Candidate& c : *sides_[k].key->candidates)
+                candidates_of_key_stroke_[k][size_t(c.key_stroke_index)].push_back(g++);
+        }
         n0_ = first.candidates->size();
         const size_t n = n0_ + second.candidates->size();
         history_.resize(n);
@@ -145,6 +141,8 @@ private:
     // previous frame: the reference flow is the contour's motion.
     std::vector<std::vector<Vec2>> warped_, previous_;
     std::vector<std::vector<Vec2>> warped_keys_[2];
+    std::vector<double> warped_key_length_[2];  // L of each warped key stroke
+    std::vector<std::vector<size_t>> candidates_of_key_stroke_[2];  // per side and key stroke: candidate ids
     // Per frame and part: D* before synthesis and A*, read for thickness.
     DensityMap initial_target_, attribute_;
     // Per part: strokes kept by the strategy (Δa), as perturbed by β.
@@ -162,7 +160,11 @@ double IntervalSynthesis::fade(int side, double t) const {
 // key, its candidates approach their key stroke (SynthesisParams::key_fade).
 void IntervalSynthesis::warp_to(double t) {
     const std::unique_ptr<FrameWarp> frame_warp = warp_.at(t);
-    for (int k = 0; k < 2; ++k) warp_embedded(*frame_warp, sides_[k].stroke_embeddings, warped_keys_[k]);
+    for (int k = 0; k < 2; ++k) {
+        warp_embedded(*frame_warp, sides_[k].stroke_embeddings, warped_keys_[k]);
+        warped_key_length_[k].resize(warped_keys_[k].size());
+        for (size_t i = 0; i < warped_keys_[k].size(); ++i) warped_key_length_[k][i] = arc_length(warped_keys_[k][i]);
+    }
     for (size_t g = 0; g < cands_.size(); ++g) {
         const int side = side_of(g);
         FrameCandidate& fc = cands_[g];
@@ -191,7 +193,7 @@ void IntervalSynthesis::stamp_target(const Part& part, double t, FrameSynthesis&
         const double weight = k == 0 ? 1 - t : t;
         for (size_t i : part.strokes[k]) {
             const std::vector<Vec2>& warped = warped_keys_[k][i];
-            targets.key_length[k] += arc_length(warped);
+            targets.key_length[k] += warped_key_length_[k][i];
             if (weight > 0) engine_.stamp(warped, weight, (*sides_[k].key->strokes)[i].thickness);
         }
         out.key_length[k] += targets.key_length[k];
@@ -241,8 +243,7 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
     for (size_t g : kept_ids_) {
         eligible[g] = 0;
         if (params_.rule.criterion != CoverageCriterion::Share) continue;
-        for (size_t o : part.candidates)
-            if (side_of(o) == side_of(g) && cands_[o].key_stroke == cands_[g].key_stroke) eligible[o] = 0;
+        for (size_t o : candidates_of_key_stroke_[side_of(g)][size_t(candidate_of(g).key_stroke_index)]) eligible[o] = 0;
     }
 }
 
@@ -354,14 +355,8 @@ void IntervalSynthesis::measure_key_coverage(double t, FrameSynthesis& out) cons
         all_total += total;
     }
     out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
-    out.median_length = median(lengths);
-    double key_median[2];
-    for (int k = 0; k < 2; ++k) {
-        std::vector<double> l;
-        for (const auto& w : warped_keys_[k]) l.push_back(arc_length(w));
-        key_median[k] = median(l);
-    }
-    out.key_median_length = (1 - t) * key_median[0] + t * key_median[1];
+    out.median_length = median_of(lengths);
+    out.key_median_length = (1 - t) * median_of(warped_key_length_[0]) + t * median_of(warped_key_length_[1]);
 }
 
 FrameSynthesis IntervalSynthesis::frame(int fi, double t) {

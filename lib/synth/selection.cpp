@@ -62,19 +62,41 @@ int arg_max_under_rule(const std::vector<FrameCandidate>& candidates, const std:
     return best;
 }
 
-// One candidate per key stroke and frame: the pick's siblings leave the pool.
-void remove_siblings(const std::vector<FrameCandidate>& candidates, size_t pick, std::vector<char>& available) {
-    for (size_t i = 0; i < candidates.size(); ++i)
-        if (candidates[i].side == candidates[pick].side && candidates[i].key_stroke == candidates[pick].key_stroke)
-            available[i] = 0;
-}
+// The eligible candidates of each key stroke (siblings), built once per call
+// so that the one-per-key-stroke rule and the length pass touch only them.
+class Siblings {
+public:
+    Siblings(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible)
+        : group_(candidates.size(), -1) {
+        std::vector<int> index[2];  // key stroke -> group, per side
+        for (size_t i = 0; i < candidates.size(); ++i) {
+            if (!eligible[i] || candidates[i].key_stroke < 0) continue;
+            std::vector<int>& side = index[int(candidates[i].side)];
+            const size_t k = size_t(candidates[i].key_stroke);
+            if (k >= side.size()) side.resize(k + 1, -1);
+            if (side[k] < 0) {
+                side[k] = int(members_.size());
+                members_.emplace_back();
+            }
+            group_[i] = side[k];
+            members_[size_t(side[k])].push_back(int(i));
+        }
+    }
+    // Eligible candidates of i's key stroke (i included); none when i has no key stroke.
+    const std::vector<int>& of(size_t i) const { return group_[i] < 0 ? none_ : members_[size_t(group_[i])]; }
+
+private:
+    std::vector<int> group_;
+    std::vector<std::vector<int>> members_;
+    std::vector<int> none_;
+};
 
 // The balanced budget's last step: L(Ŝ) is a sum of whole strokes, so a
 // pick may be swapped for a sibling (another candidate of its key stroke,
 // eligible and unpicked) of another length when that brings L(Ŝ) closer to
 // L*, and it lies on the target about as well (C_0 at least 90% of the
 // pick's). Picks are visited in order, each swapped at most once.
-void refine_lengths(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
+void refine_lengths(const std::vector<FrameCandidate>& candidates, const Siblings& siblings,
                     const std::vector<double>& initial, const SelectionTargets& targets, std::vector<int>& picks,
                     double selected_length[2], Coverage& coverage) {
     std::vector<char> picked(candidates.size(), 0);
@@ -84,14 +106,12 @@ void refine_lengths(const std::vector<FrameCandidate>& candidates, const std::ve
         const FrameCandidate& a = candidates[size_t(p)];
         int best = -1;
         double best_gap = std::fabs(gap);
-        for (size_t i = 0; i < candidates.size(); ++i) {
-            const FrameCandidate& b = candidates[i];
-            if (!eligible[i] || picked[i] || b.side != a.side || b.key_stroke != a.key_stroke) continue;
-            if (initial[i] < 0.9 * initial[size_t(p)]) continue;
-            const double g = std::fabs(gap - (b.length - a.length));
+        for (int i : siblings.of(size_t(p))) {
+            if (picked[size_t(i)] || initial[size_t(i)] < 0.9 * initial[size_t(p)]) continue;
+            const double g = std::fabs(gap - (candidates[size_t(i)].length - a.length));
             if (g < best_gap) {
                 best_gap = g;
-                best = int(i);
+                best = i;
             }
         }
         if (best < 0) continue;
@@ -118,6 +138,8 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
     const std::unique_ptr<Coverage> coverage = engine.coverage(point_sets(candidates), eligible);
     const std::vector<double> initial = coverage->covered();  // C_0
     const bool paper = rule.criterion == CoverageCriterion::Paper && rule.budget == LengthBudget::Paper;
+    const bool one_per_key_stroke = rule.criterion == CoverageCriterion::Share;
+    const Siblings siblings = one_per_key_stroke ? Siblings(candidates, eligible) : Siblings({}, {});
     timer.charge(&SynthesisProfile::stroke_densities);
     while (selected_length[0] + selected_length[1] < L_star) {
         KeySide side = targets.side_for(rule.budget, selected_length);
@@ -147,13 +169,14 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
         const FrameCandidate& s = candidates[size_t(best)];
         picks.push_back(best);
         available[size_t(best)] = 0;
-        if (rule.criterion == CoverageCriterion::Share) remove_siblings(candidates, size_t(best), available);
+        if (one_per_key_stroke)  // one candidate per key stroke and frame
+            for (int i : siblings.of(size_t(best))) available[size_t(i)] = 0;
         selected_length[int(side)] += s.length;
         coverage->subtract(s.points);  // D* <- D* - D_Ŝ (line 13)
         timer.charge(&SynthesisProfile::density_update);
     }
     if (rule.budget == LengthBudget::Balanced && rule.criterion == CoverageCriterion::Share)
-        refine_lengths(candidates, eligible, initial, targets, picks, selected_length, *coverage);
+        refine_lengths(candidates, siblings, initial, targets, picks, selected_length, *coverage);
     timer.charge(&SynthesisProfile::selection);
     return picks;
 }

@@ -31,7 +31,6 @@ struct FrameCandidate {
     double length = 0;  // L(S') at this frame
 };
 
-
 // Targets of one frame: L* = (1-t) L(S1) + t L(S2) and the ratio
 // L*_{1/2} = (1-t) L(S1) / (t L(S2)), kept as its two factors so that t = 0
 // and t = 1 need no division.
