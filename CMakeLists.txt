@@ -47,3 +47,9 @@ if(INBETWEEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# libFuzzer targets for the readers (clang only; tests/fuzz/run.sh).
+option(INBETWEEN_FUZZ "Build the libFuzzer targets in tests/fuzz" OFF)
+if(INBETWEEN_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -7,7 +7,8 @@ cd "$(dirname "$0")"
 packages=(build-essential cmake pkg-config
           nlohmann-json3-dev libtinyxml2-dev libglm-dev libcli11-dev catch2
           libopenimageio-dev libeigen3-dev libosmesa6-dev libegl-dev libgl-dev
-          libegl-mesa0 libgl1-mesa-dri librsvg2-bin python3-jsonschema)
+          libegl-mesa0 libgl1-mesa-dri librsvg2-bin python3-jsonschema
+          clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

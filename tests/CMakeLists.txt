@@ -39,3 +39,12 @@ add_test(NAME schemas COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli/s
 add_test(NAME regression COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/run_samples.py
                                  $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(regression PROPERTIES LABELS regression)
+
+# The fuzz targets' checks (tests/fuzz) replayed on their seed corpora and
+# committed regression inputs, with this compiler and without libFuzzer.
+foreach(target drawing_json scene lattice_json svg svg_path frite)
+  add_executable(replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(replay_${target} PRIVATE ib_app)
+  add_test(NAME fuzz_replay_${target} COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
+                                              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
+endforeach()

@@ -146,7 +146,10 @@ static std::string relative_to(const fs::path& base, const std::string& p) {
 static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings);
 
 Scene load_scene_file(const std::string& path, Warnings& warnings) {
-    const std::string text = read_text_file(path);
+    return parse_scene(read_text_file(path), path, warnings);
+}
+
+Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings) {
     const nlohmann::json j = parse_json(text, path);
     JsonObject root(JsonValue(j, path));
     root.expect_format("inbetween-scene", 1);

@@ -103,6 +103,9 @@ struct SceneSpec {
 // of layers each with its own keys and intervals); paths inside it are
 // relative to the file's folder.
 Scene load_scene_file(const std::string& path, Warnings& warnings);
+// The same from the file's text; `path` names it in messages and gives the
+// folder that relative paths inside it start from.
+Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings);
 
 // Command-line overrides of a loaded scene.
 void respace_keys(Scene& scene, long inbetweens);        // keys at 0, n+1, 2(n+1), ... in every layer

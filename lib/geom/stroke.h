@@ -29,13 +29,13 @@ struct Provenance {
 struct Stroke {
     int id = 0;
     std::vector<Vec2> points;
-    std::vector<double> pressure;  // same size as points, in [0, 1] typically
+    std::vector<double> pressure;  // same size as points, in [0, 1] typically; empty: 1 everywhere
     double thickness = 1.0;        // base width in px
     Color color;
     Provenance from;               // set on synthesized strokes only
 
     size_t size() const { return points.size(); }
-    double width(size_t i) const { return thickness * pressure[i]; }
+    double width(size_t i) const { return pressure.empty() ? thickness : thickness * pressure[i]; }
 };
 
 struct Layer {

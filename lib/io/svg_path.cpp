@@ -252,6 +252,11 @@ PathParseResult parse_svg_path(std::string_view data) {
     return r;
 }
 
+// At most 2^10 = 1024 segments per cubic: a hostile path cannot turn a few
+// bytes into millions of points, and a curve needing more (control points
+// ~1e5 px off its chord) is drawn slightly coarser than the tolerance.
+constexpr int kMaxFlattenDepth = 10;
+
 static void flatten_cubic(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 p3, double tol, int depth, std::vector<Vec2>& out) {
     // Flat when both control points lie within tol of the chord.
     const Vec2 d = p3 - p0;
@@ -260,7 +265,7 @@ static void flatten_cubic(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 p3, double tol, int de
         if (len2 == 0) return glm::distance(c, p0);
         return std::fabs((c.x - p0.x) * d.y - (c.y - p0.y) * d.x) / std::sqrt(len2);
     };
-    if (depth >= 16 || std::max(dist(c1), dist(c2)) <= tol) {
+    if (depth >= kMaxFlattenDepth || std::max(dist(c1), dist(c2)) <= tol) {
         out.push_back(p3);
         return;
     }

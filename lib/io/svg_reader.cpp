@@ -1,5 +1,6 @@
 #include "io/svg_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -84,6 +85,7 @@ private:
     std::string layer_name(const tinyxml2::XMLElement* g, size_t index) const {
         if (const char* l = g->Attribute("inkscape:label")) return l;
         if (const char* id = g->Attribute("id")) return id;
+        if (const char* name = g->Attribute("data-name")) return name;  // frames this tool wrote
         return "layer" + std::to_string(index);
     }
 
@@ -116,6 +118,8 @@ private:
         if (!has_w) w = has_vb ? vb[2] : 0;
         if (!has_h) h = has_vb ? vb[3] : 0;
         if (!(w > 0 && h > 0)) throw input_error(at(root), "<svg> has no usable width/height or viewBox");
+        // The same bound as JSON drawings' canvas.
+        if (w > 1e6 || h > 1e6) throw input_error(at(root), "canvas larger than 1e6 px");
         d.width = w;
         d.height = h;
         Affine m;
@@ -169,6 +173,8 @@ private:
         if (!v) return fallback;
         double x = 0;
         if (!parse_length(v, x)) throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is not a number");
+        if (!(std::fabs(x) <= 1e7))
+            throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is beyond ±1e7 px");
         return x;
     }
 
@@ -199,9 +205,10 @@ private:
     }
 
     std::vector<Vec2> ellipse(double cx, double cy, double rx, double ry) {
-        // Enough segments for the flattening tolerance.
+        // Enough segments for the flattening tolerance, at most 4096.
         const double r = std::max(rx, ry);
-        const int n = std::max(8, int(std::ceil(M_PI / std::acos(std::max(-1.0, 1.0 - opt_.flatten_tolerance / std::max(r, 1e-9))))));
+        const double needed = std::ceil(M_PI / std::acos(std::max(-1.0, 1.0 - opt_.flatten_tolerance / std::max(r, 1e-9))));
+        const int n = int(std::clamp(needed, 8.0, 4096.0));
         std::vector<Vec2> pts;
         for (int k = 0; k <= n; ++k) {
             const double a = 2 * M_PI * k / n;

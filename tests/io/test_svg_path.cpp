@@ -129,3 +129,12 @@ TEST_CASE("random path data never crashes, hangs or yields non-finite points", "
     }
     CHECK(parsed > 0);
 }
+
+TEST_CASE("flattening a huge cubic costs at most 1024 segments", "[io][svg]") {
+    const PathParseResult r = parse_svg_path("M0 0 C 1e7 0 0 1e7 1e7 1e7");
+    REQUIRE(r.ok);
+    const auto lines = flatten_path(r.commands, 0.1);
+    REQUIRE(lines.size() == 1);
+    CHECK(lines[0].size() <= 1025);
+    CHECK(lines[0].size() > 256);  // still finely subdivided
+}

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "io/svg_reader.h"
+#include "io/svg_writer.h"
 
 using namespace ib;
 
@@ -84,4 +85,32 @@ TEST_CASE("unsupported elements are ignored with one warning each", "[io][svg]")
     REQUIRE(w.list().size() == 2);
     CHECK_THAT(w.list()[0], Catch::Contains("<text>"));
     CHECK_THAT(w.list()[1], Catch::Contains("<image>"));
+}
+
+TEST_CASE("a frame SVG this tool wrote reads back with its layer names", "[io][svg]") {
+    Drawing d;
+    d.width = 50;
+    d.height = 40;
+    d.layers.push_back({"arm", {}});
+    Stroke s;
+    s.points = {{1, 2}, {20, 30}};
+    d.layers[0].strokes.push_back(s);
+    d.layers.push_back({"", {s}});
+    const Drawing back = read(write_drawing_svg(d, FrameInfo{}));
+    REQUIRE(back.layers.size() == 2);
+    CHECK(back.layers[0].name == "arm");
+    CHECK(back.layers[1].name.empty());
+}
+
+TEST_CASE("hostile sizes are refused before they cost memory", "[io][svg]") {
+    const std::string head = R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">)";
+    CHECK_THAT(error_of(R"(<svg xmlns="http://www.w3.org/2000/svg" width="3e10" height="10"/>)"),
+               Catch::Contains("canvas larger than 1e6 px"));
+    CHECK_THAT(error_of(head + R"(<ellipse cx="5" cy="5" rx="8" ry="4e40"/></svg>)"), Catch::Contains("k.svg:1"));
+    CHECK_THAT(error_of(head + R"(<circle cx="1e300" cy="5" r="8"/></svg>)"), Catch::Contains("beyond"));
+    CHECK_THAT(error_of(head + R"(<circle cx="nan" cy="5" r="8"/></svg>)"), Catch::Contains("not a number"));
+    // A circle as large as coordinates allow is drawn with at most 4097 points.
+    const Drawing d = read(head + R"(<circle cx="0" cy="0" r="9e6"/></svg>)");
+    REQUIRE(d.layers.size() == 1);
+    CHECK(d.layers[0].strokes[0].size() <= 4097);
 }

@@ -1,0 +1,2 @@
+<!DOCTYPE FriteDocument>
+<document><editor width="100" height="100"><layer name="l" id="1"></layer></editor></document>
