@@ -12,7 +12,7 @@ add_executable(inbetween_tests
   synth/test_interval.cpp
   warp/test_arap.cpp warp/test_lattice.cpp warp/test_timing.cpp
   metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp
-  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp)
+  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp)
 target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
@@ -48,3 +48,13 @@ foreach(target drawing_json scene lattice_json svg svg_path frite)
   add_test(NAME fuzz_replay_${target} COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}
                                               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target})
 endforeach()
+
+# Farm runs (docs/farm.md): every `plan` job and a few --frames ranges equal
+# the whole run's files; then the same through a real single-node Slurm job
+# array (skipped, with a message, where Slurm cannot start).
+add_test(NAME farm_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/ranges_test.sh $<TARGET_FILE:inbetween>
+         ${PROJECT_SOURCE_DIR}/samples/05_multi_layer/scene.json ${PROJECT_SOURCE_DIR}/samples/02_style_change/scene.json
+         ${PROJECT_SOURCE_DIR}/../shared/data/frite/floursack/animated.xml)
+add_test(NAME slurm_job_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:inbetween>
+         ${PROJECT_SOURCE_DIR}/samples/05_multi_layer/scene.json)
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/farm.h"
 #include "app/frite_scene.h"
 #include "core/error.h"
 #include "io/frite_reader.h"
@@ -45,6 +46,10 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     evaluate->add_option("--plot", o.plot, "SVG figure of the metrics over time (default OUTPUT/evaluate.svg)");
     evaluate->add_option("--csv", o.eval_csv, "CSV of every row, with a strategy column");
     evaluate->fallthrough();
+    CLI::App* plan = app.add_subcommand(
+        "plan", "Print the scene's independent farm jobs, one per line: INDEX<TAB>FIRST-LAST (docs/farm.md)");
+    plan->add_option("inputs", o.inputs, "Key drawings, a scene file or a Frite document")->required();
+    plan->fallthrough();
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
@@ -56,7 +61,12 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--gif", o.gif_fps, "Also write NAME.gif, the frames as an animated GIF at this frame rate")
         ->check(CLI::Range(1, 100));
     app.add_option("--name", o.name, "File name prefix: frames are NAME_NNNN.ext (default frame)");
-    app.add_option("--frames", o.frames, "Only write frames in this range: A-B, A- or A (all are still synthesized)");
+    app.add_option("--frames", o.frames,
+                   "Only make and write frames in this range: A-B, A- or A (the same bytes as in a whole run)");
+    app.add_option("--interval", o.interval,
+                   "Only make and write farm job K: key interval K's frames (inbetween plan lists them)")
+        ->check(CLI::Range(0L, 100000000L))
+        ->excludes("--frames");
     app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
     app.add_option("--delta-d", o.delta_d, "Δd: frames a disappearing stroke stays away")->check(CLI::Range(0, 10000));
     app.add_option("--delta-a", o.delta_a, "Δa: frames an appearing stroke is kept")->check(CLI::Range(0, 10000));
@@ -100,6 +110,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         app.parse(argc, argv);
         o.convert = convert->parsed();
         o.evaluate = evaluate->parsed();
+        o.plan = plan->parsed();
         if (!o.convert && o.inputs.empty()) throw CLI::RequiredError("inputs");
     } catch (const CLI::CallForHelp& e) {
         app.exit(e);  // prints the help of the (sub)command asked for
@@ -215,12 +226,25 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
 }
 
+// --interval K: the frames of farm job K.
+static void select_interval(const Options& o, Scene& scene) {
+    if (o.interval < 0) return;
+    const std::vector<FarmJob> jobs = farm_jobs(scene);
+    if (size_t(o.interval) >= jobs.size())
+        throw Error(ErrorKind::Usage, "--interval " + std::to_string(o.interval) + ": the scene has " +
+                                          std::to_string(jobs.size()) + " intervals (0 to " +
+                                          std::to_string(jobs.size() - 1) + ")");
+    scene.output.first_frame = jobs[size_t(o.interval)].first_frame;
+    scene.output.last_frame = jobs[size_t(o.interval)].last_frame;
+}
+
 Scene make_scene(const Options& o, Warnings& warnings) {
     if (o.inputs.size() == 1 && is_frite_file(o.inputs[0])) {
         if (o.inbetweens >= 0 || !o.lattices.empty() || !o.timing.empty())
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
         Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0], warnings);
         apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
+        select_interval(o, scene);
         return scene;
     }
     Scene scene;
@@ -256,6 +280,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     }
     if (!o.lattices.empty()) set_lattices(scene, o.lattices);
     apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
+    select_interval(o, scene);
     return scene;
 }
 

@@ -29,6 +29,8 @@ struct Options {
     std::string formats;
     std::string name;
     std::string frames;
+    long interval = -1;  // --interval K: farm job K's frames
+    bool plan = false;   // `inbetween plan INPUTS`: print the farm jobs
     std::string strategy;
     int delta_d = -1, delta_a = -1;
     double beta = -1;

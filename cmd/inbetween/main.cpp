@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "app/evaluate.h"
+#include "app/farm.h"
 #include "app/frite_scene.h"
 #include "app/report.h"
 #include "app/outputs.h"
@@ -97,6 +98,15 @@ int evaluate(const ib::cli::Options& options) {
     });
 }
 
+// `inbetween plan INPUTS`: the farm jobs on stdout.
+int plan(const ib::cli::Options& options) {
+    return guarded(options, [&](ib::Warnings& warnings) {
+        const ib::Scene scene = ib::cli::make_scene(options, warnings);
+        std::fputs(ib::farm_plan_text(ib::farm_jobs(scene)).c_str(), stdout);
+        return int(ib::cli::kOk);
+    });
+}
+
 int run(const ib::cli::Options& options) {
     const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO);
     return guarded(options, [&](ib::Warnings& warnings) {
@@ -144,5 +154,6 @@ int main(int argc, char** argv) {
     int exit_code = 0;
     if (!ib::cli::parse(argc, argv, options, exit_code)) return exit_code;
     if (options.convert) return convert(options);
+    if (options.plan) return plan(options);
     return options.evaluate ? evaluate(options) : run(options);
 }

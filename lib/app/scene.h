@@ -29,8 +29,9 @@ struct OutputOptions {
     bool sheet = false;              // NAME_sheet.png: onion-skin contact sheet of the frames
     int gif_fps = 0;                 // > 0: NAME.gif, the frames as an animated GIF
     std::string name = "frame";  // files are NAME_NNNN.ext
-    // Only frames in [first_frame, last_frame] are written; the others are
-    // still synthesized, so what is written does not depend on the range.
+    // Only frames in [first_frame, last_frame] are made and written; only
+    // the intervals they need are synthesized, and a frame is the same
+    // whatever the range (farm runs: docs/farm.md).
     long first_frame = LONG_MIN;
     long last_frame = LONG_MAX;
 };

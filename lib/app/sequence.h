@@ -50,7 +50,7 @@ struct SequenceStats {
 };
 
 struct SequenceResult {
-    std::vector<OutputFrame> frames;  // scene.first_frame .. scene.last_frame
+    std::vector<OutputFrame> frames;  // scene.first_frame .. scene.last_frame, within the output range
     GridSpec grid;
     SequenceStats stats;
 };
@@ -64,14 +64,17 @@ struct RunOptions {
     std::function<void(size_t, size_t)> progress;
 };
 
-// The key strokes synthesis works with: zero-length strokes dropped, long
-// segments subdivided to `max_segment` px.
 // How synthesis sees an interval's registration: its lattice (or `identity`
 // when it has none) and stroke assignments. `identity` must outlive it.
 IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity);
 
+// The key strokes synthesis works with: zero-length strokes dropped, long
+// segments subdivided to `max_segment` px.
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment);
 
+// The frames of scene.output's range. Only the intervals those frames need
+// are synthesized (and, with metrics, the interval before a key in the
+// range); every frame is the same as in a run over the whole scene.
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings);
 
 // The metrics view of strokes: prepared key strokes of one side, or a synthesized frame's.

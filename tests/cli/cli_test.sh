@@ -58,6 +58,14 @@ check "keys do not depend on the seed" cmp -s "$work/a/frame_0000.svg" "$work/c/
 run 0 "$k1" "$k2" -n 5 -o "$work/d" --frames 2-3 --format svg,json
 check "range writes 4 files" test "$(ls "$work/d" | wc -l)" -eq 4
 check "range frames identical" cmp -s "$work/a/frame_0002.svg" "$work/d/frame_0002.svg"
+run 0 plan "$k1" "$k2" -n 5
+check "plan: one job for two keys" test "$out" = "$(printf '0\t0-6')"
+run 0 "$k1" "$k2" "$k1" -n 5 -o "$work/iv" --interval 1
+check "interval 1 is frames 7..12" test "$(ls "$work/iv" | tr '\n' ' ')" = "frame_0007.svg frame_0008.svg frame_0009.svg frame_0010.svg frame_0011.svg frame_0012.svg "
+run 2 "$k1" "$k2" -n 5 -o "$work/iv2" --interval 1
+check "interval out of range names the count" grep -q "the scene has 1 intervals" "$work/stderr"
+run 2 "$k1" "$k2" -n 5 -o "$work/iv3" --interval 0 --frames 1-2
+check "interval and frames exclude each other" test ! -e "$work/iv3"
 
 # A density grid too large for memory is refused up front, not crashed into.
 printf '{"format": "inbetween-drawing", "version": 1, "canvas": {"width": 900000, "height": 900000}, "layers": [{"strokes": [{"points": [[1, 1], [50, 50]]}]}]}\n' >"$work/huge.json"
