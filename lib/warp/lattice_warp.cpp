@@ -1,6 +1,7 @@
 #include "warp/lattice_warp.h"
 
 #include <algorithm>
+#include <mutex>
 
 namespace ib {
 
@@ -66,7 +67,6 @@ LatticeWarp::LatticeWarp(std::vector<LatticeUnit> units) {
     for (LatticeUnit& u : units) {
         auto p = std::make_unique<Prepared>();
         p->unit = std::move(u);
-        p->arap = arap_precompute(p->unit.lattice);
         p->locate[0] = std::make_unique<QuadLocator>(p->unit.lattice, p->unit.lattice.first);
         p->locate[1] = std::make_unique<QuadLocator>(p->unit.lattice, p->unit.lattice.second);
         units_.push_back(std::move(p));
@@ -152,7 +152,11 @@ int LatticeWarp::nearest_unit(KeySide side, const std::vector<Vec2>& points) con
 const LatticeUnit& LatticeWarp::unit(size_t i) const { return units_[i]->unit; }
 
 std::vector<Vec2> LatticeWarp::vertices_at(size_t i, double t) const {
-    return arap_solve(*units_[i]->arap, units_[i]->unit.spacing(t));
+    const Prepared& p = *units_[i];
+    // Factored on first use, so that a lattice over the size limit is
+    // refused (app/limits) before its system costs time and memory.
+    std::call_once(p.arap_once, [&] { p.arap = arap_precompute(p.unit.lattice); });
+    return arap_solve(*p.arap, p.unit.spacing(t));
 }
 
 std::unique_ptr<FrameWarp> LatticeWarp::at(double t) const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "warp/arap.h"
@@ -39,7 +40,8 @@ public:
 private:
     struct Prepared {
         LatticeUnit unit;
-        std::shared_ptr<const ArapData> arap;
+        mutable std::once_flag arap_once;
+        mutable std::shared_ptr<const ArapData> arap;  // made by the first vertices_at
         std::unique_ptr<QuadLocator> locate[2];
     };
     std::vector<std::unique_ptr<Prepared>> units_;
