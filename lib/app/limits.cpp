@@ -6,6 +6,8 @@
 
 #include "app/scene.h"
 #include "core/error.h"
+#include "density/grid.h"
+#include "io/number_format.h"
 
 namespace ib {
 
@@ -21,6 +23,7 @@ constexpr Named kLimits[] = {
     {"frames", &ResourceLimits::frames},
     {"candidate-points-per-key", &ResourceLimits::candidate_points_per_key},
     {"lattice-quads", &ResourceLimits::lattice_quads},
+    {"grid-cells", &ResourceLimits::grid_cells},
 };
 
 Error exceeded(const std::string& where, const std::string& what, double value, long limit, const char* name) {
@@ -53,12 +56,25 @@ void set_limit(ResourceLimits& limits, const std::string& assignment) {
         return;
     }
     throw Error(ErrorKind::Usage, "--limit: unknown limit \"" + name +
-                                      "\" (points-per-stroke, strokes-per-key, frames, candidate-points-per-key, lattice-quads)");
+                                      "\" (points-per-stroke, strokes-per-key, frames, candidate-points-per-key, lattice-quads, grid-cells)");
 }
 
 void check_limits(const Scene& scene, const ResourceLimits& limits) {
-    const double frames = double(scene.last_frame) - double(scene.first_frame) + 1;
+    // The frames this run makes: the scene's, within the output range.
+    const double first = double(std::max(scene.first_frame, scene.output.first_frame));
+    const double last = double(std::min(scene.last_frame, scene.output.last_frame));
+    const double frames = std::max(0.0, last - first + 1);
     if (frames > double(limits.frames)) throw exceeded("", "the run's frame count", frames, limits.frames, "frames");
+    // Each synthesis job holds a few density maps of the grid (Sec. 3.2).
+    const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+    const double cells = double(grid.nx) * double(grid.ny);
+    if (cells > double(limits.grid_cells))
+        throw Error(ErrorKind::Limit, "a " + std::to_string(long(scene.width)) + "x" + std::to_string(long(scene.height)) +
+                                          " canvas with lattice cell " + format_shortest(scene.params.density.lattice_cell) +
+                                          " px needs a density grid of " + std::to_string(grid.nx) + "x" +
+                                          std::to_string(grid.ny) + " cells, over the limit of " +
+                                          std::to_string(limits.grid_cells) +
+                                          " (use a larger --cell, or raise it with --limit grid-cells=N)");
     const double n = double(scene.params.candidates.per_stroke) + 1;
     for (const LayerTrack& t : scene.layers) {
         for (const LayerKey& k : t.keys) {

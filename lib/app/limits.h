@@ -16,6 +16,7 @@ struct ResourceLimits {
     long frames = 10000;                       // frames of one run (first to last)
     long candidate_points_per_key = 10000000;  // N x points of one layer of one key
     long lattice_quads = 40000;                // quads of one lattice unit
+    long grid_cells = 16000000;                // cells of the density grid (canvas and margin)
 };
 
 // Sets one limit from "NAME=VALUE" (names as in the struct, '-' for '_');

@@ -422,14 +422,6 @@ void validate_scene(const Scene& scene) {
     if (!(d.lattice_cell > 0) || !(d.resample_step > 0))
         throw Error(ErrorKind::Usage, "lattice cell and resample step must be positive");
     if (!(scene.width > 0 && scene.height > 0)) throw Error(ErrorKind::Input, "the scene has no canvas size");
-    // Each synthesis job holds a few density maps of the grid: refuse grids
-    // that would not fit in memory rather than being killed for it.
-    const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, d);
-    if (double(grid.nx) * double(grid.ny) > 16.0e6)
-        throw Error(ErrorKind::Usage, "a " + std::to_string(long(scene.width)) + "x" + std::to_string(long(scene.height)) +
-                                          " canvas with lattice cell " + std::to_string(d.lattice_cell) +
-                                          " px needs a density grid of " + std::to_string(grid.nx) + "x" +
-                                          std::to_string(grid.ny) + " cells (over 16 million): use a larger --cell");
     for (const LayerTrack& t : scene.layers) {
         if (t.intervals.size() + 1 != t.keys.size() && !t.keys.empty())
             throw Error(ErrorKind::Internal, "one interval per pair of keys");

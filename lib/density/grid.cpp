@@ -11,7 +11,7 @@ GridSpec GridSpec::for_canvas(double width, double height, const DensityParams& 
     const double margin = params.support();
     g.origin = Vec2(-margin, -margin);
     // Clamped as doubles first: a canvas of 1e10 px must not wrap an int
-    // (validate_scene then refuses the grid as too large).
+    // (app/limits then refuses the grid as too large).
     auto cells = [&](double extent) {
         const double n = std::ceil((extent + 2 * margin) / g.h);
         return std::isfinite(n) ? int(std::clamp(n, 1.0, 1e9)) : 1;

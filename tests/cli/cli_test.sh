@@ -69,7 +69,7 @@ check "interval and frames exclude each other" test ! -e "$work/iv3"
 
 # A density grid too large for memory is refused up front, not crashed into.
 printf '{"format": "inbetween-drawing", "version": 1, "canvas": {"width": 900000, "height": 900000}, "layers": [{"strokes": [{"points": [[1, 1], [50, 50]]}]}]}\n' >"$work/huge.json"
-run 2 "$work/huge.json" "$work/huge.json" -n 1 -o "$work/huge"
+run 5 "$work/huge.json" "$work/huge.json" -n 1 -o "$work/huge"
 check "huge canvas: one line" one_line
 check "huge canvas: says why" grep -q "use a larger --cell" "$work/stderr"
 

@@ -70,7 +70,7 @@ case("svg_bad_path.svg", SVG.replace("M 10 10 L 90 90", "M 10 10 L 90 x"), 3, ""
 case("svg_bad_transform.svg", SVG.replace("<path", '<path transform="rotate(nan)"'), 3, "")
 case("svg_far.svg", SVG.replace("L 90 90", "L 9e9 90"), 3, "")
 case("svg_huge_canvas.svg", SVG.replace('width="100" height="100"', 'width="3e10" height="3e10"'), 3, "canvas")
-case("svg_large_canvas.svg", SVG.replace('width="100" height="100"', 'width="1e6" height="1e6"'), 2, "density grid")
+case("svg_large_canvas.svg", SVG.replace('width="100" height="100"', 'width="1e6" height="1e6"'), 5, "grid-cells")
 case("svg_no_size.svg", '<svg xmlns="http://www.w3.org/2000/svg"><path d="M 10 10 L 90 90"/></svg>', 3, "viewBox")
 case("svg_empty.svg", '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"/>', 0, "")
 case("svg_binary.svg", "\x00\x01\x02<svg", 3, "")
