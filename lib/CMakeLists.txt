@@ -9,7 +9,7 @@ endfunction()
 
 ib_module(core SOURCES core/error.cpp)
 ib_module(geom SOURCES geom/stroke.cpp geom/resample.cpp geom/proximity.cpp DEPS ib_core glm::glm)
-ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/timing.cpp warp/lattice_warp.cpp
+ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/timing.cpp warp/lattice_warp.cpp warp/registration.cpp
   DEPS ib_geom Eigen3::Eigen)
 ib_module(io SOURCES
   io/text_file.cpp io/json_value.cpp io/number_format.cpp io/color_parse.cpp

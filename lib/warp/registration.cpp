@@ -1,0 +1,408 @@
+#include "warp/registration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+
+#include <Eigen/Sparse>
+#include <nanoflann.hpp>
+
+#include "geom/resample.h"
+
+namespace ib {
+
+namespace {
+
+// Nearest-neighbour queries over a fixed point set (nanoflann k-d tree).
+class PointIndex {
+public:
+    explicit PointIndex(const std::vector<Vec2>& points) : cloud_{points}, tree_(2, cloud_) {}
+    // Index of the point nearest to p, and its squared distance.
+    size_t nearest(const Vec2& p, double& d2) const {
+        const double q[2] = {p.x, p.y};
+        size_t index = 0;
+        d2 = 0;
+        tree_.knnSearch(q, 1, &index, &d2);
+        return index;
+    }
+
+private:
+    struct Cloud {
+        const std::vector<Vec2>& points;
+        size_t kdtree_get_point_count() const { return points.size(); }
+        double kdtree_get_pt(size_t i, size_t dim) const { return dim == 0 ? points[i].x : points[i].y; }
+        template <class Box>
+        bool kdtree_get_bbox(Box&) const {
+            return false;
+        }
+    };
+    using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2, size_t>;
+    Cloud cloud_;
+    Tree tree_;
+};
+
+// x -> M x + t.
+struct Affine {
+    double m[4] = {1, 0, 0, 1};
+    Vec2 t{0, 0};
+    Vec2 operator()(const Vec2& p) const { return Vec2(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y) + t; }
+};
+
+// The drawing's ink as a point set: stroke points every `step` px, one per
+// `step`-sized cell, so that where rough strokes overlap the shape does not
+// weigh more (the fit matches shapes, not amounts of ink).
+std::vector<Vec2> sample_points(const std::vector<Stroke>& strokes, double step) {
+    std::vector<Vec2> out;
+    std::set<std::pair<long, long>> occupied;
+    auto add = [&](const Vec2& p) {
+        if (occupied.insert({long(std::floor(p.x / step)), long(std::floor(p.y / step))}).second) out.push_back(p);
+    };
+    std::vector<WeightedPoint> samples;
+    for (const Stroke& s : strokes) {
+        if (s.points.size() == 1) add(s.points[0]);
+        samples.clear();
+        resample_weighted(s.points, step, samples);
+        for (const WeightedPoint& w : samples) add(w.p);
+    }
+    return out;
+}
+
+struct Pair {
+    size_t source;  // index into the key-1 points
+    Vec2 target;    // a key-2 point
+    double d2;      // squared distance now
+};
+
+// Closest points both ways: each key-1 point (at `moved`) to its nearest key-2
+// point, each key-2 point to its nearest moved key-1 point; pairs further than
+// `trim` times the median distance are outliers and dropped.
+std::vector<Pair> correspondences(const std::vector<Vec2>& moved, const std::vector<Vec2>& Q, const PointIndex& q_index,
+                                  double trim, double floor) {
+    std::vector<Pair> pairs;
+    pairs.reserve(moved.size() + Q.size());
+    const PointIndex m_index(moved);
+    for (size_t i = 0; i < moved.size(); ++i) {
+        double d2 = 0;
+        const size_t j = q_index.nearest(moved[i], d2);
+        pairs.push_back({i, Q[j], d2});
+    }
+    for (const Vec2& q : Q) {
+        double d2 = 0;
+        const size_t i = m_index.nearest(q, d2);
+        pairs.push_back({i, q, d2});
+    }
+    std::vector<double> d2s;
+    for (const Pair& p : pairs) d2s.push_back(p.d2);
+    std::nth_element(d2s.begin(), d2s.begin() + long(d2s.size() / 2), d2s.end());
+    const double limit = std::max(trim * std::sqrt(d2s[d2s.size() / 2]), floor);
+    pairs.erase(std::remove_if(pairs.begin(), pairs.end(), [&](const Pair& p) { return p.d2 > limit * limit; }),
+                pairs.end());
+    return pairs;
+}
+
+// Least-squares M, t with M s + t ~ d over the pairs: a similarity
+// (rotation, uniform scale) or a general affine map.
+Affine fit_affine(const std::vector<Vec2>& P, const std::vector<Pair>& pairs, bool similarity) {
+    Affine a;
+    if (pairs.size() < 3) return a;
+    Vec2 sc(0, 0), dc(0, 0);
+    for (const Pair& p : pairs) {
+        sc += P[p.source];
+        dc += p.target;
+    }
+    sc /= double(pairs.size());
+    dc /= double(pairs.size());
+    double sxx = 0, sxy = 0, syy = 0, dxsx = 0, dxsy = 0, dysx = 0, dysy = 0;
+    for (const Pair& p : pairs) {
+        const Vec2 s = P[p.source] - sc, d = p.target - dc;
+        sxx += s.x * s.x;
+        sxy += s.x * s.y;
+        syy += s.y * s.y;
+        dxsx += d.x * s.x;
+        dxsy += d.x * s.y;
+        dysx += d.y * s.x;
+        dysy += d.y * s.y;
+    }
+    const double det = sxx * syy - sxy * sxy;
+    if (similarity || !(std::fabs(det) > 1e-9 * (sxx + syy) * (sxx + syy))) {
+        const double norm = sxx + syy;
+        if (!(norm > 0)) return a;
+        const double c = (dxsx + dysy) / norm, s = (dysx - dxsy) / norm;
+        a.m[0] = c;
+        a.m[1] = -s;
+        a.m[2] = s;
+        a.m[3] = c;
+    } else {
+        // M = [d s^T] [s s^T]^-1.
+        a.m[0] = (dxsx * syy - dxsy * sxy) / det;
+        a.m[1] = (dxsy * sxx - dxsx * sxy) / det;
+        a.m[2] = (dysx * syy - dysy * sxy) / det;
+        a.m[3] = (dysy * sxx - dysx * sxy) / det;
+    }
+    a.t = dc - Vec2(a.m[0] * sc.x + a.m[1] * sc.y, a.m[2] * sc.x + a.m[3] * sc.y);
+    return a;
+}
+
+double mean_distance(const std::vector<Pair>& pairs) {
+    double sum = 0;
+    for (const Pair& p : pairs) sum += std::sqrt(p.d2);
+    return pairs.empty() ? 0 : sum / double(pairs.size());
+}
+
+// Mean and covariance of a point set.
+struct Moments {
+    Vec2 mean{0, 0};
+    double xx = 0, xy = 0, yy = 0;
+};
+
+Moments moments(const std::vector<Vec2>& pts) {
+    Moments m;
+    for (const Vec2& p : pts) m.mean += p;
+    m.mean /= double(pts.size());
+    for (const Vec2& p : pts) {
+        const Vec2 d = p - m.mean;
+        m.xx += d.x * d.x;
+        m.xy += d.x * d.y;
+        m.yy += d.y * d.y;
+    }
+    m.xx /= double(pts.size());
+    m.xy /= double(pts.size());
+    m.yy /= double(pts.size());
+    return m;
+}
+
+// The symmetric square root (power +1/2 or -1/2) of a 2x2 covariance.
+void covariance_power(const Moments& m, double power, double out[4]) {
+    const double tr = m.xx + m.yy, det = m.xx * m.yy - m.xy * m.xy;
+    const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
+    const double l1 = std::max(1e-9, 0.5 * tr + disc), l2 = std::max(1e-9, 0.5 * tr - disc);
+    // Eigenvector of l1.
+    Vec2 e1 = std::fabs(m.xy) > 1e-12 ? glm::normalize(Vec2(l1 - m.yy, m.xy)) : (m.xx >= m.yy ? Vec2(1, 0) : Vec2(0, 1));
+    const Vec2 e2(-e1.y, e1.x);
+    const double p1 = std::pow(l1, power), p2 = std::pow(l2, power);
+    out[0] = p1 * e1.x * e1.x + p2 * e2.x * e2.x;
+    out[1] = p1 * e1.x * e1.y + p2 * e2.x * e2.y;
+    out[2] = out[1];
+    out[3] = p1 * e1.y * e1.y + p2 * e2.y * e2.y;
+}
+
+// Stage 1: affine ICP from several starts. A start matches the two point
+// sets' means and covariances, M = C_Q^1/2 R(θ) C_P^-1/2, for rotations θ
+// around the circle (rough keys have no stroke to pair, a turned drawing no
+// preferred angle, and a stretched one no common scale); each is refined as
+// a similarity, then as a general affine map, and the smallest symmetric
+// residual wins.
+Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, const PointIndex& q_index,
+                        const RegistrationParams& params) {
+    const Moments mp = moments(P), mq = moments(Q);
+    double wp[4], sq[4];
+    covariance_power(mp, -0.5, wp);
+    covariance_power(mq, 0.5, sq);
+    auto run = [&](Affine a, bool similarity, double& score, int iterations = -1) {
+        std::vector<Vec2> moved(P.size());
+        for (int it = 0; it < (iterations < 0 ? params.global_iterations : iterations); ++it) {
+            for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
+            const std::vector<Pair> pairs = correspondences(moved, Q, q_index, 2.5, params.sample_step);
+            a = fit_affine(P, pairs, similarity);
+        }
+        for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
+        score = mean_distance(correspondences(moved, Q, q_index, 1e9, 0));
+        return a;
+    };
+    Affine best;
+    double best_score = std::numeric_limits<double>::infinity();
+    const int starts = std::max(1, params.start_angles);
+    for (int k = 0; k < starts; ++k) {
+        const double angle = 2 * M_PI * k / starts, c = std::cos(angle), s = std::sin(angle);
+        // M = sq R wp.
+        const double r[4] = {c * wp[0] - s * wp[2], c * wp[1] - s * wp[3], s * wp[0] + c * wp[2], s * wp[1] + c * wp[3]};
+        Affine a;
+        a.m[0] = sq[0] * r[0] + sq[1] * r[2];
+        a.m[1] = sq[0] * r[1] + sq[1] * r[3];
+        a.m[2] = sq[2] * r[0] + sq[3] * r[2];
+        a.m[3] = sq[2] * r[1] + sq[3] * r[3];
+        a.t = mq.mean - Vec2(a.m[0] * mp.mean.x + a.m[1] * mp.mean.y, a.m[2] * mp.mean.x + a.m[3] * mp.mean.y);
+        // A similarity first (few degrees of freedom, little sliding along
+        // the strokes), then the general affine map only where it helps.
+        // The moment-matched start itself is a candidate too: for a
+        // stretched drawing it is already the right map, which ICP would
+        // slide away from along the strokes.
+        double similar = 0, general = 0, matched = 0;
+        const Affine as = run(a, true, similar);
+        const Affine ag = run(as, false, general);
+        const Affine am = run(a, false, matched);
+        const Affine candidates[3] = {as, ag, am};
+        const double scores[3] = {similar, 0.9 * general > similar ? similar * 2 : general, matched};
+        for (int c = 0; c < 3; ++c)
+            if (scores[c] < best_score) {
+                best_score = scores[c];
+                best = candidates[c];
+            }
+    }
+    return best;
+}
+
+// The lattice's edges and quad diagonals (diagonals resist shear).
+std::vector<std::pair<int, int>> lattice_edges(const Lattice& l) {
+    std::set<std::pair<int, int>> edges;
+    for (const Quad& q : l.quads)
+        for (int a = 0; a < 4; ++a)
+            for (int b = a + 1; b < 4; ++b) edges.insert({std::min(q[size_t(a)], q[size_t(b)]), std::max(q[size_t(a)], q[size_t(b)])});
+    return {edges.begin(), edges.end()};
+}
+
+// Stage 2: the lattice vertices V (second configuration) minimizing
+// sum_pairs |B_p V - q|^2 + w sum_edges |(V_i - V_j) - R_ij (A_i - A_j)|^2,
+// A the globally aligned lattice (so the affine part of the motion costs
+// nothing), R_ij the mean of the two vertices' best rotations (local step),
+// one sparse solve per iteration (global step), w from rigid to flexible.
+void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, const std::vector<Vec2>& P,
+                 const std::vector<Vec2>& Q, const PointIndex& q_index, const RegistrationParams& params) {
+    const size_t nv = l.first.size();
+    const QuadLocator locate(l, l.first);
+    std::vector<LatticeCoords> at(P.size());
+    for (size_t i = 0; i < P.size(); ++i) at[i] = locate.nearest(P[i]);
+    const std::vector<std::pair<int, int>> edges = lattice_edges(l);
+    std::vector<double> angle(nv, 0.0);
+    std::vector<Vec2> moved(P.size());
+    auto corner_weights = [](const LatticeCoords& c, double w[4]) {
+        w[0] = (1 - c.u) * (1 - c.v);
+        w[1] = c.u * (1 - c.v);
+        w[2] = c.u * c.v;
+        w[3] = (1 - c.u) * c.v;
+    };
+    {
+        for (int it = 0; it < params.iterations_per_level; ++it) {
+            for (size_t i = 0; i < P.size(); ++i)
+                moved[i] = at[i].quad < 0 ? P[i] : bilinear(l.second, l.quads[size_t(at[i].quad)], at[i].u, at[i].v);
+            const std::vector<Pair> pairs = correspondences(moved, Q, q_index, 3.0, params.sample_step);
+            // Local step: each vertex's rotation from its edges.
+            std::vector<double> s00(nv, 0), s01(nv, 0), s10(nv, 0), s11(nv, 0);
+            for (const auto& [i, j] : edges) {
+                const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)], e = l.second[size_t(i)] - l.second[size_t(j)];
+                for (int v : {i, j}) {
+                    s00[size_t(v)] += e.x * e0.x;
+                    s01[size_t(v)] += e.x * e0.y;
+                    s10[size_t(v)] += e.y * e0.x;
+                    s11[size_t(v)] += e.y * e0.y;
+                }
+            }
+            for (size_t v = 0; v < nv; ++v) angle[v] = std::atan2(s10[v] - s01[v], s00[v] + s11[v]);
+            // Global step: normal equations, one matrix for x and y.
+            const double w = rigidity * double(std::max<size_t>(1, pairs.size())) / double(std::max<size_t>(1, edges.size()));
+            std::vector<Eigen::Triplet<double>> entries;
+            Eigen::VectorXd bx = Eigen::VectorXd::Zero(long(nv)), by = Eigen::VectorXd::Zero(long(nv));
+            for (const Pair& p : pairs) {
+                const LatticeCoords& c = at[p.source];
+                if (c.quad < 0) continue;
+                const Quad& q = l.quads[size_t(c.quad)];
+                double wc[4];
+                corner_weights(c, wc);
+                for (int a = 0; a < 4; ++a) {
+                    for (int b = 0; b < 4; ++b) entries.emplace_back(q[size_t(a)], q[size_t(b)], wc[a] * wc[b]);
+                    bx[q[size_t(a)]] += wc[a] * p.target.x;
+                    by[q[size_t(a)]] += wc[a] * p.target.y;
+                }
+            }
+            for (const auto& [i, j] : edges) {
+                const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
+                const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
+                const Vec2 r(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
+                entries.emplace_back(i, i, w);
+                entries.emplace_back(j, j, w);
+                entries.emplace_back(i, j, -w);
+                entries.emplace_back(j, i, -w);
+                bx[i] += w * r.x;
+                by[i] += w * r.y;
+                bx[j] -= w * r.x;
+                by[j] -= w * r.y;
+            }
+            // A faint pull to the current positions keeps parts without data fixed.
+            for (size_t v = 0; v < nv; ++v) {
+                entries.emplace_back(int(v), int(v), 1e-6 * w);
+                bx[long(v)] += 1e-6 * w * l.second[v].x;
+                by[long(v)] += 1e-6 * w * l.second[v].y;
+            }
+            Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(nv), static_cast<Eigen::Index>(nv));
+            A.setFromTriplets(entries.begin(), entries.end());
+            Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
+            if (solver.info() != Eigen::Success) return;
+            const Eigen::VectorXd x = solver.solve(bx), y = solver.solve(by);
+            for (size_t v = 0; v < nv; ++v)
+                if (std::isfinite(x[long(v)]) && std::isfinite(y[long(v)])) l.second[v] = Vec2(x[long(v)], y[long(v)]);
+        }
+    }
+}
+
+// Distances both ways: each moved key-1 point to the nearest key-2 point and
+// each key-2 point to the nearest moved key-1 point (a fit that folds key 1
+// onto part of key 2 leaves the rest of key 2 far away).
+RegistrationFit residuals(const std::vector<Vec2>& moved, const std::vector<Vec2>& Q, const PointIndex& q_index) {
+    RegistrationFit fit;
+    if (moved.empty() || Q.empty()) return fit;
+    std::vector<double> d;
+    d.reserve(moved.size() + Q.size());
+    for (const Vec2& p : moved) {
+        double d2 = 0;
+        q_index.nearest(p, d2);
+        d.push_back(std::sqrt(d2));
+    }
+    const PointIndex m_index(moved);
+    for (const Vec2& q : Q) {
+        double d2 = 0;
+        m_index.nearest(q, d2);
+        d.push_back(std::sqrt(d2));
+    }
+    for (double x : d) fit.mean += x;
+    fit.mean /= double(d.size());
+    std::sort(d.begin(), d.end());
+    fit.p95 = d[std::min(d.size() - 1, size_t(std::ceil(0.95 * double(d.size()))) - 1)];
+    return fit;
+}
+
+// Key-1 points carried by the lattice (first configuration -> second).
+std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
+    const QuadLocator locate(l, l.first);
+    std::vector<Vec2> moved(P.size());
+    for (size_t i = 0; i < P.size(); ++i) {
+        const LatticeCoords c = locate.nearest(P[i]);
+        moved[i] = c.quad < 0 ? P[i] : bilinear(l.second, l.quads[size_t(c.quad)], c.u, c.v);
+    }
+    return moved;
+}
+
+constexpr double kLevelGain = 0.85;
+
+}  // namespace
+
+Registration register_keys(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
+                           const RegistrationParams& params) {
+    Registration r;
+    const std::vector<Vec2> P = sample_points(key1, params.sample_step), Q = sample_points(key2, params.sample_step);
+    r.lattice = covering_lattice(P, params.cell, params.margin);
+    if (P.size() < 3 || Q.size() < 3) return r;
+    const PointIndex q_index(Q);
+    r.identity_fit = residuals(P, Q, q_index);
+    const Affine a = global_alignment(P, Q, q_index, params);
+    for (Vec2& v : r.lattice.second) v = a(v);
+    std::vector<Vec2> moved(P.size());
+    for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
+    r.global_fit = residuals(moved, Q, q_index);
+    // Rigid to flexible; a level is kept only when it brings the ink clearly
+    // closer (by kLevelGain), so rough noise is not fitted where a stiffer
+    // lattice already explains the motion.
+    const std::vector<Vec2> aligned = r.lattice.second;
+    r.fit = r.global_fit;
+    for (double rigidity : params.rigidity) {
+        Lattice trial = r.lattice;
+        fit_lattice(trial, aligned, rigidity, P, Q, q_index, params);
+        const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index);
+        if (!(fit.mean < kLevelGain * r.fit.mean)) continue;
+        r.lattice = std::move(trial);
+        r.fit = fit;
+    }
+    return r;
+}
+
+}  // namespace ib

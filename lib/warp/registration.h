@@ -1,0 +1,52 @@
+// Automatic registration of two rough key drawings: a lattice over key 1's
+// strokes whose second configuration carries key 1 onto key 2, fitted from
+// the strokes' point distributions alone (never stroke-to-stroke pairs, since
+// rough keys differ in stroke count). Stages (docs/method.md, "Automatic
+// registration"): a robust global affine alignment (ICP from several start
+// rotations), then an as-rigid-as-possible fit of the lattice vertices,
+// alternating closest-point correspondences in both directions with one
+// sparse solve, rigid to flexible.
+#pragma once
+
+#include <vector>
+
+#include "geom/stroke.h"
+#include "warp/lattice.h"
+
+namespace ib {
+
+struct RegistrationParams {
+    double cell = 32;          // lattice cell ℓ, px
+    int margin = 1;            // lattice cells around key 1's points
+    double sample_step = 4;    // px between sampled stroke points
+    int start_angles = 12;     // global alignment: ICP from this many start rotations
+    int global_iterations = 25;
+    // Non-rigid fit: ARAP weights from rigid to flexible, iterations each;
+    // a level is kept only when it brings the ink 15% closer.
+    std::vector<double> rigidity = {100, 30, 10, 3, 1};
+    int iterations_per_level = 8;
+};
+
+// Residuals between the warped key-1 ink and the key-2 ink, both ways
+// (each point to the nearest point of the other drawing), px.
+struct RegistrationFit {
+    double mean = 0, p95 = 0;
+};
+
+struct Registration {
+    Lattice lattice;       // first: over key 1; second: fitted onto key 2
+    RegistrationFit fit;
+    RegistrationFit global_fit;  // after the global alignment alone
+    RegistrationFit identity_fit;  // of the keys as they are (no warp)
+};
+
+// Fits the registration; key drawings without points give the identity.
+Registration register_keys(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
+                           const RegistrationParams& params = {});
+
+// A fit that leaves this much residual (mean, in lattice cells) is poor: the
+// keys probably do not show the same thing.
+constexpr double kPoorFitCells = 0.5;
+inline bool poor_fit(const RegistrationFit& fit, double cell) { return fit.mean > kPoorFitCells * cell; }
+
+}  // namespace ib

@@ -1,0 +1,158 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+
+#include "core/rng.h"
+#include "geom/resample.h"
+#include "warp/lattice_warp.h"
+#include "warp/registration.h"
+
+using namespace ib;
+
+namespace {
+
+using Deformation = std::function<Vec2(const Vec2&)>;
+
+// A rough drawing of one closed shape on a 512-px canvas (centre 256, 256,
+// radius about 160): `count` overlapping strokes, each an arc of the shape
+// offset by up to `offset` px, drawn differently for each seed.
+std::vector<Stroke> rough_shape(uint64_t seed, int count, double offset, const Deformation& deform) {
+    Rng rng(seed);
+    std::vector<Stroke> strokes;
+    for (int k = 0; k < count; ++k) {
+        const double a0 = rng.uniform(0, 2 * M_PI), span = rng.uniform(0.6, 1.4);
+        const double dr = rng.uniform(-offset, offset);
+        Stroke s;
+        s.id = k;
+        for (int i = 0; i <= 40; ++i) {
+            const double a = a0 + span * i / 40.0;
+            const double r = 160 * (1 + 0.18 * std::sin(3 * a) + 0.08 * std::cos(5 * a)) + dr;
+            s.points.push_back(deform(Vec2(256 + r * std::cos(a), 256 + r * std::sin(a))));
+        }
+        s.pressure.assign(s.points.size(), 1.0);
+        strokes.push_back(std::move(s));
+    }
+    return strokes;
+}
+
+// Mean distance between where the fitted lattice carries key 1's points and
+// where the known deformation puts them (at t = 1 and, for the middle frame,
+// t = 0.5 against the deformation applied halfway).
+struct Errors {
+    double at_key2 = 0, middle = 0;
+    RegistrationFit fit;
+};
+
+Errors register_and_measure(const Deformation& deform, const Deformation& half) {
+    const Deformation none = [](const Vec2& p) { return p; };
+    // The noise of the sample generator's rough keys (offset 3 px).
+    const std::vector<Stroke> key1 = rough_shape(1, 48, 3, none);
+    const std::vector<Stroke> key2 = rough_shape(2, 40, 3, deform);  // other strokes, other count
+    const Registration r = register_keys(key1, key2);
+    LatticeWarp warp({LatticeUnit{r.lattice, {}}});
+    Errors e;
+    e.fit = r.fit;
+    size_t n = 0;
+    const auto at1 = warp.at(1.0), at_half = warp.at(0.5);
+    for (const Stroke& s : key1) {
+        const Embedding emb = warp.embed(KeySide::First, s.points, 0);
+        std::vector<Vec2> p1, ph;
+        at1->apply(emb, p1);
+        at_half->apply(emb, ph);
+        for (size_t i = 0; i < s.points.size(); ++i) {
+            e.at_key2 += glm::distance(p1[i], deform(s.points[i]));
+            e.middle += glm::distance(ph[i], half(s.points[i]));
+            ++n;
+        }
+    }
+    e.at_key2 /= double(n);
+    e.middle /= double(n);
+    return e;
+}
+
+// y += k (x - 256)^2: a smooth bend, 38 px at the shape's sides for k = 0.0015.
+Deformation bend(double k) {
+    return [=](const Vec2& p) { return Vec2(p.x, p.y + k * (p.x - 256) * (p.x - 256)); };
+}
+
+Deformation rotation(double degrees, double scale_x = 1, double scale_y = 1, Vec2 shift = {0, 0}) {
+    const double a = degrees * M_PI / 180;
+    return [=](const Vec2& p) {
+        const Vec2 d = p - Vec2(256, 256);
+        const Vec2 s(d.x * scale_x, d.y * scale_y);
+        return Vec2(256, 256) + Vec2(std::cos(a) * s.x - std::sin(a) * s.y, std::sin(a) * s.x + std::cos(a) * s.y) + shift;
+    };
+}
+
+}  // namespace
+
+TEST_CASE("registration recovers known deformations of a rough drawing", "[warp][registration]") {
+    struct Case {
+        const char* name;
+        Deformation full, half;
+    };
+    const Case cases[] = {
+        {"shift (120, 40)", rotation(0, 1, 1, {120, 40}), rotation(0, 1, 1, {60, 20})},
+        {"rotation 60", rotation(60), rotation(30)},
+        {"rotation 90", rotation(90), rotation(45)},
+        {"scale 1.3 x 0.8", rotation(0, 1.3, 0.8), rotation(0, 1.15, 0.9)},
+    };
+    // Measured 1.68 to 1.82 px at key 2 (the keys' strokes are offset by up
+    // to 3 px: the ink itself is that uncertain).
+    for (const Case& c : cases) {
+        const Errors e = register_and_measure(c.full, c.half);
+        INFO(c.name << ": at key 2 " << e.at_key2 << " px, middle " << e.middle << " px, fit " << e.fit.mean << " / "
+                    << e.fit.p95);
+        CHECK(e.at_key2 < 2.0);
+        CHECK(e.middle < 3.0);
+        CHECK_FALSE(poor_fit(e.fit, 32));
+    }
+}
+
+TEST_CASE("a smooth bend is fitted better than left in place, though points slide", "[warp][registration]") {
+    // y += 0.0015 (x - 256)^2, 38 px at the shape's sides. Not met: the 2 px
+    // target; closest points slide along the curve (16 px at key 2,
+    // docs/method.md, "Automatic registration"). What holds: the fitted ink
+    // is far closer to key 2 than the keys as they are.
+    const Errors e = register_and_measure(bend(0.0015), bend(0.00075));
+    const Deformation none = [](const Vec2& p) { return p; };
+    const Registration r = register_keys(rough_shape(1, 48, 3, none), rough_shape(2, 40, 3, bend(0.0015)));
+    INFO("bend: at key 2 " << e.at_key2 << " px, fit " << r.fit.mean << ", in place " << r.identity_fit.mean);
+    CHECK(r.fit.mean < 0.5 * r.identity_fit.mean);
+    CHECK(e.at_key2 < 25);
+}
+
+TEST_CASE("identical keys register to the identity", "[warp][registration]") {
+    const Deformation none = [](const Vec2& p) { return p; };
+    const std::vector<Stroke> key = rough_shape(1, 40, 4, none);
+    const Registration r = register_keys(key, key);
+    double drift = 0;
+    for (size_t v = 0; v < r.lattice.first.size(); ++v) drift = std::max(drift, glm::distance(r.lattice.first[v], r.lattice.second[v]));
+    CHECK(drift < 1e-6);
+    CHECK(r.fit.mean < 1e-6);
+}
+
+TEST_CASE("a key 2 of another object gives a poor fit, not a crash", "[warp][registration]") {
+    const Deformation none = [](const Vec2& p) { return p; };
+    const std::vector<Stroke> key1 = rough_shape(1, 40, 4, none);
+    // A cross of rough lines over the same extent: no shape-preserving map
+    // takes the closed shape onto it.
+    std::vector<Stroke> key2;
+    Rng rng(9);
+    for (int k = 0; k < 20; ++k) {
+        Stroke s;
+        const double o = rng.uniform(-4, 4);
+        for (int i = 0; i <= 30; ++i) {
+            const double u = 96 + 320.0 * i / 30;
+            s.points.push_back(k % 2 ? Vec2(u, 256 + o) : Vec2(256 + o, u));
+        }
+        s.pressure.assign(s.points.size(), 1.0);
+        key2.push_back(s);
+    }
+    const Registration r = register_keys(key1, key2);
+    for (const Vec2& v : r.lattice.second) REQUIRE(std::isfinite(v.x + v.y));
+    CHECK(poor_fit(r.fit, 32));
+    // Empty keys: the identity, no crash.
+    CHECK(register_keys({}, key2).lattice.quads.empty());
+}
