@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/auto_register.h"
 #include "app/farm.h"
 #include "app/frite_scene.h"
 #include "core/error.h"
@@ -50,6 +51,11 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         "plan", "Print the scene's independent farm jobs, one per line: INDEX<TAB>FIRST-LAST (docs/farm.md)");
     plan->add_option("inputs", o.inputs, "Key drawings, a scene file or a Frite document")->required();
     plan->fallthrough();
+    CLI::App* reg = app.add_subcommand(
+        "register", "Fit a lattice that carries KEY1's strokes onto KEY2's and write it as a lattice file (-o, default lattice.json)");
+    reg->add_option("keys", o.register_keys, "Two key drawings (.json or .svg)")->expected(2)->required();
+    reg->add_option("--layer", o.register_layer, "The layer to register (default: the only one)");
+    reg->fallthrough();
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
@@ -100,6 +106,9 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                    "Lattice file (docs/formats.md): one for every interval, or one per interval in order")
         ->take_all();
     app.add_option("--timing", o.timing, "Spacing of every interval: linear, ease-in, ease-out, ease-in-out");
+    app.add_option("--register", o.register_mode,
+                   "Keys without a lattice: auto (default: fit one per layer and interval, docs/method.md) or none "
+                   "(inbetween them where they are)");
     app.add_flag("--extend-lattice", o.extend_lattice,
                  "Extrapolate key-stroke points that lie outside their lattice instead of failing");
     app.add_option("--metrics", o.metrics, "Write the metrics report as CSV to FILE (or - for stdout)");
@@ -111,7 +120,8 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         o.convert = convert->parsed();
         o.evaluate = evaluate->parsed();
         o.plan = plan->parsed();
-        if (!o.convert && o.inputs.empty()) throw CLI::RequiredError("inputs");
+        o.register_command = reg->parsed();
+        if (!o.convert && !o.register_command && o.inputs.empty()) throw CLI::RequiredError("inputs");
     } catch (const CLI::CallForHelp& e) {
         app.exit(e);  // prints the help of the (sub)command asked for
         exit_code = kOk;
@@ -226,6 +236,17 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
 }
 
+RegisterMode register_mode(const Options& o) {
+    const auto mode = parse_register_mode(o.register_mode);
+    if (!mode) throw Error(ErrorKind::Usage, "--register: expected auto or none");
+    return *mode;
+}
+
+// --register: intervals without a lattice get a fitted one (auto) or none.
+static void register_unregistered(const Options& o, Scene& scene, Warnings& warnings) {
+    register_intervals(scene, register_mode(o), warnings);
+}
+
 // --interval K: the frames of farm job K.
 static void select_interval(const Options& o, Scene& scene) {
     if (o.interval < 0) return;
@@ -244,6 +265,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
         Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0], warnings);
         apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
+        register_unregistered(o, scene, warnings);
         select_interval(o, scene);
         return scene;
     }
@@ -280,6 +302,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     }
     if (!o.lattices.empty()) set_lattices(scene, o.lattices);
     apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
+    register_unregistered(o, scene, warnings);
     select_interval(o, scene);
     return scene;
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/auto_register.h"
 #include "app/scene.h"
 
 namespace ib::cli {
@@ -31,6 +32,11 @@ struct Options {
     std::string frames;
     long interval = -1;  // --interval K: farm job K's frames
     bool plan = false;   // `inbetween plan INPUTS`: print the farm jobs
+    std::string register_mode = "auto";  // --register auto | none
+    // `inbetween register KEY1 KEY2 -o LATTICE [--layer NAME]`.
+    bool register_command = false;
+    std::vector<std::string> register_keys;
+    std::string register_layer;
     std::string strategy;
     int delta_d = -1, delta_a = -1;
     double beta = -1;
@@ -68,6 +74,9 @@ struct Options {
 // Parses argv. Returns true to go on; false when the run is over (help or
 // version printed, exit code in `exit_code`, or a usage error printed).
 bool parse(int argc, char** argv, Options& options, int& exit_code);
+
+// --register's mode (a Usage error for another name).
+RegisterMode register_mode(const Options& options);
 
 // Builds the scene from the options (loading the inputs: key drawings, a
 // scene file or a Frite document).

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "app/auto_register.h"
 #include "app/evaluate.h"
 #include "app/farm.h"
 #include "app/frite_scene.h"
@@ -14,6 +15,8 @@
 #include "app/sequence.h"
 #include "cli.h"
 #include "core/error.h"
+#include "io/number_format.h"
+#include "io/warp_json.h"
 
 namespace {
 
@@ -107,6 +110,65 @@ int plan(const ib::cli::Options& options) {
     });
 }
 
+// One layer of a key drawing: the named one, or the only one.
+const std::vector<ib::Stroke>& layer_strokes(const ib::Drawing& d, const std::string& name, const std::string& path) {
+    if (name.empty()) {
+        if (d.layers.size() != 1)
+            throw ib::Error(ib::ErrorKind::Usage, ib::FileLoc{path},
+                            "has " + std::to_string(d.layers.size()) + " layers: name one with --layer");
+        return d.layers[0].strokes;
+    }
+    for (const ib::Layer& l : d.layers)
+        if (l.name == name) return l.strokes;
+    throw ib::Error(ib::ErrorKind::Usage, ib::FileLoc{path}, "has no layer \"" + name + "\"");
+}
+
+// `inbetween register KEY1 KEY2 -o LATTICE [--layer NAME]`.
+int register_command(const ib::cli::Options& options) {
+    return guarded(options, [&](ib::Warnings& warnings) {
+        ib::LayerTrack track;
+        track.name = options.register_layer;
+        track.keys.resize(2);
+        track.intervals.resize(1);
+        for (size_t k = 0; k < 2; ++k) {
+            const std::string& path = options.register_keys[k];
+            track.keys[k].strokes = layer_strokes(ib::load_drawing(path, warnings), options.register_layer, path);
+        }
+        const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
+        const ib::Registration r = ib::register_layer_interval(track, 0, cell);
+        if (ib::poor_fit(r.fit, cell))
+            warnings.add("the keys do not register (" + ib::format_fixed(r.fit.mean, 1) +
+                         " px mean residual); they may not show the same drawing");
+        ib::LatticeFile file;
+        file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear()}, {}, {}});
+        const std::string path = options.output.empty() ? "lattice.json" : options.output;
+        const std::vector<std::pair<std::string, std::string>> files = {{path, ib::write_lattice_json(file)}};
+        ib::refuse_overwriting_inputs(files, options.register_keys);
+        const std::string folder = std::filesystem::path(path).parent_path().string();
+        ib::write_outputs(folder.empty() ? "." : folder, files);
+        if (options.stats)
+            std::fprintf(stderr, "inbetween: registration %.2f px mean, %.2f px p95 (in place %.2f, %.2f); %zu quads\n",
+                         r.fit.mean, r.fit.p95, r.identity_fit.mean, r.identity_fit.p95, r.lattice.quads.size());
+        return int(ib::cli::kOk);
+    });
+}
+
+// --stats: what automatic registration did.
+void print_registration_stats(const ib::Scene& scene) {
+    size_t fitted = 0, used = 0;
+    double worst = 0;
+    for (const ib::LayerTrack& t : scene.layers)
+        for (const ib::IntervalSpec& iv : t.intervals) {
+            if (!iv.registration) continue;
+            ++fitted;
+            used += iv.registration->used;
+            worst = std::max(worst, iv.registration->used ? iv.registration->fit.mean : iv.registration->in_place.mean);
+        }
+    if (fitted > 0)
+        std::fprintf(stderr, "inbetween: registration fitted %zu intervals, used %zu (worst residual %.2f px mean)\n",
+                     fitted, used, worst);
+}
+
 int run(const ib::cli::Options& options) {
     const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO);
     return guarded(options, [&](ib::Warnings& warnings) {
@@ -142,6 +204,7 @@ int run(const ib::cli::Options& options) {
                          result.stats.candidate_seconds * 1e3,
                          result.stats.inbetween_frames ? result.stats.synthesis_seconds * 1e3 / double(result.stats.inbetween_frames) : 0.0,
                          options.threads, written.size());
+            print_registration_stats(scene);
         }
         return int(ib::cli::kOk);
     });
@@ -155,5 +218,6 @@ int main(int argc, char** argv) {
     if (!ib::cli::parse(argc, argv, options, exit_code)) return exit_code;
     if (options.convert) return convert(options);
     if (options.plan) return plan(options);
+    if (options.register_command) return register_command(options);
     return options.evaluate ? evaluate(options) : run(options);
 }

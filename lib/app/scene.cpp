@@ -395,23 +395,6 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
             if (it == files.end()) it = files.find("");
             if (it != files.end()) load_interval_lattice(it->second, iv);
         }
-        // Without a lattice the keys must already be registered: warn when
-        // their bounding boxes say otherwise.
-        for (size_t i = 0; i < nintervals; ++i) {
-            if (track.intervals[i].lattice) continue;
-            BBox a, b;
-            for (const Stroke& s : track.keys[i].strokes)
-                for (const Vec2& p : s.points) a.add(p);
-            for (const Stroke& s : track.keys[i + 1].strokes)
-                for (const Vec2& p : s.points) b.add(p);
-            if (a.empty() || b.empty()) continue;
-            const double cell = spec.params.density.lattice_cell;
-            const double shift = std::max(glm::length(a.lo - b.lo), glm::length(a.hi - b.hi));
-            if (shift > 2 * cell)
-                warnings.add("layer \"" + track.name + "\", keys " + std::to_string(i) + " and " +
-                             std::to_string(i + 1) + ": no lattice, and the keys' bounding boxes differ by " +
-                             std::to_string(int(shift)) + " px; they are inbetweened as if registered (give a lattice)");
-        }
         scene.layers.push_back(std::move(track));
     }
     return scene;

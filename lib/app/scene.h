@@ -7,6 +7,7 @@
 #include <climits>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "geom/stroke.h"
 #include "synth/interval.h"
 #include "warp/lattice_warp.h"
+#include "warp/registration.h"
 #include "warp/timing.h"
 
 namespace ib {
@@ -54,6 +56,8 @@ struct IntervalSpec {
     // The second key is an end marker (Frite): the first key is shown, warped,
     // without synthesis.
     bool hold = false;
+    // Set by automatic registration (app/auto_register) when it ran.
+    std::optional<IntervalRegistration> registration;
 };
 
 struct LayerTrack {

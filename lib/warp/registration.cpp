@@ -150,6 +150,14 @@ double mean_distance(const std::vector<Pair>& pairs) {
     return pairs.empty() ? 0 : sum / double(pairs.size());
 }
 
+// How far two maps are apart: the largest change of a matrix entry, or of
+// the translation in units of 1000 px (so 1e-4 is 0.1 px at 1000 px).
+double max_change(const Affine& a, const Affine& b) {
+    double d = std::max(std::fabs(a.t.x - b.t.x), std::fabs(a.t.y - b.t.y)) / 1000;
+    for (int i = 0; i < 4; ++i) d = std::max(d, std::fabs(a.m[i] - b.m[i]));
+    return d;
+}
+
 // Mean and covariance of a point set.
 struct Moments {
     Vec2 mean{0, 0};
@@ -204,7 +212,10 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
         for (int it = 0; it < (iterations < 0 ? params.global_iterations : iterations); ++it) {
             for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
             const std::vector<Pair> pairs = correspondences(moved, Q, q_index, 2.5, params.sample_step);
-            a = fit_affine(P, pairs, similarity);
+            const Affine next = fit_affine(P, pairs, similarity);
+            const bool converged = max_change(a, next) < 1e-4;
+            a = next;
+            if (converged) break;
         }
         for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
         score = mean_distance(correspondences(moved, Q, q_index, 1e9, 0));
@@ -375,6 +386,13 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
 constexpr double kLevelGain = 0.85;
 
 }  // namespace
+
+RegistrationFit in_place_fit(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
+                             const RegistrationParams& params) {
+    const std::vector<Vec2> P = sample_points(key1, params.sample_step), Q = sample_points(key2, params.sample_step);
+    if (P.empty() || Q.empty()) return {};
+    return residuals(P, Q, PointIndex(Q));
+}
 
 Registration register_keys(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
                            const RegistrationParams& params) {

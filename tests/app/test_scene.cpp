@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "app/auto_register.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -98,7 +100,7 @@ TEST_CASE("key frames must increase", "[app][scene]") {
     CHECK_NOTHROW(assemble_scene(s, w));
 }
 
-TEST_CASE("keys that do not line up without a lattice get a warning", "[app][scene]") {
+TEST_CASE("keys that do not line up are registered, or warned about with --register none", "[app][scene]") {
     SceneSpec s;
     Warnings w;
     Drawing a = load_drawing(key_path(1), w), b = a;
@@ -107,13 +109,31 @@ TEST_CASE("keys that do not line up without a lattice get a warning", "[app][sce
     s.keys = {a, b};
     s.key_paths = {"a", "b"};
     s.key_frames = {0, 5};
-    assemble_scene(s, w);
+    Scene unregistered = assemble_scene(s, w);
+    CHECK(w.list().empty());  // nothing is said before registration has run
+    register_intervals(unregistered, RegisterMode::None, w);
     REQUIRE(w.list().size() == 1);
     CHECK_THAT(w.list()[0], Catch::Contains("no lattice"));
+    CHECK_FALSE(unregistered.layers[0].intervals[0].lattice);
+
+    Warnings fitted;
+    Scene registered = assemble_scene(s, fitted);
+    register_intervals(registered, RegisterMode::Auto, fitted);
+    CHECK(fitted.list().empty());
+    const IntervalSpec& iv = registered.layers[0].intervals[0];
+    REQUIRE(iv.registration);
+    CHECK(iv.registration->used);
+    REQUIRE(iv.lattice);
+    CHECK(iv.registration->fit.mean < 1.0);       // the same strokes, moved: a near-exact fit
+    CHECK(iv.registration->in_place.mean > 50.0);
+
+    // Keys already in place: checked, left as they are, no warning.
     Warnings quiet;
     s.keys = {a, a};
-    assemble_scene(s, quiet);
+    Scene same = assemble_scene(s, quiet);
+    register_intervals(same, RegisterMode::Auto, quiet);
     CHECK(quiet.list().empty());
+    CHECK_FALSE(same.layers[0].intervals[0].lattice);
 }
 
 TEST_CASE("convert writes valid JSON whatever the layer names hold", "[app][scene]") {

@@ -67,6 +67,31 @@ check "interval out of range names the count" grep -q "the scene has 1 intervals
 run 2 "$k1" "$k2" -n 5 -o "$work/iv3" --interval 0 --frames 1-2
 check "interval and frames exclude each other" test ! -e "$work/iv3"
 
+# Automatic registration: a key 2 moved by (150, 40) px is fitted by default;
+# `register` writes that lattice, and using it gives the same frames.
+python3 -c "
+import json, sys
+d = json.load(open(sys.argv[1]))
+for l in d['layers']:
+    for s in l['strokes']: s['points'] = [[x + 150, y + 40] for x, y in s['points']]
+json.dump(d, open(sys.argv[2], 'w'))" "$k2" "$work/moved.json"
+run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_auto" --stats
+check "auto registration is used for moved keys" grep -q "used 1" "$work/stderr"
+check "no 'no lattice' warning once registered" bash -c "! grep -q 'no lattice' '$work/stderr'"
+run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_none" --register none
+check "--register none warns that the keys are not registered" grep -q "no lattice" "$work/stderr"
+check "--register none inbetweens in place" bash -c "! cmp -s '$work/reg_auto/frame_0002.svg' '$work/reg_none/frame_0002.svg'"
+run 0 register "$k1" "$work/moved.json" -o "$work/fitted.json"
+check "register writes a lattice file" grep -q '"inbetween-lattice"' "$work/fitted.json"
+run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_file" --lattice "$work/fitted.json"
+check "the written lattice gives the auto run's frames" diff -r "$work/reg_auto" "$work/reg_file"
+run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_given" --lattice "$src/samples/04_moving/lattice.json" --extend-lattice
+check "a given lattice wins over registration" bash -c "! cmp -s '$work/reg_auto/frame_0002.svg' '$work/reg_given/frame_0002.svg'"
+run 2 "$k1" "$k2" -n 4 -o "$work/reg_bad" --register sometimes
+check "--register: unknown mode is a usage error" grep -q "auto or none" "$work/stderr"
+run 2 register "$k1" "$k1" -o "$k1"
+check "register refuses to overwrite its input" grep -q "overwrite the input" "$work/stderr"
+
 # A density grid too large for memory is refused up front, not crashed into.
 printf '{"format": "inbetween-drawing", "version": 1, "canvas": {"width": 900000, "height": 900000}, "layers": [{"strokes": [{"points": [[1, 1], [50, 50]]}]}]}\n' >"$work/huge.json"
 run 5 "$work/huge.json" "$work/huge.json" -n 1 -o "$work/huge"

@@ -1,0 +1,86 @@
+#include "app/auto_register.h"
+
+#include <memory>
+
+#include "app/scene.h"
+#include "io/number_format.h"
+#include "warp/lattice_warp.h"
+
+namespace ib {
+
+std::optional<RegisterMode> parse_register_mode(const std::string& name) {
+    if (name == "auto") return RegisterMode::Auto;
+    if (name == "none") return RegisterMode::None;
+    return std::nullopt;
+}
+
+namespace {
+
+std::string interval_name(const LayerTrack& track, size_t i) {
+    return "layer \"" + track.name + "\", keys " + std::to_string(i) + " and " + std::to_string(i + 1);
+}
+
+bool has_points(const std::vector<Stroke>& strokes) {
+    for (const Stroke& s : strokes)
+        if (!s.points.empty()) return true;
+    return false;
+}
+
+// Keys without a lattice are taken as they are: warn when their bounding
+// boxes say they are not registered.
+void warn_if_unregistered(const LayerTrack& track, size_t i, double cell, Warnings& warnings) {
+    BBox a, b;
+    for (const Stroke& s : track.keys[i].strokes)
+        for (const Vec2& p : s.points) a.add(p);
+    for (const Stroke& s : track.keys[i + 1].strokes)
+        for (const Vec2& p : s.points) b.add(p);
+    if (a.empty() || b.empty()) return;
+    const double shift = std::max(glm::length(a.lo - b.lo), glm::length(a.hi - b.hi));
+    if (shift > 2 * cell)
+        warnings.add(interval_name(track, i) + ": no lattice, and the keys' bounding boxes differ by " +
+                     std::to_string(int(shift)) + " px; they are inbetweened as if registered (give a lattice)");
+}
+
+std::string fit_text(const RegistrationFit& f) {
+    return format_fixed(f.mean, 1) + " px mean, " + format_fixed(f.p95, 1) + " px 95th percentile";
+}
+
+}  // namespace
+
+Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell) {
+    RegistrationParams params;
+    params.cell = cell;
+    return register_keys(track.keys[interval].strokes, track.keys[interval + 1].strokes, params);
+}
+
+void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings) {
+    const double cell = scene.params.density.lattice_cell;
+    for (LayerTrack& track : scene.layers)
+        for (size_t i = 0; i < track.intervals.size(); ++i) {
+            IntervalSpec& spec = track.intervals[i];
+            if (spec.lattice || spec.hold) continue;
+            if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
+            if (mode == RegisterMode::None) {
+                warn_if_unregistered(track, i, cell, warnings);
+                continue;
+            }
+            IntervalRegistration& record = spec.registration.emplace();
+            RegistrationParams params;
+            params.cell = cell;
+            record.in_place = record.fit = in_place_fit(track.keys[i].strokes, track.keys[i + 1].strokes, params);
+            if (record.in_place.mean <= kInPlaceCells * cell) continue;  // in place: nothing to fit
+            const Registration r = register_layer_interval(track, i, cell);
+            record.fit = r.fit;
+            record.used = r.fit.mean < kRegistrationGain * r.identity_fit.mean;
+            if (record.used) {
+                spec.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{r.lattice, Spacing::linear()}});
+                spec.allow_outside = true;  // key-2 ink beyond the fitted lattice follows its nearest quad
+            }
+            const RegistrationFit& best = record.used ? r.fit : r.identity_fit;
+            if (poor_fit(best, cell))
+                warnings.add(interval_name(track, i) + ": the keys do not register (" + fit_text(best) +
+                             "); they may not show the same drawing (give a lattice, or check the keys)");
+        }
+}
+
+}  // namespace ib

@@ -1,0 +1,38 @@
+// Registration of a scene's intervals that have no lattice (docs/method.md,
+// "Automatic registration"): with RegisterMode::Auto each layer's interval
+// gets a lattice fitted from its two keys' strokes (warp/registration), kept
+// when it brings the keys' ink clearly closer than leaving them in place. A
+// given lattice (file, scene, Frite group) always wins. With None, or where a
+// fit is poor, a warning says that the keys are inbetweened as they are.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "core/diagnostics.h"
+#include "warp/registration.h"
+
+namespace ib {
+
+struct Scene;
+struct LayerTrack;
+
+enum class RegisterMode { Auto, None };
+std::optional<RegisterMode> parse_register_mode(const std::string& name);
+
+// A fitted lattice is used when the keys in place are further apart than
+// kInPlaceCells lattice cells (mean residual; rough keys drawn in place are
+// 2 to 3 px apart) and the fit brings them below kRegistrationGain of that.
+// Otherwise the keys are taken as registered: fitting a drawing that did not
+// move only trades its rough noise for sliding (sample 03, a circle: E_s
+// 0.23 -> 0.66 with the fit).
+constexpr double kInPlaceCells = 0.125;
+constexpr double kRegistrationGain = 0.8;
+
+void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings);
+
+// The fitted registration of one layer's interval, as register_intervals
+// makes it (for `inbetween register`).
+Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell);
+
+}  // namespace ib
