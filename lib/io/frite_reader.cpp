@@ -35,6 +35,8 @@ public:
         d.width = number(editor, "width");
         d.height = number(editor, "height");
         if (!(d.width > 0 && d.height > 0)) throw input_error(at(editor), "editor width and height must be positive");
+        // The same bound as JSON drawings' canvas; stroke points are centred on it.
+        if (d.width > 1e6 || d.height > 1e6) throw input_error(at(editor), "editor canvas larger than 1e6 px");
         centre_ = Vec2(d.width / 2, d.height / 2);
         for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement())
             if (std::strcmp(e->Name(), "editor") != 0) ignore(e);

@@ -22,8 +22,15 @@ namespace {
 // The presentation properties we inherit down the tree.
 struct Style {
     Color stroke{0, 0, 0, 255};
+    double stroke_opacity = 1.0;  // multiplies the stroke colour's own alpha
     double stroke_width = 1.0;
     bool display = true;
+
+    Color color() const {
+        Color c = stroke;
+        c.a = uint8_t(std::lround(double(stroke.a) * stroke_opacity));
+        return c;
+    }
 };
 
 std::string_view trim(std::string_view s) {
@@ -135,7 +142,7 @@ private:
     // Presentation attributes and the style attribute (style wins).
     void apply_style(const tinyxml2::XMLElement* e, Style& st) {
         std::map<std::string, std::string> props;
-        for (const char* name : {"stroke", "stroke-width", "display"})
+        for (const char* name : {"stroke", "stroke-opacity", "stroke-width", "display"})
             if (const char* v = e->Attribute(name)) props[name] = v;
         if (const char* s = e->Attribute("style")) {
             std::string_view rest(s);
@@ -155,6 +162,11 @@ private:
             double w = 0;
             if (parse_length(it->second, w) && w >= 0) st.stroke_width = w;
             else warnings_.add(at(e).str() + ": ignoring stroke-width \"" + it->second + "\"");
+        }
+        if (auto it = props.find("stroke-opacity"); it != props.end()) {
+            double o = 0;
+            if (parse_length(it->second, o) && o >= 0) st.stroke_opacity = std::min(o, 1.0);
+            else warnings_.add(at(e).str() + ": ignoring stroke-opacity \"" + it->second + "\"");
         }
         if (auto it = props.find("display"); it != props.end()) st.display = it->second != "none";
     }
@@ -231,7 +243,7 @@ private:
             if (!(arc_length(s.points) > 0)) continue;  // zero-length: nothing to draw
             s.pressure.assign(s.points.size(), 1.0);
             s.thickness = st.stroke_width * m.mean_scale();
-            s.color = st.stroke;
+            s.color = st.color();
             layer.strokes.push_back(std::move(s));
         }
     }

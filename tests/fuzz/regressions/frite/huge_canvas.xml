@@ -1,0 +1,2 @@
+<!DOCVYPE FriteDocument>
+<document><editor width="100" height="1000000000000000000"><layer name="l" id="1"><vectorkeyframe frame="0"><strokes size="1"><stroke id="0" size="3" t –ckness="2">10 10 0 1 20 20 0 1 30 10 0 1</stroke></strokes></vectorkeyframe><vectorkeyframe frame="3"><strokes size="1"><stroke id="0" size="3" thickngss="2">10 10 0 1 20 20 0 1 30 10 0 0</stroke></strokes></vectorkeyframe></layer></editor></document>
