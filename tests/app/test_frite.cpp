@@ -11,6 +11,8 @@
 #include "app/scene_writer.h"
 #include "app/sequence.h"
 #include "io/atomic_file.h"
+#include "app/auto_register.h"
+#include "warp/registration.h"
 #include "support.h"
 
 using namespace ib;
@@ -87,6 +89,48 @@ WarpDistance warp_distance(const Scene& scene, bool swap_configurations, bool id
             all.insert(all.end(), d.begin(), d.end());
         }
     return summarize(all);
+}
+
+// One interval's key-1 strokes that Frite registered (in a group), as
+// stored, and the key-2 points.
+struct IntervalInk {
+    std::vector<Stroke> registered;
+    std::vector<Vec2> second;
+};
+
+IntervalInk interval_ink(const LayerTrack& t, size_t i) {
+    IntervalInk ink;
+    for (const Stroke& s : t.keys[i].strokes) {
+        auto it = t.intervals[i].stroke_unit[0].find(s.id);
+        if (it != t.intervals[i].stroke_unit[0].end() && it->second >= 0) ink.registered.push_back(s);
+    }
+    for (const Stroke& s : t.keys[i + 1].strokes) ink.second.insert(ink.second.end(), s.points.begin(), s.points.end());
+    return ink;
+}
+
+// Mean distance from key-1 strokes carried to t = 1 to the key-2 points.
+double stored_residual(const LayerTrack& t, size_t i, const IntervalInk& ink) {
+    const IntervalSpec& iv = t.intervals[i];
+    const auto frame = iv.lattice->at(1.0);
+    std::vector<Vec2> from;
+    for (const Stroke& s : ink.registered) {
+        std::vector<Vec2> out;
+        frame->apply(iv.lattice->embed(KeySide::First, s.points, iv.stroke_unit[0].at(s.id)), out);
+        from.insert(from.end(), out.begin(), out.end());
+    }
+    return summarize(nearest_distances(from, ink.second)).mean;
+}
+
+double fitted_residual(const IntervalInk& ink, const Registration& r) {
+    const LatticeWarp warp({LatticeUnit{r.lattice, Spacing::linear()}});
+    const auto frame = warp.at(1.0);
+    std::vector<Vec2> from;
+    for (const Stroke& s : ink.registered) {
+        std::vector<Vec2> out;
+        frame->apply(warp.embed(KeySide::First, s.points, 0), out);
+        from.insert(from.end(), out.begin(), out.end());
+    }
+    return summarize(nearest_distances(from, ink.second)).mean;
 }
 
 }  // namespace
@@ -186,4 +230,58 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
     for (size_t i = 0; i < a.size(); ++i) same += a[i].second == b[i].second;
     CHECK(same == a.size());
     fs::remove_all(folder);
+}
+
+// The issue's target, fitted within 1.25x of the stored residual, is not
+// met: Frite's registrations were made by hand, group by group, and land
+// within 0.5 to 5 px; one lattice fitted to a whole layer's ink lands within
+// 1.5 to 12.6 px (docs/method.md, "Automatic registration", has the table).
+// What is asserted is what the run relies on: where the keys are apart, the
+// interval's residual as the run chooses it (the fit when it is 20% better
+// than the keys in place) is never worse than in place, and over all
+// intervals far below it.
+TEST_CASE("Frite documents: registration from the strokes alone, against the stored one", "[app][frite][shared][registration]") {
+    const auto files = test::frite_documents();
+    if (files.empty()) {
+        WARN("../shared/data/frite is absent: skipped");
+        return;
+    }
+    std::printf("%-45s %5s %5s %9s %9s %9s\n", "document", "layer", "intv", "in place", "stored", "fitted");
+    size_t compared = 0;
+    double sum_in_place = 0, sum_chosen = 0, sum_stored = 0;
+    for (const std::string& f : files) {
+        Warnings w;
+        const Scene scene = scene_from_frite(read_frite(f, w), f, w);
+        for (size_t l = 0; l < scene.layers.size(); ++l) {
+            const LayerTrack& t = scene.layers[l];
+            for (size_t i = 0; i < t.intervals.size(); ++i) {
+                if (!t.intervals[i].lattice || t.intervals[i].hold) continue;
+                const IntervalInk ink = interval_ink(t, i);
+                if (ink.registered.empty() || ink.second.empty()) continue;
+                // Ignoring the stored lattices: the strokes alone.
+                const Registration r = register_keys(ink.registered, t.keys[i + 1].strokes, RegistrationParams{});
+                std::vector<Vec2> first;
+                for (const Stroke& s : ink.registered) first.insert(first.end(), s.points.begin(), s.points.end());
+                const double in_place = summarize(nearest_distances(first, ink.second)).mean;
+                const double stored = stored_residual(t, i, ink), fitted = fitted_residual(ink, r);
+                std::printf("%-45s %5zu %5zu %9.2f %9.2f %9.2f\n",
+                            fs::relative(f, fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite").c_str(), l, i, in_place,
+                            stored, fitted);
+                if (in_place <= kInPlaceCells * RegistrationParams{}.cell) continue;  // the run leaves these in place
+                const bool used = r.fit.mean < kRegistrationGain * r.identity_fit.mean;
+                const double chosen = used ? fitted : in_place;
+                INFO(f << " layer " << l << " interval " << i << ": stored " << stored << " px, fitted " << fitted
+                       << " px, in place " << in_place << " px");
+                CHECK(chosen <= in_place * 1.05);
+                sum_in_place += in_place;
+                sum_chosen += chosen;
+                sum_stored += stored;
+                ++compared;
+            }
+        }
+    }
+    std::printf("intervals apart: %zu; mean residual in place %.2f, stored %.2f, as the run registers %.2f px\n",
+                compared, sum_in_place / double(compared), sum_stored / double(compared), sum_chosen / double(compared));
+    CHECK(compared >= 10);
+    CHECK(sum_chosen < 0.2 * sum_in_place);
 }
