@@ -4,6 +4,7 @@
 // the same process (same picks checked, speed ratio), and peak memory.
 // Medians over --reps repetitions, one thread.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <chrono>
 #include <cstdio>
@@ -20,6 +21,7 @@
 #include "app/sequence.h"
 #include "core/error.h"
 #include "core/rng.h"
+#include "warp/registration.h"
 #ifdef INBETWEEN_HAVE_GL
 #include "density/gl/gl_density.h"
 #include "gl/context.h"
@@ -312,6 +314,31 @@ int main(int argc, char** argv) {
         }
         fs::remove_all(out);
         std::printf("%-40s %14.1f\n", "whole run of 06_table2 (load, synthesize, write 48 SVG), ms", median(whole) * 1e3);
+        // Automatic registration (warp/registration) of the Table 2 key pairs,
+        // key 2 turned by 30 degrees about the canvas centre and shifted 60 px.
+        for (const char* sample : {"06_table2", "07_table2_large"}) {
+            ib::Warnings warnings;
+            const ib::Drawing k1 = ib::load_drawing(samples + "/" + sample + "/key1.json", warnings);
+            ib::Drawing k2 = ib::load_drawing(samples + "/" + sample + "/key2.json", warnings);
+            const ib::Vec2 c(k2.width / 2, k2.height / 2);
+            const double a = M_PI / 6;
+            for (ib::Stroke& st : k2.layers[0].strokes)
+                for (ib::Vec2& p : st.points) {
+                    const ib::Vec2 d = p - c;
+                    p = c + ib::Vec2(std::cos(a) * d.x - std::sin(a) * d.y + 60, std::sin(a) * d.x + std::cos(a) * d.y);
+                }
+            std::vector<double> times;
+            ib::Registration r;
+            for (int rep = 0; rep < reps; ++rep) {
+                const auto t0 = Clock::now();
+                r = ib::register_keys(k1.layers[0].strokes, k2.layers[0].strokes);
+                times.push_back(seconds_since(t0));
+            }
+            const std::string label = "registration " + std::to_string(k1.layers[0].strokes.size()) + "/" +
+                                      std::to_string(k2.layers[0].strokes.size()) + " strokes, ms";
+            std::printf("%-40s %14.1f   (residual %.2f px, in place %.2f px)\n", label.c_str(), median(times) * 1e3,
+                        r.fit.mean, r.identity_fit.mean);
+        }
         std::printf("%-40s %14ld\n", "peak memory (max RSS), KiB", peak_rss_kb());
     } catch (const ib::Error& e) {
         std::fprintf(stderr, "inbetween_bench: %s\n", e.what());
