@@ -160,7 +160,7 @@ private:
         }
         if (auto it = props.find("stroke-width"); it != props.end()) {
             double w = 0;
-            if (parse_length(it->second, w) && w >= 0) st.stroke_width = w;
+            if (parse_length(it->second, w) && w >= 0 && w <= 1e6) st.stroke_width = w;  // JSON's bound
             else warnings_.add(at(e).str() + ": ignoring stroke-width \"" + it->second + "\"");
         }
         if (auto it = props.find("stroke-opacity"); it != props.end()) {
@@ -243,6 +243,7 @@ private:
             if (!(arc_length(s.points) > 0)) continue;  // zero-length: nothing to draw
             s.pressure.assign(s.points.size(), 1.0);
             s.thickness = st.stroke_width * m.mean_scale();
+            if (!(s.thickness <= 1e6)) throw input_error(at(e), "stroke width beyond 1e6 px after transforms");
             s.color = st.color();
             layer.strokes.push_back(std::move(s));
         }
