@@ -17,6 +17,11 @@ std::vector<MetricsRow> metrics_rows(const SequenceResult& result) {
             r.length = lf.metrics.length;
             r.E_f = lf.metrics.E_f;
             r.E_p = lf.metrics.E_p;
+            if (lf.registration) {
+                r.has_registration = true;
+                r.registration_mean = lf.registration->mean;
+                r.registration_p95 = lf.registration->p95;
+            }
             if (lf.state == LayerState::Key) {
                 r.key = true;
                 r.t = 1;

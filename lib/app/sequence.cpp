@@ -293,6 +293,15 @@ private:
     }
 
     LayerFrame layer_frame(size_t l, long f, LayerFrameInfo& info, Layer& layer) const {
+        LayerFrame lf = layer_state(l, f, info, layer);
+        const LayerTrack& track = scene_.layers[l];
+        if (lf.has_metrics && lf.interval >= 0)
+            if (const auto& reg = track.intervals[size_t(lf.interval)].registration)
+                lf.registration = reg->used ? reg->fit : reg->in_place;
+        return lf;
+    }
+
+    LayerFrame layer_state(size_t l, long f, LayerFrameInfo& info, Layer& layer) const {
         const LayerTrack& track = scene_.layers[l];
         LayerFrame lf;
         for (size_t k = 0; k < track.keys.size(); ++k) {

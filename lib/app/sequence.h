@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct LayerFrame {
     FrameMetrics metrics;      // at a Key: E_f and E_p of the step from the last inbetween into it
     double E_d = 0;
     double key_median_length = 0;  // Key with metrics: median length of its strokes
+    std::optional<RegistrationFit> registration;  // with metrics: the interval's automatic registration, as used
 };
 
 // One output frame.

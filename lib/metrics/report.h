@@ -23,6 +23,10 @@ struct MetricsRow {
     double key_coverage = 1;
     double median_length = 0, key_median_length = 0;
     bool key = false;  // a key frame's row: the pop from the last inbetween into it
+    // The interval's automatic registration (app/auto_register), when it ran:
+    // the residual of the fitted lattice if used, else of the keys in place.
+    bool has_registration = false;
+    double registration_mean = 0, registration_p95 = 0;
     double synthesis_ms = 0;
 };
 

@@ -27,7 +27,7 @@ binary, source, build = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys
 only = set(sys.argv[4:])
 update = os.environ.get("INBETWEEN_UPDATE_GOLDENS") == "1"
 HEADER = ("frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
-          "key_median_length").split(",")
+          "key_median_length,registration_mean,registration_p95").split(",")
 passed = failed = 0
 PNG_TOLERANCE = 16        # per channel
 PNG_MAX_DIFFERENT = 0.002  # share of pixels allowed beyond the tolerance
