@@ -45,14 +45,13 @@ void polar(const Eigen::Matrix2d& A, double& theta, Eigen::Matrix2d& S) {
 
 }  // namespace
 
-std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice) {
-    auto data = std::make_shared<ArapData>();
-    ArapData& d = *data;
-    d.n = lattice.vertex_count();
-    IB_CHECK(lattice.second.size() == d.n);
+namespace {
+
+// Each quad as triangles (c0 c1 c2) and (c0 c2 c3): the rest-shape gradient
+// G, area, and the polar decomposition of the first -> second map.
+void make_triangles(const Lattice& lattice, ArapData& d) {
     const auto& P = lattice.first;
     const auto& Q = lattice.second;
-
     for (const Quad& quad : lattice.quads) {
         for (const std::array<int, 3> tri : {std::array<int, 3>{quad[0], quad[1], quad[2]},
                                              std::array<int, 3>{quad[0], quad[2], quad[3]}}) {
@@ -82,9 +81,11 @@ std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice) {
             d.triangles.push_back(T);
         }
     }
+}
 
-    // Consistent angles: walk triangles over shared vertices (breadth first) and
-    // move each θ by 2π multiples to the nearest of its first-reached neighbour's.
+// Consistent angles: walk triangles over shared vertices (breadth first) and
+// move each θ by 2π multiples to the nearest of its first-reached neighbour's.
+void unwrap_angles(ArapData& d) {
     const size_t nt = d.triangles.size();
     std::vector<std::vector<int>> tris_of(d.n);
     for (size_t i = 0; i < nt; ++i)
@@ -109,8 +110,11 @@ std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice) {
         }
     }
     for (const auto& T : d.triangles) d.angles.push_back(T.theta);
+}
 
-    // Connected parts (over quads), one pinned vertex each.
+// Connected parts (over quads), one pinned vertex each, and each part's
+// vertex centroid in both configurations.
+void find_parts(const Lattice& lattice, ArapData& d) {
     d.component.assign(d.n, -1);
     std::vector<std::vector<int>> nbr(d.n);
     for (const Quad& q : lattice.quads)
@@ -140,22 +144,24 @@ std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice) {
     d.part_size.assign(size_t(parts), 0);
     for (size_t v = 0; v < d.n; ++v) {
         const int c = d.component[v];
-        d.centroid_first[size_t(c)] += P[v];
-        d.centroid_second[size_t(c)] += Q[v];
+        d.centroid_first[size_t(c)] += lattice.first[v];
+        d.centroid_second[size_t(c)] += lattice.second[v];
         ++d.part_size[size_t(c)];
     }
     for (int c = 0; c < parts; ++c) {
         d.centroid_first[size_t(c)] /= double(d.part_size[size_t(c)]);
         d.centroid_second[size_t(c)] /= double(d.part_size[size_t(c)]);
     }
+}
 
-    // L = sum_T area G G^T over the unknowns (pinned vertices held at 0).
+// L = sum_T area G G^T over the unknowns (pinned vertices held at 0), factored.
+void factor_system(ArapData& d) {
     d.reduced.assign(d.n, 0);
     for (int v : d.pinned) d.reduced[size_t(v)] = -1;
     int m = 0;
     for (size_t v = 0; v < d.n; ++v)
         if (d.reduced[v] >= 0) d.reduced[v] = m++;
-    if (m == 0) return data;
+    if (m == 0) return;
     std::vector<Eigen::Triplet<double>> trips;
     for (const auto& T : d.triangles) {
         if (T.area == 0) continue;
@@ -173,6 +179,19 @@ std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice) {
     d.solver.compute(L);
     if (d.solver.info() != Eigen::Success) throw Error(ErrorKind::Input, "lattice ARAP system could not be factored");
     d.has_unknowns = true;
+}
+
+}  // namespace
+
+std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice) {
+    auto data = std::make_shared<ArapData>();
+    ArapData& d = *data;
+    d.n = lattice.vertex_count();
+    IB_CHECK(lattice.second.size() == d.n);
+    make_triangles(lattice, d);
+    unwrap_angles(d);
+    find_parts(lattice, d);
+    factor_system(d);
     return data;
 }
 
