@@ -138,11 +138,106 @@ void arc_to_cubics(Vec2 p0, double rx, double ry, double phi_deg, bool large, bo
 
 }  // namespace
 
+namespace {
+
+// The normalizer: one command's numbers read from the scanner, turned into
+// absolute MoveTo / LineTo / CubicTo / Close (H/V as lines, S/Q/T as cubics,
+// arcs as cubic pieces), with the current point and the reflected control
+// point S and T need. Returns an error message, empty on success.
+struct Normalizer {
+    Vec2 cur{0, 0}, start{0, 0}, last_ctrl{0, 0};
+    char last_cmd = 0;  // previous command letter, upper case
+
+    std::string command(char up, bool rel, Scanner& sc, std::vector<PathCommand>& out) {
+        const Vec2 base = rel ? cur : Vec2(0, 0);
+        double v[7];
+        auto read = [&](int n) {
+            for (int k = 0; k < n; ++k)
+                if (!sc.number(v[k])) return false;
+            return true;
+        };
+        auto cubic = [&](Vec2 c1, Vec2 c2, Vec2 p, Vec2 ctrl) {
+            out.push_back({PathCommand::CubicTo, c1, c2, p});
+            last_ctrl = ctrl;
+            cur = p;
+        };
+        auto line = [&](Vec2 p) {
+            cur = p;
+            out.push_back({PathCommand::LineTo, {}, {}, cur});
+        };
+        switch (up) {
+            case 'M':
+                if (!read(2)) return "expected 2 numbers after moveto";
+                cur = start = base + Vec2(v[0], v[1]);
+                out.push_back({PathCommand::MoveTo, {}, {}, cur});
+                break;
+            case 'L':
+                if (!read(2)) return "expected 2 numbers after lineto";
+                line(base + Vec2(v[0], v[1]));
+                break;
+            case 'H':
+                if (!read(1)) return "expected a number after horizontal lineto";
+                line(Vec2(rel ? cur.x + v[0] : v[0], cur.y));
+                break;
+            case 'V':
+                if (!read(1)) return "expected a number after vertical lineto";
+                line(Vec2(cur.x, rel ? cur.y + v[0] : v[0]));
+                break;
+            case 'C': {
+                if (!read(6)) return "expected 6 numbers after curveto";
+                const Vec2 c2 = base + Vec2(v[2], v[3]);
+                cubic(base + Vec2(v[0], v[1]), c2, base + Vec2(v[4], v[5]), c2);
+                break;
+            }
+            case 'S': {
+                if (!read(4)) return "expected 4 numbers after smooth curveto";
+                const Vec2 c1 = (last_cmd == 'C' || last_cmd == 'S') ? 2.0 * cur - last_ctrl : cur;
+                const Vec2 c2 = base + Vec2(v[0], v[1]);
+                cubic(c1, c2, base + Vec2(v[2], v[3]), c2);
+                break;
+            }
+            case 'Q': {
+                if (!read(4)) return "expected 4 numbers after quadratic curveto";
+                const Vec2 q = base + Vec2(v[0], v[1]), p = base + Vec2(v[2], v[3]);
+                cubic(cur + 2.0 / 3.0 * (q - cur), p + 2.0 / 3.0 * (q - p), p, q);
+                break;
+            }
+            case 'T': {
+                if (!read(2)) return "expected 2 numbers after smooth quadratic curveto";
+                const Vec2 q = (last_cmd == 'Q' || last_cmd == 'T') ? 2.0 * cur - last_ctrl : cur;
+                const Vec2 p = base + Vec2(v[0], v[1]);
+                cubic(cur + 2.0 / 3.0 * (q - cur), p + 2.0 / 3.0 * (q - p), p, q);
+                break;
+            }
+            case 'A': {
+                bool large = false, sweep = false;
+                if (!sc.number(v[0]) || !sc.number(v[1]) || !sc.number(v[2]) || !sc.flag(large) ||
+                    !sc.flag(sweep) || !sc.number(v[3]) || !sc.number(v[4]))
+                    return "expected rx ry angle large-arc-flag sweep-flag x y after arc";
+                const Vec2 p = base + Vec2(v[3], v[4]);
+                arc_to_cubics(cur, v[0], v[1], v[2], large, sweep, p, out);
+                cur = p;
+                break;
+            }
+            case 'Z':
+                out.push_back({PathCommand::Close, {}, {}, start});
+                cur = start;
+                sc.skip_space_comma();
+                break;
+        }
+        last_cmd = up;
+        return {};
+    }
+};
+
+}  // namespace
+
+// The tokenizer: command letters as written, and implicit repetition of the
+// previous command (after M/m as L/l); each command goes to the normalizer.
 PathParseResult parse_svg_path(std::string_view data) {
     PathParseResult r;
     Scanner sc{data};
-    Vec2 cur(0, 0), start(0, 0), last_ctrl(0, 0);
-    char last_cmd = 0;  // previous command letter, upper case
+    Normalizer norm;
     char cmd = 0;
     auto fail = [&](const std::string& what) {
         r.ok = false;
@@ -150,7 +245,6 @@ PathParseResult parse_svg_path(std::string_view data) {
         r.error = what;
         return r;
     };
-    sc.skip_space();
     while (true) {
         sc.skip_space();
         if (sc.done()) break;
@@ -159,7 +253,6 @@ PathParseResult parse_svg_path(std::string_view data) {
             cmd = c;
             ++sc.i;
         } else if (cmd != 0 && sc.starts_number() && cmd != 'Z' && cmd != 'z') {
-            // Implicit repetition; after M/m it continues as L/l.
             if (cmd == 'M') cmd = 'L';
             else if (cmd == 'm') cmd = 'l';
         } else {
@@ -167,87 +260,8 @@ PathParseResult parse_svg_path(std::string_view data) {
         }
         if (r.commands.empty() && cmd != 'M' && cmd != 'm') return fail("path data must start with a moveto");
         const bool rel = std::islower(static_cast<unsigned char>(cmd));
-        const Vec2 base = rel ? cur : Vec2(0, 0);
-        const char up = char(std::toupper(static_cast<unsigned char>(cmd)));
-        double v[7];
-        auto read = [&](int n) {
-            for (int k = 0; k < n; ++k)
-                if (!sc.number(v[k])) return false;
-            return true;
-        };
-        switch (up) {
-            case 'M':
-                if (!read(2)) return fail("expected 2 numbers after moveto");
-                cur = base + Vec2(v[0], v[1]);
-                start = cur;
-                r.commands.push_back({PathCommand::MoveTo, {}, {}, cur});
-                break;
-            case 'L':
-                if (!read(2)) return fail("expected 2 numbers after lineto");
-                cur = base + Vec2(v[0], v[1]);
-                r.commands.push_back({PathCommand::LineTo, {}, {}, cur});
-                break;
-            case 'H':
-                if (!read(1)) return fail("expected a number after horizontal lineto");
-                cur = Vec2(rel ? cur.x + v[0] : v[0], cur.y);
-                r.commands.push_back({PathCommand::LineTo, {}, {}, cur});
-                break;
-            case 'V':
-                if (!read(1)) return fail("expected a number after vertical lineto");
-                cur = Vec2(cur.x, rel ? cur.y + v[0] : v[0]);
-                r.commands.push_back({PathCommand::LineTo, {}, {}, cur});
-                break;
-            case 'C': {
-                if (!read(6)) return fail("expected 6 numbers after curveto");
-                const Vec2 c1 = base + Vec2(v[0], v[1]), c2 = base + Vec2(v[2], v[3]), p = base + Vec2(v[4], v[5]);
-                r.commands.push_back({PathCommand::CubicTo, c1, c2, p});
-                last_ctrl = c2;
-                cur = p;
-                break;
-            }
-            case 'S': {
-                if (!read(4)) return fail("expected 4 numbers after smooth curveto");
-                const Vec2 c1 = (last_cmd == 'C' || last_cmd == 'S') ? 2.0 * cur - last_ctrl : cur;
-                const Vec2 c2 = base + Vec2(v[0], v[1]), p = base + Vec2(v[2], v[3]);
-                r.commands.push_back({PathCommand::CubicTo, c1, c2, p});
-                last_ctrl = c2;
-                cur = p;
-                break;
-            }
-            case 'Q': {
-                if (!read(4)) return fail("expected 4 numbers after quadratic curveto");
-                const Vec2 q = base + Vec2(v[0], v[1]), p = base + Vec2(v[2], v[3]);
-                r.commands.push_back({PathCommand::CubicTo, cur + 2.0 / 3.0 * (q - cur), p + 2.0 / 3.0 * (q - p), p});
-                last_ctrl = q;
-                cur = p;
-                break;
-            }
-            case 'T': {
-                if (!read(2)) return fail("expected 2 numbers after smooth quadratic curveto");
-                const Vec2 q = (last_cmd == 'Q' || last_cmd == 'T') ? 2.0 * cur - last_ctrl : cur;
-                const Vec2 p = base + Vec2(v[0], v[1]);
-                r.commands.push_back({PathCommand::CubicTo, cur + 2.0 / 3.0 * (q - cur), p + 2.0 / 3.0 * (q - p), p});
-                last_ctrl = q;
-                cur = p;
-                break;
-            }
-            case 'A': {
-                bool large = false, sweep = false;
-                if (!sc.number(v[0]) || !sc.number(v[1]) || !sc.number(v[2]) || !sc.flag(large) ||
-                    !sc.flag(sweep) || !sc.number(v[3]) || !sc.number(v[4]))
-                    return fail("expected rx ry angle large-arc-flag sweep-flag x y after arc");
-                const Vec2 p = base + Vec2(v[3], v[4]);
-                arc_to_cubics(cur, v[0], v[1], v[2], large, sweep, p, r.commands);
-                cur = p;
-                break;
-            }
-            case 'Z':
-                r.commands.push_back({PathCommand::Close, {}, {}, start});
-                cur = start;
-                sc.skip_space_comma();
-                break;
-        }
-        last_cmd = up;
+        const std::string error = norm.command(char(std::toupper(static_cast<unsigned char>(cmd))), rel, sc, r.commands);
+        if (!error.empty()) return fail(error);
     }
     return r;
 }
