@@ -69,59 +69,17 @@ Image StrokeRenderer::render(const std::vector<RenderPass>& passes, double width
     gl.Clear(GL_COLOR_BUFFER_BIT);
     gl.Enable(GL_BLEND);
     gl.Enable(GL_SCISSOR_TEST);
-    std::vector<float> segments;
-    const double k = options.scale;
     for (const RenderPass& pass : passes)
         for (const Layer& layer : pass.drawing->layers)
-            for (const Stroke& st : layer.strokes) {
-                if (st.points.empty()) continue;
-                segments.clear();
-                BBox box;
-                double rmax = 0;
-                for (size_t i = 0; i + 1 < std::max<size_t>(st.size(), 2); ++i) {
-                    const size_t j = std::min(i + 1, st.size() - 1);
-                    const double r0 = 0.5 * st.width(i) * pass.width_scale * k, r1 = 0.5 * st.width(j) * pass.width_scale * k;
-                    const Vec2 a = st.points[i] * k, b = st.points[j] * k;
-                    segments.insert(segments.end(), {float(a.x), float(a.y), float(b.x), float(b.y), float(r0), float(r1)});
-                    box.add(a);
-                    box.add(b);
-                    rmax = std::max({rmax, r0, r1});
-                }
-                if (!(rmax > 0)) continue;
-                const int x0 = std::clamp(int(std::floor(box.lo.x - rmax - 2)), 0, W);
-                const int y0 = std::clamp(int(std::floor(box.lo.y - rmax - 2)), 0, H);
-                const int x1 = std::clamp(int(std::ceil(box.hi.x + rmax + 2)), 0, W);
-                const int y1 = std::clamp(int(std::ceil(box.hi.y + rmax + 2)), 0, H);
-                if (x1 <= x0 || y1 <= y0) continue;
-                gl.Scissor(x0, y0, x1 - x0, y1 - y0);
-                // 1. The stroke's coverage: max over its segments.
-                gl.BindFramebuffer(GL_FRAMEBUFFER, s.coverage_fbo);
-                gl.ClearColor(0, 0, 0, 0);
-                gl.Clear(GL_COLOR_BUFFER_BIT);
-                gl.BlendEquation(GL_MAX);
-                gl.BlendFunc(GL_ONE, GL_ONE);
-                s.stroke.use();
-                gl.Uniform2f(s.stroke.uniform("viewport"), float(W), float(H));
-                gl.BindVertexArray(s.vao);
-                gl.BindBuffer(GL_ARRAY_BUFFER, s.vbo);
-                gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(segments.size() * sizeof(float)), segments.data(), GL_STREAM_DRAW);
-                gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(segments.size() / 6));
-                // 2. Composited over the image in the stroke's colour.
-                gl.BindFramebuffer(GL_FRAMEBUFFER, s.image_fbo);
-                gl.BlendEquation(GL_FUNC_ADD);
-                gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-                s.composite.use();
-                gl.ActiveTexture(GL_TEXTURE0);
-                gl.BindTexture(GL_TEXTURE_2D, s.coverage_tex);
-                gl.Uniform1i(s.composite.uniform("coverage"), 0);
-                gl.Uniform2f(s.composite.uniform("viewport"), float(W), float(H));
-                gl.Uniform4f(s.composite.uniform("rect"), float(x0), float(y0), float(x1), float(y1));
-                const Color c = pass.color ? *pass.color : st.color;
-                gl.Uniform4f(s.composite.uniform("color"), c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
-                gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-            }
+            for (const Stroke& st : layer.strokes) draw_stroke(st, pass, options.scale, W, H);
     gl.Disable(GL_SCISSOR_TEST);
     gl.Disable(GL_BLEND);
+    return read_image(W, H);
+}
+
+Image StrokeRenderer::read_image(int W, int H) {
+    const gl::Functions& gl = context_.gl();
+    State& s = *state_;
     Image img(W, H);
     gl.BindFramebuffer(GL_FRAMEBUFFER, s.image_fbo);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -135,6 +93,56 @@ Image StrokeRenderer::render(const std::vector<RenderPass>& passes, double width
     }
     if (gl.GetError() != GL_NO_ERROR) throw Error(ErrorKind::Internal, "OpenGL error while rendering");
     return img;
+}
+
+void StrokeRenderer::draw_stroke(const Stroke& st, const RenderPass& pass, double k, int W, int H) {
+    if (st.points.empty()) return;
+    const gl::Functions& gl = context_.gl();
+    State& s = *state_;
+    std::vector<float> segments;
+    BBox box;
+    double rmax = 0;
+    for (size_t i = 0; i + 1 < std::max<size_t>(st.size(), 2); ++i) {
+        const size_t j = std::min(i + 1, st.size() - 1);
+        const double r0 = 0.5 * st.width(i) * pass.width_scale * k, r1 = 0.5 * st.width(j) * pass.width_scale * k;
+        const Vec2 a = st.points[i] * k, b = st.points[j] * k;
+        segments.insert(segments.end(), {float(a.x), float(a.y), float(b.x), float(b.y), float(r0), float(r1)});
+        box.add(a);
+        box.add(b);
+        rmax = std::max({rmax, r0, r1});
+    }
+    if (!(rmax > 0)) return;
+    const int x0 = std::clamp(int(std::floor(box.lo.x - rmax - 2)), 0, W);
+    const int y0 = std::clamp(int(std::floor(box.lo.y - rmax - 2)), 0, H);
+    const int x1 = std::clamp(int(std::ceil(box.hi.x + rmax + 2)), 0, W);
+    const int y1 = std::clamp(int(std::ceil(box.hi.y + rmax + 2)), 0, H);
+    if (x1 <= x0 || y1 <= y0) return;
+    gl.Scissor(x0, y0, x1 - x0, y1 - y0);
+    // 1. The stroke's coverage: max over its segments.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, s.coverage_fbo);
+    gl.ClearColor(0, 0, 0, 0);
+    gl.Clear(GL_COLOR_BUFFER_BIT);
+    gl.BlendEquation(GL_MAX);
+    gl.BlendFunc(GL_ONE, GL_ONE);
+    s.stroke.use();
+    gl.Uniform2f(s.stroke.uniform("viewport"), float(W), float(H));
+    gl.BindVertexArray(s.vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, s.vbo);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(segments.size() * sizeof(float)), segments.data(), GL_STREAM_DRAW);
+    gl.DrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(segments.size() / 6));
+    // 2. Composited over the image in the stroke's colour.
+    gl.BindFramebuffer(GL_FRAMEBUFFER, s.image_fbo);
+    gl.BlendEquation(GL_FUNC_ADD);
+    gl.BlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    s.composite.use();
+    gl.ActiveTexture(GL_TEXTURE0);
+    gl.BindTexture(GL_TEXTURE_2D, s.coverage_tex);
+    gl.Uniform1i(s.composite.uniform("coverage"), 0);
+    gl.Uniform2f(s.composite.uniform("viewport"), float(W), float(H));
+    gl.Uniform4f(s.composite.uniform("rect"), float(x0), float(y0), float(x1), float(y1));
+    const Color c = pass.color ? *pass.color : st.color;
+    gl.Uniform4f(s.composite.uniform("color"), c.r / 255.0f, c.g / 255.0f, c.b / 255.0f, c.a / 255.0f);
+    gl.DrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 }
 
 }  // namespace ib

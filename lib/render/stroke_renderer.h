@@ -39,6 +39,11 @@ public:
 
 private:
     struct State;
+    // One stroke: its coverage (max over its capsules), then composited over
+    // the image in its colour, both within its scissor box.
+    void draw_stroke(const Stroke& stroke, const RenderPass& pass, double scale, int width, int height);
+    // The image as straight-alpha RGBA.
+    Image read_image(int width, int height);
     gl::Context& context_;
     std::unique_ptr<State> state_;
 };

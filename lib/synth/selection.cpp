@@ -181,6 +181,20 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
     return picks;
 }
 
+// Per side, the available candidates by decreasing C (the arg-max first,
+// ties to the lowest index); C is constant within a batch.
+static void order_by_coverage(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
+                              const std::vector<double>& covered, std::vector<int> order[2]) {
+    for (int k = 0; k < 2; ++k) order[k].clear();
+    for (size_t i = 0; i < candidates.size(); ++i)
+        if (available[i]) order[int(candidates[i].side)].push_back(int(i));
+    for (int k = 0; k < 2; ++k)
+        std::sort(order[k].begin(), order[k].end(), [&](int a, int b) {
+            const double ca = covered[size_t(a)], cb = covered[size_t(b)];
+            return ca != cb ? ca > cb : a < b;
+        });
+}
+
 std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
                                         const SelectionTargets& targets, const DensityParams& params,
                                         const BatchParams& batch, DensityEngine& engine, double selected_length[2],
@@ -205,17 +219,8 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
         const std::vector<double>& covered = coverage->covered();  // line 3, once per batch
         timer.charge(&SynthesisProfile::stroke_densities);
         std::fill(considered.begin(), considered.end(), 0);  // S'_r
-        for (int k = 0; k < 2; ++k) {
-            order[k].clear();
-            in_batch[k].clear();
-        }
-        for (size_t i = 0; i < candidates.size(); ++i)
-            if (available[i]) order[int(candidates[i].side)].push_back(int(i));
-        for (int k = 0; k < 2; ++k)
-            std::sort(order[k].begin(), order[k].end(), [&](int a, int b) {
-                const double ca = covered[size_t(a)], cb = covered[size_t(b)];
-                return ca != cb ? ca > cb : a < b;  // the arg-max, ties to the lowest index
-            });
+        for (int k = 0; k < 2; ++k) in_batch[k].clear();
+        order_by_coverage(candidates, available, covered, order);
         size_t cursor[2] = {0, 0};
         double batch_length[2] = {0, 0};
         std::vector<int> batch_picks;
