@@ -54,6 +54,11 @@ TEST_CASE("a drawing round-trips through JSON exactly", "[io][json]") {
     CHECK(write_drawing_json(back, &info) == text);
 }
 
+TEST_CASE("a coordinate that overflows to infinity is an error at its line and column", "[io][json][fp-unsafe]") {
+    CHECK_THAT(error_of(std::string("{") + kHeader + R"(, "layers": [{"strokes": [{"points": [[1, 1e400]]}]}]})"),
+               Catch::StartsWith("d.json:1:") && Catch::EndsWith("number out of range: 1e400"));
+}
+
 TEST_CASE("drawing JSON errors name the pointer", "[io][json]") {
     CHECK(error_of(std::string("{") + kHeader + R"(, "layers": [{"strokes": [{"points": []}]}]})") ==
           "d.json:/layers/0/strokes/0/points: stroke has no points");
@@ -63,8 +68,6 @@ TEST_CASE("drawing JSON errors name the pointer", "[io][json]") {
           "d.json:/layers/0/strokes/0/colour: unknown key \"colour\"");
     CHECK(error_of(std::string("{") + kHeader + R"(, "layers": [{"strokes": [{"points": [[1, 2]], "pressure": [1, 2]}]}]})") ==
           "d.json:/layers/0/strokes/0/pressure: pressure has 2 values for 1 points");
-    CHECK_THAT(error_of(std::string("{") + kHeader + R"(, "layers": [{"strokes": [{"points": [[1, 1e400]]}]}]})"),
-               Catch::StartsWith("d.json:1:") && Catch::EndsWith("number out of range: 1e400"));
     CHECK(error_of(std::string("{") + kHeader + R"(, "layers": [{"strokes": [{"id": 1, "points": [[1, 2]]}, {"id": 1, "points": [[1, 2]]}]}]})") ==
           "d.json:/layers/0/strokes/1: duplicate stroke id 1");
     CHECK(error_of(R"({"format": "inbetween-drawing", "version": 9, "canvas": {"width": 1, "height": 1}, "layers": []})") ==

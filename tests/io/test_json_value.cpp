@@ -38,7 +38,7 @@ TEST_CASE("unknown keys are errors at their pointer", "[io][json]") {
     CHECK(error_of([&] { root.finish(); }) == "f.json:/typo: unknown key \"typo\"");
 }
 
-TEST_CASE("numbers that overflow to infinity are rejected where they stand", "[io][json]") {
+TEST_CASE("numbers that overflow to infinity are rejected where they stand", "[io][json][fp-unsafe]") {
     CHECK(error_of([] { parse_json("{\n \"x\": 1e999}", "f.json"); }) == "f.json:2:7: number out of range: 1e999");
 }
 
