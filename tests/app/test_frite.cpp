@@ -195,13 +195,18 @@ TEST_CASE("Frite documents run end to end", "[app][frite][shared]") {
         for (const OutputFrame& fr : r.frames)
             for (const Layer& l : fr.drawing.layers) strokes += l.strokes.size();
         CHECK(strokes > 0);
-        // Every point of every frame is finite and near the canvas.
+        // Every point of every frame is finite and near the canvas: within
+        // one canvas size of it (the drawing may move partly off it).
         for (const OutputFrame& fr : r.frames)
             for (const Layer& l : fr.drawing.layers)
                 for (const Stroke& s : l.strokes)
                     for (const Vec2& p : s.points) {
                         REQUIRE(std::isfinite(p.x));
                         REQUIRE(std::isfinite(p.y));
+                        CHECK(p.x > -scene.width);
+                        CHECK(p.x < 2 * scene.width);
+                        CHECK(p.y > -scene.height);
+                        CHECK(p.y < 2 * scene.height);
                     }
     }
 }

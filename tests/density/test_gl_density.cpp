@@ -114,5 +114,5 @@ TEST_CASE("GL and CPU backends pick the same strokes (>= 99%)", "[density][gl][s
         }
     const double share = double(same) / double(picks);
     std::printf("GL vs CPU: %zu of %zu picks the same (%.2f%%)\n", same, picks, 100 * share);
-    CHECK(share >= 0.99);
+    CHECK(same == picks);  // measured: 8149 of 8149 (near-ties under other rules: docs/performance.md)
 }

@@ -62,7 +62,7 @@ TEST_CASE("ARAP: t = 0 and t = 1 give the key configurations", "[warp][arap]") {
     const auto at0 = arap_solve(*data, 0), at1 = arap_solve(*data, 1);
     for (size_t v = 0; v < l.vertex_count(); ++v) {
         CHECK(glm::distance(at0[v], l.first[v]) < 1e-6);
-        CHECK(glm::distance(at1[v], l.second[v]) < 1e-3);  // bent: least squares, not exact
+        CHECK(glm::distance(at1[v], l.second[v]) < 1e-6);  // t = 1 gives the second key back (measured 3e-9)
     }
 }
 

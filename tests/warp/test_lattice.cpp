@@ -15,17 +15,21 @@ TEST_CASE("embedding round trip in strongly deformed quads", "[warp][lattice]") 
     l.second = l.first;
     QuadLocator loc(l, l.first);
     Rng rng(3);
-    int found = 0;
+    int same_quad = 0;
     for (int i = 0; i < 2000; ++i) {
         const int q = int(rng.below(2));
         const double u = rng.uniform(), v = rng.uniform();
         const Vec2 p = bilinear(l.first, l.quads[size_t(q)], u, v);
         const LatticeCoords c = loc.locate(p);
         REQUIRE(c.quad >= 0);
-        ++found;
         CHECK(glm::distance(bilinear(l.first, l.quads[size_t(c.quad)], c.u, c.v), p) < 1e-6);
+        if (c.quad == q) {  // off the shared edge, the coordinates are the ones drawn
+            ++same_quad;
+            CHECK(c.u == Approx(u).margin(1e-9));
+            CHECK(c.v == Approx(v).margin(1e-9));
+        }
     }
-    CHECK(found == 2000);
+    CHECK(same_quad > 1990);  // only points on the shared edge may land in the other quad
     CHECK(loc.locate({-50, -50}).quad == -1);
     // Just outside: the nearest quad with extrapolated coordinates reproduces the point.
     const LatticeCoords n = loc.nearest({-2, 10});
