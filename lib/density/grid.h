@@ -1,5 +1,5 @@
 // The low-resolution grid on which density and attribute maps live
-// (paper Sec. 3.2). Exact definitions are in docs/density.md.
+// (paper Sec. 3.2). Exact definitions are in docs/method.md, "Density and attribute maps".
 #pragma once
 
 #include <cmath>

@@ -41,7 +41,7 @@ struct SelectionTargets {
     // Algorithm 1 line 6: L(Ŝ1) <= L*_{1/2} L(Ŝ2), i.e.
     // t L(S2) L(Ŝ1) <= (1-t) L(S1) L(Ŝ2). On a tie (both sides empty, or
     // t = 0 or 1 with one side empty) the side with the larger target share,
-    // (1-t) L(S1) against t L(S2), is picked (docs/synthesis.md).
+    // (1-t) L(S1) against t L(S2), is picked (docs/method.md, "Selection rule").
     KeySide side_to_pick(const double selected_length[2]) const {
         const double lhs = t * key_length[1] * selected_length[0];
         const double rhs = (1 - t) * key_length[0] * selected_length[1];

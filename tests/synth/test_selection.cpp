@@ -203,3 +203,33 @@ TEST_CASE("I[D_S] of a polyline matches its map", "[synth][selection]") {
     const Stroke s = test::arc_stroke(0, {150, 150}, 50, 0, 3, 30);
     CHECK(integrated_density(s.points, g, dp) == Approx(polyline_density(s.points, g, dp).integral()));
 }
+
+TEST_CASE("Algorithm 2: omega -> 0 is Algorithm 1, gamma = 0 admits nothing, omega = 1 stops at L*", "[synth][selection]") {
+    const double t = 0.5;
+    std::vector<int> exact;
+    {
+        Fixture fx(t);
+        std::vector<char> eligible(fx.cands.size(), 1);
+        double sel[2] = {0, 0};
+        exact = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
+    }
+    REQUIRE(!exact.empty());
+    auto batched = [&](double gamma, double omega) {
+        Fixture fx(t);
+        std::vector<char> eligible(fx.cands.size(), 1);
+        double sel[2] = {0, 0};
+        return select_strokes_batched(fx.cands, eligible, fx.targets, fx.dp, BatchParams{gamma, omega}, fx.engine, sel);
+    };
+    // A batch of one stroke recomputes C after every pick: Algorithm 1's picks.
+    CHECK(batched(1e9, 1e-9) == exact);
+    // OverlapCount < γ C̄ with γ = 0 admits no stroke.
+    CHECK(batched(0, 0.25).empty());
+    // ω = 1: one batch may run to L*, and stops within one stroke above it.
+    Fixture fx(t);
+    std::vector<char> eligible(fx.cands.size(), 1);
+    double sel[2] = {0, 0};
+    const auto wide = select_strokes_batched(fx.cands, eligible, fx.targets, fx.dp, BatchParams{1e9, 1.0}, fx.engine, sel);
+    REQUIRE(!wide.empty());
+    CHECK(sel[0] + sel[1] >= fx.targets.L_star());
+    CHECK(sel[0] + sel[1] - fx.cands[size_t(wide.back())].length < fx.targets.L_star());
+}

@@ -1,0 +1,71 @@
+// The Frite reader on inline documents (the real ones, in ../shared, are
+// exercised by tests/app/test_frite.cpp).
+#include <catch2/catch.hpp>
+
+#include "core/error.h"
+#include "io/frite_reader.h"
+
+using namespace ib;
+
+namespace {
+
+const char* kDocument = R"(<!DOCTYPE FriteDocument>
+<document><editor width="200" height="100"><layer name="arm" id="1">
+<vectorkeyframe frame="3"><strokes size="2">
+<stroke id="0" size="3" thickness="2.5" color="80102030">-10 -20 0 0.5 0 0 0 1 10 20 0 0.25</stroke>
+<stroke id="1" size="2" invisible="1">0 0 0 1 5 5 0 1</stroke>
+</strokes></vectorkeyframe>
+<vectorkeyframe frame="9"><strokes size="1"><stroke id="4" size="2">1 2 0 1 3 4 0 1</stroke></strokes></vectorkeyframe>
+</layer></editor></document>)";
+
+std::string error_of(const std::string& text) {
+    Warnings w;
+    try {
+        parse_frite(text, "doc.xml", w);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("Frite: keys, strokes centred on the canvas, thickness, ARGB colour, pressure", "[io][frite]") {
+    Warnings w;
+    const FriteDocument d = parse_frite(kDocument, "doc.xml", w);
+    CHECK(d.width == 200);
+    CHECK(d.height == 100);
+    REQUIRE(d.layers.size() == 1);
+    CHECK(d.layers[0].name == "arm");
+    REQUIRE(d.layers[0].keys.size() == 2);
+    const FriteKey& k = d.layers[0].keys[0];
+    CHECK(k.frame == 3);
+    CHECK(d.layers[0].keys[1].frame == 9);
+    REQUIRE(k.strokes.size() == 1);  // the invisible stroke is left out
+    const Stroke& s = k.strokes[0];
+    CHECK(s.id == 0);
+    CHECK(s.thickness == 2.5);
+    CHECK(s.color == Color{0x10, 0x20, 0x30, 0x80});
+    REQUIRE(s.points.size() == 3);
+    CHECK(s.points[0] == Vec2(90, 30));  // coordinates from the canvas centre (100, 50)
+    CHECK(s.points[2] == Vec2(110, 70));
+    CHECK(s.pressure == std::vector<double>{0.5, 1, 0.25});
+    CHECK(d.layers[0].keys[1].strokes[0].color == Color{0, 0, 0, 255});  // no colour: black
+    bool invisible_noted = false;
+    for (const std::string& m : w.list()) invisible_noted = invisible_noted || m.find("invisible") != std::string::npos;
+    CHECK(invisible_noted);
+}
+
+TEST_CASE("Frite: malformed documents name the file and line", "[io][frite]") {
+    const std::string doc = kDocument;
+    auto with = [&](const std::string& from, const std::string& to) {
+        std::string d = doc;
+        d.replace(d.find(from), from.size(), to);
+        return d;
+    };
+    CHECK_THAT(error_of(with("size=\"3\"", "size=\"4\"")), Catch::StartsWith("doc.xml:4") && Catch::Contains("numbers for size"));
+    CHECK_THAT(error_of(with("<document>", "<documents>")), Catch::Contains("doc.xml:") );
+    CHECK_THAT(error_of(with("width=\"200\"", "width=\"-1\"")), Catch::Contains("must be positive"));
+    CHECK_THAT(error_of(with("thickness=\"2.5\"", "thickness=\"nan\"")), Catch::Contains("thickness"));
+    CHECK_THAT(error_of(doc.substr(0, 120)), Catch::StartsWith("doc.xml:"));
+}
