@@ -8,7 +8,7 @@
 namespace ib::gl {
 
 #define IB_GL_FUNCTIONS(X)                                                                           \
-    X(PFNGLGETSTRINGPROC, GetString) X(PFNGLGETERRORPROC, GetError) X(PFNGLGETINTEGERVPROC, GetIntegerv) \
+    X(PFNGLGETSTRINGPROC, GetString) X(PFNGLGETERRORPROC, GetError) \
     X(PFNGLCREATESHADERPROC, CreateShader) X(PFNGLSHADERSOURCEPROC, ShaderSource)                     \
     X(PFNGLCOMPILESHADERPROC, CompileShader) X(PFNGLGETSHADERIVPROC, GetShaderiv)                     \
     X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog) X(PFNGLDELETESHADERPROC, DeleteShader)              \
@@ -19,7 +19,7 @@ namespace ib::gl {
     X(PFNGLUNIFORM1FPROC, Uniform1f) X(PFNGLUNIFORM2FPROC, Uniform2f) X(PFNGLUNIFORM4FPROC, Uniform4f) \
     X(PFNGLUNIFORM1IPROC, Uniform1i) X(PFNGLUNIFORM1UIPROC, Uniform1ui) X(PFNGLUNIFORM2IPROC, Uniform2i) \
     X(PFNGLGENBUFFERSPROC, GenBuffers) X(PFNGLBINDBUFFERPROC, BindBuffer) X(PFNGLBUFFERDATAPROC, BufferData) \
-    X(PFNGLBUFFERSUBDATAPROC, BufferSubData) X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                 \
+    X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                 \
     X(PFNGLBINDBUFFERBASEPROC, BindBufferBase) X(PFNGLGETBUFFERSUBDATAPROC, GetBufferSubData)         \
     X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays) X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)         \
     X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                               \
@@ -34,12 +34,12 @@ namespace ib::gl {
     X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers) X(PFNGLVIEWPORTPROC, Viewport)                 \
     X(PFNGLCLEARCOLORPROC, ClearColor) X(PFNGLCLEARPROC, Clear) X(PFNGLENABLEPROC, Enable)            \
     X(PFNGLDISABLEPROC, Disable) X(PFNGLBLENDFUNCPROC, BlendFunc)                                     \
-    X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate) X(PFNGLBLENDEQUATIONPROC, BlendEquation)         \
+    X(PFNGLBLENDEQUATIONPROC, BlendEquation)         \
     X(PFNGLSCISSORPROC, Scissor) X(PFNGLDRAWARRAYSPROC, DrawArrays)                                   \
     X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced) X(PFNGLREADPIXELSPROC, ReadPixels)           \
-    X(PFNGLFINISHPROC, Finish) X(PFNGLPIXELSTOREIPROC, PixelStorei)                                   \
+    X(PFNGLPIXELSTOREIPROC, PixelStorei)                                   \
     X(PFNGLDISPATCHCOMPUTEPROC, DispatchCompute) X(PFNGLMEMORYBARRIERPROC, MemoryBarrier)             \
-    X(PFNGLBINDIMAGETEXTUREPROC, BindImageTexture) X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)
+    X(PFNGLCLEARBUFFERFVPROC, ClearBufferfv)
 
 struct Functions {
 #define IB_GL_DECLARE(type, name) type name = nullptr;

@@ -48,6 +48,9 @@ public:
         std::vector<float> out(count_);
         gl.BindBuffer(GL_SHADER_STORAGE_BUFFER, e_.buffers_[2]);
         if (count_) gl.GetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, GLsizeiptr(count_ * sizeof(float)), out.data());
+        // A failed dispatch or read-back would leave stale values: refuse them.
+        if (const GLenum error = gl.GetError(); error != GL_NO_ERROR)
+            throw Error(ErrorKind::Internal, "OpenGL error " + std::to_string(error) + " computing covered densities");
         for (size_t i = 0; i < count_; ++i) covered_[i] = out[i];
         dirty_ = false;
         return covered_;
