@@ -22,14 +22,14 @@ ib_module(synth SOURCES
   DEPS ib_density ib_warp ib_io)
 ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
   metrics/report.cpp metrics/plot.cpp DEPS ib_synth)
-ib_module(app SOURCES app/scene.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp app/report.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp DEPS ib_metrics Threads::Threads)
+ib_module(app SOURCES app/scene.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp DEPS ib_metrics Threads::Threads)
 
 # Optional: GL context (OSMesa and/or EGL), shaders, raster outputs.
 if(INBETWEEN_WITH_GL)
   file(GLOB IB_SHADERS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
                        ${PROJECT_SOURCE_DIR}/shaders/*.comp)
   ib_embed_shaders(${CMAKE_CURRENT_BINARY_DIR}/generated/shaders.h ${IB_SHADERS})
-  ib_module(gl SOURCES gl/context.cpp gl/program.cpp DEPS ib_core)
+  ib_module(gl SOURCES gl/context.cpp gl/program.cpp gl/render_target.cpp DEPS ib_core)
   target_include_directories(ib_gl PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
   if(OSMESA_FOUND)
     target_link_libraries(ib_gl PRIVATE PkgConfig::OSMESA)

@@ -9,7 +9,7 @@
 #include "app/evaluate.h"
 #include "app/farm.h"
 #include "app/frite_scene.h"
-#include "app/report.h"
+#include "app/metrics_rows.h"
 #include "app/outputs.h"
 #include "app/scene_writer.h"
 #include "app/sequence.h"

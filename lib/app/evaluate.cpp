@@ -7,7 +7,7 @@
 
 #include <cstdio>
 
-#include "app/report.h"
+#include "app/metrics_rows.h"
 #include "core/error.h"
 #include "metrics/density_error.h"
 #include "synth/selection.h"

@@ -54,4 +54,13 @@ DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& gri
     return m;
 }
 
+double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params) {
+    std::vector<WeightedPoint> samples;
+    resample_weighted(points, params.resample_step, samples);
+    double sum = 0;
+    for (const WeightedPoint& wp : samples)
+        for_each_stamp_cell(grid, params, wp.p, wp.weight, [&](size_t, double g) { sum += g; });
+    return sum * grid.cell_area();
+}
+
 }  // namespace ib

@@ -52,6 +52,9 @@ void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams&
 // The density D_S of one polyline alone.
 DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);
 
+// I[D_S] of one polyline, without building its map.
+double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);
+
 // ---------------------------------------------------------------------------
 
 template <class F>

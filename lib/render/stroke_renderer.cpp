@@ -5,6 +5,7 @@
 
 #include "core/error.h"
 #include "gl/program.h"
+#include "gl/render_target.h"
 #include "shaders.h"
 
 namespace ib {

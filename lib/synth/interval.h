@@ -8,35 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "density/density_map.h"
+#include "density/density_engine.h"
 #include "synth/candidates.h"
-#include "synth/selection.h"
-#include "synth/strategy.h"
+#include "synth/frame_synthesis.h"
+#include "synth/profile_timer.h"
+#include "synth/synthesis_params.h"
 #include "warp/warp.h"
 
 namespace ib {
-
-// Which implementation of Algorithm 1 runs: the incremental one, or the
-// naive reference (full recomputation after every pick; benchmark only).
-enum class Selection { Exact, Batched, Naive };
-
-// Where density maps and covered densities are computed.
-enum class Backend { Cpu, Gl };
-
-struct SynthesisParams {
-    Backend backend = Backend::Cpu;
-    DensityParams density;
-    CandidateParams candidates;
-    Strategy strategy;
-    Selection selection = Selection::Exact;
-    BatchParams batch;  // γ, ω of Algorithm 2
-    SelectionRule rule;  // criterion and length budget of Algorithm 1 (exact selection)
-    // Near a key, that key's candidates approach their key stroke: a candidate
-    // is K + a (S' - K) with a = min(1, d / key_fade), d the time to its key
-    // (t for key 1, 1 - t for key 2), so frames meet their keys without a jump
-    // (docs/method.md). 0: the paper's fixed candidates.
-    double key_fade = 0.25;
-};
 
 // One key's layer as synthesis sees it: its (prepared) strokes and their
 // candidates, both in that key's configuration.
@@ -65,43 +44,6 @@ struct IntervalWarp {
         return it == m.end() ? kAnyUnit : it->second;
     }
 };
-
-// Identifies a candidate of an interval: its side and index in that side's list.
-struct CandidateRef {
-    KeySide side = KeySide::First;
-    int index = 0;
-    int key_stroke = 0;  // index of its key stroke among that key's prepared strokes
-    bool operator==(const CandidateRef& o) const { return side == o.side && index == o.index; }
-};
-
-// What one synthesized frame holds, with the figures tests and reports need.
-struct FrameSynthesis {
-    double t = 0;
-    std::vector<Stroke> strokes;         // Ŝ, output order: kept strokes first, then picks
-    std::vector<CandidateRef> refs;      // candidate of each stroke
-    std::vector<char> kept;              // 1 when carried by the strategy (Δa), 0 when picked
-    // Reference motion flow v(x_i) at each point of each stroke: the warp's
-    // motion of that point from the previous frame (the first key for the
-    // first inbetween) to this one (paper Sec. 4.2, Eq. 10).
-    std::vector<std::vector<Vec2>> flow;
-    double key_length[2] = {0, 0};       // L(S1), L(S2) at t
-    double L_star = 0;                   // L*
-    double selected_length[2] = {0, 0};  // L(Ŝ1), L(Ŝ2)
-    double target_integral = 0;          // I[D*] before synthesis (all parts)
-    double max_candidate_length = 0;     // longest candidate at this frame
-    double min_candidate_length = 0;     // shortest candidate at this frame
-    // Diagnostics (docs/metrics.md): key coverage is the share of both keys'
-    // points, warped to t and weighted by 1 - t and t, within
-    // kCoverageRadius of a synthesized stroke; per part likewise.
-    double key_coverage = 1;
-    std::vector<double> part_coverage;
-    double median_length = 0;            // median L of the frame's strokes
-    double key_median_length = 0;        // (1-t) median L(S1) + t median L(S2), at t
-    double seconds = 0;                  // wall time of this frame's synthesis (not written unless asked)
-};
-
-// Radius of the key-coverage diagnostic, px.
-constexpr double kCoverageRadius = 8.0;
 
 // Synthesizes the frames at interpolation times `times` (each in (0, 1)), in
 // order; `seed` keys every random decision of this interval and layer.

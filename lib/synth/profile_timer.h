@@ -1,12 +1,25 @@
-// Charges elapsed wall time to the fields of a SynthesisProfile; does nothing
-// without a profile.
+// Where synthesis time goes (SynthesisProfile, the rows of the paper's
+// Table 2) and the timer that charges elapsed wall time to its fields (it
+// does nothing without a profile).
 #pragma once
 
 #include <chrono>
-
-#include "synth/selection.h"
+#include <cstddef>
 
 namespace ib {
+
+// Where a frame's synthesis time goes (the rows of the paper's Table 2), in
+// seconds, accumulated over frames. Filled only when a profile is passed.
+struct SynthesisProfile {
+    double warping = 0;           // S_k(t): warping & resampling of key strokes and candidates
+    double target_density = 0;    // D*(t): stamping D_1, D_2, thickness maps, blending
+    double stroke_densities = 0;  // C(S') of every candidate: point index and initial sums
+    double selection = 0;         // arg-max picks (and the strategy's bookkeeping)
+    double density_update = 0;    // D* -= D_Ŝ and the C(S') it changes
+    double other = 0;             // output strokes, thickness lookups, histories
+    size_t frames = 0, picks = 0;
+};
+
 
 class PhaseTimer {
 public:

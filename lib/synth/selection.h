@@ -6,22 +6,11 @@
 
 #include "density/density_engine.h"
 #include "density/density_map.h"
+#include "synth/profile_timer.h"
 #include "synth/selection_rule.h"
 #include "warp/warp.h"
 
 namespace ib {
-
-// Where a frame's synthesis time goes (the rows of the paper's Table 2), in
-// seconds, accumulated over frames. Filled only when a profile is passed.
-struct SynthesisProfile {
-    double warping = 0;           // S_k(t): warping & resampling of key strokes and candidates
-    double target_density = 0;    // D*(t): stamping D_1, D_2, thickness maps, blending
-    double stroke_densities = 0;  // C(S') of every candidate: point index and initial sums
-    double selection = 0;         // arg-max picks (and the strategy's bookkeeping)
-    double density_update = 0;    // D* -= D_Ŝ and the C(S') it changes
-    double other = 0;             // output strokes, thickness lookups, histories
-    size_t frames = 0, picks = 0;
-};
 
 // A candidate warped to the current frame.
 struct FrameCandidate {
@@ -109,7 +98,5 @@ std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candida
                                       SynthesisProfile* profile = nullptr,
                                       const std::function<void(DensityMap&)>& rebuild_target = {});
 
-// I[D_S] of one polyline, without building its map.
-double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);
 
 }  // namespace ib

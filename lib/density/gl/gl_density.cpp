@@ -1,6 +1,7 @@
 #include "density/gl/gl_density.h"
 
 #include "core/error.h"
+#include "gl/render_target.h"
 #include "shaders.h"
 
 namespace ib {

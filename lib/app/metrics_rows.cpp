@@ -1,4 +1,4 @@
-#include "app/report.h"
+#include "app/metrics_rows.h"
 
 namespace ib {
 

@@ -1,0 +1,50 @@
+// What one synthesized frame holds (Ŝ with each stroke's candidate, the
+// strategy's kept strokes, the reference motion flow) and the figures tests
+// and the metrics report read from it.
+#pragma once
+
+#include <vector>
+
+#include "geom/stroke.h"
+#include "warp/warp.h"
+
+namespace ib {
+
+// Identifies a candidate of an interval: its side and index in that side's list.
+struct CandidateRef {
+    KeySide side = KeySide::First;
+    int index = 0;
+    int key_stroke = 0;  // index of its key stroke among that key's prepared strokes
+    bool operator==(const CandidateRef& o) const { return side == o.side && index == o.index; }
+};
+
+// What one synthesized frame holds, with the figures tests and reports need.
+struct FrameSynthesis {
+    double t = 0;
+    std::vector<Stroke> strokes;         // Ŝ, output order: kept strokes first, then picks
+    std::vector<CandidateRef> refs;      // candidate of each stroke
+    std::vector<char> kept;              // 1 when carried by the strategy (Δa), 0 when picked
+    // Reference motion flow v(x_i) at each point of each stroke: the warp's
+    // motion of that point from the previous frame (the first key for the
+    // first inbetween) to this one (paper Sec. 4.2, Eq. 10).
+    std::vector<std::vector<Vec2>> flow;
+    double key_length[2] = {0, 0};       // L(S1), L(S2) at t
+    double L_star = 0;                   // L*
+    double selected_length[2] = {0, 0};  // L(Ŝ1), L(Ŝ2)
+    double target_integral = 0;          // I[D*] before synthesis (all parts)
+    double max_candidate_length = 0;     // longest candidate at this frame
+    double min_candidate_length = 0;     // shortest candidate at this frame
+    // Diagnostics (docs/metrics.md): key coverage is the share of both keys'
+    // points, warped to t and weighted by 1 - t and t, within
+    // kCoverageRadius of a synthesized stroke; per part likewise.
+    double key_coverage = 1;
+    std::vector<double> part_coverage;
+    double median_length = 0;            // median L of the frame's strokes
+    double key_median_length = 0;        // (1-t) median L(S1) + t median L(S2), at t
+    double seconds = 0;                  // wall time of this frame's synthesis (not written unless asked)
+};
+
+// Radius of the key-coverage diagnostic, px.
+constexpr double kCoverageRadius = 8.0;
+
+}  // namespace ib

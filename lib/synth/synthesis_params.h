@@ -1,0 +1,36 @@
+// What synthesis is asked to do: which implementation of Algorithm 1 and
+// which backend, the density, candidate and strategy parameters, the
+// selection rule and the key fade (docs/method.md).
+#pragma once
+
+#include "density/grid.h"
+#include "synth/candidates.h"
+#include "synth/selection.h"
+#include "synth/selection_rule.h"
+#include "synth/strategy.h"
+
+namespace ib {
+
+// Which implementation of Algorithm 1 runs: the incremental one, or the
+// naive reference (full recomputation after every pick; benchmark only).
+enum class Selection { Exact, Batched, Naive };
+
+// Where density maps and covered densities are computed.
+enum class Backend { Cpu, Gl };
+
+struct SynthesisParams {
+    Backend backend = Backend::Cpu;
+    DensityParams density;
+    CandidateParams candidates;
+    Strategy strategy;
+    Selection selection = Selection::Exact;
+    BatchParams batch;  // γ, ω of Algorithm 2
+    SelectionRule rule;  // criterion and length budget of Algorithm 1 (exact selection)
+    // Near a key, that key's candidates approach their key stroke: a candidate
+    // is K + a (S' - K) with a = min(1, d / key_fade), d the time to its key
+    // (t for key 1, 1 - t for key 2), so frames meet their keys without a jump
+    // (docs/method.md). 0: the paper's fixed candidates.
+    double key_fade = 0.25;
+};
+
+}  // namespace ib
