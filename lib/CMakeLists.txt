@@ -1,5 +1,5 @@
 # One static library per module; dependencies point one way:
-# core <- geom <- {warp <- io, density} <- synth <- metrics <- app.
+# core <- geom <- {warp, density} <- synth <- metrics <- app; warp <- io <- app.
 function(ib_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
   add_library(ib_${name} STATIC ${M_SOURCES})
@@ -7,22 +7,22 @@ function(ib_module name)
   target_link_libraries(ib_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-ib_module(core SOURCES core/error.cpp)
+ib_module(core SOURCES core/error.cpp core/number_format.cpp)
 ib_module(geom SOURCES geom/stroke.cpp geom/resample.cpp geom/proximity.cpp DEPS ib_core glm::glm)
 ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/timing.cpp warp/lattice_warp.cpp warp/registration.cpp
   DEPS ib_geom Eigen3::Eigen)
 ib_module(io SOURCES
-  io/text_file.cpp io/json_value.cpp io/number_format.cpp io/color_parse.cpp
+  io/text_file.cpp io/json_value.cpp io/color_parse.cpp
   io/drawing_json.cpp io/svg_path.cpp io/svg_transform.cpp io/svg_reader.cpp
   io/svg_writer.cpp io/atomic_file.cpp io/warp_json.cpp io/frite_reader.cpp
   DEPS ib_warp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 ib_module(density SOURCES density/grid.cpp density/density_map.cpp density/density_engine.cpp DEPS ib_geom)
 ib_module(synth SOURCES
   synth/candidates.cpp synth/selection_rule.cpp synth/selection.cpp synth/strategy.cpp synth/key_embedding.cpp synth/interval.cpp
-  DEPS ib_density ib_warp ib_io)
+  DEPS ib_density ib_warp)
 ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
   metrics/report.cpp metrics/plot.cpp DEPS ib_synth)
-ib_module(app SOURCES app/scene.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp DEPS ib_metrics Threads::Threads)
+ib_module(app SOURCES app/scene.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp DEPS ib_metrics ib_io Threads::Threads)
 
 # Optional: GL context (OSMesa and/or EGL), shaders, raster outputs.
 if(INBETWEEN_WITH_GL)

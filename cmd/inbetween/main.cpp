@@ -15,7 +15,7 @@
 #include "app/sequence.h"
 #include "cli.h"
 #include "core/error.h"
-#include "io/number_format.h"
+#include "core/number_format.h"
 #include "io/warp_json.h"
 
 namespace {

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/scene.h"
-#include "io/number_format.h"
+#include "core/number_format.h"
 #include "warp/lattice_warp.h"
 
 namespace ib {

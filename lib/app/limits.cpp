@@ -7,7 +7,7 @@
 #include "app/scene.h"
 #include "core/error.h"
 #include "density/grid.h"
-#include "io/number_format.h"
+#include "core/number_format.h"
 
 namespace ib {
 

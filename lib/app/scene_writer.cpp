@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "io/drawing_json.h"
-#include "io/number_format.h"
+#include "core/number_format.h"
 #include "io/warp_json.h"
 #include "synth/strategy.h"
 

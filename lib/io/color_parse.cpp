@@ -1,5 +1,7 @@
 #include "io/color_parse.h"
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -84,6 +86,13 @@ std::optional<Color> parse_color(std::string_view s) {
     for (const Named& n : kNamed)
         if (lower == n.name) return n.c;
     return std::nullopt;
+}
+
+std::string format_color(const Color& c) {
+    char buf[16];
+    if (c.a == 255) std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
+    else std::snprintf(buf, sizeof buf, "#%02x%02x%02x%02x", c.r, c.g, c.b, c.a);
+    return buf;
 }
 
 }  // namespace ib

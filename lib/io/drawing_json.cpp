@@ -4,7 +4,7 @@
 
 #include "io/color_parse.h"
 #include "io/json_value.h"
-#include "io/number_format.h"
+#include "core/number_format.h"
 #include "io/text_file.h"
 
 namespace ib {

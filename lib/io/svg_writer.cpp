@@ -4,7 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "io/number_format.h"
+#include "core/number_format.h"
+#include "io/color_parse.h"
 #include "io/text_file.h"
 
 namespace ib {

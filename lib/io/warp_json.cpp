@@ -1,6 +1,6 @@
 #include "io/warp_json.h"
 
-#include "io/number_format.h"
+#include "core/number_format.h"
 #include "io/text_file.h"
 
 namespace ib {

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "io/color_parse.h"
-#include "io/number_format.h"
+#include "core/number_format.h"
 
 using namespace ib;
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "core/error.h"
-#include "io/number_format.h"
+#include "core/number_format.h"
 #include "io/text_file.h"
 
 using namespace ib;

@@ -11,8 +11,4 @@ std::string format_shortest(double v);
 // `v` rounded to `decimals` places, trailing zeros removed ("1.5", "2", "-0" -> "0").
 std::string format_fixed(double v, int decimals);
 
-// "#rrggbb" for opaque colours, "#rrggbbaa" otherwise.
-struct Color;
-std::string format_color(const Color& c);
-
 }  // namespace ib

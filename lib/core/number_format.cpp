@@ -1,4 +1,4 @@
-#include "io/number_format.h"
+#include "core/number_format.h"
 
 #include <algorithm>
 #include <charconv>
@@ -6,7 +6,6 @@
 #include <cstdio>
 
 #include "core/error.h"
-#include "geom/stroke.h"
 
 namespace ib {
 
@@ -38,13 +37,6 @@ std::string format_fixed(double v, int decimals) {
     }
     if (s == "-0") s = "0";
     return s;
-}
-
-std::string format_color(const Color& c) {
-    char buf[16];
-    if (c.a == 255) std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
-    else std::snprintf(buf, sizeof buf, "#%02x%02x%02x%02x", c.r, c.g, c.b, c.a);
-    return buf;
 }
 
 }  // namespace ib
