@@ -6,35 +6,37 @@
 
 namespace ib::gl {
 
+// The info log of a shader or program whose `status` is false (at least
+// "failed" when the driver gives none); empty when it succeeded.
+template <class GetIv, class GetLog>
+static std::string failure_log(GLuint id, GLenum status, GetIv get_iv, GetLog get_log) {
+    GLint ok = 0;
+    get_iv(id, status, &ok);
+    if (ok) return {};
+    GLint len = 0;
+    get_iv(id, GL_INFO_LOG_LENGTH, &len);
+    std::vector<char> log(size_t(std::max(len, 1)));
+    get_log(id, len, nullptr, log.data());
+    return log[0] ? std::string(log.data()) : std::string("failed");
+}
+
 static GLuint compile(const Functions& gl, GLenum type, const std::string& source) {
     const GLuint s = gl.CreateShader(type);
     const char* text = source.c_str();
     gl.ShaderSource(s, 1, &text, nullptr);
     gl.CompileShader(s);
-    GLint ok = 0;
-    gl.GetShaderiv(s, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        GLint len = 0;
-        gl.GetShaderiv(s, GL_INFO_LOG_LENGTH, &len);
-        std::vector<char> log(size_t(std::max(len, 1)));
-        gl.GetShaderInfoLog(s, len, nullptr, log.data());
+    const std::string log = failure_log(s, GL_COMPILE_STATUS, gl.GetShaderiv, gl.GetShaderInfoLog);
+    if (!log.empty()) {
         gl.DeleteShader(s);
-        throw Error(ErrorKind::Internal, std::string("GLSL compile error: ") + log.data());
+        throw Error(ErrorKind::Internal, "GLSL compile error: " + log);
     }
     return s;
 }
 
 static void link(const Functions& gl, GLuint p) {
     gl.LinkProgram(p);
-    GLint ok = 0;
-    gl.GetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        GLint len = 0;
-        gl.GetProgramiv(p, GL_INFO_LOG_LENGTH, &len);
-        std::vector<char> log(size_t(std::max(len, 1)));
-        gl.GetProgramInfoLog(p, len, nullptr, log.data());
-        throw Error(ErrorKind::Internal, std::string("GLSL link error: ") + log.data());
-    }
+    const std::string log = failure_log(p, GL_LINK_STATUS, gl.GetProgramiv, gl.GetProgramInfoLog);
+    if (!log.empty()) throw Error(ErrorKind::Internal, "GLSL link error: " + log);
 }
 
 Program::Program(const Functions& gl, const std::string& vertex, const std::string& fragment) : gl_(&gl) {

@@ -54,12 +54,16 @@ double JsonValue::number() const {
     return v;
 }
 
-double JsonValue::number_in(double lo, double hi) const {
-    const double v = number();
+// `v` when within [lo, hi], else the Input error "KIND v is outside [lo, hi]".
+template <class T>
+static T within(const JsonValue& value, const char* kind, T v, T lo, T hi) {
     if (v < lo || v > hi)
-        fail("number " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        value.fail(std::string(kind) + " " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " +
+                   std::to_string(hi) + "]");
     return v;
 }
+
+double JsonValue::number_in(double lo, double hi) const { return within(*this, "number", number(), lo, hi); }
 
 long JsonValue::integer() const {
     const double v = number();
@@ -67,12 +71,7 @@ long JsonValue::integer() const {
     return long(v);
 }
 
-long JsonValue::integer_in(long lo, long hi) const {
-    const long v = integer();
-    if (v < lo || v > hi)
-        fail("integer " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return v;
-}
+long JsonValue::integer_in(long lo, long hi) const { return within(*this, "integer", integer(), lo, hi); }
 
 bool JsonValue::boolean() const {
     if (!j_->is_boolean()) fail(std::string("expected true or false, found ") + type_name(*j_));
