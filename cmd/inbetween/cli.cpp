@@ -156,10 +156,8 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         while (true) {
             const size_t comma = o.formats.find(',', start);
             const std::string f = o.formats.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-            if (f == "svg") out.svg = true;
-            else if (f == "json") out.json = true;
-            else if (f == "png") out.png = true;
-            else throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json, png)");
+            if (!enable_output_format(out, f))
+                throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json, png)");
             if (comma == std::string::npos) break;
             start = comma + 1;
         }
@@ -207,14 +205,14 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.seed >= 0) seed = uint64_t(o.seed);
     if (o.candidates >= 0) params.candidates.per_stroke = o.candidates;
     if (!o.backend.empty()) {
-        if (o.backend == "cpu") params.backend = Backend::Cpu;
-        else if (o.backend == "gl") params.backend = Backend::Gl;
-        else throw Error(ErrorKind::Usage, "--backend: expected cpu or gl");
+        const auto b = parse_backend(o.backend);
+        if (!b) throw Error(ErrorKind::Usage, "--backend: expected cpu or gl");
+        params.backend = *b;
     }
     if (!o.selection.empty()) {
-        if (o.selection == "exact") params.selection = Selection::Exact;
-        else if (o.selection == "batched") params.selection = Selection::Batched;
-        else throw Error(ErrorKind::Usage, "--selection: expected exact or batched");
+        const auto sel = parse_selection(o.selection);
+        if (!sel) throw Error(ErrorKind::Usage, "--selection: expected exact or batched");
+        params.selection = *sel;
     }
     if (o.cell > 0) params.density.lattice_cell = o.cell;
     if (o.paper) {

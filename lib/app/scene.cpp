@@ -74,9 +74,9 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
     if (o.has("max_segment")) scene.max_segment = o.get("max_segment").number_in(0.1, 1000);
     if (o.has("selection")) {
         const JsonValue s = o.get("selection");
-        if (s.string() == "exact") p.selection = Selection::Exact;
-        else if (s.string() == "batched") p.selection = Selection::Batched;
-        else s.fail("expected \"exact\" or \"batched\"");
+        const auto parsed = parse_selection(s.string());
+        if (!parsed) s.fail("expected \"exact\" or \"batched\"");
+        p.selection = *parsed;
     }
     if (o.has("coverage")) {
         const JsonValue c = o.get("coverage");
@@ -108,10 +108,8 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
         scene.output.svg = scene.output.json = false;
         for (size_t i = 0; i < f.array_size(); ++i) {
             const std::string name = f.at(i).string();
-            if (name == "svg") scene.output.svg = true;
-            else if (name == "json") scene.output.json = true;
-            else if (name == "png") scene.output.png = true;
-            else f.at(i).fail("unknown output format \"" + name + "\" (expected \"svg\", \"json\" or \"png\")");
+            if (!enable_output_format(scene.output, name))
+                f.at(i).fail("unknown output format \"" + name + "\" (expected \"svg\", \"json\" or \"png\")");
         }
     }
     if (o.has("name")) {
@@ -127,6 +125,14 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
         scene.output.transparent = b.string() == "transparent";
     }
     o.finish();
+}
+
+bool enable_output_format(OutputOptions& output, const std::string& name) {
+    if (name == "svg") output.svg = true;
+    else if (name == "json") output.json = true;
+    else if (name == "png") output.png = true;
+    else return false;
+    return true;
 }
 
 std::string file_prefix_problem(const std::string& name) {

@@ -38,6 +38,9 @@ struct OutputOptions {
     long last_frame = LONG_MAX;
 };
 
+// Turns on output format `name` ("svg", "json" or "png"); false for another name.
+bool enable_output_format(OutputOptions& output, const std::string& name);
+
 // One key of one layer.
 struct LayerKey {
     long frame = 0;

@@ -3,6 +3,9 @@
 // selection rule and the key fade (docs/method.md).
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "density/grid.h"
 #include "synth/candidates.h"
 #include "synth/selection.h"
@@ -17,6 +20,11 @@ enum class Selection { Exact, Batched, Naive };
 
 // Where density maps and covered densities are computed.
 enum class Backend { Cpu, Gl };
+
+// "exact" | "batched" (the naive reference is for the benchmark only).
+std::optional<Selection> parse_selection(const std::string& name);
+// "cpu" | "gl".
+std::optional<Backend> parse_backend(const std::string& name);
 
 struct SynthesisParams {
     Backend backend = Backend::Cpu;
