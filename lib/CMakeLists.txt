@@ -7,7 +7,7 @@ function(ib_module name)
   target_link_libraries(ib_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-ib_module(core SOURCES core/error.cpp core/number_format.cpp)
+ib_module(core SOURCES core/error.cpp core/number_format.cpp core/text.cpp)
 ib_module(geom SOURCES geom/stroke.cpp geom/resample.cpp geom/proximity.cpp DEPS ib_core glm::glm)
 ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/timing.cpp warp/lattice_warp.cpp warp/registration.cpp
   DEPS ib_geom Eigen3::Eigen)

@@ -2,9 +2,10 @@
 
 #include <set>
 
+#include "core/number_format.h"
+#include "core/text.h"
 #include "io/color_parse.h"
 #include "io/json_value.h"
-#include "core/number_format.h"
 #include "io/text_file.h"
 
 namespace ib {

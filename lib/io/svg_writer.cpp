@@ -5,22 +5,10 @@
 #include <vector>
 
 #include "core/number_format.h"
+#include "core/text.h"
 #include "io/color_parse.h"
-#include "io/text_file.h"
 
 namespace ib {
-
-static void append_escaped(std::string& out, const std::string& text) {
-    for (char c : printable_utf8(text)) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-}
 
 std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
     const std::string w = format_shortest(d.width), h = format_shortest(d.height);
@@ -32,7 +20,7 @@ std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
         const Layer& l = d.layers[li];
         const LayerFrameInfo lf = info.layer(li);
         o += "  <g data-layer=\"" + std::to_string(li) + "\" data-name=\"";
-        append_escaped(o, l.name);
+        o += xml_escaped(l.name);
         o += "\" data-t=\"" + format_fixed(lf.t, 6) + "\"" + (lf.is_key ? " data-key=\"true\"" : "") +
              " fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
         for (const Stroke& s : l.strokes) {

@@ -35,43 +35,6 @@ std::string read_text_file(const std::string& path, size_t max_bytes) {
     return text;
 }
 
-std::string printable_utf8(const std::string& s, bool keep_controls) {
-    static const char kReplacement[] = "\xEF\xBF\xBD";
-    std::string out;
-    out.reserve(s.size());
-    size_t i = 0;
-    while (i < s.size()) {
-        const unsigned char c = static_cast<unsigned char>(s[i]);
-        if (c < 0x80) {
-            const bool control = !keep_controls && ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f);
-            if (control) out += kReplacement;
-            else out += char(c);
-            ++i;
-            continue;
-        }
-        // Length and smallest code point of the sequence a lead byte starts.
-        const int n = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c <= 0xdf ? 2 : 0;
-        uint32_t cp = n == 4 ? c & 0x07u : n == 3 ? c & 0x0fu : c & 0x1fu;
-        bool ok = n > 0 && i + size_t(n) <= s.size();
-        for (int k = 1; ok && k < n; ++k) {
-            const unsigned char d = static_cast<unsigned char>(s[i + size_t(k)]);
-            ok = (d & 0xc0) == 0x80;
-            cp = (cp << 6) | (d & 0x3fu);
-        }
-        const uint32_t min_cp = n == 4 ? 0x10000 : n == 3 ? 0x800 : 0x80;
-        ok = ok && cp >= min_cp && cp <= 0x10ffff && !(cp >= 0xd800 && cp <= 0xdfff) &&
-             (keep_controls || !(cp >= 0x80 && cp < 0xa0));
-        if (ok) {
-            out.append(s, i, size_t(n));
-            i += size_t(n);
-        } else {
-            out += kReplacement;
-            ++i;
-        }
-    }
-    return out;
-}
-
 void line_column(const std::string& text, size_t offset, int& line, int& column) {
     line = 1;
     column = 1;

@@ -14,12 +14,6 @@ constexpr size_t kMaxInputBytes = size_t(256) << 20;
 // be opened or read, or holds more than `max_bytes`.
 std::string read_text_file(const std::string& path, size_t max_bytes = kMaxInputBytes);
 
-// `s` as well-formed UTF-8: every invalid byte sequence becomes U+FFFD, and
-// so does every control character other than tab, line feed and carriage
-// return unless `keep_controls` (JSON escapes them; XML 1.0 cannot hold
-// them). For names copied from inputs into output files.
-std::string printable_utf8(const std::string& s, bool keep_controls = false);
-
 // Line and column (1-based) of a byte offset in a text.
 void line_column(const std::string& text, size_t offset, int& line, int& column);
 

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "core/number_format.h"
+#include "core/text.h"
 
 namespace ib {
 
@@ -12,18 +13,6 @@ namespace {
 
 const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#7f7f7f",
                           "#bcbd22", "#17becf"};
-
-std::string esc(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '&') o += "&amp;";
-        else if (c == '<') o += "&lt;";
-        else if (c == '>') o += "&gt;";
-        else if (c == '"') o += "&quot;";
-        else o += c;
-    }
-    return o;
-}
 
 // A "nice" upper bound for an axis.
 double nice_max(double v) {
@@ -65,7 +54,7 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
     o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + format_fixed(W, 0) + "\" height=\"" + format_fixed(H, 0) +
          "\" viewBox=\"0 0 " + format_fixed(W, 0) + " " + format_fixed(H, 0) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
     o += "  <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-    o += "  <text x=\"" + format_fixed(left, 0) + "\" y=\"22\" font-size=\"14\">" + esc(title) + "</text>\n";
+    o += "  <text x=\"" + format_fixed(left, 0) + "\" y=\"22\" font-size=\"14\">" + xml_escaped(title) + "</text>\n";
     for (size_t p = 0; p < panels.size(); ++p) {
         const Panel& panel = panels[p];
         const double y0 = top + p * (ph + gap) + 10;
@@ -74,7 +63,7 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
             for (const MetricsRow& r : s.rows) vmax = std::max(vmax, panel.get(r));
         const double scale = panel.normalize && vmax > 0 ? 1.0 / vmax : 1.0;
         const double ymax = panel.normalize ? 1.0 : nice_max(vmax);
-        o += "  <g>\n    <text x=\"" + format_fixed(left, 0) + "\" y=\"" + format_fixed(y0 - 4, 1) + "\">" + esc(panel.name) + "</text>\n";
+        o += "  <g>\n    <text x=\"" + format_fixed(left, 0) + "\" y=\"" + format_fixed(y0 - 4, 1) + "\">" + xml_escaped(panel.name) + "</text>\n";
         o += "    <rect x=\"" + format_fixed(left, 1) + "\" y=\"" + format_fixed(y0, 1) + "\" width=\"" + format_fixed(pw, 1) +
              "\" height=\"" + format_fixed(ph, 1) + "\" fill=\"none\" stroke=\"#999\"/>\n";
         for (int k = 0; k <= 4; ++k) {
@@ -109,7 +98,7 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
              format_fixed(W - right + 40, 1) + "\" y2=\"" + format_fixed(y, 1) + "\" stroke=\"" + kColours[s % 10] +
              "\" stroke-width=\"2\"/>\n";
         o += "  <text x=\"" + format_fixed(W - right + 46, 1) + "\" y=\"" + format_fixed(y + 4, 1) + "\">" +
-             esc(series[s].label) + "</text>\n";
+             xml_escaped(series[s].label) + "</text>\n";
     }
     o += "</svg>\n";
     return o;

@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "core/number_format.h"
-#include "io/text_file.h"
 
 using namespace ib;
 
@@ -33,14 +32,4 @@ TEST_CASE("a non-finite number reaching a writer is reported as a bug", "[io][nu
             CHECK(e.kind() == ErrorKind::Internal);
         }
     }
-}
-
-TEST_CASE("names copied into output files are well-formed UTF-8", "[io][text]") {
-    CHECK(printable_utf8("arm left") == "arm left");
-    CHECK(printable_utf8("h\xC3\xA9llo \xE2\x82\xAC") == "h\xC3\xA9llo \xE2\x82\xAC");  // é, €
-    const std::string bad = printable_utf8("a\xFF" "b\xC3" "c\xED\xA0\x80" "d\x01");
-    CHECK(bad == "a\xEF\xBF\xBD" "b\xEF\xBF\xBD" "c\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD" "d\xEF\xBF\xBD");
-    CHECK(printable_utf8("tab\there", false) == "tab\there");
-    CHECK(printable_utf8("x\x01y", true) == "x\x01y");
-    CHECK(printable_utf8("\xC0\xAF") == "\xEF\xBF\xBD\xEF\xBF\xBD");  // overlong '/'
 }

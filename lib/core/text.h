@@ -1,0 +1,18 @@
+// Text copied from inputs into outputs: made well-formed, and escaped for XML.
+#pragma once
+
+#include <string>
+
+namespace ib {
+
+// `s` as well-formed UTF-8: every invalid byte sequence becomes U+FFFD, and
+// so does every control character other than tab, line feed and carriage
+// return unless `keep_controls` (JSON escapes them; XML 1.0 cannot hold
+// them). For names copied from inputs into output files.
+std::string printable_utf8(const std::string& s, bool keep_controls = false);
+
+// `s` as XML character data or attribute text: printable_utf8, with
+// & < > " escaped.
+std::string xml_escaped(const std::string& s);
+
+}  // namespace ib
