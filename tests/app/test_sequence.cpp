@@ -2,6 +2,7 @@
 
 #include "app/outputs.h"
 #include "app/sequence.h"
+#include "core/error.h"
 #include "io/drawing_json.h"
 #include "support.h"
 
@@ -95,4 +96,42 @@ TEST_CASE("a synthesized frame round-trips through its JSON", "[app][sequence]")
         CHECK(back.layers[0].strokes[i].from.key_stroke == f.drawing.layers[0].strokes[i].from.key_stroke);
     }
     CHECK(write_drawing_json(back, &f.info) == text);
+}
+
+TEST_CASE("a failing job's error is the first one by job order, whatever the threads", "[app][sequence]") {
+    // Two layers whose intervals both fail (key strokes outside a lattice
+    // that must hold them): the error always names the first layer's key.
+    Scene scene;
+    scene.width = scene.height = 200;
+    scene.first_frame = 0;
+    scene.last_frame = 4;
+    const Lattice small = covering_lattice({{0, 0}, {10, 10}}, 16, 0);
+    for (const char* source : {"first_layer.json", "second_layer.json"}) {
+        LayerTrack t;
+        t.name = source;
+        for (long f : {0L, 4L}) {
+            LayerKey k;
+            k.frame = f;
+            k.source = source;
+            k.strokes.push_back(test::line_stroke(0, {100, 100}, {150, 150}, 8));
+            t.keys.push_back(k);
+        }
+        IntervalSpec iv;
+        iv.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{small, Spacing::linear()}});
+        iv.require_unit = true;
+        t.intervals.push_back(iv);
+        scene.layers.push_back(t);
+    }
+    for (int threads : {1, 2, 2, 2}) {
+        Warnings w;
+        RunOptions o;
+        o.threads = threads;
+        try {
+            run_sequence(scene, o, w);
+            FAIL("no error");
+        } catch (const Error& e) {
+            CHECK(e.kind() == ErrorKind::Input);
+            CHECK_THAT(e.what(), Catch::StartsWith("first_layer.json"));
+        }
+    }
 }
