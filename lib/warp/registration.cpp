@@ -199,7 +199,7 @@ void covariance_power(const Moments& m, double power, double out[4]) {
 // sets' means and covariances, M = C_Q^1/2 R(θ) C_P^-1/2, for rotations θ
 // around the circle (rough keys have no stroke to pair, a turned drawing no
 // preferred angle, and a stretched one no common scale); each is refined as
-// a similarity, then as a general affine map, and the smallest symmetric
+// a similarity and as general affine maps, and the smallest symmetric
 // residual wins.
 Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, const PointIndex& q_index,
                         const RegistrationParams& params) {
@@ -207,9 +207,9 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
     double wp[4], sq[4];
     covariance_power(mp, -0.5, wp);
     covariance_power(mq, 0.5, sq);
-    auto run = [&](Affine a, bool similarity, double& score, int iterations = -1) {
+    auto run = [&](Affine a, bool similarity, double& score) {
         std::vector<Vec2> moved(P.size());
-        for (int it = 0; it < (iterations < 0 ? params.global_iterations : iterations); ++it) {
+        for (int it = 0; it < params.global_iterations; ++it) {
             for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
             const std::vector<Pair> pairs = correspondences(moved, Q, q_index, 2.5, params.sample_step);
             const Affine next = fit_affine(P, pairs, similarity);
@@ -234,17 +234,17 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
         a.m[2] = sq[2] * r[0] + sq[3] * r[2];
         a.m[3] = sq[2] * r[1] + sq[3] * r[3];
         a.t = mq.mean - Vec2(a.m[0] * mp.mean.x + a.m[1] * mp.mean.y, a.m[2] * mp.mean.x + a.m[3] * mp.mean.y);
-        // A similarity first (few degrees of freedom, little sliding along
-        // the strokes), then the general affine map only where it helps.
-        // The moment-matched start itself is a candidate too: for a
-        // stretched drawing it is already the right map, which ICP would
-        // slide away from along the strokes.
+        // A similarity (few degrees of freedom, little sliding along the
+        // strokes), the general affine map refined from it, and the general
+        // map refined from the moment-matched start itself (for a stretched
+        // drawing that start is next to the right map, which refining from
+        // the similarity slides away from along the strokes).
         double similar = 0, general = 0, matched = 0;
         const Affine as = run(a, true, similar);
         const Affine ag = run(as, false, general);
         const Affine am = run(a, false, matched);
         const Affine candidates[3] = {as, ag, am};
-        const double scores[3] = {similar, 0.9 * general > similar ? similar * 2 : general, matched};
+        const double scores[3] = {similar, general, matched};
         for (int c = 0; c < 3; ++c)
             if (scores[c] < best_score) {
                 best_score = scores[c];
