@@ -234,8 +234,8 @@ static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings
     Scene scene;
     {
         JsonObject canvas(root.get("canvas"));
-        scene.width = canvas.get("width").number_in(1, 1e6);
-        scene.height = canvas.get("height").number_in(1, 1e6);
+        scene.width = canvas.get("width").number_in(1, kMaxCanvasSize);
+        scene.height = canvas.get("height").number_in(1, kMaxCanvasSize);
         canvas.finish();
     }
     const bool extend = root.boolean_or("extend_lattice", false);

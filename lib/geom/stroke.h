@@ -26,6 +26,13 @@ struct Provenance {
 
 // A polyline with per-point pressure. The drawn width at point i is
 // thickness * pressure[i].
+// What every reader accepts (docs/formats.md): canvas coordinates within
+// ±kMaxCoordinate px (beyond that they are no drawing and would overflow the
+// grid arithmetic), canvas sizes and stroke widths up to kMaxCanvasSize px.
+constexpr double kMaxCoordinate = 1e7;
+constexpr double kMaxCanvasSize = 1e6;
+constexpr double kMaxStrokeWidth = 1e6;
+
 struct Stroke {
     int id = 0;
     std::vector<Vec2> points;

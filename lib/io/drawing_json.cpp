@@ -24,8 +24,8 @@ static Stroke parse_stroke(const JsonValue& v, int default_id) {
     for (size_t i = 0; i < n; ++i) {
         const JsonValue p = pts.at(i);
         if (p.array_size() != 2) p.fail("expected a point [x, y]");
-        // Canvas coordinates beyond ±1e7 px are not drawings (and would overflow the grid arithmetic).
-        s.points.emplace_back(p.at(0).number_in(-1e7, 1e7), p.at(1).number_in(-1e7, 1e7));
+        // Within ±kMaxCoordinate px (geom/stroke.h).
+        s.points.emplace_back(p.at(0).number_in(-kMaxCoordinate, kMaxCoordinate), p.at(1).number_in(-kMaxCoordinate, kMaxCoordinate));
     }
     if (o.has("pressure")) {
         const JsonValue pr = o.get("pressure");
@@ -35,7 +35,7 @@ static Stroke parse_stroke(const JsonValue& v, int default_id) {
     } else {
         s.pressure.assign(n, 1.0);
     }
-    if (o.has("thickness")) s.thickness = o.get("thickness").number_in(0.0, 1e6);
+    if (o.has("thickness")) s.thickness = o.get("thickness").number_in(0.0, kMaxStrokeWidth);
     if (o.has("color")) {
         const JsonValue c = o.get("color");
         auto color = parse_color(c.string());
@@ -60,8 +60,8 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
     Drawing d;
     {
         JsonObject canvas(root.get("canvas"));
-        d.width = canvas.get("width").number_in(1, 1e6);
-        d.height = canvas.get("height").number_in(1, 1e6);
+        d.width = canvas.get("width").number_in(1, kMaxCanvasSize);
+        d.height = canvas.get("height").number_in(1, kMaxCanvasSize);
         canvas.finish();
     }
     if (root.has("frame")) root.get("frame").integer();

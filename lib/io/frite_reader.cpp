@@ -35,8 +35,7 @@ public:
         d.width = number(editor, "width");
         d.height = number(editor, "height");
         if (!(d.width > 0 && d.height > 0)) throw input_error(at(editor), "editor width and height must be positive");
-        // The same bound as JSON drawings' canvas; stroke points are centred on it.
-        if (d.width > 1e6 || d.height > 1e6) throw input_error(at(editor), "editor canvas larger than 1e6 px");
+        if (d.width > kMaxCanvasSize || d.height > kMaxCanvasSize) throw input_error(at(editor), "editor canvas larger than 1e6 px");
         centre_ = Vec2(d.width / 2, d.height / 2);
         for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement())
             if (std::strcmp(e->Name(), "editor") != 0) ignore(e);
@@ -69,10 +68,10 @@ private:
             throw input_error(at(e), std::string("<") + e->Name() + "> needs a numeric attribute " + name);
         return v;
     }
-    // A canvas coordinate: within ±1e7 px, as every reader bounds them.
+    // A canvas coordinate: within ±kMaxCoordinate px, as every reader bounds them.
     double coordinate(const XMLElement* e, const char* name) {
         const double v = number(e, name);
-        if (!(std::fabs(v) <= 1e7))
+        if (!(std::fabs(v) <= kMaxCoordinate))
             throw input_error(at(e), std::string("<") + e->Name() + "> " + name + " is beyond ±1e7 px");
         return v;
     }
@@ -206,7 +205,7 @@ private:
             throw input_error(at(s), "stroke " + std::to_string(st.id) + " has " + std::to_string(v.size()) +
                                          " numbers for size " + std::to_string(size) + " (x y interval pressure each)");
         for (size_t i = 0; i + 3 < v.size(); i += 4) {
-            if (!(std::fabs(v[i]) <= 1e7 && std::fabs(v[i + 1]) <= 1e7))
+            if (!(std::fabs(v[i]) <= kMaxCoordinate && std::fabs(v[i + 1]) <= kMaxCoordinate))
                 throw input_error(at(s), "stroke " + std::to_string(st.id) + ": coordinates beyond ±1e7 px");
             st.points.push_back(Vec2(v[i], v[i + 1]) + centre_);
             st.pressure.push_back(std::max(0.0, v[i + 3]));

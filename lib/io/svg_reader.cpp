@@ -125,8 +125,7 @@ private:
         if (!has_w) w = has_vb ? vb[2] : 0;
         if (!has_h) h = has_vb ? vb[3] : 0;
         if (!(w > 0 && h > 0)) throw input_error(at(root), "<svg> has no usable width/height or viewBox");
-        // The same bound as JSON drawings' canvas.
-        if (w > 1e6 || h > 1e6) throw input_error(at(root), "canvas larger than 1e6 px");
+        if (w > kMaxCanvasSize || h > kMaxCanvasSize) throw input_error(at(root), "canvas larger than 1e6 px");
         d.width = w;
         d.height = h;
         Affine m;
@@ -160,7 +159,7 @@ private:
         }
         if (auto it = props.find("stroke-width"); it != props.end()) {
             double w = 0;
-            if (parse_length(it->second, w) && w >= 0 && w <= 1e6) st.stroke_width = w;  // JSON's bound
+            if (parse_length(it->second, w) && w >= 0 && w <= kMaxStrokeWidth) st.stroke_width = w;
             else warnings_.add(at(e).str() + ": ignoring stroke-width \"" + it->second + "\"");
         }
         if (auto it = props.find("stroke-opacity"); it != props.end()) {
@@ -185,7 +184,7 @@ private:
         if (!v) return fallback;
         double x = 0;
         if (!parse_length(v, x)) throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is not a number");
-        if (!(std::fabs(x) <= 1e7))
+        if (!(std::fabs(x) <= kMaxCoordinate))
             throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is beyond ±1e7 px");
         return x;
     }
@@ -236,14 +235,14 @@ private:
             s.id = int(layer.strokes.size());
             for (Vec2& p : poly) {
                 p = m.apply(p);
-                if (!(std::fabs(p.x) <= 1e7 && std::fabs(p.y) <= 1e7))
+                if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate))
                     throw input_error(at(e), "coordinates beyond ±1e7 px after transforms");
             }
             s.points = std::move(poly);
             if (!(arc_length(s.points) > 0)) continue;  // zero-length: nothing to draw
             s.pressure.assign(s.points.size(), 1.0);
             s.thickness = st.stroke_width * m.mean_scale();
-            if (!(s.thickness <= 1e6)) throw input_error(at(e), "stroke width beyond 1e6 px after transforms");
+            if (!(s.thickness <= kMaxStrokeWidth)) throw input_error(at(e), "stroke width beyond 1e6 px after transforms");
             s.color = st.color();
             layer.strokes.push_back(std::move(s));
         }

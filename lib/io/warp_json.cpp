@@ -11,7 +11,7 @@ static std::vector<Vec2> read_points(const JsonValue& v) {
         const JsonValue p = v.at(i);
         if (p.array_size() != 2) p.fail("expected a point [x, y]");
         // Beyond ±1e7 px a lattice is no registration (and its ARAP system cannot be factored).
-        pts.emplace_back(p.at(0).number_in(-1e7, 1e7), p.at(1).number_in(-1e7, 1e7));
+        pts.emplace_back(p.at(0).number_in(-kMaxCoordinate, kMaxCoordinate), p.at(1).number_in(-kMaxCoordinate, kMaxCoordinate));
     }
     return pts;
 }

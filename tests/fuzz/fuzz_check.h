@@ -16,9 +16,6 @@
 
 namespace ib::fuzz {
 
-// The readers bound coordinates to ±1e7 px (docs/formats.md).
-constexpr double kMaxCoordinate = 1e7;
-
 [[noreturn]] inline void fail(const std::string& what) {
     std::fprintf(stderr, "fuzz check failed: %s\n", what.c_str());
     std::abort();
