@@ -15,7 +15,6 @@
 #include "app/sequence.h"
 #include "cli.h"
 #include "core/error.h"
-#include "core/number_format.h"
 #include "io/warp_json.h"
 
 namespace {
@@ -54,6 +53,15 @@ int guarded(const ib::cli::Options& options, Body&& body) {
     }
 }
 
+// What a run and `evaluate` share: threads, --limit, the GL context kind.
+ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene& scene) {
+    ib::RunOptions run_options;
+    run_options.threads = options.threads;
+    for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
+    run_options.gl = scene.output.gl;
+    return run_options;
+}
+
 // `inbetween convert DOCUMENT FOLDER`.
 int convert(const ib::cli::Options& options) {
     return guarded(options, [&](ib::Warnings& warnings) {
@@ -71,10 +79,7 @@ int evaluate(const ib::cli::Options& options) {
     return guarded(options, [&](ib::Warnings& warnings) {
         const ib::Scene scene = ib::cli::make_scene(options, warnings);
         const auto strategies = ib::parse_strategy_list(options.strategies);
-        ib::RunOptions run_options;
-        run_options.threads = options.threads;
-        for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
-        run_options.gl = scene.output.gl;
+        const ib::RunOptions run_options = run_options_for(options, scene);
         const auto runs = ib::evaluate_strategies(scene, strategies, run_options, warnings);
         std::vector<std::pair<std::string, std::string>> files;
         const std::string plot = options.plot.empty() ? scene.output.directory + "/evaluate.svg" : options.plot;
@@ -136,9 +141,8 @@ int register_command(const ib::cli::Options& options) {
         }
         const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
         const ib::Registration r = ib::register_layer_interval(track, 0, cell);
-        if (ib::poor_fit(r.fit, cell))
-            warnings.add("the keys do not register (" + ib::format_fixed(r.fit.mean, 1) +
-                         " px mean residual); they may not show the same drawing");
+        const std::string problem = ib::registration_problem(r.fit, cell);
+        if (!problem.empty()) warnings.add(problem);
         ib::LatticeFile file;
         file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear()}, {}, {}});
         const std::string path = options.output.empty() ? "lattice.json" : options.output;
@@ -173,10 +177,7 @@ int run(const ib::cli::Options& options) {
     const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO);
     return guarded(options, [&](ib::Warnings& warnings) {
         ib::Scene scene = ib::cli::make_scene(options, warnings);
-        ib::RunOptions run_options;
-        run_options.threads = options.threads;
-        for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
-        run_options.gl = scene.output.gl;
+        ib::RunOptions run_options = run_options_for(options, scene);
         if (show_progress)
             run_options.progress = [](size_t done, size_t total) {
                 std::fprintf(stderr, "\rinbetween: synthesizing %zu/%zu intervals", done, total);

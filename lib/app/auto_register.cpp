@@ -41,11 +41,13 @@ void warn_if_unregistered(const LayerTrack& track, size_t i, double cell, Warnin
                      std::to_string(int(shift)) + " px; they are inbetweened as if registered (give a lattice)");
 }
 
-std::string fit_text(const RegistrationFit& f) {
-    return format_fixed(f.mean, 1) + " px mean, " + format_fixed(f.p95, 1) + " px 95th percentile";
-}
-
 }  // namespace
+
+std::string registration_problem(const RegistrationFit& fit, double cell) {
+    if (!poor_fit(fit, cell)) return {};
+    return "the keys do not register (" + format_fixed(fit.mean, 1) + " px mean, " + format_fixed(fit.p95, 1) +
+           " px 95th percentile); they may not show the same drawing (give a lattice, or check the keys)";
+}
 
 Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell) {
     RegistrationParams params;
@@ -76,10 +78,8 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings) {
                 spec.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{r.lattice, Spacing::linear()}});
                 spec.allow_outside = true;  // key-2 ink beyond the fitted lattice follows its nearest quad
             }
-            const RegistrationFit& best = record.used ? r.fit : r.identity_fit;
-            if (poor_fit(best, cell))
-                warnings.add(interval_name(track, i) + ": the keys do not register (" + fit_text(best) +
-                             "); they may not show the same drawing (give a lattice, or check the keys)");
+            const std::string problem = registration_problem(record.used ? r.fit : r.identity_fit, cell);
+            if (!problem.empty()) warnings.add(interval_name(track, i) + ": " + problem);
         }
 }
 

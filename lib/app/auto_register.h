@@ -31,6 +31,9 @@ constexpr double kRegistrationGain = 0.8;
 
 void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings);
 
+// Why a fit is poor ("the keys do not register (...)"), empty when it is not.
+std::string registration_problem(const RegistrationFit& fit, double cell);
+
 // The fitted registration of one layer's interval, as register_intervals
 // makes it (for `inbetween register`).
 Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell);
