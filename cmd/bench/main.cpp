@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
 
+#include "process_bench.h"
 #include "app/outputs.h"
 #include "app/scene.h"
 #include "app/sequence.h"
@@ -120,7 +121,12 @@ int main(int argc, char** argv) {
     app.add_option("--reps", reps, "Repetitions (medians are reported)")->check(CLI::Range(1, 100));
     app.add_option("--naive-frames-large", naive_frames_large,
                    "Frames of the naive reference on the ~4,300 workload (it takes seconds per frame; 0: skip)");
+    std::string process, baseline;
+    app.add_option("--process", process,
+                   "Measure this inbetween executable as whole processes instead (startup, memory, threads)");
+    app.add_option("--baseline", baseline, "With --process: another executable measured in the same run");
     CLI11_PARSE(app, argc, argv);
+    if (!process.empty()) return bench::run_process_bench(process, baseline, samples, reps);
 
     try {
         std::vector<Workload> workloads;
@@ -308,8 +314,11 @@ int main(int argc, char** argv) {
             ib::Warnings warnings;
             ib::Scene scene = ib::load_scene_file(samples + "/06_table2/scene.json", warnings);
             scene.output.directory = out.string();
-            const ib::SequenceResult result = ib::run_sequence(scene, ib::RunOptions{}, warnings);
-            ib::write_outputs(scene.output.directory, ib::render_outputs(scene, result));
+            ib::OutputFolder folder(scene.output.directory, {});
+            ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
+            ib::run_sequence(scene, ib::RunOptions{}, [&](ib::OutputFrame&& f) { files.add(f); }, warnings);
+            files.finish();
+            folder.commit();
             whole.push_back(seconds_since(t0));
         }
         fs::remove_all(out);

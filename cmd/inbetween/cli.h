@@ -22,6 +22,7 @@ enum ExitCode {
 struct Options {
     std::vector<std::string> inputs;
     bool quiet = false;
+    bool progress = false;  // progress also when stderr is not a terminal
     bool stats = false;
     int threads = 1;
     // Set only when given on the command line (they override a scene file).

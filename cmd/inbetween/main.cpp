@@ -1,5 +1,7 @@
 // inbetween: command line -> options -> scene -> frames -> files -> exit code.
+#include <chrono>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <unistd.h>
 
@@ -173,40 +175,60 @@ void print_registration_stats(const ib::Scene& scene) {
                      fitted, used, worst);
 }
 
+// Per frame on a terminal (or with --progress): done/total, elapsed time and
+// an estimate of the time left.
+std::function<void(size_t, size_t)> progress_printer() {
+    const auto started = std::chrono::steady_clock::now();
+    return [started](size_t done, size_t total) {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        const double left = done > 0 ? elapsed * double(total - done) / double(done) : 0.0;
+        std::fprintf(stderr, "\rinbetween: frame %zu/%zu, %.1f s, about %.1f s left   ", done, total, elapsed, left);
+        if (done == total) std::fprintf(stderr, "\n");
+    };
+}
+
+// --stats: what the run did and how long synthesis took.
+void print_run_stats(const ib::cli::Options& options, const ib::Scene& scene, const ib::SequenceStats& stats,
+                     size_t files) {
+    std::fprintf(stderr, "inbetween: %zu key strokes, %zu candidates, %zu inbetweens, candidates %.1f ms, "
+                         "synthesis %.2f ms/frame (%d threads), %zu files\n",
+                 stats.key_strokes, stats.candidates, stats.inbetween_frames, stats.candidate_seconds * 1e3,
+                 stats.inbetween_frames ? stats.synthesis_seconds * 1e3 / double(stats.inbetween_frames) : 0.0,
+                 options.threads, files);
+    print_registration_stats(scene);
+}
+
+// The frames go to their files as they are made; the files land together
+// once the run has succeeded (the report with them).
 int run(const ib::cli::Options& options) {
-    const bool show_progress = !options.quiet && ::isatty(STDERR_FILENO);
+    const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO));
     return guarded(options, [&](ib::Warnings& warnings) {
         ib::Scene scene = ib::cli::make_scene(options, warnings);
         ib::RunOptions run_options = run_options_for(options, scene);
-        if (show_progress)
-            run_options.progress = [](size_t done, size_t total) {
-                std::fprintf(stderr, "\rinbetween: synthesizing %zu/%zu intervals", done, total);
-                if (done == total) std::fprintf(stderr, "\n");
-            };
+        if (show_progress) run_options.progress = progress_printer();
         run_options.metrics = !options.metrics.empty();
-        const ib::SequenceResult result = ib::run_sequence(scene, run_options, warnings);
-        auto files = ib::render_outputs(scene, result);
-        std::string report;
-        if (run_options.metrics) {
-            report = ib::metrics_csv(ib::metrics_rows(result), options.timings);
-            // A report file lands with the frames, all or nothing.
-            if (options.metrics != "-") files.emplace_back(options.metrics, report);
-        }
         std::vector<std::string> inputs = ib::scene_inputs(scene);
         inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
         inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
-        ib::refuse_overwriting_inputs(files, inputs);
-        const auto written = ib::write_outputs(scene.output.directory, files);
-        if (options.metrics == "-") std::fwrite(report.data(), 1, report.size(), stdout);
-        if (options.stats) {
-            std::fprintf(stderr, "inbetween: %zu key strokes, %zu candidates, %zu inbetweens, candidates %.1f ms, "
-                                 "synthesis %.2f ms/frame (%d threads), %zu files\n",
-                         result.stats.key_strokes, result.stats.candidates, result.stats.inbetween_frames,
-                         result.stats.candidate_seconds * 1e3,
-                         result.stats.inbetween_frames ? result.stats.synthesis_seconds * 1e3 / double(result.stats.inbetween_frames) : 0.0,
-                         options.threads, written.size());
-            print_registration_stats(scene);
+        ib::OutputFolder folder(scene.output.directory, inputs);
+        ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
+        std::vector<ib::MetricsRow> rows;
+        const ib::SequenceStats stats = ib::run_sequence(
+            scene, run_options,
+            [&](ib::OutputFrame&& frame) {
+                files.add(frame);
+                if (run_options.metrics) ib::append_metrics_rows(frame, rows);
+            },
+            warnings);
+        files.finish();
+        std::string report;
+        if (run_options.metrics) {
+            report = ib::metrics_csv(rows, options.timings);
+            if (options.metrics != "-") folder.write(options.metrics, report);
         }
+        const auto written = folder.commit();
+        if (options.metrics == "-") std::fwrite(report.data(), 1, report.size(), stdout);
+        if (options.stats) print_run_stats(options, scene, stats, written.size());
         return int(ib::cli::kOk);
     });
 }

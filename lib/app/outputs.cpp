@@ -4,11 +4,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "io/atomic_file.h"
+#include "io/drawing_json.h"
 #include "io/svg_writer.h"
 #include "core/error.h"
 #ifdef INBETWEEN_HAVE_GL
 #include "gl/context.h"
+#include "render/image_codec.h"
 #include "render/stroke_renderer.h"
 #endif
 
@@ -44,104 +45,177 @@ Drawing onion_keys(const Scene& scene, long f) {
     return d;
 }
 
+// The onion-skin contact sheet of `count` frames, filled a thumbnail at a
+// time: about 320 px wide, 6 per row, 8 px apart (paper Fig. 1).
+class ContactSheet {
+public:
+    ContactSheet(const Scene& scene, size_t count) : scene_(scene) {
+        scale_ = std::min(1.0, 320.0 / scene.width);
+        tw_ = std::max(1, int(std::lround(scene.width * scale_)));
+        th_ = std::max(1, int(std::lround(scene.height * scale_)));
+        columns_ = int(std::min<size_t>(6, count));
+        const int rows = int((count + size_t(columns_) - 1) / size_t(columns_));
+        sheet_ = Image(columns_ * tw_ + (columns_ + 1) * kGap, rows * th_ + (rows + 1) * kGap, 255, 255, 255, 255);
+    }
+
+    void add(StrokeRenderer& renderer, const OutputFrame& frame) {
+        const Drawing keys = onion_keys(scene_, frame.info.frame);
+        const std::vector<RenderPass> passes = {{&keys, Color{200, 200, 200, 255}, 1.0},
+                                                {&frame.drawing, Color{0, 0, 0, 255}, 1.0}};
+        RenderOptions ro;
+        ro.scale = scale_;
+        const Image thumb = renderer.render(passes, scene_.width, scene_.height, ro);
+        const int x0 = kGap + (added_ % columns_) * (tw_ + kGap), y0 = kGap + (added_ / columns_) * (th_ + kGap);
+        ++added_;
+        for (int y = 0; y < th_; ++y)
+            for (int x = 0; x < tw_; ++x) std::copy_n(thumb.pixel(x, y), 4, sheet_.pixel(x0 + x, y0 + y));
+        // A thin frame around each thumbnail.
+        for (int x = -1; x <= tw_; ++x)
+            for (int y : {y0 - 1, y0 + th_}) std::fill_n(sheet_.pixel(x0 + x, y), 3, uint8_t(225));
+        for (int y = -1; y <= th_; ++y)
+            for (int x : {x0 - 1, x0 + tw_}) std::fill_n(sheet_.pixel(x, y0 + y), 3, uint8_t(225));
+    }
+
+    bool empty() const { return added_ == 0; }
+    const Image& image() const { return sheet_; }
+
+private:
+    static constexpr int kGap = 8;
+    const Scene& scene_;
+    double scale_ = 1;
+    int tw_ = 1, th_ = 1, columns_ = 1, added_ = 0;
+    Image sheet_;
+};
+
+// Frames a run writes: the scene's, within the output range.
+size_t output_frame_count(const Scene& scene) {
+    const long first = std::max(scene.first_frame, scene.output.first_frame);
+    const long last = std::min(scene.last_frame, scene.output.last_frame);
+    return last >= first ? size_t(last - first + 1) : 0;
+}
+
 }  // namespace
 
-Image contact_sheet(StrokeRenderer& renderer, const Scene& scene, const std::vector<const OutputFrame*>& frames) {
-    // Thumbnails about 320 px wide, 6 per row, 8 px apart: keys in light grey,
-    // each frame in black over its surrounding keys (paper Fig. 1).
-    const double s = std::min(1.0, 320.0 / scene.width);
-    const int tw = std::max(1, int(std::lround(scene.width * s))), th = std::max(1, int(std::lround(scene.height * s)));
-    const int columns = int(std::min<size_t>(6, frames.size())), gap = 8;
-    const int rows = int((frames.size() + size_t(columns) - 1) / size_t(columns));
-    Image sheet(columns * tw + (columns + 1) * gap, rows * th + (rows + 1) * gap, 255, 255, 255, 255);
-    RenderOptions ro;
-    ro.scale = s;
-    for (size_t i = 0; i < frames.size(); ++i) {
-        const Drawing keys = onion_keys(scene, frames[i]->info.frame);
-        std::vector<RenderPass> passes = {{&keys, Color{200, 200, 200, 255}, 1.0},
-                                          {&frames[i]->drawing, Color{0, 0, 0, 255}, 1.0}};
-        const Image thumb = renderer.render(passes, scene.width, scene.height, ro);
-        const int x0 = gap + int(i % size_t(columns)) * (tw + gap), y0 = gap + int(i / size_t(columns)) * (th + gap);
-        for (int y = 0; y < th; ++y)
-            for (int x = 0; x < tw; ++x) std::copy_n(thumb.pixel(x, y), 4, sheet.pixel(x0 + x, y0 + y));
-        // A thin frame around each thumbnail.
-        for (int x = -1; x <= tw; ++x)
-            for (int y : {y0 - 1, y0 + th}) std::fill_n(sheet.pixel(x0 + x, y), 3, uint8_t(225));
-        for (int y = -1; y <= th; ++y)
-            for (int x : {x0 - 1, x0 + tw}) std::fill_n(sheet.pixel(x, y0 + y), 3, uint8_t(225));
+// What PNG, GIF and sheet output need, made once per run.
+struct FrameFiles::Raster {
+    std::unique_ptr<gl::Context> context;
+    std::unique_ptr<StrokeRenderer> renderer;
+    ImageCodec codec;
+    RenderOptions options;
+    std::unique_ptr<GifEncoder> gif;
+    std::unique_ptr<ContactSheet> sheet;
+
+    explicit Raster(const Scene& scene) {
+        const OutputOptions& o = scene.output;
+        gl::ContextKind kind = gl::ContextKind::Auto;
+        gl::parse_context_kind(o.gl, kind);
+        context = gl::create_context(kind);
+        renderer = std::make_unique<StrokeRenderer>(*context);
+        options.scale = o.scale;
+        if (o.transparent) options.background = Color{255, 255, 255, 0};
+        if (o.gif_fps > 0) gif = std::make_unique<GifEncoder>(codec, o.gif_fps, gif_path(o));
+        if (o.sheet) sheet = std::make_unique<ContactSheet>(scene, std::max<size_t>(1, output_frame_count(scene)));
     }
-    return sheet;
-}
+    static std::string gif_path(const OutputOptions& o) { return (fs::path(o.directory) / (o.name + ".gif")).string(); }
+};
+#else
+struct FrameFiles::Raster {};
 #endif
+
+FrameFiles::FrameFiles(const Scene& scene, FileSink sink) : scene_(scene), sink_(std::move(sink)) {
+    const OutputOptions& o = scene.output;
+    if (!(o.png || o.sheet || o.gif_fps > 0)) return;
+#ifdef INBETWEEN_HAVE_GL
+    raster_ = std::make_unique<Raster>(scene);
+#else
+    throw Error(ErrorKind::Usage, "PNG, GIF and contact-sheet outputs need the GL backend, which this build does not have");
+#endif
+}
+
+FrameFiles::~FrameFiles() = default;
+
+void FrameFiles::add(const OutputFrame& f) {
+    const OutputOptions& o = scene_.output;
+    if (f.info.frame < o.first_frame || f.info.frame > o.last_frame) return;
+    const fs::path dir = o.directory;
+    const long max_frame = scene_.last_frame;
+    if (o.svg) sink_((dir / frame_file_name(o, f.info.frame, max_frame, "svg")).string(), write_drawing_svg(f.drawing, f.info));
+    if (o.json)
+        sink_((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(), write_drawing_json(f.drawing, &f.info));
+#ifdef INBETWEEN_HAVE_GL
+    if (!raster_) return;
+    Raster& r = *raster_;
+    if (!r.context->make_current()) throw Error(ErrorKind::Internal, "cannot make the output GL context current");
+    if (o.png || r.gif) {
+        const Image image = r.renderer->render(f.drawing, r.options);
+        if (o.png) {
+            const std::string path = (dir / frame_file_name(o, f.info.frame, max_frame, "png")).string();
+            sink_(path, r.codec.encode_png(image, path));
+        }
+        if (r.gif) r.gif->add(image);
+    }
+    if (r.sheet) r.sheet->add(*r.renderer, f);
+#endif
+}
+
+void FrameFiles::finish() {
+#ifdef INBETWEEN_HAVE_GL
+    if (!raster_) return;
+    Raster& r = *raster_;
+    const OutputOptions& o = scene_.output;
+    if (r.gif && output_frame_count(scene_) > 0) sink_(Raster::gif_path(o), r.gif->finish());
+    if (r.sheet && !r.sheet->empty()) {
+        const std::string path = (fs::path(o.directory) / (o.name + "_sheet.png")).string();
+        sink_(path, r.codec.encode_png(r.sheet->image(), path));
+    }
+#endif
+}
 
 std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result) {
     std::vector<std::pair<std::string, std::string>> files;
-    const OutputOptions& o = scene.output;
-    const long max_frame = scene.last_frame;
-    for (const OutputFrame& f : result.frames) {
-        if (f.info.frame < o.first_frame || f.info.frame > o.last_frame) continue;
-        const fs::path dir = o.directory;
-        if (o.svg)
-            files.emplace_back((dir / frame_file_name(o, f.info.frame, max_frame, "svg")).string(),
-                               write_drawing_svg(f.drawing, f.info));
-        if (o.json)
-            files.emplace_back((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(),
-                               write_drawing_json(f.drawing, &f.info));
-    }
-    if (o.png || o.sheet || o.gif_fps > 0) {
-#ifdef INBETWEEN_HAVE_GL
-        gl::ContextKind kind = gl::ContextKind::Auto;
-        gl::parse_context_kind(o.gl, kind);
-        const std::unique_ptr<gl::Context> context = gl::create_context(kind);
-        StrokeRenderer renderer(*context);
-        RenderOptions ro;
-        ro.scale = o.scale;
-        if (o.transparent) ro.background = Color{255, 255, 255, 0};
-        std::vector<const OutputFrame*> shown;
-        for (const OutputFrame& f : result.frames)
-            if (f.info.frame >= o.first_frame && f.info.frame <= o.last_frame) shown.push_back(&f);
-        std::vector<Image> gif_frames;
-        for (const OutputFrame* f : shown) {
-            if (o.png) {
-                const std::string path = (fs::path(o.directory) / frame_file_name(o, f->info.frame, max_frame, "png")).string();
-                files.emplace_back(path, encode_png(renderer.render(f->drawing, ro), path));
-            }
-            if (o.gif_fps > 0) gif_frames.push_back(renderer.render(f->drawing, ro));
-        }
-        if (o.gif_fps > 0 && !gif_frames.empty()) {
-            const std::string path = (fs::path(o.directory) / (o.name + ".gif")).string();
-            files.emplace_back(path, encode_gif(gif_frames, o.gif_fps, path));
-        }
-        if (o.sheet && !shown.empty()) {
-            const std::string path = (fs::path(o.directory) / (o.name + "_sheet.png")).string();
-            files.emplace_back(path, encode_png(contact_sheet(renderer, scene, shown), path));
-        }
-#else
-        throw Error(ErrorKind::Usage, "PNG, GIF and contact-sheet outputs need the GL backend, which this build does not have");
-#endif
-    }
+    FrameFiles out(scene, [&](const std::string& path, std::string&& content) { files.emplace_back(path, std::move(content)); });
+    for (const OutputFrame& f : result.frames) out.add(f);
+    out.finish();
     return files;
+}
+
+OutputFolder::OutputFolder(std::string directory, std::vector<std::string> inputs)
+    : directory_(std::move(directory)), inputs_(std::move(inputs)) {
+    std::error_code ec;
+    existed_ = fs::exists(directory_, ec);
+}
+
+OutputFolder::~OutputFolder() {
+    if (committed_) return;
+    staged_.rollback();
+    std::error_code ec;
+    if (made_ && !existed_) fs::remove(directory_, ec);  // only when we made it and it is empty
+}
+
+void OutputFolder::write(const std::string& path, const std::string& content) {
+    refuse_overwriting_inputs({{path, std::string()}}, inputs_);
+    if (!made_) {
+        make_directories(directory_);
+        made_ = true;
+    }
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty()) make_directories(parent.string());  // e.g. a report beside the frames
+    staged_.write(path, content);
+}
+
+std::vector<std::string> OutputFolder::commit() {
+    if (!made_) make_directories(directory_);  // a run with no files still leaves its folder
+    made_ = true;
+    staged_.commit();
+    committed_ = true;
+    return staged_.written();
 }
 
 std::vector<std::string> write_outputs(const std::string& directory,
                                        const std::vector<std::pair<std::string, std::string>>& files) {
-    std::error_code ec;
-    const bool existed = fs::exists(directory, ec);
-    OutputSet out;
-    try {
-        make_directories(directory);
-        for (const auto& [path, content] : files) {
-            const fs::path parent = fs::path(path).parent_path();
-            if (!parent.empty()) make_directories(parent.string());  // e.g. a report beside the frames
-            out.write(path, content);
-        }
-    } catch (...) {
-        out.rollback();
-        if (!existed) fs::remove(directory, ec);  // only when we created it and it is empty
-        throw;
-    }
-    out.commit();
-    return out.written();
+    OutputFolder folder(directory, {});
+    for (const auto& [path, content] : files) folder.write(path, content);
+    return folder.commit();
 }
 
 void refuse_overwriting_inputs(const std::vector<std::pair<std::string, std::string>>& files,

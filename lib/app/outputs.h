@@ -1,33 +1,76 @@
-// Turning a synthesized sequence into files: one SVG (and/or JSON) per
-// frame, named NAME_NNNN.ext with at least 4 digits; written all-or-nothing.
+// Turning a synthesized sequence into files: one SVG (and/or JSON, PNG) per
+// frame, named NAME_NNNN.ext with at least 4 digits, the GIF and the contact
+// sheet; files are staged as frames arrive and land all-or-nothing.
 #pragma once
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "app/scene.h"
 #include "app/sequence.h"
+#include "io/atomic_file.h"
 
 namespace ib {
 
 // File name (without folder) of a frame: e.g. frame_0007.svg.
 std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, const std::string& extension);
 
-// Every output file as (path, content), in frame order; frames outside the
-// requested range are skipped.
+// Receives each output file: (path, content).
+using FileSink = std::function<void(const std::string& path, std::string&& content)>;
+
+// A run's files made from its frames as they come, in frame order: a frame's
+// SVG, JSON and PNG at once; the GIF and the contact sheet (a thumbnail per
+// frame, keys in light grey, frames in black: paper Fig. 1) a frame at a time,
+// handed on by finish(). PNG, GIF and sheet output open a GL context and
+// the image module when this is made, so a missing driver fails before any
+// synthesis (a Usage error).
+class FrameFiles {
+public:
+    FrameFiles(const Scene& scene, FileSink sink);
+    ~FrameFiles();
+    FrameFiles(const FrameFiles&) = delete;
+    FrameFiles& operator=(const FrameFiles&) = delete;
+
+    void add(const OutputFrame& frame);  // frames outside the output range are skipped
+    void finish();
+
+private:
+    struct Raster;
+    const Scene& scene_;
+    FileSink sink_;
+    std::unique_ptr<Raster> raster_;
+};
+
+// Every output file of a collected sequence as (path, content), in frame order.
 std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result);
 
-#ifdef INBETWEEN_HAVE_GL
-class StrokeRenderer;
-struct Image;
-// The onion-skin contact sheet: a thumbnail per frame, keys in light grey,
-// frames in black (paper Fig. 1).
-Image contact_sheet(StrokeRenderer& renderer, const Scene& scene, const std::vector<const OutputFrame*>& frames);
-#endif
+// A run's output folder: files are staged (temporaries beside their names)
+// as they come and land together at commit(); without commit() (a failure),
+// none does and the folder keeps what it held (one this run made is removed).
+// An Output error names the file; a file that is one of `inputs` (through any
+// path or link) is a Usage error before it is staged.
+class OutputFolder {
+public:
+    OutputFolder(std::string directory, std::vector<std::string> inputs);
+    ~OutputFolder();
+    OutputFolder(const OutputFolder&) = delete;
+    OutputFolder& operator=(const OutputFolder&) = delete;
 
-// Writes the files as one OutputSet: all land, or none does and the folder
-// keeps what it held; an Output error is thrown. Returns the paths written.
+    void write(const std::string& path, const std::string& content);
+    // Returns the paths written.
+    std::vector<std::string> commit();
+
+private:
+    std::string directory_;
+    std::vector<std::string> inputs_;
+    bool existed_ = false, made_ = false, committed_ = false;
+    OutputSet staged_;
+};
+
+// The files as one OutputFolder: all land, or none does.
 std::vector<std::string> write_outputs(const std::string& directory,
                                        const std::vector<std::pair<std::string, std::string>>& files);
 

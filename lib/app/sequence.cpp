@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <map>
+#include <mutex>
 #include <exception>
 #include <thread>
 
@@ -124,45 +127,48 @@ struct FrameRange {
 };
 
 // One run of a scene's frame loop, in stages: which (layer, key) and
-// (layer, interval) jobs the frame range needs, candidates per key, every
-// needed interval synthesized, then the frames assembled. Jobs are seeded by
+// (layer, interval) jobs the frame range needs, candidates per key, then the
+// needed intervals synthesized while their frames are assembled and handed
+// on in frame order as soon as every layer has its part. Jobs are seeded by
 // their (layer, key) or (layer, interval) alone, so a frame's content does
 // not depend on the range, the thread count or the order jobs run in.
 class SequenceRun {
 public:
-    SequenceRun(const Scene& scene, const RunOptions& options)
-        : scene_(scene), options_(options), nlayers_(scene.layers.size()),
+    SequenceRun(const Scene& scene, const RunOptions& options, const FrameSink& sink)
+        : scene_(scene), options_(options), sink_(sink), nlayers_(scene.layers.size()),
           range_{std::max(scene.first_frame, scene.output.first_frame),
                  std::min(scene.last_frame, scene.output.last_frame)} {
-        result_.grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+        grid_ = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
         prepared_.resize(nlayers_);
         candidates_.resize(nlayers_);
-        synthesized_.resize(nlayers_);
-        held_.resize(nlayers_);
-        metrics_.resize(nlayers_);
-        density_errors_.resize(nlayers_);
+        pending_.resize(nlayers_);
+        measured_.resize(nlayers_);
         for (size_t l = 0; l < nlayers_; ++l) {
-            const size_t nkeys = scene.layers[l].keys.size(), nintervals = scene.layers[l].intervals.size();
-            prepared_[l].resize(nkeys);
-            candidates_[l].resize(nkeys);
-            synthesized_[l].resize(nintervals);
-            held_[l].resize(nintervals);
-            metrics_[l].resize(nintervals);
-            density_errors_[l].resize(nintervals);
+            prepared_[l].resize(scene.layers[l].keys.size());
+            candidates_[l].resize(scene.layers[l].keys.size());
+            measured_[l].resize(scene.layers[l].intervals.size());
         }
+        next_frame_ = range_.first;
     }
 
-    SequenceResult run() {
+    SequenceStats run() {
         select_jobs();
         make_candidates();
-        synthesize_intervals();
-        assemble_frames();
-        return std::move(result_);
+        synthesize_and_emit();
+        return stats_;
     }
+
+    const GridSpec& grid() const { return grid_; }
 
 private:
     struct Job {
         size_t layer, index;  // index of a key or of an interval
+    };
+    // What an interval's job leaves for its key frame: the pop into the
+    // second key (metrics only).
+    struct Measured {
+        bool done = false;
+        FrameMetrics into_key;
     };
 
     // An interval is needed when one of its inbetweens is in the range, or
@@ -185,16 +191,20 @@ private:
             for (size_t k = 0; k < track.keys.size(); ++k)
                 if (key_needed[k]) key_jobs_.push_back({l, k});
         }
+        // Earliest intervals first, so frames complete (and leave memory) in order.
+        std::stable_sort(interval_jobs_.begin(), interval_jobs_.end(), [&](const Job& a, const Job& b) {
+            return scene_.layers[a.layer].keys[a.index].frame < scene_.layers[b.layer].keys[b.index].frame;
+        });
     }
 
     // Prepared key strokes and their candidates (Sec. 3.1), once per key.
     void make_candidates() {
         const auto t0 = Clock::now();
         run_jobs(key_jobs_.size(), options_.threads, [&](size_t job) { make_key_candidates(key_jobs_[job]); }, nullptr);
-        result_.stats.candidate_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        stats_.candidate_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
         for (const Job& w : key_jobs_) {
-            result_.stats.candidates += candidates_[w.layer][w.index].size();
-            result_.stats.key_strokes += prepared_[w.layer][w.index].size();
+            stats_.candidates += candidates_[w.layer][w.index].size();
+            stats_.key_strokes += prepared_[w.layer][w.index].size();
         }
     }
 
@@ -205,22 +215,86 @@ private:
             const Stroke& s = prepared_[l][k][i];
             const uint64_t seed = hash_key({scene_.seed, 0x63616e64u /* "cand" */, l, k, uint64_t(int64_t(s.id))});
             std::vector<Candidate> c =
-                generate_candidates(s, int(i), result_.grid, scene_.params.density, scene_.params.candidates, seed);
+                generate_candidates(s, int(i), grid_, scene_.params.density, scene_.params.candidates, seed);
             candidates_[l][k].insert(candidates_[l][k].end(), std::make_move_iterator(c.begin()),
                                      std::make_move_iterator(c.end()));
         }
     }
 
-    void synthesize_intervals() {
-        const auto t0 = Clock::now();
-        run_jobs(
-            interval_jobs_.size(), scene_.params.backend == Backend::Gl ? 1 : options_.threads,
-            [&](size_t job) { synthesize_interval_job(interval_jobs_[job]); }, options_.progress);
-        result_.stats.synthesis_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    // Interval jobs on the worker threads (or inline with one thread or the
+    // GL backend); finished frames are handed to the sink from this thread,
+    // in order, while later ones are still being made.
+    void synthesize_and_emit() {
+        const int threads = scene_.params.backend == Backend::Gl ? 1 : options_.threads;
+        const size_t n = interval_jobs_.size();
+        std::vector<std::exception_ptr> errors(n);
+        if (std::max(1, std::min<int>(threads, int(n))) == 1) {
+            inline_ = true;
+            for (size_t j = 0; j < n && !stopped(j); ++j) run_interval_job(j, errors[j]);
+            emit_ready();
+        } else {
+            run_interval_pool(threads, errors);
+        }
+        if (sink_error_) std::rethrow_exception(sink_error_);
+        for (auto& e : errors)
+            if (e) std::rethrow_exception(e);
+        if (next_frame_ <= range_.last) throw Error(ErrorKind::Internal, "a frame was never completed");
     }
 
-    void synthesize_interval_job(const Job& w) {
-        const size_t l = w.layer, i = w.index;
+    void run_interval_pool(int threads, std::vector<std::exception_ptr>& errors) {
+        std::atomic<size_t> next{0};
+        std::vector<std::thread> pool;
+        const size_t n = interval_jobs_.size();
+        const int workers = std::min<int>(threads, int(n));
+        int running = workers;
+        for (int k = 0; k < workers; ++k)
+            pool.emplace_back([&] {
+                for (size_t j = next++; j < n && !stopped(j); j = next++) run_interval_job(j, errors[j]);
+                {
+                    std::lock_guard<std::mutex> lock(mutex_);
+                    --running;
+                }
+                changed_.notify_all();
+            });
+        {
+            std::unique_lock<std::mutex> lock(mutex_);
+            while (next_frame_ <= range_.last && !cancelled_) {
+                changed_.wait(lock, [&] { return frame_ready(next_frame_) || running == 0 || cancelled_; });
+                if (!frame_ready(next_frame_)) break;  // a job failed: nothing more completes
+                lock.unlock();
+                emit_ready();
+                lock.lock();
+            }
+        }
+        for (std::thread& t : pool) t.join();
+    }
+
+    void run_interval_job(size_t j, std::exception_ptr& error) {
+        try {
+            synthesize_interval_job(j);
+        } catch (const Cancelled&) {
+        } catch (...) {
+            // The first failing job by index is reported, whatever the
+            // scheduling: jobs before it go on, jobs after it stop.
+            error = std::current_exception();
+            size_t first = first_failed_.load();
+            while (j < first && !first_failed_.compare_exchange_weak(first, j)) {
+            }
+        }
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            const Job& w = interval_jobs_[j];
+            measured_[w.layer][w.index].done = true;
+        }
+        changed_.notify_all();
+        if (inline_) emit_ready();
+    }
+
+    // Whether job j need not run (or go on): the sink failed, or an earlier job did.
+    bool stopped(size_t j) const { return cancelled_ || j > first_failed_; }
+
+    void synthesize_interval_job(size_t j) {
+        const size_t l = interval_jobs_[j].layer, i = interval_jobs_[j].index;
         const LayerTrack& track = scene_.layers[l];
         const IntervalSpec& spec = track.intervals[i];
         const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
@@ -228,147 +302,260 @@ private:
         for (long f = f0 + 1; f < f1; ++f) times.push_back(spec.spacing(double(f - f0) / double(f1 - f0)));
         const IntervalWarp reg = interval_warp(spec, identity_);
         if (spec.hold) {
-            hold_key(track.keys[i], reg, times, held_[l][i]);
+            hold_key(j, reg, times);
             return;
         }
         KeyLayerInput a{int(i), track.keys[i].source, &prepared_[l][i], &candidates_[l][i]};
         KeyLayerInput b{int(i + 1), track.keys[i + 1].source, &prepared_[l][i + 1], &candidates_[l][i + 1]};
         const uint64_t seed = hash_key({scene_.seed, 0x696e7476u /* "intv" */, l, i});
-        synthesized_[l][i] = synthesize(a, b, reg, times, seed);
-        if (options_.metrics)
-            measure_interval(prepared_[l][i], prepared_[l][i + 1], synthesized_[l][i], result_.grid, scene_.params,
-                             metrics_[l][i], density_errors_[l][i]);
-    }
-
-    // Frite's end marker: the key's own strokes follow the lattice.
-    static void hold_key(const LayerKey& key, const IntervalWarp& reg, const std::vector<double>& times,
-                         std::vector<std::vector<Stroke>>& frames) {
-        const std::vector<Embedding> emb = embed_key_strokes(reg, KeySide::First, key.strokes, key.source);
-        std::vector<std::vector<Vec2>> warped;
-        for (double t : times) {
-            warp_embedded(*reg.warp->at(t), emb, warped);
-            std::vector<Stroke> frame = key.strokes;
-            for (size_t k = 0; k < frame.size(); ++k) frame[k].points = warped[k];
-            frames.push_back(std::move(frame));
+        if (!options_.metrics) {
+            synthesize(a, b, reg, times, seed, [&](size_t index, FrameSynthesis&& f) {
+                deliver(j, f0 + 1 + long(index), inbetween_frame(i, std::move(f)));
+            });
+            return;
+        }
+        // The temporal metrics need the whole interval: its frames wait for them.
+        std::vector<FrameSynthesis> frames;
+        synthesize(a, b, reg, times, seed, [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); });
+        std::vector<FrameMetrics> metrics;
+        std::vector<double> density_errors;
+        measure_interval(prepared_[l][i], prepared_[l][i + 1], frames, grid_, scene_.params, metrics, density_errors);
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            measured_[l][i].into_key = metrics.back();
+        }
+        for (size_t k = 0; k < frames.size(); ++k) {
+            LayerFrame lf = inbetween_frame(i, std::move(frames[k]));
+            lf.has_metrics = true;
+            lf.metrics = metrics[k];
+            lf.E_d = density_errors[k];
+            deliver(j, f0 + 1 + long(k), std::move(lf));
         }
     }
 
-    std::vector<FrameSynthesis> synthesize(const KeyLayerInput& a, const KeyLayerInput& b, const IntervalWarp& reg,
-                                           const std::vector<double>& times, uint64_t seed) const {
-        if (scene_.params.backend != Backend::Gl)
-            return synthesize_interval(a, b, reg, result_.grid, times, scene_.params, seed);
+    static LayerFrame inbetween_frame(size_t interval, FrameSynthesis&& f) {
+        LayerFrame lf;
+        lf.state = LayerState::Inbetween;
+        lf.interval = int(interval);
+        lf.synthesis = std::move(f);
+        return lf;
+    }
+
+    // Frite's end marker: the key's own strokes follow the lattice.
+    void hold_key(size_t j, const IntervalWarp& reg, const std::vector<double>& times) {
+        const size_t l = interval_jobs_[j].layer, i = interval_jobs_[j].index;
+        const LayerKey& key = scene_.layers[l].keys[i];
+        const std::vector<Embedding> emb = embed_key_strokes(reg, KeySide::First, key.strokes, key.source);
+        std::vector<std::vector<Vec2>> warped;
+        for (size_t k = 0; k < times.size(); ++k) {
+            warp_embedded(*reg.warp->at(times[k]), emb, warped);
+            LayerFrame lf;
+            lf.state = LayerState::Hold;
+            lf.interval = int(i);
+            lf.synthesis.t = times[k];
+            lf.synthesis.strokes = key.strokes;
+            for (size_t s = 0; s < key.strokes.size(); ++s) lf.synthesis.strokes[s].points = warped[s];
+            deliver(j, key.frame + 1 + long(k), std::move(lf));
+        }
+    }
+
+    void synthesize(const KeyLayerInput& a, const KeyLayerInput& b, const IntervalWarp& reg,
+                    const std::vector<double>& times, uint64_t seed, const FrameConsumer& consume) const {
+        if (scene_.params.backend != Backend::Gl) {
+            synthesize_interval(a, b, reg, grid_, times, scene_.params, seed, consume);
+            return;
+        }
 #ifdef INBETWEEN_HAVE_GL
         // One context per job, current on this thread only.
         gl::ContextKind kind = gl::ContextKind::Auto;
         gl::parse_context_kind(options_.gl, kind);
         const std::unique_ptr<gl::Context> context = gl::create_context(kind);
-        GlDensityEngine engine(*context, result_.grid, scene_.params.density);
-        return synthesize_interval(a, b, reg, result_.grid, times, scene_.params, seed, nullptr, &engine);
+        GlDensityEngine engine(*context, grid_, scene_.params.density);
+        // The sink may render with a context of its own (PNG output).
+        const FrameConsumer consume_here = [&](size_t index, FrameSynthesis&& f) {
+            consume(index, std::move(f));
+            if (!context->make_current()) throw Error(ErrorKind::Internal, "cannot make the GL context current again");
+        };
+        synthesize_interval(a, b, reg, grid_, times, scene_.params, seed, consume_here, nullptr, &engine);
 #else
         throw Error(ErrorKind::Usage, "--backend gl: this build has no GL backend");
 #endif
     }
 
-    // Frames in the range; each layer shows a key, an inbetween, a held key or nothing.
-    void assemble_frames() {
-        for (long f = range_.first; f <= range_.last; ++f) {
-            OutputFrame of;
-            of.info.frame = int(f);
-            of.drawing.width = scene_.width;
-            of.drawing.height = scene_.height;
-            bool any_inbetween = false;
-            for (size_t l = 0; l < nlayers_; ++l) {
-                LayerFrameInfo info;
-                Layer layer;
-                layer.name = scene_.layers[l].name;
-                LayerFrame lf = layer_frame(l, f, info, layer);
-                any_inbetween = any_inbetween || lf.state == LayerState::Inbetween;
-                of.info.layers.push_back(info);
-                of.drawing.layers.push_back(std::move(layer));
-                of.layers.push_back(std::move(lf));
-            }
-            if (any_inbetween) ++result_.stats.inbetween_frames;
-            result_.frames.push_back(std::move(of));
+    // Job j's layer's finished part of frame f (outside the range: dropped).
+    void deliver(size_t j, long f, LayerFrame&& lf) {
+        if (stopped(j)) throw Cancelled{};
+        if (!range_.contains(f)) return;
+        const size_t l = interval_jobs_[j].layer;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            stats_.synthesis_seconds += lf.synthesis.seconds;
+            pending_[l].emplace(f, std::move(lf));
+            stats_.peak_held_frames = std::max(stats_.peak_held_frames, ++held_);
         }
+        changed_.notify_all();
+        if (inline_) emit_ready();
     }
 
-    LayerFrame layer_frame(size_t l, long f, LayerFrameInfo& info, Layer& layer) const {
-        LayerFrame lf = layer_state(l, f, info, layer);
+    // Where layer l's part of frame f comes from.
+    struct Source {
+        LayerState state = LayerState::None;
+        size_t key = 0;  // Key: the key; Inbetween / Hold: the interval's first key
+    };
+    Source layer_source(size_t l, long f) const {
         const LayerTrack& track = scene_.layers[l];
+        for (size_t k = 0; k < track.keys.size(); ++k) {
+            if (track.keys[k].frame == f) return {LayerState::Key, k};
+            if (k + 1 < track.keys.size() && track.keys[k].frame < f && f < track.keys[k + 1].frame)
+                return {track.intervals[k].hold ? LayerState::Hold : LayerState::Inbetween, k};
+        }
+        return {};
+    }
+
+    // Whether a key frame's row waits for the interval before it (metrics).
+    bool key_waits_for_metrics(size_t l, size_t k) const {
+        return options_.metrics && k > 0 && !scene_.layers[l].intervals[k - 1].hold;
+    }
+
+    // Called with mutex_ held, or from the only thread.
+    bool frame_ready(long f) const {
+        if (f > range_.last) return false;
+        for (size_t l = 0; l < nlayers_; ++l) {
+            const Source src = layer_source(l, f);
+            if (src.state == LayerState::Inbetween || src.state == LayerState::Hold) {
+                if (!pending_[l].count(f)) return false;
+            } else if (src.state == LayerState::Key && key_waits_for_metrics(l, src.key)) {
+                if (!measured_[l][src.key - 1].done) return false;
+            }
+        }
+        return true;
+    }
+
+    // Hands on every completed frame, in order (from the calling thread).
+    void emit_ready() {
+        if (emitting_ || sink_error_) return;  // the sink's own writes do not re-enter
+        emitting_ = true;
+        while (true) {
+            OutputFrame frame;
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                if (!frame_ready(next_frame_)) break;
+                frame = assemble_frame(next_frame_++);
+            }
+            try {
+                sink_(std::move(frame));
+                if (options_.progress) options_.progress(size_t(next_frame_ - range_.first), size_t(range_.last - range_.first + 1));
+            } catch (...) {
+                sink_error_ = std::current_exception();
+                cancelled_ = true;
+                break;
+            }
+        }
+        emitting_ = false;
+    }
+
+    // Each layer shows a key, an inbetween, a held key or nothing (mutex_ held).
+    OutputFrame assemble_frame(long f) {
+        OutputFrame of;
+        of.info.frame = int(f);
+        of.drawing.width = scene_.width;
+        of.drawing.height = scene_.height;
+        bool any_inbetween = false;
+        for (size_t l = 0; l < nlayers_; ++l) {
+            LayerFrameInfo info;
+            Layer layer;
+            layer.name = scene_.layers[l].name;
+            LayerFrame lf = layer_frame(l, f, info, layer);
+            any_inbetween = any_inbetween || lf.state == LayerState::Inbetween;
+            of.info.layers.push_back(info);
+            of.drawing.layers.push_back(std::move(layer));
+            of.layers.push_back(std::move(lf));
+        }
+        if (any_inbetween) ++stats_.inbetween_frames;
+        return of;
+    }
+
+    LayerFrame layer_frame(size_t l, long f, LayerFrameInfo& info, Layer& layer) {
+        const Source src = layer_source(l, f);
+        const LayerTrack& track = scene_.layers[l];
+        LayerFrame lf;
+        if (src.state == LayerState::Key) {
+            lf = key_frame(l, src.key);
+            info.is_key = true;
+            info.t = src.key == 0 ? 0.0 : 1.0;
+            layer.strokes = track.keys[src.key].strokes;
+        } else if (src.state != LayerState::None) {
+            auto it = pending_[l].find(f);
+            lf = std::move(it->second);
+            pending_[l].erase(it);
+            --held_;
+            info.t = lf.synthesis.t;
+            layer.strokes = lf.state == LayerState::Hold ? std::move(lf.synthesis.strokes) : lf.synthesis.strokes;
+            if (lf.state == LayerState::Hold) lf.synthesis = FrameSynthesis{};
+        }
         if (lf.has_metrics && lf.interval >= 0)
             if (const auto& reg = track.intervals[size_t(lf.interval)].registration)
                 lf.registration = reg->used ? reg->fit : reg->in_place;
         return lf;
     }
 
-    LayerFrame layer_state(size_t l, long f, LayerFrameInfo& info, Layer& layer) const {
-        const LayerTrack& track = scene_.layers[l];
+    // A key verbatim; with metrics, the pop into it from its interval's last inbetween.
+    LayerFrame key_frame(size_t l, size_t k) const {
         LayerFrame lf;
-        for (size_t k = 0; k < track.keys.size(); ++k) {
-            if (track.keys[k].frame == f) {
-                lf.state = LayerState::Key;
-                info.is_key = true;
-                info.t = k == 0 ? 0.0 : 1.0;
-                layer.strokes = track.keys[k].strokes;
-                if (options_.metrics && k > 0 && !metrics_[l][k - 1].empty()) {
-                    // The pop into this key, from its interval's last inbetween.
-                    lf.interval = int(k - 1);
-                    lf.has_metrics = true;
-                    lf.metrics = metrics_[l][k - 1].back();
-                    std::vector<double> lengths;
-                    for (const Stroke& s : prepared_[l][k]) lengths.push_back(arc_length(s));
-                    lf.key_median_length = median_of(lengths);
-                }
-                return lf;
-            }
-            if (k + 1 < track.keys.size() && track.keys[k].frame < f && f < track.keys[k + 1].frame) {
-                const size_t index = size_t(f - track.keys[k].frame - 1);
-                lf.interval = int(k);
-                if (track.intervals[k].hold) {
-                    lf.state = LayerState::Hold;
-                    info.t = track.intervals[k].spacing(double(f - track.keys[k].frame) /
-                                                        double(track.keys[k + 1].frame - track.keys[k].frame));
-                    layer.strokes = held_[l][k][index];
-                } else {
-                    lf.state = LayerState::Inbetween;
-                    lf.synthesis = synthesized_[l][k][index];
-                    if (options_.metrics) {
-                        lf.has_metrics = true;
-                        lf.metrics = metrics_[l][k][index];
-                        lf.E_d = density_errors_[l][k][index];
-                    }
-                    info.t = lf.synthesis.t;
-                    layer.strokes = lf.synthesis.strokes;
-                }
-                return lf;
-            }
-        }
+        lf.state = LayerState::Key;
+        if (!key_waits_for_metrics(l, k)) return lf;
+        lf.interval = int(k - 1);
+        lf.has_metrics = true;
+        lf.metrics = measured_[l][k - 1].into_key;
+        std::vector<double> lengths;
+        for (const Stroke& s : prepared_[l][k]) lengths.push_back(arc_length(s));
+        lf.key_median_length = median_of(lengths);
         return lf;
     }
 
+    struct Cancelled {};
+
     const Scene& scene_;
     const RunOptions& options_;
+    const FrameSink& sink_;
     const size_t nlayers_;
     const FrameRange range_;
     const IdentityWarp identity_;
-    SequenceResult result_;
+    GridSpec grid_;
+    SequenceStats stats_;
     std::vector<Job> key_jobs_, interval_jobs_;
-    // Per layer: per key, prepared strokes and candidates; per interval,
-    // synthesized or held frames and their metrics.
+    // Per layer and key: prepared strokes and candidates.
     std::vector<std::vector<std::vector<Stroke>>> prepared_;
     std::vector<std::vector<std::vector<Candidate>>> candidates_;
-    std::vector<std::vector<std::vector<FrameSynthesis>>> synthesized_;
-    std::vector<std::vector<std::vector<std::vector<Stroke>>>> held_;
-    std::vector<std::vector<std::vector<FrameMetrics>>> metrics_;
-    std::vector<std::vector<std::vector<double>>> density_errors_;
+    // Guarded by mutex_: per layer, finished parts of frames not yet handed
+    // on; per layer and interval, whether its job ended and its key's pop.
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    std::vector<std::map<long, LayerFrame>> pending_;
+    std::vector<std::vector<Measured>> measured_;
+    long next_frame_ = 0;
+    size_t held_ = 0;  // layer parts in pending_
+    // Set on the calling thread (or the only one).
+    bool inline_ = false, emitting_ = false;
+    std::atomic<bool> cancelled_{false};           // the sink failed
+    std::atomic<size_t> first_failed_{SIZE_MAX};   // the first failing job
+    std::exception_ptr sink_error_;
 };
 
 }  // namespace
 
-SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings&) {
+SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink, Warnings&) {
     validate_scene(scene);
     check_limits(scene, options.limits);
-    return SequenceRun(scene, options).run();
+    return SequenceRun(scene, options, sink).run();
+}
+
+SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings) {
+    SequenceResult result;
+    result.grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+    result.stats = run_sequence(
+        scene, options, [&](OutputFrame&& f) { result.frames.push_back(std::move(f)); }, warnings);
+    return result;
 }
 
 }  // namespace ib

@@ -47,8 +47,11 @@ struct SequenceStats {
     size_t candidates = 0;           // all layers and keys
     size_t key_strokes = 0;
     double candidate_seconds = 0;    // wall time of candidate generation
-    double synthesis_seconds = 0;    // wall time of all intervals
+    double synthesis_seconds = 0;    // synthesis time of all inbetweens (summed over threads)
     size_t inbetween_frames = 0;     // frames with at least one synthesized layer
+    // Most layer parts of frames made but not yet handed to the sink at once
+    // (1 for a one-layer run without metrics: frames stream).
+    size_t peak_held_frames = 0;
 };
 
 struct SequenceResult {
@@ -62,7 +65,7 @@ struct RunOptions {
     ResourceLimits limits;  // checked before any candidate is made
     std::string gl = "auto";  // GL context kind for Backend::Gl: auto | osmesa | egl
     bool metrics = false;  // compute E_f, E_p, E_s, E_m, E_d per inbetween (read-only)
-    // Called from the calling thread as jobs finish: (done, total).
+    // Called from the calling thread as frames are handed on: (done, total).
     std::function<void(size_t, size_t)> progress;
 };
 
@@ -74,9 +77,20 @@ IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity);
 // segments subdivided to `max_segment` px.
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment);
 
-// The frames of scene.output's range. Only the intervals those frames need
-// are synthesized (and, with metrics, the interval before a key in the
-// range); every frame is the same as in a run over the whole scene.
+// Receives each output frame, in frame order, on the thread that called
+// run_sequence.
+using FrameSink = std::function<void(OutputFrame&&)>;
+
+// The frames of scene.output's range, each handed to `sink` as soon as every
+// layer's part of it is made: nothing holds the run's frames (with metrics,
+// an interval's frames wait until the interval is measured). Only the
+// intervals those frames need are synthesized (and, with metrics, the
+// interval before a key in the range); every frame is the same as in a run
+// over the whole scene. An exception from the sink stops the run and is
+// rethrown.
+SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink, Warnings& warnings);
+
+// The same, with the frames collected.
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings);
 
 // The metrics view of strokes: prepared key strokes of one side, or a synthesized frame's.

@@ -399,22 +399,32 @@ FrameSynthesis IntervalSynthesis::frame(int fi, double t) {
 
 }  // namespace
 
-std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
-                                                const IntervalWarp& registration, const GridSpec& grid,
-                                                const std::vector<double>& times, const SynthesisParams& params,
-                                                uint64_t seed, SynthesisProfile* profile, DensityEngine* engine_in) {
+void synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second, const IntervalWarp& registration,
+                         const GridSpec& grid, const std::vector<double>& times, const SynthesisParams& params,
+                         uint64_t seed, const FrameConsumer& consume, SynthesisProfile* profile,
+                         DensityEngine* engine_in) {
     // The CPU reference unless the caller brings another engine (GL).
     std::unique_ptr<DensityEngine> own_engine;
     if (!engine_in) own_engine = std::make_unique<CpuDensityEngine>(grid, params.density);
     DensityEngine& engine = engine_in ? *engine_in : *own_engine;
     IntervalSynthesis synthesis(first, second, registration, params, seed, engine, profile);
-    std::vector<FrameSynthesis> frames;
-    frames.reserve(times.size());
     for (size_t f = 0; f < times.size(); ++f) {
         const auto started = std::chrono::steady_clock::now();
-        frames.push_back(synthesis.frame(int(f), times[f]));
-        frames.back().seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        FrameSynthesis frame = synthesis.frame(int(f), times[f]);
+        frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        consume(f, std::move(frame));
     }
+}
+
+std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
+                                                const IntervalWarp& registration, const GridSpec& grid,
+                                                const std::vector<double>& times, const SynthesisParams& params,
+                                                uint64_t seed, SynthesisProfile* profile, DensityEngine* engine) {
+    std::vector<FrameSynthesis> frames;
+    frames.reserve(times.size());
+    synthesize_interval(
+        first, second, registration, grid, times, params, seed,
+        [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); }, profile, engine);
     return frames;
 }
 

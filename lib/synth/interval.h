@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -51,6 +52,16 @@ struct IntervalWarp {
 // lattice of a multi-lattice file) is synthesized on its own, with its own
 // D*, L* and L*_{1/2}, as the paper's layers are (Sec. 5, Fig. 13); the frame
 // is their union. Key strokes in no unit follow the nearest one.
+// Called with each frame as it is finished: its index in `times`, its synthesis.
+using FrameConsumer = std::function<void(size_t, FrameSynthesis&&)>;
+
+// Frames one at a time, so a caller need not hold the interval's frames.
+void synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second, const IntervalWarp& registration,
+                         const GridSpec& grid, const std::vector<double>& times, const SynthesisParams& params,
+                         uint64_t seed, const FrameConsumer& consume, SynthesisProfile* profile = nullptr,
+                         DensityEngine* engine = nullptr);
+
+// All frames, in order.
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,

@@ -135,3 +135,58 @@ TEST_CASE("a failing job's error is the first one by job order, whatever the thr
         }
     }
 }
+
+TEST_CASE("frames stream to the sink in order as they are made, whatever the threads", "[app][sequence]") {
+    // Three keys, so two intervals: with one thread each frame leaves before
+    // the next is made; with two, the second interval's frames wait for the
+    // first's, and the frames are the same.
+    const Scene s = sample_scene(12, 3);
+    std::vector<std::string> reference;
+    for (int threads : {1, 2}) {
+        Warnings w;
+        RunOptions o;
+        o.threads = threads;
+        std::vector<std::string> frames;
+        long last = -1;
+        const SequenceStats stats = run_sequence(
+            s, o,
+            [&](OutputFrame&& f) {
+                CHECK(f.info.frame == last + 1);
+                last = f.info.frame;
+                frames.push_back(write_drawing_json(f.drawing, &f.info));
+            },
+            w);
+        CHECK(last == s.last_frame);
+        if (threads == 1) {
+            CHECK(stats.peak_held_frames == 1);
+            reference = frames;
+        } else {
+            CHECK(stats.peak_held_frames <= 13);
+            CHECK(frames == reference);
+        }
+    }
+}
+
+TEST_CASE("a sink's error stops the run and is the one reported", "[app][sequence]") {
+    const Scene s = sample_scene(30, 3);
+    for (int threads : {1, 2}) {
+        Warnings w;
+        RunOptions o;
+        o.threads = threads;
+        size_t seen = 0;
+        try {
+            run_sequence(
+                s, o,
+                [&](OutputFrame&& f) {
+                    ++seen;
+                    if (f.info.frame == 3) throw Error(ErrorKind::Output, FileLoc{"frame_0003.svg"}, "disk full");
+                },
+                w);
+            FAIL("no error");
+        } catch (const Error& e) {
+            CHECK(e.kind() == ErrorKind::Output);
+            CHECK_THAT(e.what(), Catch::StartsWith("frame_0003.svg"));
+        }
+        CHECK(seen == 4);  // nothing after the failing frame
+    }
+}

@@ -207,7 +207,28 @@ if "$bin" --help | grep -q -- "--sheet"; then
   __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json run 2 "$k1" "$k2" -n 1 --format png --gl egl -o "$work/nogl"
   check "no GL driver: one line" one_line
   check "no GL driver: says what needs one" bash -c "grep -q 'SVG and JSON do not' '$work/stderr'"
+  # OpenImageIO and OSMesa / EGL are opened only by runs that draw images
+  # (docs/performance.md, "Startup"): the loader's own log says what loaded.
+  LD_DEBUG=files "$bin" "$k1" "$k2" -n 2 -o "$work/ld_svg" -q 2>"$work/ld_svg.log"
+  check "SVG-only run: no OpenImageIO" bash -c "! grep -q 'libOpenImageIO' '$work/ld_svg.log'"
+  check "SVG-only run: no OSMesa, EGL or LLVM" bash -c "! grep -Eq 'libOSMesa|libEGL|libLLVM' '$work/ld_svg.log'"
+  check "SVG-only run: the loader log is there" grep -q "calling init" "$work/ld_svg.log"
+  LD_DEBUG=files "$bin" "$k1" "$k2" -n 2 -o "$work/ld_png" --format png -q 2>"$work/ld_png.log"
+  check "PNG run: opens OpenImageIO" grep -q "libOpenImageIO" "$work/ld_png.log"
+  check "PNG run: opens a GL driver" bash -c "grep -Eq 'libOSMesa|libEGL' '$work/ld_png.log'"
+  # The image module missing: a usage error before any file, naming it.
+  INBETWEEN_MODULE_DIR=/nonexistent run 2 "$k1" "$k2" -n 2 --format svg,png -o "$work/nomodule"
+  check "no image module: one line" one_line
+  check "no image module: names it" bash -c "grep -q 'inbetween_oiio.so' '$work/stderr'"
+  check "no image module: no files" no_files "$work/nomodule"
+  INBETWEEN_MODULE_DIR=/nonexistent run 0 "$k1" "$k2" -n 2 -o "$work/nomodule_svg" -q
+  check "no image module: SVG still works" test -f "$work/nomodule_svg/frame_0002.svg"
 fi
+
+# Progress: per frame, only on a terminal or when asked.
+run 0 "$k1" "$k2" -n 3 -o "$work/prog" --progress
+check "--progress: per frame with time left" bash -c "grep -q 'frame 5/5, .* s left' '$work/stderr'"
+check "--progress: counts every frame" test "$(tr '\r' '\n' <"$work/stderr" | grep -c 'inbetween: frame')" -eq 5
 
 # Hostile paths: a device as input is read with a cap, never forever; a
 # device as report stays a device; an output never overwrites an input; a

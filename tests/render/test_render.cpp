@@ -11,6 +11,7 @@
 #include "app/sequence.h"
 #include "gl/context.h"
 #include "io/svg_writer.h"
+#include "render/image_codec.h"
 #include "render/stroke_renderer.h"
 #include "support.h"
 
@@ -82,12 +83,13 @@ TEST_CASE("rendered strokes: width, caps and colour", "[render][gl]") {
 TEST_CASE("PNG encoding round-trips and is deterministic", "[render][gl]") {
     Image img(4, 3, 10, 20, 30, 255);
     img.pixel(1, 2)[0] = 200;
-    const std::string a = encode_png(img, "a.png"), b = encode_png(img, "b.png");
+    const ImageCodec codec;
+    const std::string a = codec.encode_png(img, "a.png"), b = codec.encode_png(img, "b.png");
     CHECK(a == b);
     CHECK(a.substr(1, 3) == "PNG");
     const fs::path file = fs::temp_directory_path() / "ib_png_roundtrip.png";
     std::ofstream(file, std::ios::binary) << a;
-    const Image back = read_image_file(file.string());
+    const Image back = codec.read_image(file.string());
     fs::remove(file);
     CHECK(back.width == 4);
     CHECK(back.rgba == img.rgba);
@@ -100,6 +102,7 @@ TEST_CASE("a frame's PNG and its SVG agree (inked IoU >= 0.9 against rsvg-conver
     }
     auto ctx = gl::create_context(gl::ContextKind::Auto);
     StrokeRenderer r(*ctx);
+    const ImageCodec codec;
     const fs::path tmp = fs::temp_directory_path() / "ib_iou_test";
     fs::create_directories(tmp);
     double worst = 1;
@@ -116,7 +119,7 @@ TEST_CASE("a frame's PNG and its SVG agree (inked IoU >= 0.9 against rsvg-conver
             std::ofstream(svg) << write_drawing_svg(f.drawing, f.info);
             const std::string cmd = "rsvg-convert -b white -o '" + png.string() + "' '" + svg.string() + "'";
             REQUIRE(std::system(cmd.c_str()) == 0);
-            const Image theirs = read_image_file(png.string());
+            const Image theirs = codec.read_image(png.string());
             REQUIRE(theirs.width == ours.width);
             const double iou = inked_iou(ours, theirs);
             INFO(name << " frame " << f.info.frame << " IoU " << iou);

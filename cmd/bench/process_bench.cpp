@@ -1,0 +1,112 @@
+#include "process_bench.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fcntl.h>
+#include <filesystem>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace bench {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Measure {
+    double seconds = 0;
+    long peak_kib = 0;
+    bool ok = false;
+};
+
+// One child process, output discarded: its wall time and peak RSS.
+Measure run_once(const std::vector<std::string>& argv) {
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    const auto t0 = std::chrono::steady_clock::now();
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+        const int null = ::open("/dev/null", O_WRONLY);
+        ::dup2(null, 1);
+        ::dup2(null, 2);
+        ::execv(args[0], args.data());
+        ::_exit(127);
+    }
+    int status = 0;
+    rusage usage{};
+    Measure m;
+    if (pid < 0 || ::wait4(pid, &status, 0, &usage) != pid) return m;
+    m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    m.peak_kib = usage.ru_maxrss;
+    m.ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    return m;
+}
+
+template <class T>
+T median(std::vector<T> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? T{} : v[v.size() / 2];
+}
+
+// Medians over `reps` runs (the output folder emptied before each).
+Measure run_median(const std::vector<std::string>& argv, const fs::path& out, int reps) {
+    std::vector<double> seconds;
+    std::vector<long> peaks;
+    bool ok = true;
+    for (int r = 0; r < reps; ++r) {
+        fs::remove_all(out);
+        const Measure m = run_once(argv);
+        ok = ok && m.ok;
+        seconds.push_back(m.seconds);
+        peaks.push_back(m.peak_kib);
+    }
+    fs::remove_all(out);
+    return {median(seconds), median(peaks), ok};
+}
+
+struct Case {
+    std::string label;
+    std::vector<std::string> args;  // after the executable
+};
+
+}  // namespace
+
+int run_process_bench(const std::string& inbetween, const std::string& baseline, const std::string& samples, int reps) {
+    const fs::path out = fs::temp_directory_path() / "inbetween_bench_process";
+    const std::string k1 = samples + "/01_style/key1.json", k2 = samples + "/01_style/key2.json";
+    const std::string s06 = samples + "/06_table2/scene.json";
+    const std::vector<Case> cases = {
+        {"--version", {"--version"}},
+        {"06_table2 SVG (46 inbetweens), -j 1", {s06, "-o", out.string(), "-q", "-j", "1"}},
+        {"06_table2 SVG, -j 2", {s06, "-o", out.string(), "-q", "-j", "2"}},
+        {"06_table2 SVG + PNG, -j 1", {s06, "-o", out.string(), "-q", "-j", "1", "--format", "svg,png"}},
+        {"01_style -n 50, -j 1", {k1, k2, "-n", "50", "-o", out.string(), "-q", "-j", "1"}},
+        {"01_style -n 1000, -j 1", {k1, k2, "-n", "1000", "-o", out.string(), "-q", "-j", "1"}},
+    };
+    std::vector<std::string> bins = {inbetween};
+    if (!baseline.empty()) bins.push_back(baseline);
+    std::printf("inbetween_bench --process: medians of %d runs, one process each\n", reps);
+    std::printf("%-40s", "case");
+    for (size_t b = 0; b < bins.size(); ++b) std::printf(" %12s %12s", b ? "base ms" : "ms", b ? "base MiB" : "MiB");
+    std::printf("\n");
+    bool ok = true;
+    for (const Case& c : cases) {
+        std::printf("%-40s", c.label.c_str());
+        for (const std::string& bin : bins) {
+            std::vector<std::string> argv = {bin};
+            argv.insert(argv.end(), c.args.begin(), c.args.end());
+            const Measure m = run_median(argv, out, reps);
+            ok = ok && m.ok;
+            std::printf(" %12.1f %12.1f", m.seconds * 1e3, double(m.peak_kib) / 1024.0);
+        }
+        std::printf("\n");
+    }
+    if (!ok) std::fprintf(stderr, "inbetween_bench: a run failed\n");
+    return ok ? 0 : 1;
+}
+
+}  // namespace bench
