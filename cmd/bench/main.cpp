@@ -88,7 +88,7 @@ Workload load(const std::string& name, const std::string& scene_path, int per_st
 // reference implements), else the scene's (the defaults).
 std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection selection, ib::SynthesisProfile* profile,
                                            size_t max_frames = SIZE_MAX, ib::DensityEngine* engine = nullptr,
-                                           bool paper = false) {
+                                           bool paper = false, int threads = 1) {
     const ib::LayerTrack& t = w.scene.layers.at(0);
     const ib::IntervalSpec& spec = t.intervals[0];
     ib::IntervalWarp reg = ib::interval_warp(spec, *w.identity);
@@ -102,7 +102,42 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
     ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
     ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};
     std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
-    return ib::synthesize_interval(a, b, reg, w.grid, times, params, 7, profile, engine);
+    return ib::synthesize_interval(a, b, reg, w.grid, times, params, 7, profile, engine, threads);
+}
+
+// One interval on one and on two threads (frames prepared ahead: lib/synth/
+// interval.h), runs interleaved, medians of wall time per frame; the
+// frames' picks must be the same.
+void print_thread_rows(const std::vector<Workload>& workloads, int reps) {
+    std::printf("\n-- one interval, exact selection: --threads 1 vs 2 (wall ms per frame) --\n");
+    std::vector<double> one, two;
+    std::vector<std::string> same;
+    for (const Workload& w : workloads) {
+        std::vector<double> t1, t2;
+        std::vector<ib::FrameSynthesis> a, b;
+        for (int r = 0; r < reps; ++r) {
+            auto t0 = Clock::now();
+            a = synthesize(w, ib::Selection::Exact, nullptr, SIZE_MAX, nullptr, false, 1);
+            t1.push_back(seconds_since(t0) * 1e3 / double(a.size()));
+            t0 = Clock::now();
+            b = synthesize(w, ib::Selection::Exact, nullptr, SIZE_MAX, nullptr, false, 2);
+            t2.push_back(seconds_since(t0) * 1e3 / double(b.size()));
+        }
+        size_t equal = 0;
+        for (size_t f = 0; f < a.size() && f < b.size(); ++f) equal += a[f].refs == b[f].refs && a[f].strokes.size() == b[f].strokes.size();
+        one.push_back(median(t1));
+        two.push_back(median(t2));
+        same.push_back(std::to_string(equal) + "/" + std::to_string(a.size()));
+    }
+    std::printf("%-40s", "1 thread");
+    for (double t : one) std::printf(" %14.3f", t);
+    std::printf("\n%-40s", "2 threads");
+    for (double t : two) std::printf(" %14.3f", t);
+    std::printf("\n%-40s", "speed-up");
+    for (size_t i = 0; i < one.size(); ++i) std::printf(" %13.2fx", one[i] / two[i]);
+    std::printf("\n%-40s", "frames with identical picks");
+    for (const std::string& s : same) std::printf(" %14s", s.c_str());
+    std::printf("\n");
 }
 
 struct Row {
@@ -122,6 +157,8 @@ int main(int argc, char** argv) {
     app.add_option("--naive-frames-large", naive_frames_large,
                    "Frames of the naive reference on the ~4,300 workload (it takes seconds per frame; 0: skip)");
     std::string process, baseline;
+    bool threads_only = false;
+    app.add_flag("--threads-only", threads_only, "Only the --threads 1 vs 2 rows");
     app.add_option("--process", process,
                    "Measure this inbetween executable as whole processes instead (startup, memory, threads)");
     app.add_option("--baseline", baseline, "With --process: another executable measured in the same run");
@@ -134,6 +171,11 @@ int main(int argc, char** argv) {
         workloads.push_back(load("table2_large", samples + "/07_table2_large/scene.json", -1));
         workloads.push_back(load("x16k", samples + "/07_table2_large/scene.json", 36));
 
+        if (threads_only) {
+            for (Workload& w : workloads) make_candidates(w);
+            print_thread_rows(workloads, reps);
+            return 0;
+        }
         const Row rows[] = {
             {"S_k(t): warping & resampling", &ib::SynthesisProfile::warping},
             {"D*(t): target density interpolation", &ib::SynthesisProfile::target_density},
@@ -294,6 +336,7 @@ int main(int argc, char** argv) {
             std::printf("\n");
         }
 #endif
+        print_thread_rows(workloads, reps);
         std::printf("\n-- naive reference of Algorithm 1 (full recomputation after every pick) --\n%-40s", "naive total per frame, ms");
         for (double t : naive_total) std::printf(" %14.1f", t);
         std::printf("\n%-40s", "speed-up (naive / exact)");

@@ -52,20 +52,28 @@ T median(std::vector<T> v) {
     return v.empty() ? T{} : v[v.size() / 2];
 }
 
-// Medians over `reps` runs (the output folder emptied before each).
-Measure run_median(const std::vector<std::string>& argv, const fs::path& out, int reps) {
-    std::vector<double> seconds;
-    std::vector<long> peaks;
-    bool ok = true;
-    for (int r = 0; r < reps; ++r) {
-        fs::remove_all(out);
-        const Measure m = run_once(argv);
-        ok = ok && m.ok;
-        seconds.push_back(m.seconds);
-        peaks.push_back(m.peak_kib);
-    }
+// Medians over `reps` runs of each command, the commands interleaved run by
+// run so that a slow spell of the machine falls on all of them (the output
+// folder emptied before each).
+std::vector<Measure> run_medians(const std::vector<std::vector<std::string>>& commands, const fs::path& out, int reps) {
+    std::vector<std::vector<double>> seconds(commands.size());
+    std::vector<std::vector<long>> peaks(commands.size());
+    std::vector<Measure> result(commands.size());
+    for (Measure& m : result) m.ok = true;
+    for (int r = 0; r < reps; ++r)
+        for (size_t c = 0; c < commands.size(); ++c) {
+            fs::remove_all(out);
+            const Measure m = run_once(commands[c]);
+            result[c].ok = result[c].ok && m.ok;
+            seconds[c].push_back(m.seconds);
+            peaks[c].push_back(m.peak_kib);
+        }
     fs::remove_all(out);
-    return {median(seconds), median(peaks), ok};
+    for (size_t c = 0; c < commands.size(); ++c) {
+        result[c].seconds = median(seconds[c]);
+        result[c].peak_kib = median(peaks[c]);
+    }
+    return result;
 }
 
 struct Case {
@@ -83,6 +91,8 @@ int run_process_bench(const std::string& inbetween, const std::string& baseline,
         {"--version", {"--version"}},
         {"06_table2 SVG (46 inbetweens), -j 1", {s06, "-o", out.string(), "-q", "-j", "1"}},
         {"06_table2 SVG, -j 2", {s06, "-o", out.string(), "-q", "-j", "2"}},
+        {"07_table2_large SVG (46 inbetweens), -j 1", {samples + "/07_table2_large/scene.json", "-o", out.string(), "-q", "-j", "1"}},
+        {"07_table2_large SVG, -j 2", {samples + "/07_table2_large/scene.json", "-o", out.string(), "-q", "-j", "2"}},
         {"06_table2 SVG + PNG, -j 1", {s06, "-o", out.string(), "-q", "-j", "1", "--format", "svg,png"}},
         {"01_style -n 50, -j 1", {k1, k2, "-n", "50", "-o", out.string(), "-q", "-j", "1"}},
         {"01_style -n 1000, -j 1", {k1, k2, "-n", "1000", "-o", out.string(), "-q", "-j", "1"}},
@@ -96,10 +106,12 @@ int run_process_bench(const std::string& inbetween, const std::string& baseline,
     bool ok = true;
     for (const Case& c : cases) {
         std::printf("%-40s", c.label.c_str());
+        std::vector<std::vector<std::string>> commands;
         for (const std::string& bin : bins) {
-            std::vector<std::string> argv = {bin};
-            argv.insert(argv.end(), c.args.begin(), c.args.end());
-            const Measure m = run_median(argv, out, reps);
+            commands.push_back({bin});
+            commands.back().insert(commands.back().end(), c.args.begin(), c.args.end());
+        }
+        for (const Measure& m : run_medians(commands, out, reps)) {
             ok = ok && m.ok;
             std::printf(" %12.1f %12.1f", m.seconds * 1e3, double(m.peak_kib) / 1024.0);
         }

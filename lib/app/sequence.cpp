@@ -228,7 +228,7 @@ private:
         const int threads = scene_.params.backend == Backend::Gl ? 1 : options_.threads;
         const size_t n = interval_jobs_.size();
         std::vector<std::exception_ptr> errors(n);
-        if (std::max(1, std::min<int>(threads, int(n))) == 1) {
+        if (threads <= 1 || n == 0) {
             inline_ = true;
             for (size_t j = 0; j < n && !stopped(j); ++j) run_interval_job(j, errors[j]);
             emit_ready();
@@ -362,7 +362,9 @@ private:
     void synthesize(const KeyLayerInput& a, const KeyLayerInput& b, const IntervalWarp& reg,
                     const std::vector<double>& times, uint64_t seed, const FrameConsumer& consume) const {
         if (scene_.params.backend != Backend::Gl) {
-            synthesize_interval(a, b, reg, grid_, times, scene_.params, seed, consume);
+            // Threads the jobs leave idle prepare frames ahead within a job.
+            const int per_job = options_.threads >= 2 * int(interval_jobs_.size()) ? 2 : 1;
+            synthesize_interval(a, b, reg, grid_, times, scene_.params, seed, consume, nullptr, nullptr, per_job);
             return;
         }
 #ifdef INBETWEEN_HAVE_GL

@@ -7,66 +7,72 @@ namespace {
 // Covered densities kept exact under D* updates: a cell -> candidate points
 // index (CSR, one entry per point) is built once; subtracting a stroke's
 // stamp from D* updates only the candidates with points in the touched cells.
+// Its buffers are the engine's, reused from frame to frame.
 class CpuCoverage final : public Coverage {
 public:
     CpuCoverage(const std::vector<const std::vector<Vec2>*>& candidates, const std::vector<char>& eligible,
-                const DensityParams& params, DensityMap& target)
-        : params_(params), target_(target), covered_(candidates.size(), 0.0) {
+                const DensityParams& params, DensityMap& target, CoverageScratch& scratch)
+        : params_(params), target_(target), s_(scratch) {
         const GridSpec& grid = target.grid;
         const size_t ncells = grid.size();
-        start_.assign(ncells + 1, 0);
+        // One pass computes every eligible point's cell; the index is then
+        // counted, summed and filled from it.
+        s_.cells.clear();
+        s_.start.assign(ncells + 1, 0);
         for (size_t i = 0; i < candidates.size(); ++i) {
             if (!eligible[i]) continue;
             for (const Vec2& p : *candidates[i]) {
                 const long c = grid.cell_of(p);
-                if (c >= 0) ++start_[size_t(c) + 1];
+                s_.cells.push_back(c);
+                if (c >= 0) ++s_.start[size_t(c) + 1];
             }
         }
-        for (size_t c = 0; c < ncells; ++c) start_[c + 1] += start_[c];
-        entry_.resize(start_[ncells]);
-        std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+        for (size_t c = 0; c < ncells; ++c) s_.start[c + 1] += s_.start[c];
+        s_.entry.resize(s_.start[ncells]);
+        s_.fill.assign(s_.start.begin(), s_.start.end() - 1);
+        s_.covered.assign(candidates.size(), 0.0);
         const std::vector<double>& D = target.value;
+        size_t next = 0;
         for (size_t i = 0; i < candidates.size(); ++i) {
             if (!eligible[i]) continue;
             double sum = 0;
-            for (const Vec2& p : *candidates[i]) {
-                const long c = grid.cell_of(p);
+            for (size_t k = 0; k < candidates[i]->size(); ++k) {
+                const long c = s_.cells[next++];
                 if (c < 0) continue;
-                entry_[fill[size_t(c)]++] = uint32_t(i);
+                s_.entry[s_.fill[size_t(c)]++] = uint32_t(i);
                 sum += D[size_t(c)];
             }
-            covered_[i] = sum;
+            s_.covered[i] = sum;
         }
-        delta_.assign(ncells, 0.0);
+        if (s_.delta.size() != ncells) s_.delta.assign(ncells, 0.0);  // kept all zero between uses
     }
 
-    const std::vector<double>& covered() override { return covered_; }
+    const std::vector<double>& covered() override { return s_.covered; }
 
     void subtract(const std::vector<Vec2>& stroke, double scale) override {
-        samples_.clear();
-        resample_weighted(stroke, params_.resample_step, samples_);
-        touched_.clear();
-        for (const WeightedPoint& wp : samples_)
+        s_.samples.clear();
+        resample_weighted(stroke, params_.resample_step, s_.samples);
+        s_.touched.clear();
+        std::vector<double>& delta = s_.delta;
+        for (const WeightedPoint& wp : s_.samples)
             for_each_stamp_cell(target_.grid, params_, wp.p, scale * wp.weight, [&](size_t c, double g) {
-                if (delta_[c] == 0) touched_.push_back(uint32_t(c));
-                delta_[c] += g;
+                if (delta[c] == 0) s_.touched.push_back(uint32_t(c));
+                delta[c] += g;
             });
         std::vector<double>& D = target_.value;
-        for (uint32_t c : touched_) {
-            const double d = delta_[c];
+        std::vector<double>& covered = s_.covered;
+        for (uint32_t c : s_.touched) {
+            const double d = delta[c];
             D[c] -= d;
-            for (uint32_t k = start_[c]; k < start_[c + 1]; ++k) covered_[entry_[k]] -= d;
-            delta_[c] = 0;
+            for (uint32_t k = s_.start[c]; k < s_.start[c + 1]; ++k) covered[s_.entry[k]] -= d;
+            delta[c] = 0;
         }
     }
 
 private:
     const DensityParams& params_;
     DensityMap& target_;
-    std::vector<double> covered_;
-    std::vector<uint32_t> start_, entry_, touched_;
-    std::vector<double> delta_;
-    std::vector<WeightedPoint> samples_;
+    CoverageScratch& s_;
 };
 
 }  // namespace
@@ -80,8 +86,8 @@ void CpuDensityEngine::clear() {
 }
 
 void CpuDensityEngine::stamp(const std::vector<Vec2>& polyline, double scale, double attribute) {
-    if (attribute != 0) stamp_polyline(polyline, params_, scale, density_, &attribute_, attribute);
-    else stamp_polyline(polyline, params_, scale, density_);
+    stamp_polyline(polyline, params_, scale, density_, attribute != 0 ? &attribute_ : nullptr, attribute,
+                   scratch_.samples);
 }
 
 void CpuDensityEngine::read(DensityMap& density, DensityMap& attribute) {
@@ -91,9 +97,14 @@ void CpuDensityEngine::read(DensityMap& density, DensityMap& attribute) {
     attribute.value = attribute_.value;
 }
 
+void CpuDensityEngine::load(const DensityMap& density, const DensityMap& attribute) {
+    density_.value = density.value;
+    attribute_.value = attribute.value;
+}
+
 std::unique_ptr<Coverage> CpuDensityEngine::coverage(const std::vector<const std::vector<Vec2>*>& candidates,
                                                      const std::vector<char>& eligible) {
-    return std::make_unique<CpuCoverage>(candidates, eligible, params_, density_);
+    return std::make_unique<CpuCoverage>(candidates, eligible, params_, density_, scratch_);
 }
 
 }  // namespace ib

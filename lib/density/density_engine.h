@@ -4,6 +4,7 @@
 // reference; the GL backend (lib/density/gl) computes the same quantities.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -33,9 +34,20 @@ public:
     // The current D* and A*.
     virtual void read(DensityMap& density, DensityMap& attribute) = 0;
     // Covered densities of the candidates (their points) against the current
-    // D*; subtracting through it changes this engine's D*.
+    // D*; subtracting through it changes this engine's D*. One coverage of
+    // an engine at a time (they share its buffers).
     virtual std::unique_ptr<Coverage> coverage(const std::vector<const std::vector<Vec2>*>& candidates,
                                                const std::vector<char>& eligible) = 0;
+};
+
+// The CPU coverage's buffers (cell -> candidate index, covered densities,
+// the stamp being subtracted), kept by its engine so that a frame allocates
+// nothing once the first has sized them.
+struct CoverageScratch {
+    std::vector<long> cells;                // cell of each eligible candidate point
+    std::vector<uint32_t> start, fill, entry, touched;
+    std::vector<double> covered, delta;     // delta: all zero between subtractions
+    std::vector<WeightedPoint> samples;
 };
 
 class CpuDensityEngine final : public DensityEngine {
@@ -45,12 +57,15 @@ public:
     void clear() override;
     void stamp(const std::vector<Vec2>& polyline, double scale, double attribute) override;
     void read(DensityMap& density, DensityMap& attribute) override;
+    // D* and A* set to maps read from another CPU engine on the same grid.
+    void load(const DensityMap& density, const DensityMap& attribute);
     std::unique_ptr<Coverage> coverage(const std::vector<const std::vector<Vec2>*>& candidates,
                                        const std::vector<char>& eligible) override;
 
 private:
     DensityParams params_;
     DensityMap density_, attribute_;
+    CoverageScratch scratch_;
 };
 
 }  // namespace ib

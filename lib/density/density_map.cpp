@@ -10,8 +10,15 @@ double DensityMap::integral() const {
 
 void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
                     DensityMap& density, DensityMap* attribute, double attribute_value) {
-    const double sign = scale;
     std::vector<WeightedPoint> samples;
+    stamp_polyline(points, params, scale, density, attribute, attribute_value, samples);
+}
+
+void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
+                    DensityMap& density, DensityMap* attribute, double attribute_value,
+                    std::vector<WeightedPoint>& samples) {
+    const double sign = scale;
+    samples.clear();
     resample_weighted(points, params.resample_step, samples);
     double* d = density.value.data();
     if (attribute) {

@@ -42,6 +42,10 @@ void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, cons
 // (scale -1 subtracts a stroke; 1 - t and t blend two keys).
 void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
                     DensityMap& density, DensityMap* attribute = nullptr, double attribute_value = 0.0);
+// The same, resampling into `samples` (a caller's buffer, reused).
+void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
+                    DensityMap& density, DensityMap* attribute, double attribute_value,
+                    std::vector<WeightedPoint>& samples);
 
 // The same stamp evaluated the straightforward way, one 2-D Gaussian per
 // cell (no separable recurrence): what a naive implementation computes, for

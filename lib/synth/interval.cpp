@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <future>
 
 #include "core/error.h"
 #include "core/rng.h"
@@ -76,6 +77,22 @@ std::vector<Part> make_parts(const SideData sides[2]) {
     return parts;
 }
 
+// What frame t needs that does not depend on the frames before it: key
+// strokes and candidates warped to t (stage 3) and, when frames are prepared
+// ahead on another thread, each part's D*, A* and length targets (stage 4).
+struct PreparedFrame {
+    double t = 0;
+    std::vector<FrameCandidate> cands;              // with the key fade
+    std::vector<std::vector<Vec2>> warped;          // candidates as the warp alone places them
+    std::vector<std::vector<Vec2>> warped_keys[2];
+    std::vector<double> warped_key_length[2];       // L of each warped key stroke
+    struct PartTarget {
+        DensityMap target, attribute;
+        SelectionTargets targets;
+    };
+    std::vector<PartTarget> parts;                  // empty: stamped on the engine in stage 4
+};
+
 // The frame loop of one interval, stage by stage.
 class IntervalSynthesis {
 public:
@@ -94,15 +111,21 @@ public:
         const size_t n = n0_ + second.candidates->size();
         history_.resize(n);
         for (int k = 0; k < 2; ++k) key_history_[k].resize(sides_[k].key->strokes->size());
-        cands_.resize(n);
-        warped_.resize(n);
         // Candidate positions at the previous frame, for the reference flow.
-        warp_to(0.0);
-        previous_.resize(n);
-        for (size_t g = 0; g < n; ++g) previous_[g] = warped_[g];
+        PreparedFrame start;
+        prepare(0.0, start, nullptr);
+        previous_ = std::move(start.warped);
     }
 
-    FrameSynthesis frame(int fi, double t);
+    // Stages 3 (and 4 with `stamper`): frame t's history-free work, into
+    // `pf`. Reads only what the constructor set, so it may run on another
+    // thread while frame() works on the previous frame.
+    void prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper) const;
+    // Stages 4-8 on a prepared frame; frames in order.
+    FrameSynthesis frame(int fi, const PreparedFrame& pf);
+    // Stage 9 on a synthesized frame (reads only `pf` and the constructor's
+    // state, so it may run on another thread).
+    void measure_key_coverage(const PreparedFrame& pf, FrameSynthesis& out) const;
 
 private:
     const Candidate& candidate_of(size_t g) const {
@@ -113,15 +136,15 @@ private:
         return (*sides_[side_of(g)].key->strokes)[size_t(candidate_of(g).key_stroke_index)];
     }
     double fade(int side, double t) const;
-    void warp_to(double t);
-    void stamp_target(const Part& part, double t, FrameSynthesis& out, SelectionTargets& targets);
+    void stamp_part(const Part& part, const PreparedFrame& pf, DensityEngine& engine, SelectionTargets& targets) const;
+    void stamp_target(size_t part, FrameSynthesis& out, SelectionTargets& targets);
     void keep_strokes(const Part& part, int fi, const SelectionTargets& targets, std::vector<char>& eligible,
                       double selected[2]);
     std::vector<int> select(const Part& part, const std::vector<char>& eligible, const SelectionTargets& targets,
                             double selected[2]);
     void emit(size_t g, const std::vector<Vec2>& pts, bool kept, FrameSynthesis& out) const;
     void update_histories(int fi, const std::vector<char>& now);
-    void measure_key_coverage(double t, FrameSynthesis& out) const;
+
 
     const SynthesisParams& params_;
     uint64_t seed_;
@@ -136,15 +159,17 @@ private:
     // (its candidates take turns): Δd keeps a key stroke away once none of
     // its candidates is shown.
     std::vector<History> key_history_[2];
-    std::vector<FrameCandidate> cands_;
-    // Candidates as the warp alone places them (no key fade), now and at the
-    // previous frame: the reference flow is the contour's motion.
-    std::vector<std::vector<Vec2>> warped_, previous_;
-    std::vector<std::vector<Vec2>> warped_keys_[2];
-    std::vector<double> warped_key_length_[2];  // L of each warped key stroke
+    // The frame being synthesized (frame() only).
+    const PreparedFrame* now_ = nullptr;
+    // Candidates as the warp alone placed them at the previous frame: the
+    // reference flow is the contour's motion (no key fade).
+    std::vector<std::vector<Vec2>> previous_;
     std::vector<std::vector<size_t>> candidates_of_key_stroke_[2];  // per side and key stroke: candidate ids
-    // Per frame and part: D* before synthesis and A*, read for thickness.
-    DensityMap initial_target_, attribute_;
+    // Per frame and part: D* before synthesis and A*, read for thickness
+    // (stamped here, or the prepared frame's).
+    DensityMap own_target_, own_attribute_;
+    const DensityMap* initial_target_ = &own_target_;
+    const DensityMap* attribute_ = &own_attribute_;
     // Per part: strokes kept by the strategy (Δa), as perturbed by β.
     std::vector<std::vector<Vec2>> kept_points_;
     std::vector<size_t> kept_ids_;
@@ -158,27 +183,39 @@ double IntervalSynthesis::fade(int side, double t) const {
 
 // Stage 3: key strokes and candidates warped to t (S_k(t), Sec. 3.2); near a
 // key, its candidates approach their key stroke (SynthesisParams::key_fade).
-void IntervalSynthesis::warp_to(double t) {
+void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper) const {
+    pf.t = t;
     const std::unique_ptr<FrameWarp> frame_warp = warp_.at(t);
     for (int k = 0; k < 2; ++k) {
-        warp_embedded(*frame_warp, sides_[k].stroke_embeddings, warped_keys_[k]);
-        warped_key_length_[k].resize(warped_keys_[k].size());
-        for (size_t i = 0; i < warped_keys_[k].size(); ++i) warped_key_length_[k][i] = arc_length(warped_keys_[k][i]);
+        warp_embedded(*frame_warp, sides_[k].stroke_embeddings, pf.warped_keys[k]);
+        pf.warped_key_length[k].resize(pf.warped_keys[k].size());
+        for (size_t i = 0; i < pf.warped_keys[k].size(); ++i)
+            pf.warped_key_length[k][i] = arc_length(pf.warped_keys[k][i]);
     }
-    for (size_t g = 0; g < cands_.size(); ++g) {
+    const size_t n = history_.size();
+    pf.cands.resize(n);
+    pf.warped.resize(n);
+    for (size_t g = 0; g < n; ++g) {
         const int side = side_of(g);
-        FrameCandidate& fc = cands_[g];
+        FrameCandidate& fc = pf.cands[g];
         fc.side = KeySide(side);
         fc.key_stroke = candidate_of(g).key_stroke_index;
         frame_warp->apply(sides_[side].candidate_embeddings[side == 0 ? g : g - n0_], fc.points);
-        warped_[g] = fc.points;
+        pf.warped[g] = fc.points;
         const double a = fade(side, t);
         if (a < 1) {
-            const std::vector<Vec2>& key = warped_keys_[side][size_t(fc.key_stroke)];
+            const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
             for (size_t i = 0; i < fc.points.size() && i < key.size(); ++i)
                 fc.points[i] = key[i] + a * (fc.points[i] - key[i]);
         }
         fc.length = arc_length(fc.points);
+    }
+    pf.parts.clear();
+    if (!stamper) return;
+    pf.parts.resize(parts_.size());
+    for (size_t p = 0; p < parts_.size(); ++p) {
+        stamp_part(parts_[p], pf, *stamper, pf.parts[p].targets);
+        stamper->read(pf.parts[p].target, pf.parts[p].attribute);
     }
 }
 
@@ -186,20 +223,38 @@ void IntervalSynthesis::warp_to(double t) {
 // (Sec. 3.2), stamped directly with weights 1 - t and t (the maps are linear
 // in the stamps); the thickness attribute map likewise, normalized by D*
 // when read. L(S1), L(S2) of the part give L* and L*_{1/2}.
-void IntervalSynthesis::stamp_target(const Part& part, double t, FrameSynthesis& out, SelectionTargets& targets) {
-    engine_.clear();
-    targets.t = t;
+void IntervalSynthesis::stamp_part(const Part& part, const PreparedFrame& pf, DensityEngine& engine,
+                                   SelectionTargets& targets) const {
+    engine.clear();
+    targets.t = pf.t;
     for (int k = 0; k < 2; ++k) {
-        const double weight = k == 0 ? 1 - t : t;
+        const double weight = k == 0 ? 1 - pf.t : pf.t;
         for (size_t i : part.strokes[k]) {
-            const std::vector<Vec2>& warped = warped_keys_[k][i];
-            targets.key_length[k] += warped_key_length_[k][i];
-            if (weight > 0) engine_.stamp(warped, weight, (*sides_[k].key->strokes)[i].thickness);
+            targets.key_length[k] += pf.warped_key_length[k][i];
+            if (weight > 0) engine.stamp(pf.warped_keys[k][i], weight, (*sides_[k].key->strokes)[i].thickness);
         }
-        out.key_length[k] += targets.key_length[k];
     }
-    engine_.read(initial_target_, attribute_);
-    out.target_integral += initial_target_.integral();
+}
+
+// Stage 4 on the frame's engine: the part's D* stamped there, or the
+// prepared one loaded; the frame's totals.
+void IntervalSynthesis::stamp_target(size_t p, FrameSynthesis& out, SelectionTargets& targets) {
+    if (now_->parts.empty()) {
+        stamp_part(parts_[p], *now_, engine_, targets);
+        engine_.read(own_target_, own_attribute_);
+        initial_target_ = &own_target_;
+        attribute_ = &own_attribute_;
+    } else {
+        const PreparedFrame::PartTarget& prepared = now_->parts[p];
+        // Frames are prepared ahead only on the interval's own CPU engine.
+        static_cast<CpuDensityEngine&>(engine_).load(prepared.target, prepared.attribute);
+        targets = prepared.targets;
+        initial_target_ = &prepared.target;
+        attribute_ = &prepared.attribute;
+    }
+    out.key_length[0] += targets.key_length[0];
+    out.key_length[1] += targets.key_length[1];
+    out.target_integral += initial_target_->integral();
     out.L_star += targets.L_star();
 }
 
@@ -217,7 +272,7 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
     for (size_t g : part.candidates) {
         const History& h = history_[g];
         if (h.present && h.forced_until >= fi) {
-            std::vector<Vec2> pts = cands_[g].points;
+            std::vector<Vec2> pts = now_->cands[g].points;
             if (strategy.beta > 0) {
                 Rng rng(hash_key({seed_, 0x6265u /* "be" */, uint64_t(fi), g}));
                 const double b = strategy.beta;
@@ -236,7 +291,7 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
         } else if (!h.present && fi - 1 - h.last_present < strategy.delta_d) {
             eligible[g] = 0;  // gap so far shorter than Δd
         } else if (params_.rule.criterion == CoverageCriterion::Share) {
-            const History& kh = key_history_[side_of(g)][size_t(cands_[g].key_stroke)];
+            const History& kh = key_history_[side_of(g)][size_t(now_->cands[g].key_stroke)];
             if (!kh.present && fi - 1 - kh.last_present < strategy.delta_d) eligible[g] = 0;
         }
     }
@@ -252,17 +307,17 @@ std::vector<int> IntervalSynthesis::select(const Part& part, const std::vector<c
                                            const SelectionTargets& targets, double selected[2]) {
     const DensityParams& dp = params_.density;
     if (params_.selection == Selection::Batched)
-        return select_strokes_batched(cands_, eligible, targets, dp, params_.batch, engine_, selected, profile_);
+        return select_strokes_batched(now_->cands, eligible, targets, dp, params_.batch, engine_, selected, profile_);
     if (params_.selection == Selection::Exact)
-        return select_strokes(cands_, eligible, targets, engine_, selected, profile_, params_.rule);
+        return select_strokes(now_->cands, eligible, targets, engine_, selected, profile_, params_.rule);
     DensityMap target, attribute;
     engine_.read(target, attribute);
     const double t = targets.t;
-    return select_strokes_naive(cands_, eligible, targets, dp, target, selected, profile_, [&](DensityMap& d) {
+    return select_strokes_naive(now_->cands, eligible, targets, dp, target, selected, profile_, [&](DensityMap& d) {
         // D* from scratch: the part's key strokes, then its kept strokes.
         std::fill(d.value.begin(), d.value.end(), 0.0);
         for (int k = 0; k < 2; ++k)
-            for (size_t i : part.strokes[k]) stamp_polyline_direct(warped_keys_[k][i], dp, k == 0 ? 1 - t : t, d);
+            for (size_t i : part.strokes[k]) stamp_polyline_direct(now_->warped_keys[k][i], dp, k == 0 ? 1 - t : t, d);
         for (const auto& kp : kept_points_) stamp_polyline_direct(kp, dp, -1.0, d);
     });
 }
@@ -282,8 +337,8 @@ void IntervalSynthesis::emit(size_t g, const std::vector<Vec2>& pts, bool kept, 
     std::vector<double> width(pts.size());
     double max_width = 0;
     for (size_t i = 0; i < pts.size(); ++i) {
-        const double d = initial_target_.at(pts[i]);
-        const double thickness = d > 1e-12 ? attribute_.at(pts[i]) / d : key.thickness;
+        const double d = initial_target_->at(pts[i]);
+        const double thickness = d > 1e-12 ? attribute_->at(pts[i]) / d : key.thickness;
         width[i] = thickness * key.pressure[i];
         max_width = std::max(max_width, width[i]);
     }
@@ -291,7 +346,7 @@ void IntervalSynthesis::emit(size_t g, const std::vector<Vec2>& pts, bool kept, 
     s.pressure.resize(pts.size());
     for (size_t i = 0; i < pts.size(); ++i) s.pressure[i] = max_width > 0 ? width[i] / max_width : key.pressure[i];
     std::vector<Vec2> v(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) v[i] = warped_[g][i] - previous_[g][i];
+    for (size_t i = 0; i < pts.size(); ++i) v[i] = now_->warped[g][i] - previous_[g][i];
     out.flow.push_back(std::move(v));
     out.strokes.push_back(std::move(s));
     out.refs.push_back(g < n0_ ? CandidateRef{KeySide::First, int(g), cand.key_stroke_index}
@@ -322,16 +377,17 @@ void IntervalSynthesis::update_histories(int fi, const std::vector<char>& now) {
         for (History& kh : key_history_[k]) kh.present = false;
     for (size_t g = 0; g < history_.size(); ++g) {
         if (!now[g]) continue;
-        History& kh = key_history_[side_of(g)][size_t(cands_[g].key_stroke)];
+        History& kh = key_history_[side_of(g)][size_t(now_->cands[g].key_stroke)];
         kh.present = true;
         kh.last_present = fi;
     }
-    for (size_t g = 0; g < cands_.size(); ++g) previous_[g] = warped_[g];
+    for (size_t g = 0; g < previous_.size(); ++g) previous_[g] = now_->warped[g];
 }
 
 // Stage 9: diagnostics. Key coverage (weighted by 1 - t and t) overall and
 // per part, and the frame's median stroke length against the keys'.
-void IntervalSynthesis::measure_key_coverage(double t, FrameSynthesis& out) const {
+void IntervalSynthesis::measure_key_coverage(const PreparedFrame& pf, FrameSynthesis& out) const {
+    const double t = pf.t;
     std::vector<const std::vector<Vec2>*> lines;
     std::vector<double> lengths;
     for (const Stroke& s : out.strokes) {
@@ -345,7 +401,7 @@ void IntervalSynthesis::measure_key_coverage(double t, FrameSynthesis& out) cons
         for (int k = 0; k < 2; ++k) {
             const double w = k == 0 ? 1 - t : t;
             for (size_t i : part.strokes[k])
-                for (const Vec2& p : warped_keys_[k][i]) {
+                for (const Vec2& p : pf.warped_keys[k][i]) {
                     total += w;
                     if (index.near(p)) near += w;
                 }
@@ -356,26 +412,27 @@ void IntervalSynthesis::measure_key_coverage(double t, FrameSynthesis& out) cons
     }
     out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
     out.median_length = median_of(lengths);
-    out.key_median_length = (1 - t) * median_of(warped_key_length_[0]) + t * median_of(warped_key_length_[1]);
+    out.key_median_length = (1 - t) * median_of(pf.warped_key_length[0]) + t * median_of(pf.warped_key_length[1]);
 }
 
-FrameSynthesis IntervalSynthesis::frame(int fi, double t) {
+FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
     PhaseTimer timer(profile_);
+    now_ = &pf;
+    const double t = pf.t;
     FrameSynthesis out;
     out.t = t;
     if (profile_) ++profile_->frames;
-    warp_to(t);
-    out.min_candidate_length = cands_.empty() ? 0 : cands_[0].length;
-    for (const FrameCandidate& c : cands_) {
+    out.min_candidate_length = pf.cands.empty() ? 0 : pf.cands[0].length;
+    for (const FrameCandidate& c : pf.cands) {
         out.max_candidate_length = std::max(out.max_candidate_length, c.length);
         out.min_candidate_length = std::min(out.min_candidate_length, c.length);
     }
-    timer.charge(&SynthesisProfile::warping);
-    std::vector<char> now(cands_.size(), 0);
-    std::vector<char> eligible(cands_.size(), 0);
-    for (const Part& part : parts_) {
+    std::vector<char> now(pf.cands.size(), 0);
+    std::vector<char> eligible(pf.cands.size(), 0);
+    for (size_t p = 0; p < parts_.size(); ++p) {
+        const Part& part = parts_[p];
         SelectionTargets targets;
-        stamp_target(part, t, out, targets);
+        stamp_target(p, out, targets);
         timer.charge(&SynthesisProfile::target_density);
         for (size_t g : part.candidates) eligible[g] = 1;
         double selected[2] = {0, 0};
@@ -384,17 +441,47 @@ FrameSynthesis IntervalSynthesis::frame(int fi, double t) {
         const std::vector<int> picks = select(part, eligible, targets, selected);
         timer = PhaseTimer(profile_);
         for (size_t k = 0; k < kept_ids_.size(); ++k) emit(kept_ids_[k], kept_points_[k], true, out);
-        for (int p : picks) emit(size_t(p), cands_[size_t(p)].points, false, out);
+        for (int pick : picks) emit(size_t(pick), pf.cands[size_t(pick)].points, false, out);
         for (size_t g : kept_ids_) now[g] = 1;
-        for (int p : picks) now[size_t(p)] = 1;
+        for (int pick : picks) now[size_t(pick)] = 1;
         for (size_t g : part.candidates) eligible[g] = 0;
         out.selected_length[0] += selected[0];
         out.selected_length[1] += selected[1];
     }
     update_histories(fi, now);
-    measure_key_coverage(t, out);
     timer.charge(&SynthesisProfile::other);
+    now_ = nullptr;
     return out;
+}
+
+// The frame loop with a second thread: while frame f is synthesized, the
+// helper measures frame f - 1 (stage 9) and prepares frame f + 1 (stages 3
+// and 4, with its own engine for the stamps). Each stage does the same work
+// on the same data as on one thread, so the frames are the same; a frame is
+// handed on once measured, in order.
+void synthesize_ahead(IntervalSynthesis& synthesis, const GridSpec& grid, const SynthesisParams& params,
+                      const std::vector<double>& times, const FrameConsumer& consume) {
+    PreparedFrame slots[2];
+    CpuDensityEngine stamper(grid, params.density);
+    FrameSynthesis made;  // frame f - 1, until measured
+    synthesis.prepare(times[0], slots[0], &stamper);
+    auto started = std::chrono::steady_clock::now();
+    for (size_t f = 0; f <= times.size(); ++f) {
+        std::future<void> helper = std::async(std::launch::async, [&, f] {
+            if (f > 0) synthesis.measure_key_coverage(slots[(f - 1) % 2], made);
+            if (f + 1 < times.size()) synthesis.prepare(times[f + 1], slots[(f + 1) % 2], &stamper);
+        });
+        FrameSynthesis next;
+        if (f < times.size()) next = synthesis.frame(int(f), slots[f % 2]);
+        helper.get();
+        const auto now = std::chrono::steady_clock::now();
+        if (f > 0) {
+            made.seconds = std::chrono::duration<double>(now - started).count();
+            consume(f - 1, std::move(made));
+        }
+        made = std::move(next);
+        started = now;
+    }
 }
 
 }  // namespace
@@ -402,15 +489,27 @@ FrameSynthesis IntervalSynthesis::frame(int fi, double t) {
 void synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second, const IntervalWarp& registration,
                          const GridSpec& grid, const std::vector<double>& times, const SynthesisParams& params,
                          uint64_t seed, const FrameConsumer& consume, SynthesisProfile* profile,
-                         DensityEngine* engine_in) {
+                         DensityEngine* engine_in, int threads) {
     // The CPU reference unless the caller brings another engine (GL).
     std::unique_ptr<DensityEngine> own_engine;
     if (!engine_in) own_engine = std::make_unique<CpuDensityEngine>(grid, params.density);
     DensityEngine& engine = engine_in ? *engine_in : *own_engine;
     IntervalSynthesis synthesis(first, second, registration, params, seed, engine, profile);
+    const bool ahead = threads > 1 && own_engine && !profile && times.size() > 1;
+    if (ahead) {
+        synthesize_ahead(synthesis, grid, params, times, consume);
+        return;
+    }
+    PreparedFrame pf;
     for (size_t f = 0; f < times.size(); ++f) {
         const auto started = std::chrono::steady_clock::now();
-        FrameSynthesis frame = synthesis.frame(int(f), times[f]);
+        PhaseTimer timer(profile);
+        synthesis.prepare(times[f], pf, nullptr);
+        timer.charge(&SynthesisProfile::warping);
+        FrameSynthesis frame = synthesis.frame(int(f), pf);
+        timer = PhaseTimer(profile);
+        synthesis.measure_key_coverage(pf, frame);
+        timer.charge(&SynthesisProfile::other);
         frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         consume(f, std::move(frame));
     }
@@ -419,12 +518,13 @@ void synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
-                                                uint64_t seed, SynthesisProfile* profile, DensityEngine* engine) {
+                                                uint64_t seed, SynthesisProfile* profile, DensityEngine* engine,
+                                                int threads) {
     std::vector<FrameSynthesis> frames;
     frames.reserve(times.size());
     synthesize_interval(
         first, second, registration, grid, times, params, seed,
-        [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); }, profile, engine);
+        [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); }, profile, engine, threads);
     return frames;
 }
 

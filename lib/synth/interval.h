@@ -56,16 +56,19 @@ struct IntervalWarp {
 using FrameConsumer = std::function<void(size_t, FrameSynthesis&&)>;
 
 // Frames one at a time, so a caller need not hold the interval's frames.
+// With threads > 1 (the CPU engine, no profile), each frame's history-free
+// work (warp, D*) is prepared on a second thread while the frame before it
+// is synthesized; the frames are the same for any thread count.
 void synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second, const IntervalWarp& registration,
                          const GridSpec& grid, const std::vector<double>& times, const SynthesisParams& params,
                          uint64_t seed, const FrameConsumer& consume, SynthesisProfile* profile = nullptr,
-                         DensityEngine* engine = nullptr);
+                         DensityEngine* engine = nullptr, int threads = 1);
 
 // All frames, in order.
 std::vector<FrameSynthesis> synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second,
                                                 const IntervalWarp& registration, const GridSpec& grid,
                                                 const std::vector<double>& times, const SynthesisParams& params,
                                                 uint64_t seed, SynthesisProfile* profile = nullptr,
-                                                DensityEngine* engine = nullptr);
+                                                DensityEngine* engine = nullptr, int threads = 1);
 
 }  // namespace ib

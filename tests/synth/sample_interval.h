@@ -17,13 +17,13 @@ struct SampleInterval {
 
     KeyLayerInput key(int k) const { return {k, "key" + std::to_string(k + 1), &strokes[k], &candidates[k]}; }
 
-    std::vector<FrameSynthesis> run(int inbetweens, uint64_t seed = 5) const {
+    std::vector<FrameSynthesis> run(int inbetweens, uint64_t seed = 5, int threads = 1) const {
         std::vector<double> times;
         for (int f = 1; f <= inbetweens; ++f) times.push_back(double(f) / (inbetweens + 1));
         const IdentityWarp identity;
         IntervalWarp reg;
         reg.warp = &identity;
-        return synthesize_interval(key(0), key(1), reg, grid, times, params, seed);
+        return synthesize_interval(key(0), key(1), reg, grid, times, params, seed, nullptr, nullptr, threads);
     }
 };
 

@@ -207,3 +207,32 @@ TEST_CASE("synthesized thickness follows the thickness map", "[synth][interval]"
         for (const Stroke& st : f.strokes) CHECK(st.width(st.size() / 2) == Approx(expected).epsilon(1e-6));
     }
 }
+
+TEST_CASE("frames prepared ahead on a second thread are the same frames", "[synth][interval][sample]") {
+    // Two threads: warp, D* and the key-coverage diagnostic of neighbouring
+    // frames run beside the selection; every figure of every frame must be
+    // bit-identical to one thread's.
+    for (const char* sample : {"01_style", "04_moving"}) {
+        const test::SampleInterval s = test::load_sample_interval(sample, Strategy{3, 3, 0.05, false});
+        const std::vector<FrameSynthesis> one = s.run(9, 5, 1), two = s.run(9, 5, 2);
+        REQUIRE(one.size() == two.size());
+        for (size_t f = 0; f < one.size(); ++f) {
+            INFO(sample << " frame " << f);
+            CHECK(one[f].refs == two[f].refs);
+            CHECK(one[f].kept == two[f].kept);
+            REQUIRE(one[f].strokes.size() == two[f].strokes.size());
+            for (size_t i = 0; i < one[f].strokes.size(); ++i) {
+                CHECK(one[f].strokes[i].points == two[f].strokes[i].points);
+                CHECK(one[f].strokes[i].pressure == two[f].strokes[i].pressure);
+                CHECK(one[f].strokes[i].thickness == two[f].strokes[i].thickness);
+            }
+            CHECK(one[f].flow == two[f].flow);
+            CHECK(one[f].target_integral == two[f].target_integral);
+            CHECK(one[f].L_star == two[f].L_star);
+            CHECK(one[f].key_coverage == two[f].key_coverage);
+            CHECK(one[f].part_coverage == two[f].part_coverage);
+            CHECK(one[f].key_median_length == two[f].key_median_length);
+            CHECK(one[f].median_length == two[f].median_length);
+        }
+    }
+}
