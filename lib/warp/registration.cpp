@@ -195,12 +195,63 @@ void covariance_power(const Moments& m, double power, double out[4]) {
     out[3] = p1 * e1.y * e1.y + p2 * e2.y * e2.y;
 }
 
+// Mean distance a point of P moves under a.
+double mean_motion(const Affine& a, const std::vector<Vec2>& P) {
+    double sum = 0;
+    for (const Vec2& p : P) sum += glm::length(a(p) - p);
+    return P.empty() ? 0 : sum / double(P.size());
+}
+
+// Mean distance between where two maps put the points of P.
+double mean_difference(const Affine& a, const Affine& b, const std::vector<Vec2>& P) {
+    double sum = 0;
+    for (const Vec2& p : P) sum += glm::length(a(p) - b(p));
+    return P.empty() ? 0 : sum / double(P.size());
+}
+
+// The fit an animator means. Fits that put the drawing in about the same
+// place (within 5% of its size) are one solution, represented by its
+// smallest residual; of the solutions that fit about equally well (within
+// 10% or 0.25 px of the best residual), the one that moves the drawing least
+// wins. A straight or symmetric drawing fits itself turned by 180° or
+// mirrored as well as in place; the smallest residual alone would pick
+// either, and the inbetweens would spin (docs/method.md, "Automatic
+// registration").
+Affine least_motion_fit(std::vector<std::pair<Affine, double>> fits, const std::vector<Vec2>& P) {
+    std::stable_sort(fits.begin(), fits.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    Vec2 lo = P.empty() ? Vec2(0, 0) : P[0], hi = lo;
+    for (const Vec2& p : P) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const double same_place = 0.05 * glm::length(hi - lo);
+    std::vector<std::pair<Affine, double>> solutions;
+    for (const auto& f : fits) {
+        bool known = false;
+        for (const auto& s : solutions) known = known || mean_difference(f.first, s.first, P) < same_place;
+        if (!known) solutions.push_back(f);
+    }
+    const double best = solutions.empty() ? 0 : solutions.front().second;
+    const double tolerance = std::max(0.25, 0.1 * best);
+    Affine chosen = solutions.empty() ? Affine{} : solutions.front().first;
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& [map, score] : solutions) {
+        if (!(score <= best + tolerance)) continue;
+        const double motion = mean_motion(map, P);
+        if (motion < least) {
+            least = motion;
+            chosen = map;
+        }
+    }
+    return chosen;
+}
+
 // Stage 1: affine ICP from several starts. A start matches the two point
 // sets' means and covariances, M = C_Q^1/2 R(θ) C_P^-1/2, for rotations θ
 // around the circle (rough keys have no stroke to pair, a turned drawing no
 // preferred angle, and a stretched one no common scale); each is refined as
-// a similarity and as general affine maps, and the smallest symmetric
-// residual wins.
+// a similarity and as general affine maps; of the fits with about the
+// smallest symmetric residual, the one with the least motion wins.
 Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, const PointIndex& q_index,
                         const RegistrationParams& params) {
     const Moments mp = moments(P), mq = moments(Q);
@@ -221,8 +272,7 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
         score = mean_distance(correspondences(moved, Q, q_index, 1e9, 0));
         return a;
     };
-    Affine best;
-    double best_score = std::numeric_limits<double>::infinity();
+    std::vector<std::pair<Affine, double>> fits;  // (map, symmetric residual)
     const int starts = std::max(1, params.start_angles);
     for (int k = 0; k < starts; ++k) {
         const double angle = 2 * M_PI * k / starts, c = std::cos(angle), s = std::sin(angle);
@@ -243,15 +293,11 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
         const Affine as = run(a, true, similar);
         const Affine ag = run(as, false, general);
         const Affine am = run(a, false, matched);
-        const Affine candidates[3] = {as, ag, am};
-        const double scores[3] = {similar, general, matched};
-        for (int c = 0; c < 3; ++c)
-            if (scores[c] < best_score) {
-                best_score = scores[c];
-                best = candidates[c];
-            }
+        fits.emplace_back(as, similar);
+        fits.emplace_back(ag, general);
+        fits.emplace_back(am, matched);
     }
-    return best;
+    return least_motion_fit(fits, P);
 }
 
 // The lattice's edges and quad diagonals (diagonals resist shear).

@@ -156,3 +156,26 @@ TEST_CASE("a key 2 of another object gives a poor fit, not a crash", "[warp][reg
     // Empty keys: the identity, no crash.
     CHECK(register_keys({}, key2).lattice.quads.empty());
 }
+
+TEST_CASE("a straight or symmetric drawing registers with the least motion, not turned over", "[registration][warp]") {
+    // A line fits itself reversed as well as in place, and a circle fits
+    // itself at any angle: of the fits that are about as good, the one
+    // that moves the drawing least is the one meant.
+    auto line = [](Vec2 a, Vec2 b) {
+        Stroke s;
+        for (int i = 0; i <= 60; ++i) s.points.push_back(a + (b - a) * (i / 60.0));
+        s.pressure.assign(s.points.size(), 1.0);
+        return s;
+    };
+    const std::vector<Stroke> key1 = {line({60, 60}, {400, 400})};
+    const std::vector<Stroke> key2 = {line({100, 60}, {400, 480})};  // moved and turned a little
+    const Registration r = register_keys(key1, key2);
+    LatticeWarp warp({LatticeUnit{r.lattice, {}}});
+    const Embedding emb = warp.embed(KeySide::First, key1[0].points, 0);
+    std::vector<Vec2> moved;
+    warp.at(1.0)->apply(emb, moved);
+    // Each end goes to the nearer end of key 2, not across.
+    CHECK(glm::length(moved.front() - Vec2(100, 60)) < 30);
+    CHECK(glm::length(moved.back() - Vec2(400, 480)) < 30);
+    CHECK(r.fit.mean < 3);
+}
