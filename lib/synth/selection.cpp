@@ -35,6 +35,16 @@ static std::vector<const std::vector<Vec2>*> point_sets(const std::vector<FrameC
 
 namespace {
 
+// Where Algorithms 1 and 2 start (line 3): every eligible candidate
+// available, and their covered densities against the engine's D*.
+struct SelectionStart {
+    SelectionStart(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
+                   DensityEngine& engine)
+        : available(eligible), coverage(engine.coverage(point_sets(candidates), eligible)) {}
+    std::vector<char> available;
+    std::unique_ptr<Coverage> coverage;
+};
+
 // The arg-max of Algorithm 1 line 9 under a SelectionRule: the score is C or
 // C / C_0; under the balanced budget a candidate longer than twice the
 // remaining length L* - L(Ŝ) would leave L(Ŝ) further from L* and is passed
@@ -132,11 +142,11 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
                                 SynthesisProfile* profile, const SelectionRule& rule) {
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
-    std::vector<int> picks;
-    if (selected_length[0] + selected_length[1] >= L_star) return picks;
-    std::vector<char> available(eligible);
-    const std::unique_ptr<Coverage> coverage = engine.coverage(point_sets(candidates), eligible);
+    if (selected_length[0] + selected_length[1] >= L_star) return {};
+    SelectionStart start(candidates, eligible, engine);
+    auto& [available, coverage] = start;
     const std::vector<double> initial = coverage->covered();  // C_0
+    std::vector<int> picks;
     const bool paper = rule.criterion == CoverageCriterion::Paper && rule.budget == LengthBudget::Paper;
     const bool one_per_key_stroke = rule.criterion == CoverageCriterion::Share;
     const Siblings siblings = one_per_key_stroke ? Siblings(candidates, eligible) : Siblings({}, {});
@@ -201,11 +211,11 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
                                         SynthesisProfile* profile) {
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
-    std::vector<int> picks;
-    if (selected_length[0] + selected_length[1] >= L_star) return picks;
-    std::vector<char> available(eligible);
-    const std::unique_ptr<Coverage> coverage = engine.coverage(point_sets(candidates), eligible);
+    if (selected_length[0] + selected_length[1] >= L_star) return {};
+    SelectionStart start(candidates, eligible, engine);
+    auto& [available, coverage] = start;
     std::vector<BBox> box(candidates.size());
+    std::vector<int> picks;
     for (size_t i = 0; i < candidates.size(); ++i)
         if (available[i]) box[i] = bbox(candidates[i].points);
     // C̄ = σ√(2π) C / |S'|: the mean number of target strokes along S'.
