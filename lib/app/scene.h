@@ -50,11 +50,11 @@ struct LayerKey {
 };
 
 // How a layer goes from one of its keys to the next.
-struct IntervalSpec {
+// Its StrokeBinding (synth/interval.h): key stroke id -> lattice unit per
+// side, extrapolation outside the lattice, and whether every unlisted key
+// stroke must lie in a unit (lattice files).
+struct IntervalSpec : StrokeBinding {
     std::shared_ptr<const LatticeWarp> lattice;  // null: no lattice (identity)
-    std::map<int, int> stroke_unit[2];           // key stroke id -> lattice unit, per side
-    bool allow_outside = false;                  // extrapolate key points outside the lattice
-    bool require_unit = false;                   // every unlisted key stroke must lie in a unit (lattice files)
     Spacing spacing;                             // frame time s -> interpolation time t
     // The second key is an end marker (Frite): the first key is shown, warped,
     // without synthesis.

@@ -82,11 +82,8 @@ std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
 
 IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {
     IntervalWarp reg;
+    static_cast<StrokeBinding&>(reg) = spec;
     reg.warp = spec.lattice ? static_cast<const Warp*>(spec.lattice.get()) : &identity;
-    reg.stroke_unit[0] = spec.stroke_unit[0];
-    reg.stroke_unit[1] = spec.stroke_unit[1];
-    reg.allow_outside = spec.allow_outside;
-    reg.require_unit = spec.require_unit;
     return reg;
 }
 

@@ -27,12 +27,11 @@ struct KeyLayerInput {
     const std::vector<Candidate>* candidates = nullptr;
 };
 
-// How the interval is registered: the warp, which unit each key stroke (by
-// id) follows on each side (strokes not listed: the warp chooses), and
-// whether key-stroke points may lie outside their lattice (then
-// extrapolated) or are an error.
-struct IntervalWarp {
-    const Warp* warp = nullptr;
+// Which warp unit each key stroke (by id) follows on each side (strokes not
+// listed: the warp chooses), and whether key-stroke points may lie outside
+// their lattice (then extrapolated) or are an error. One description, held
+// by a scene's interval (app/scene.h) and by what synthesis sees of it.
+struct StrokeBinding {
     std::map<int, int> stroke_unit[2];
     bool allow_outside = false;
     // Strokes not listed must lie in some unit (lattice files); when false
@@ -44,6 +43,11 @@ struct IntervalWarp {
         auto it = m.find(stroke_id);
         return it == m.end() ? kAnyUnit : it->second;
     }
+};
+
+// How the interval is registered: its warp and its stroke binding.
+struct IntervalWarp : StrokeBinding {
+    const Warp* warp = nullptr;
 };
 
 // Synthesizes the frames at interpolation times `times` (each in (0, 1)), in
