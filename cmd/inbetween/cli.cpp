@@ -11,6 +11,7 @@
 #include "app/auto_register.h"
 #include "app/farm.h"
 #include "app/frite_scene.h"
+#include "app/sequence.h"
 #include "core/error.h"
 #include "io/frite_reader.h"
 
@@ -205,11 +206,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.sync) st.sync = true;
     if (o.seed >= 0) seed = uint64_t(o.seed);
     if (o.candidates >= 0) params.candidates.per_stroke = o.candidates;
-    if (!o.backend.empty()) {
-        const auto b = parse_backend(o.backend);
-        if (!b) throw Error(ErrorKind::Usage, "--backend: expected cpu or gl");
-        params.backend = *b;
-    }
+    if (!o.backend.empty() && !parse_backend(o.backend)) throw Error(ErrorKind::Usage, "--backend: expected cpu or gl");
     if (!o.selection.empty()) {
         const auto sel = parse_selection(o.selection);
         if (!sel) throw Error(ErrorKind::Usage, "--selection: expected exact or batched");

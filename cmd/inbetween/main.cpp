@@ -61,6 +61,7 @@ ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene&
     run_options.threads = options.threads;
     for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
     run_options.gl = scene.output.gl;
+    if (!options.backend.empty()) run_options.backend = *ib::parse_backend(options.backend);  // checked by make_scene
     return run_options;
 }
 

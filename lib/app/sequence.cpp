@@ -80,6 +80,12 @@ std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
     return out;
 }
 
+std::optional<Backend> parse_backend(const std::string& name) {
+    if (name == "cpu") return Backend::Cpu;
+    if (name == "gl") return Backend::Gl;
+    return std::nullopt;
+}
+
 IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {
     IntervalWarp reg;
     static_cast<StrokeBinding&>(reg) = spec;
@@ -222,7 +228,7 @@ private:
     // GL backend); finished frames are handed to the sink from this thread,
     // in order, while later ones are still being made.
     void synthesize_and_emit() {
-        const int threads = scene_.params.backend == Backend::Gl ? 1 : options_.threads;
+        const int threads = options_.backend == Backend::Gl ? 1 : options_.threads;
         const size_t n = interval_jobs_.size();
         std::vector<std::exception_ptr> errors(n);
         if (threads <= 1 || n == 0) {
@@ -358,7 +364,7 @@ private:
 
     void synthesize(const KeyLayerInput& a, const KeyLayerInput& b, const IntervalWarp& reg,
                     const std::vector<double>& times, uint64_t seed, const FrameConsumer& consume) const {
-        if (scene_.params.backend != Backend::Gl) {
+        if (options_.backend != Backend::Gl) {
             // Threads the jobs leave idle prepare frames ahead within a job.
             const int per_job = options_.threads >= 2 * int(interval_jobs_.size()) ? 2 : 1;
             synthesize_interval(a, b, reg, grid_, times, scene_.params, seed, consume, nullptr, nullptr, per_job);

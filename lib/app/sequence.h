@@ -60,8 +60,16 @@ struct SequenceResult {
     SequenceStats stats;
 };
 
+// Where density maps and covered densities are computed: the CPU engine
+// (reference) or the GL one (lib/density/gl), which the run builds per job.
+enum class Backend { Cpu, Gl };
+
+// "cpu" | "gl".
+std::optional<Backend> parse_backend(const std::string& name);
+
 struct RunOptions {
     int threads = 1;
+    Backend backend = Backend::Cpu;
     ResourceLimits limits;  // checked before any candidate is made
     std::string gl = "auto";  // GL context kind for Backend::Gl: auto | osmesa | egl
     bool metrics = false;  // compute E_f, E_p, E_s, E_m, E_d per inbetween (read-only)

@@ -8,10 +8,4 @@ std::optional<Selection> parse_selection(const std::string& name) {
     return std::nullopt;
 }
 
-std::optional<Backend> parse_backend(const std::string& name) {
-    if (name == "cpu") return Backend::Cpu;
-    if (name == "gl") return Backend::Gl;
-    return std::nullopt;
-}
-
 }  // namespace ib

@@ -1,5 +1,4 @@
-// What synthesis is asked to do: which implementation of Algorithm 1 and
-// which backend, the density, candidate and strategy parameters, the
+// What synthesis is asked to do: which implementation of Algorithm 1, the density, candidate and strategy parameters, the
 // selection rule and the key fade (docs/method.md).
 #pragma once
 
@@ -18,16 +17,10 @@ namespace ib {
 // naive reference (full recomputation after every pick; benchmark only).
 enum class Selection { Exact, Batched, Naive };
 
-// Where density maps and covered densities are computed.
-enum class Backend { Cpu, Gl };
-
 // "exact" | "batched" (the naive reference is for the benchmark only).
 std::optional<Selection> parse_selection(const std::string& name);
-// "cpu" | "gl".
-std::optional<Backend> parse_backend(const std::string& name);
 
 struct SynthesisParams {
-    Backend backend = Backend::Cpu;
     DensityParams density;
     CandidateParams candidates;
     Strategy strategy;
