@@ -39,14 +39,36 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-// A length such as "12", "12.5px", "3e1"; other units are rejected.
-bool parse_length(std::string_view s, double& out) {
+// px per unit of the CSS units SVG lengths take: absolute units at 96 px
+// per inch; font-relative ones at the initial font size, 16 px (em, rem)
+// and half of it (ex, ch), as resvg resolves them without fonts.
+double px_per_unit(std::string_view unit) {
+    struct Unit {
+        const char* name;
+        double px;
+    };
+    static constexpr Unit kUnits[] = {{"px", 1},          {"in", 96},         {"cm", 96 / 2.54}, {"mm", 96 / 25.4},
+                                      {"Q", 96 / 101.6},  {"pt", 96.0 / 72},  {"pc", 16},        {"em", 16},
+                                      {"rem", 16},        {"ex", 8},          {"ch", 8}};
+    for (const Unit& u : kUnits)
+        if (unit == u.name) return u.px;
+    return 0;
+}
+
+// A length: a number with an optional unit (px_per_unit) or a percentage
+// of `percent_of` (0: percentages are not lengths here), in px.
+bool parse_length(std::string_view s, double& out, double percent_of = 0) {
     s = trim(s);
-    if (s.size() >= 2 && s.substr(s.size() - 2) == "px") s.remove_suffix(2);
     const char* b = s.data();
+    const char* end = s.data() + s.size();
     if (!s.empty() && *b == '+') ++b;
-    auto r = std::from_chars(b, s.data() + s.size(), out);
-    return r.ec == std::errc() && r.ptr == s.data() + s.size() && std::isfinite(out);
+    auto r = std::from_chars(b, end, out);
+    if (r.ec != std::errc() || !std::isfinite(out)) return false;
+    const std::string_view unit(r.ptr, size_t(end - r.ptr));
+    if (unit.empty()) return true;
+    const double scale = unit == "%" ? percent_of / 100 : px_per_unit(unit);
+    out *= scale;
+    return scale > 0 && std::isfinite(out);
 }
 
 class Reader {
@@ -103,8 +125,8 @@ private:
         const char* hs = root->Attribute("height");
         const bool has_w = ws && parse_length(ws, w) && w > 0;
         const bool has_h = hs && parse_length(hs, h) && h > 0;
-        if (ws && !has_w) warnings_.add(at(root).str() + ": width \"" + ws + "\" is not a length in px; using the viewBox");
-        if (hs && !has_h) warnings_.add(at(root).str() + ": height \"" + hs + "\" is not a length in px; using the viewBox");
+        if (ws && !has_w) warnings_.add(at(root).str() + ": width \"" + ws + "\" is not a length; using the viewBox");
+        if (hs && !has_h) warnings_.add(at(root).str() + ": height \"" + hs + "\" is not a length; using the viewBox");
         double vb[4] = {0, 0, 0, 0};
         bool has_vb = false;
         if (const char* v = root->Attribute("viewBox")) {
@@ -128,6 +150,8 @@ private:
         if (w > kMaxCanvasSize || h > kMaxCanvasSize) throw input_error(at(root), "canvas larger than 1e6 px");
         d.width = w;
         d.height = h;
+        // Percentages of the elements' lengths refer to the viewBox (user units).
+        viewport_ = has_vb ? Vec2(vb[2], vb[3]) : Vec2(w, h);
         Affine m;
         if (has_vb) {
             const double s = std::min(w / vb[2], h / vb[3]);
@@ -159,12 +183,13 @@ private:
         }
         if (auto it = props.find("stroke-width"); it != props.end()) {
             double w = 0;
-            if (parse_length(it->second, w) && w >= 0 && w <= kMaxStrokeWidth) st.stroke_width = w;
+            if (parse_length(it->second, w, percent_reference("stroke-width")) && w >= 0 && w <= kMaxStrokeWidth)
+                st.stroke_width = w;
             else warnings_.add(at(e).str() + ": ignoring stroke-width \"" + it->second + "\"");
         }
         if (auto it = props.find("stroke-opacity"); it != props.end()) {
             double o = 0;
-            if (parse_length(it->second, o) && o >= 0) st.stroke_opacity = std::min(o, 1.0);
+            if (parse_length(it->second, o, 1.0) && o >= 0) st.stroke_opacity = std::min(o, 1.0);
             else warnings_.add(at(e).str() + ": ignoring stroke-opacity \"" + it->second + "\"");
         }
         if (auto it = props.find("display"); it != props.end()) st.display = it->second != "none";
@@ -179,11 +204,23 @@ private:
         return parent * *m;
     }
 
+    // What 100% of a length attribute is: the viewport's width for x-like
+    // names, its height for y-like ones, its normalized diagonal for r
+    // (SVG 1.1, 7.10 "Units").
+    double percent_reference(std::string_view name) const {
+        for (const char* n : {"x", "x1", "x2", "cx", "rx", "width"})
+            if (name == n) return viewport_.x;
+        for (const char* n : {"y", "y1", "y2", "cy", "ry", "height"})
+            if (name == n) return viewport_.y;
+        return glm::length(viewport_) / std::sqrt(2.0);
+    }
+
     double number_attr(const tinyxml2::XMLElement* e, const char* name, double fallback) {
         const char* v = e->Attribute(name);
         if (!v) return fallback;
         double x = 0;
-        if (!parse_length(v, x)) throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is not a number");
+        if (!parse_length(v, x, percent_reference(name)))
+            throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is not a length");
         if (!(std::fabs(x) <= kMaxCoordinate))
             throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is beyond ±1e7 px");
         return x;
@@ -301,6 +338,7 @@ private:
     std::string file_;
     SvgReadOptions opt_;
     Warnings& warnings_;
+    Vec2 viewport_{0, 0};  // the root viewBox size (or canvas), for percentages
     std::set<std::string> ignored_;
 };
 

@@ -108,9 +108,42 @@ TEST_CASE("hostile sizes are refused before they cost memory", "[io][svg]") {
                Catch::Contains("canvas larger than 1e6 px"));
     CHECK_THAT(error_of(head + R"(<ellipse cx="5" cy="5" rx="8" ry="4e40"/></svg>)"), Catch::Contains("k.svg:1"));
     CHECK_THAT(error_of(head + R"(<circle cx="1e300" cy="5" r="8"/></svg>)"), Catch::Contains("beyond"));
-    CHECK_THAT(error_of(head + R"(<circle cx="nan" cy="5" r="8"/></svg>)"), Catch::Contains("not a number"));
+    CHECK_THAT(error_of(head + R"(<circle cx="nan" cy="5" r="8"/></svg>)"), Catch::Contains("not a length"));
     // A circle as large as coordinates allow is drawn with at most 4097 points.
     const Drawing d = read(head + R"(<circle cx="0" cy="0" r="9e6"/></svg>)");
     REQUIRE(d.layers.size() == 1);
     CHECK(d.layers[0].strokes[0].size() <= 4097);
+}
+
+TEST_CASE("lengths take CSS units and percentages of the viewport", "[io][svg]") {
+    // Inkscape writes the canvas in mm over a viewBox in user units.
+    const Drawing page = read(R"(<svg xmlns="http://www.w3.org/2000/svg" width="210mm" height="297mm" viewBox="0 0 210 297">)"
+                              R"(<path d="M0 0 L210 0" stroke="black"/></svg>)");
+    CHECK(page.width == Approx(210 * 96 / 25.4));
+    CHECK(page.height == Approx(297 * 96 / 25.4));
+    REQUIRE(page.layers.size() == 1);
+    CHECK(page.layers[0].strokes[0].points.back().x == Approx(page.width));
+    // Units on shapes: 1in = 96px, 2.54cm = 96px, 72pt = 96px, 1pc = 16px,
+    // 1em = 16px; percentages of the viewBox width, height and diagonal.
+    const std::string head = R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100">)";
+    const Drawing d = read(head + R"(<line x1="0.5in" y1="2.54cm" x2="72pt" y2="1pc" stroke="black"/>)"
+                                  R"(<line x1="50%" y1="50%" x2="2em" y2="0" stroke="black"/>)"
+                                  R"(<circle cx="0" cy="0" r="10%" stroke="black"/></svg>)");
+    REQUIRE(d.layers.size() == 1);
+    REQUIRE(d.layers[0].strokes.size() == 3);
+    const auto& a = d.layers[0].strokes[0].points;
+    CHECK(a.front().x == Approx(48));
+    CHECK(a.front().y == Approx(96));
+    CHECK(a.back().x == Approx(96));
+    CHECK(a.back().y == Approx(16));
+    const auto& b = d.layers[0].strokes[1].points;
+    CHECK(b.front().x == Approx(100));
+    CHECK(b.front().y == Approx(50));
+    CHECK(b.back().x == Approx(32));
+    double radius = 0;
+    for (const Vec2& p : d.layers[0].strokes[2].points) radius = std::max(radius, glm::length(p));
+    CHECK(radius == Approx(0.1 * std::sqrt((200.0 * 200 + 100 * 100) / 2)).epsilon(1e-3));
+    // An unknown unit is still an error naming the attribute.
+    CHECK_THAT(error_of(head + R"(<circle cx="5furlong" cy="5" r="8"/></svg>)"),
+               Catch::Contains("attribute cx=\"5furlong\" is not a length"));
 }
