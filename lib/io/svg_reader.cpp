@@ -302,8 +302,10 @@ private:
             const char* d = e->Attribute("d");
             if (!d) return;
             PathParseResult r = parse_svg_path(d);
+            // SVG's error rule: the path is drawn up to the error.
             if (!r.ok)
-                throw input_error(at(e), "malformed path data at byte " + std::to_string(r.error_offset) + ": " + r.error);
+                warnings_.add(at(e).str() + ": malformed path data at byte " + std::to_string(r.error_offset) + ": " +
+                              r.error + "; drawn up to there");
             add_polylines(e, flatten_path(r.commands, opt_.flatten_tolerance / std::max(m.mean_scale(), 1e-9)), m,
                           style, layer);
         } else if (name == "line") {

@@ -70,8 +70,6 @@ TEST_CASE("basic shapes become closed strokes", "[io][svg]") {
 
 TEST_CASE("SVG errors name file and line", "[io][svg]") {
     CHECK_THAT(error_of("<svg width='10' height='10'>\n<path d='M0 0'>\n</svg>"), Catch::StartsWith("k.svg:2: malformed XML: mismatched element"));
-    CHECK(error_of("<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>\n<path d='M0 0 L5 q'/></svg>") ==
-          "k.svg:2: malformed path data at byte 8: expected 2 numbers after lineto");
     CHECK(error_of("<svg width='10' height='10'>\n\n<g transform='translate(1'/></svg>") ==
           "k.svg:3: malformed transform \"translate(1\" at byte 11");
     CHECK(error_of("<html/>") == "k.svg:1: root element is not <svg>");
@@ -146,4 +144,17 @@ TEST_CASE("lengths take CSS units and percentages of the viewport", "[io][svg]")
     // An unknown unit is still an error naming the attribute.
     CHECK_THAT(error_of(head + R"(<circle cx="5furlong" cy="5" r="8"/></svg>)"),
                Catch::Contains("attribute cx=\"5furlong\" is not a length"));
+}
+
+TEST_CASE("malformed path data draws the path up to the error, with a warning", "[io][svg]") {
+    Warnings w;
+    const Drawing d = parse_drawing_svg(
+        "<svg xmlns='http://www.w3.org/2000/svg' width='10' height='10'>\n<path d='M0 0 L5 5 L9 q' stroke='black'/></svg>",
+        "k.svg", SvgReadOptions{}, w);
+    REQUIRE(d.layers.size() == 1);
+    REQUIRE(d.layers[0].strokes.size() == 1);
+    CHECK(d.layers[0].strokes[0].points.front() == Vec2(0, 0));
+    CHECK(d.layers[0].strokes[0].points.back() == Vec2(5, 5));
+    REQUIRE(w.list().size() == 1);
+    CHECK(w.list()[0] == "k.svg:2: malformed path data at byte 13: expected 2 numbers after lineto; drawn up to there");
 }

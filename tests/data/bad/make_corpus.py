@@ -66,7 +66,8 @@ case("svg_entity_bomb.svg", '<?xml version="1.0"?><!DOCTYPE svg [<!ENTITY a "aaa
 case("svg_external_entity.svg", '<?xml version="1.0"?><!DOCTYPE svg [<!ENTITY x SYSTEM "file:///etc/passwd">]>'
      '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100"><title>&x;</title>'
      '<path d="M 10 10 L 90 90"/></svg>', 0, "")  # nor read from anywhere
-case("svg_bad_path.svg", SVG.replace("M 10 10 L 90 90", "M 10 10 L 90 x"), 3, "")
+# Malformed path data draws the path up to the error (SVG), with a warning.
+case("svg_bad_path.svg", SVG.replace("M 10 10 L 90 90", "M 10 10 L 90 x"), 0, "")
 case("svg_bad_transform.svg", SVG.replace("<path", '<path transform="rotate(nan)"'), 3, "")
 case("svg_far.svg", SVG.replace("L 90 90", "L 9e9 90"), 3, "")
 case("svg_huge_canvas.svg", SVG.replace('width="100" height="100"', 'width="3e10" height="3e10"'), 3, "canvas")
