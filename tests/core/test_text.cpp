@@ -18,4 +18,7 @@ TEST_CASE("XML text: markup characters escaped, invalid bytes and controls repla
     CHECK(xml_escaped("a & b < c > \"d\"") == "a &amp; b &lt; c &gt; &quot;d&quot;");
     CHECK(xml_escaped("x\x01y") == "x\xEF\xBF\xBDy");
     CHECK(xml_escaped("caf\xC3\xA9") == "caf\xC3\xA9");
+    // Tabs and line ends as references: an XML parser keeps those exactly
+    // (a raw CR in an attribute comes back as LF, or is dropped).
+    CHECK(xml_escaped("a\tb\nc\rd") == "a&#9;b&#10;c&#13;d");
 }
