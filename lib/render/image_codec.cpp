@@ -67,7 +67,9 @@ GifEncoder::~GifEncoder() {
 
 void GifEncoder::add(const Image& frame) {
     if (!gif_) {
-        // OIIO's GIF writer takes a file name; a private temporary file.
+        // OIIO's GIF writer takes a file name: a private temporary file,
+        // made by mkstemps, which replaces the six X with a unique suffix
+        // (the 4 kept characters are ".gif").
         std::string pattern = (fs::temp_directory_path() / "inbetween-XXXXXX.gif").string();
         const int fd = ::mkstemps(pattern.data(), 4);
         if (fd < 0) throw Error(ErrorKind::Output, FileLoc{name_}, "cannot make a temporary file for the GIF");
