@@ -6,7 +6,7 @@ add_executable(inbetween_tests
   main.cpp
   geom/test_stroke.cpp
   io/test_json_value.cpp io/test_drawing_json.cpp io/test_svg_path.cpp
-  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp
+  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
   density/test_density_map.cpp
   synth/test_candidates.cpp synth/test_selection.cpp synth/test_strategy.cpp
   synth/test_interval.cpp
@@ -42,7 +42,7 @@ set_tests_properties(regression PROPERTIES LABELS regression)
 
 # The fuzz targets' checks (tests/fuzz) replayed on their seed corpora and
 # committed regression inputs, with this compiler and without libFuzzer.
-foreach(target drawing_json scene lattice_json svg svg_path frite)
+foreach(target drawing_json scene lattice_json svg svg_path frite scap)
   add_executable(replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
   target_link_libraries(replay_${target} PRIVATE ib_app)
   add_test(NAME fuzz_replay_${target} COMMAND replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${target}

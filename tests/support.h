@@ -15,19 +15,22 @@ namespace ib::test {
 
 inline std::string source_path(const std::string& relative) { return std::string(INBETWEEN_SOURCE_DIR) + "/" + relative; }
 
-// The Frite documents (.xml) under ../shared/data/frite, sorted; empty when
+// The files with `extension` under ../shared/data/FOLDER, sorted; empty when
 // it is absent (tests then skip with a warning).
-inline std::vector<std::string> frite_documents() {
+inline std::vector<std::string> shared_files(const std::string& folder, const std::string& extension) {
     namespace fs = std::filesystem;
     std::vector<std::string> files;
-    const fs::path dir = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite";
+    const fs::path dir = fs::path(INBETWEEN_SHARED_DIR) / "data" / folder;
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) return files;
     for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.path().extension() == ".xml") files.push_back(e.path().string());
+        if (e.path().extension() == extension) files.push_back(e.path().string());
     std::sort(files.begin(), files.end());
     return files;
 }
+
+// The Frite documents (.xml) under ../shared/data/frite.
+inline std::vector<std::string> frite_documents() { return shared_files("frite", ".xml"); }
 
 // A straight stroke from a to b with n points and constant pressure.
 inline Stroke line_stroke(int id, Vec2 a, Vec2 b, int n, double thickness = 2.0) {

@@ -370,8 +370,8 @@ int main(int argc, char** argv) {
         // key 2 turned by 30 degrees about the canvas centre and shifted 60 px.
         for (const char* sample : {"06_table2", "07_table2_large"}) {
             ib::Warnings warnings;
-            const ib::Drawing k1 = ib::load_drawing(samples + "/" + sample + "/key1.json", warnings);
-            ib::Drawing k2 = ib::load_drawing(samples + "/" + sample + "/key2.json", warnings);
+            const ib::Drawing k1 = ib::read_drawing_file(samples + "/" + sample + "/key1.json", warnings);
+            ib::Drawing k2 = ib::read_drawing_file(samples + "/" + sample + "/key2.json", warnings);
             const ib::Vec2 c(k2.width / 2, k2.height / 2);
             const double a = M_PI / 6;
             for (ib::Stroke& st : k2.layers[0].strokes)

@@ -34,11 +34,15 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                  "inbetween"};
     app.set_version_flag("--version", kVersion);
     app.add_option("inputs", o.inputs,
-                   "Key drawings (.json or .svg) in order, or one scene file (.json, \"format\": \"inbetween-scene\"), "
+                   "Key drawings (.json, .svg or .scap) in order, or one scene file (.json, \"format\": \"inbetween-scene\"), "
                    "or one Frite document (.xml)");
-    CLI::App* convert = app.add_subcommand("convert", "Write a Frite document as a JSON scene, drawings and lattices");
-    convert->add_option("document", o.convert_input, "Frite document (.xml)")->required();
-    convert->add_option("folder", o.convert_output, "Output folder for scene.json and its files")->required();
+    CLI::App* convert = app.add_subcommand(
+        "convert", "Convert a drawing between .svg, .json and .scap (by extension), or write a Frite document as a "
+                   "JSON scene folder (scene.json, drawings and lattices)");
+    convert->add_option("input", o.convert_input, "A drawing (.svg, .json, .scap) or a Frite document (.xml)")->required();
+    convert->add_option("output", o.convert_output,
+                        "The drawing file to write (.svg, .json, .scap), or the scene folder for a Frite document")
+        ->required();
     convert->fallthrough();  // -q and friends may follow the subcommand
     CLI::App* evaluate = app.add_subcommand(
         "evaluate", "Run several temporal strategies on the same inputs and seed; print a summary, plot the metrics");
@@ -54,7 +58,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     plan->fallthrough();
     CLI::App* reg = app.add_subcommand(
         "register", "Fit a lattice that carries KEY1's strokes onto KEY2's and write it as a lattice file (-o, default lattice.json)");
-    reg->add_option("keys", o.register_keys, "Two key drawings (.json or .svg)")->expected(2)->required();
+    reg->add_option("keys", o.register_keys, "Two key drawings (.json, .svg or .scap)")->expected(2)->required();
     reg->add_option("--layer", o.register_layer, "The layer to register (default: the only one)");
     reg->fallthrough();
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
@@ -270,7 +274,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
         if (!is_scene_file(o.inputs[0])) {
             // A malformed file: its own parse error (line:col) says more than
             // the usage message.
-            load_drawing(o.inputs[0], warnings);
+            read_drawing_file(o.inputs[0], warnings);
             throw Error(ErrorKind::Usage,
                         o.inputs[0] + ": give two or more key drawings, one scene file or one Frite document");
         }
@@ -285,7 +289,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
             if (is_scene_file(path) || is_frite_file(path))
                 throw Error(ErrorKind::Usage, path + ": a scene file or Frite document must be the only input");
             spec.key_paths.push_back(path);
-            spec.keys.push_back(load_drawing(path, warnings));
+            spec.keys.push_back(read_drawing_file(path, warnings));
         }
         spec.key_frames = evenly_spaced_frames(spec.keys.size(), o.inbetweens >= 0 ? o.inbetweens : 24);
         spec.extend_lattice = o.extend_lattice;

@@ -48,7 +48,7 @@ struct Options {
     std::vector<std::string> lattices;
     std::string timing;
     bool extend_lattice = false;
-    // `inbetween convert IN OUT`: write a Frite document as a JSON scene.
+    // `inbetween convert IN OUT`: a drawing to another format, or a Frite document to a JSON scene.
     bool convert = false;
     std::string convert_input, convert_output;
     // Metrics report.

@@ -17,6 +17,8 @@
 #include "app/sequence.h"
 #include "cli.h"
 #include "core/error.h"
+#include "io/atomic_file.h"
+#include "io/drawing_file.h"
 #include "io/warp_json.h"
 
 namespace {
@@ -65,14 +67,31 @@ ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene&
     return run_options;
 }
 
-// `inbetween convert DOCUMENT FOLDER`.
+// `inbetween convert INPUT OUTPUT`: a Frite document to a scene folder, or
+// a drawing to another drawing format (docs/cli.md).
 int convert(const ib::cli::Options& options) {
     return guarded(options, [&](ib::Warnings& warnings) {
-        if (!ib::is_frite_file(options.convert_input))
-            throw ib::Error(ib::ErrorKind::Input, ib::FileLoc{options.convert_input}, "not a Frite document (.xml)");
-        const ib::Scene scene =
-            ib::scene_from_frite(ib::read_frite(options.convert_input, warnings), options.convert_input, warnings);
-        ib::write_outputs(options.convert_output, ib::scene_files(scene, options.convert_output));
+        const std::string& in = options.convert_input;
+        const std::string& out = options.convert_output;
+        if (ib::is_frite_file(in)) {
+            const ib::Scene scene = ib::scene_from_frite(ib::read_frite(in, warnings), in, warnings);
+            ib::write_outputs(out, ib::scene_files(scene, out));
+            return int(ib::cli::kOk);
+        }
+        if (!ib::drawing_format_for(in))
+            throw ib::Error(ib::ErrorKind::Usage, ib::FileLoc{in},
+                            "not a drawing (.svg, .json, .scap) or Frite document (.xml)");
+        const auto format = ib::drawing_format_for(out);
+        if (!format)
+            throw ib::Error(ib::ErrorKind::Usage, ib::FileLoc{out}, "output format unknown: name it .svg, .json or .scap");
+        std::error_code ec;
+        if (std::filesystem::equivalent(in, out, ec))
+            throw ib::Error(ib::ErrorKind::Usage, ib::FileLoc{out}, "output is the input file; name another file");
+        const ib::Drawing drawing = ib::read_drawing_file(in, warnings);
+        if (*format == ib::DrawingFormat::Scap && drawing.layers.size() > 1)
+            warnings.add(out + ": .scap has no layers; the " + std::to_string(drawing.layers.size()) +
+                         " layers' strokes are written in order, the layer index as cluster id");
+        ib::write_file_atomic(out, ib::drawing_file_text(drawing, *format));
         return int(ib::cli::kOk);
     });
 }
@@ -140,7 +159,7 @@ int register_command(const ib::cli::Options& options) {
         track.intervals.resize(1);
         for (size_t k = 0; k < 2; ++k) {
             const std::string& path = options.register_keys[k];
-            track.keys[k].strokes = layer_strokes(ib::load_drawing(path, warnings), options.register_layer, path);
+            track.keys[k].strokes = layer_strokes(ib::read_drawing_file(path, warnings), options.register_layer, path);
         }
         const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
         const ib::Registration r = ib::register_layer_interval(track, 0, cell);

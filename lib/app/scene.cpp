@@ -7,7 +7,6 @@
 #include "density/grid.h"
 #include "io/drawing_json.h"
 #include "io/json_value.h"
-#include "io/svg_reader.h"
 #include "io/warp_json.h"
 #include "io/text_file.h"
 
@@ -19,18 +18,6 @@ static std::string lower_extension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     return ext;
-}
-
-Drawing load_drawing(const std::string& path, Warnings& warnings) {
-    const std::string text = read_text_file(path);
-    const std::string ext = lower_extension(path);
-    bool svg = ext == ".svg";
-    if (ext != ".svg" && ext != ".json") {
-        const size_t first = text.find_first_not_of(" \t\r\n");
-        svg = first != std::string::npos && text[first] == '<';
-    }
-    if (svg) return parse_drawing_svg(text, path, SvgReadOptions{}, warnings);
-    return parse_drawing_json(text, path);
 }
 
 bool is_scene_file(const std::string& path) {
@@ -226,7 +213,7 @@ Scene parse_scene(const std::string& text, const std::string& path, Warnings& wa
     if (root.has("parameters")) read_parameters(root.get("parameters"), scene);
     if (root.has("output")) read_output(root.get("output"), scene, base);
     root.finish();
-    for (const std::string& k : scene.key_paths) scene.keys.push_back(load_drawing(k, warnings));
+    for (const std::string& k : scene.key_paths) scene.keys.push_back(read_drawing_file(k, warnings));
     return assemble_scene(scene, warnings);
 }
 
@@ -254,7 +241,7 @@ static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings
             key.key_index = int(k);
             const JsonValue dv = ko.get("drawing");
             key.source = relative_to(base, dv.string());
-            const Drawing d = load_drawing(key.source, warnings);
+            const Drawing d = read_drawing_file(key.source, warnings);
             if (d.layers.size() > 1) dv.fail("a layer's key drawing must have one layer, this one has " + std::to_string(d.layers.size()));
             if (!d.layers.empty()) key.strokes = d.layers[0].strokes;
             if (!track.keys.empty() && key.frame <= track.keys.back().frame)

@@ -13,6 +13,7 @@
 
 #include "core/diagnostics.h"
 #include "geom/stroke.h"
+#include "io/drawing_file.h"
 #include "synth/interval.h"
 #include "warp/lattice_warp.h"
 #include "warp/registration.h"
@@ -80,9 +81,6 @@ struct Scene {
     uint64_t seed = 1;
     OutputOptions output;
 };
-
-// A key drawing from a .json or .svg file (by extension, else by content).
-Drawing load_drawing(const std::string& path, Warnings& warnings);
 
 // True when the file is a JSON scene file ("format": "inbetween-scene").
 bool is_scene_file(const std::string& path);

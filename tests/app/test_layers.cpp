@@ -54,7 +54,7 @@ LayerTrack moving_track(const std::string& name, const std::vector<Stroke>& stro
 
 TEST_CASE("layers move independently, each with its own lattice", "[app][layers]") {
     Warnings w;
-    const Drawing d = load_drawing(test::source_path("samples/01_style/key1.json"), w);
+    const Drawing d = read_drawing_file(test::source_path("samples/01_style/key1.json"), w);
     const std::vector<Stroke>& strokes = d.layers[0].strokes;
     Scene scene;
     scene.width = d.width;
@@ -92,7 +92,7 @@ TEST_CASE("layers move independently, each with its own lattice", "[app][layers]
 
 TEST_CASE("a key stroke outside its lattice is an error unless extended", "[app][layers]") {
     Warnings w;
-    const Drawing d = load_drawing(test::source_path("samples/01_style/key1.json"), w);
+    const Drawing d = read_drawing_file(test::source_path("samples/01_style/key1.json"), w);
     Scene scene;
     scene.width = d.width;
     scene.height = d.height;

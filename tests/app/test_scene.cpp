@@ -92,7 +92,7 @@ TEST_CASE("scene errors name the file and the pointer", "[app][scene]") {
 TEST_CASE("key frames must increase", "[app][scene]") {
     SceneSpec s;
     Warnings w;
-    s.keys = {load_drawing(key_path(1), w), load_drawing(key_path(2), w)};
+    s.keys = {read_drawing_file(key_path(1), w), read_drawing_file(key_path(2), w)};
     s.key_paths = {key_path(1), key_path(2)};
     s.key_frames = {5, 5};
     CHECK_THROWS_AS(assemble_scene(s, w), Error);
@@ -103,7 +103,7 @@ TEST_CASE("key frames must increase", "[app][scene]") {
 TEST_CASE("keys that do not line up are registered, or warned about with --register none", "[app][scene]") {
     SceneSpec s;
     Warnings w;
-    Drawing a = load_drawing(key_path(1), w), b = a;
+    Drawing a = read_drawing_file(key_path(1), w), b = a;
     for (Stroke& st : b.layers[0].strokes)
         for (Vec2& p : st.points) p += Vec2(150, 0);
     s.keys = {a, b};

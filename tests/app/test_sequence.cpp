@@ -15,7 +15,7 @@ SceneSpec sample_spec(long inbetweens, size_t keys = 2) {
     for (size_t k = 0; k < keys; ++k) {
         const std::string p = test::source_path("samples/01_style/key" + std::to_string(1 + k % 2) + ".json");
         s.key_paths.push_back(p);
-        s.keys.push_back(load_drawing(p, w));
+        s.keys.push_back(read_drawing_file(p, w));
     }
     s.key_frames = evenly_spaced_frames(keys, inbetweens);
     s.output.json = true;

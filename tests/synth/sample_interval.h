@@ -39,8 +39,8 @@ inline SampleInterval load_sample_interval(const std::string& sample, const Stra
     SampleInterval s;
     Warnings w;
     if (paper) s.params = with_paper_rules(s.params);
-    const Drawing a = load_drawing(source_path("samples/" + sample + "/key1.json"), w);
-    const Drawing b = load_drawing(source_path("samples/" + sample + "/key2.json"), w);
+    const Drawing a = read_drawing_file(source_path("samples/" + sample + "/key1.json"), w);
+    const Drawing b = read_drawing_file(source_path("samples/" + sample + "/key2.json"), w);
     s.params.strategy = strategy;
     s.grid = GridSpec::for_canvas(a.width, a.height, s.params.density);
     const Drawing* d[2] = {&a, &b};
