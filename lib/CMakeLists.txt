@@ -8,13 +8,13 @@ function(ib_module name)
 endfunction()
 
 ib_module(core SOURCES core/error.cpp core/number_format.cpp core/text.cpp core/shared_library.cpp DEPS ${CMAKE_DL_LIBS})
-ib_module(geom SOURCES geom/stroke.cpp geom/resample.cpp geom/proximity.cpp DEPS ib_core glm::glm)
+ib_module(geom SOURCES geom/stroke.cpp geom/resample.cpp geom/proximity.cpp geom/outline_centre_line.cpp DEPS ib_core glm::glm)
 ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/timing.cpp warp/lattice_warp.cpp warp/registration.cpp
   DEPS ib_geom Eigen3::Eigen)
 ib_module(io SOURCES
   io/text_file.cpp io/json_value.cpp io/color_parse.cpp
   io/drawing_json.cpp io/svg_path.cpp io/svg_transform.cpp io/svg_reader.cpp
-  io/svg_writer.cpp io/atomic_file.cpp io/warp_json.cpp io/frite_reader.cpp io/scap.cpp io/drawing_file.cpp
+  io/svg_writer.cpp io/atomic_file.cpp io/warp_json.cpp io/frite_reader.cpp io/scap.cpp io/drawing_file.cpp io/svg_length.cpp io/svg_shapes.cpp
   DEPS ib_warp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 ib_module(density SOURCES density/grid.cpp density/density_map.cpp density/density_engine.cpp DEPS ib_geom)
 ib_module(synth SOURCES

@@ -10,8 +10,11 @@
 #include <tinyxml2.h>
 
 #include "core/error.h"
+#include "geom/outline_centre_line.h"
 #include "io/color_parse.h"
+#include "io/svg_length.h"
 #include "io/svg_path.h"
+#include "io/svg_shapes.h"
 #include "io/svg_transform.h"
 #include "io/text_file.h"
 #include "io/xml_error.h"
@@ -19,12 +22,22 @@
 namespace ib {
 namespace {
 
+// `<use>` limits: nesting depth and elements drawn through uses in all, so
+// a file of a few nested uses cannot expand into billions of shapes.
+constexpr int kMaxUseDepth = 16;
+constexpr size_t kMaxUseInstances = 100000;
+
 // The presentation properties we inherit down the tree.
 struct Style {
     Color stroke{0, 0, 0, 255};
+    bool stroke_none = false;  // stroke="none": no centre line drawn here
+    bool fill = true;          // fill other than "none" (SVG's initial fill is black)
+    Color fill_color{0, 0, 0, 255};
     double stroke_opacity = 1.0;  // multiplies the stroke colour's own alpha
     double stroke_width = 1.0;
+    double font_size = 16;     // px, for em, ex and ch
     bool display = true;
+    bool visible = true;       // visibility (inherited; a child may set it back)
 
     Color color() const {
         Color c = stroke;
@@ -39,36 +52,41 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-// px per unit of the CSS units SVG lengths take: absolute units at 96 px
-// per inch; font-relative ones at the initial font size, 16 px (em, rem)
-// and half of it (ex, ch), as resvg resolves them without fonts.
-double px_per_unit(std::string_view unit) {
-    struct Unit {
-        const char* name;
-        double px;
-    };
-    static constexpr Unit kUnits[] = {{"px", 1},          {"in", 96},         {"cm", 96 / 2.54}, {"mm", 96 / 25.4},
-                                      {"Q", 96 / 101.6},  {"pt", 96.0 / 72},  {"pc", 16},        {"em", 16},
-                                      {"rem", 16},        {"ex", 8},          {"ch", 8}};
-    for (const Unit& u : kUnits)
-        if (unit == u.name) return u.px;
-    return 0;
+const char* local_name(const tinyxml2::XMLElement* e) {
+    const char* n = e->Name();
+    const char* colon = std::strrchr(n, ':');
+    return colon ? colon + 1 : n;
 }
 
-// A length: a number with an optional unit (px_per_unit) or a percentage
-// of `percent_of` (0: percentages are not lengths here), in px.
-bool parse_length(std::string_view s, double& out, double percent_of = 0) {
-    s = trim(s);
-    const char* b = s.data();
-    const char* end = s.data() + s.size();
-    if (!s.empty() && *b == '+') ++b;
-    auto r = std::from_chars(b, end, out);
-    if (r.ec != std::errc() || !std::isfinite(out)) return false;
-    const std::string_view unit(r.ptr, size_t(end - r.ptr));
-    if (unit.empty()) return true;
-    const double scale = unit == "%" ? percent_of / 100 : px_per_unit(unit);
-    out *= scale;
-    return scale > 0 && std::isfinite(out);
+bool is_inkscape_layer(const tinyxml2::XMLElement* e) {
+    const char* mode = e->Attribute("inkscape:groupmode");
+    return mode && std::strcmp(mode, "layer") == 0;
+}
+
+// The viewBox -> viewport map of preserveAspectRatio (SVG 2, 8.6): "none"
+// stretches; otherwise uniform scale (meet: fit inside; slice: cover),
+// aligned at xMin/xMid/xMax and yMin/yMid/yMax.
+Affine view_box_map(const double vb[4], double w, double h, std::string_view aspect) {
+    aspect = trim(aspect);
+    Affine m;
+    if (aspect.substr(0, 4) == "none") {
+        m.a = w / vb[2];
+        m.d = h / vb[3];
+        m.e = -m.a * vb[0];
+        m.f = -m.d * vb[1];
+        return m;
+    }
+    const bool slice = aspect.find("slice") != std::string_view::npos;
+    const double s = slice ? std::max(w / vb[2], h / vb[3]) : std::min(w / vb[2], h / vb[3]);
+    const auto share = [&](const char* min, const char* max) {
+        if (aspect.find(min) != std::string_view::npos) return 0.0;
+        if (aspect.find(max) != std::string_view::npos) return 1.0;
+        return 0.5;
+    };
+    m.a = m.d = s;
+    m.e = (w - s * vb[2]) * share("xMin", "xMax") - s * vb[0];
+    m.f = (h - s * vb[3]) * share("YMin", "YMax") - s * vb[1];
+    return m;
 }
 
 class Reader {
@@ -83,33 +101,35 @@ public:
         const tinyxml2::XMLElement* root = doc.RootElement();
         if (!root || std::strcmp(local_name(root), "svg") != 0)
             throw input_error({file_, root ? root->GetLineNum() : 1, 0}, "root element is not <svg>");
-        Drawing d;
-        Affine view = canvas(root, d);
+        index_ids(root);
         Style style;
         apply_style(root, style);
-        Layer loose;  // shapes directly under <svg>
+        root_font_size_ = style.font_size;
+        Drawing d;
+        const Affine view = canvas(root, d);
+        d.layers.emplace_back();  // shapes directly under <svg>; dropped below when it stays empty
         for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
             if (std::strcmp(local_name(e), "g") == 0) {
-                Layer layer;
-                layer.name = layer_name(e, d.layers.size() + (loose.strokes.empty() ? 0 : 1));
-                walk(e, view, style, layer);
-                d.layers.push_back(std::move(layer));
+                d.layers.emplace_back();
+                d.layers.back().name = layer_name(e, d.layers.size() - 1 - (d.layers[0].strokes.empty() ? 1 : 0));
+                walk(e, view, style, d, d.layers.size() - 1);
             } else {
-                walk(e, view, style, loose);
+                walk(e, view, style, d, 0);
             }
         }
-        if (!loose.strokes.empty()) d.layers.insert(d.layers.begin(), std::move(loose));
+        if (d.layers[0].strokes.empty()) d.layers.erase(d.layers.begin());
         return d;
     }
 
 private:
-    static const char* local_name(const tinyxml2::XMLElement* e) {
-        const char* n = e->Name();
-        const char* colon = std::strrchr(n, ':');
-        return colon ? colon + 1 : n;
-    }
-
     FileLoc at(const tinyxml2::XMLElement* e) const { return {file_, e->GetLineNum(), 0}; }
+
+    void index_ids(const tinyxml2::XMLElement* e) {
+        for (; e; e = e->NextSiblingElement()) {
+            if (const char* id = e->Attribute("id")) ids_.emplace(id, e);  // the first of a repeated id wins
+            index_ids(e->FirstChildElement());
+        }
+    }
 
     std::string layer_name(const tinyxml2::XMLElement* g, size_t index) const {
         if (const char* l = g->Attribute("inkscape:label")) return l;
@@ -118,13 +138,14 @@ private:
         return "layer" + std::to_string(index);
     }
 
-    // Canvas size and the viewBox -> canvas map (preserveAspectRatio xMidYMid meet).
+    // Canvas size and the viewBox -> canvas map.
     Affine canvas(const tinyxml2::XMLElement* root, Drawing& d) {
-        double w = 0, h = 0;
+        const LengthContext px{0, root_font_size_, root_font_size_};
         const char* ws = root->Attribute("width");
         const char* hs = root->Attribute("height");
-        const bool has_w = ws && parse_length(ws, w) && w > 0;
-        const bool has_h = hs && parse_length(hs, h) && h > 0;
+        const double pw = ws ? parse_svg_length(ws, px).value_or(0) : 0;  // 0: not a usable length
+        const double ph = hs ? parse_svg_length(hs, px).value_or(0) : 0;
+        const bool has_w = pw > 0, has_h = ph > 0;
         if (ws && !has_w) warnings_.add(at(root).str() + ": width \"" + ws + "\" is not a length; using the viewBox");
         if (hs && !has_h) warnings_.add(at(root).str() + ": height \"" + hs + "\" is not a length; using the viewBox");
         double vb[4] = {0, 0, 0, 0};
@@ -135,37 +156,35 @@ private:
             size_t i = 0;
             while (n < 4) {
                 while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
-                const char* b = s.data() + i;
-                auto r = std::from_chars(b, s.data() + s.size(), vb[n]);
+                auto r = std::from_chars(s.data() + i, s.data() + s.size(), vb[n]);
                 if (r.ec != std::errc()) break;
                 i = size_t(r.ptr - s.data());
                 ++n;
             }
-            has_vb = n == 4 && vb[2] > 0 && vb[3] > 0;
+            has_vb = n == 4 && vb[2] > 0 && vb[3] > 0 && std::isfinite(vb[0]) && std::isfinite(vb[1]);
             if (!has_vb) throw input_error(at(root), std::string("malformed viewBox \"") + v + "\"");
         }
-        if (!has_w) w = has_vb ? vb[2] : 0;
-        if (!has_h) h = has_vb ? vb[3] : 0;
+        double w = has_w ? pw : has_vb ? vb[2] : 0;
+        double h = has_h ? ph : has_vb ? vb[3] : 0;
+        if (has_vb && has_w != has_h) {  // one side given: the other keeps the viewBox's aspect
+            if (has_w) h = w * vb[3] / vb[2];
+            else w = h * vb[2] / vb[3];
+        }
         if (!(w > 0 && h > 0)) throw input_error(at(root), "<svg> has no usable width/height or viewBox");
         if (w > kMaxCanvasSize || h > kMaxCanvasSize) throw input_error(at(root), "canvas larger than 1e6 px");
         d.width = w;
         d.height = h;
         // Percentages of the elements' lengths refer to the viewBox (user units).
         viewport_ = has_vb ? Vec2(vb[2], vb[3]) : Vec2(w, h);
-        Affine m;
-        if (has_vb) {
-            const double s = std::min(w / vb[2], h / vb[3]);
-            m.a = m.d = s;
-            m.e = (w - s * vb[2]) / 2 - s * vb[0];
-            m.f = (h - s * vb[3]) / 2 - s * vb[1];
-        }
-        return m;
+        if (!has_vb) return Affine{};
+        const char* aspect = root->Attribute("preserveAspectRatio");
+        return view_box_map(vb, w, h, aspect ? aspect : "xMidYMid meet");
     }
 
     // Presentation attributes and the style attribute (style wins).
     void apply_style(const tinyxml2::XMLElement* e, Style& st) {
         std::map<std::string, std::string> props;
-        for (const char* name : {"stroke", "stroke-opacity", "stroke-width", "display"})
+        for (const char* name : {"stroke", "fill", "stroke-opacity", "stroke-width", "display", "visibility", "font-size"})
             if (const char* v = e->Attribute(name)) props[name] = v;
         if (const char* s = e->Attribute("style")) {
             std::string_view rest(s);
@@ -178,55 +197,88 @@ private:
                 props[std::string(trim(decl.substr(0, colon)))] = std::string(trim(decl.substr(colon + 1)));
             }
         }
-        if (auto it = props.find("stroke"); it != props.end()) {
-            if (auto c = parse_color(it->second)) st.stroke = *c;
+        const auto prop = [&](const char* name) -> const std::string* {
+            auto it = props.find(name);
+            return it == props.end() ? nullptr : &it->second;
+        };
+        if (const std::string* v = prop("font-size")) {
+            if (auto px = parse_svg_length(*v, {st.font_size, st.font_size, root_font_size_}); px && *px > 0 && *px < 1e6)
+                st.font_size = *px;  // keywords (medium, larger...) keep the inherited size
         }
-        if (auto it = props.find("stroke-width"); it != props.end()) {
-            double w = 0;
-            if (parse_length(it->second, w, percent_reference("stroke-width")) && w >= 0 && w <= kMaxStrokeWidth)
-                st.stroke_width = w;
-            else warnings_.add(at(e).str() + ": ignoring stroke-width \"" + it->second + "\"");
+        if (const std::string* v = prop("stroke")) {
+            if (trim(*v) == "none") st.stroke_none = true;
+            else if (auto c = parse_color(*v)) st.stroke = *c, st.stroke_none = false;
         }
-        if (auto it = props.find("stroke-opacity"); it != props.end()) {
-            double o = 0;
-            if (parse_length(it->second, o, 1.0) && o >= 0) st.stroke_opacity = std::min(o, 1.0);
-            else warnings_.add(at(e).str() + ": ignoring stroke-opacity \"" + it->second + "\"");
+        if (const std::string* v = prop("fill")) {
+            st.fill = trim(*v) != "none";
+            if (auto c = parse_color(*v)) st.fill_color = *c;
         }
-        if (auto it = props.find("display"); it != props.end()) st.display = it->second != "none";
+        if (const std::string* v = prop("stroke-width")) {
+            const auto w = parse_svg_length(*v, length_context("stroke-width", st));
+            if (w && *w >= 0 && *w <= kMaxStrokeWidth) st.stroke_width = *w;
+            else warnings_.add(at(e).str() + ": ignoring stroke-width \"" + *v + "\"");
+        }
+        if (const std::string* v = prop("stroke-opacity")) {
+            const auto o = parse_svg_length(*v, {1.0, st.font_size, root_font_size_});
+            if (o && *o >= 0) st.stroke_opacity = std::min(*o, 1.0);
+            else warnings_.add(at(e).str() + ": ignoring stroke-opacity \"" + *v + "\"");
+        }
+        if (const std::string* v = prop("display")) st.display = trim(*v) != "none";
+        if (const std::string* v = prop("visibility")) {
+            if (trim(*v) == "visible") st.visible = true;
+            else if (trim(*v) == "hidden" || trim(*v) == "collapse") st.visible = false;
+        }
     }
 
+    // An invalid transform is ignored (SVG 2, 8.5): the element is drawn untransformed.
     Affine element_transform(const tinyxml2::XMLElement* e, const Affine& parent) {
         const char* t = e->Attribute("transform");
         if (!t) return parent;
         size_t off = 0;
         auto m = parse_svg_transform(t, &off);
-        if (!m) throw input_error(at(e), "malformed transform \"" + std::string(t) + "\" at byte " + std::to_string(off));
-        return parent * *m;
+        if (m) return parent * *m;
+        warnings_.add(at(e).str() + ": ignoring malformed transform \"" + std::string(t) + "\" (at byte " +
+                      std::to_string(off) + ")");
+        return parent;
     }
 
     // What 100% of a length attribute is: the viewport's width for x-like
     // names, its height for y-like ones, its normalized diagonal for r
-    // (SVG 1.1, 7.10 "Units").
-    double percent_reference(std::string_view name) const {
+    // (SVG 2, 8.9 "Units").
+    LengthContext length_context(std::string_view name, const Style& st) const {
+        double percent_of = glm::length(viewport_) / std::sqrt(2.0);
         for (const char* n : {"x", "x1", "x2", "cx", "rx", "width"})
-            if (name == n) return viewport_.x;
+            if (name == n) percent_of = viewport_.x;
         for (const char* n : {"y", "y1", "y2", "cy", "ry", "height"})
-            if (name == n) return viewport_.y;
-        return glm::length(viewport_) / std::sqrt(2.0);
+            if (name == n) percent_of = viewport_.y;
+        return {percent_of, st.font_size, root_font_size_};
     }
 
-    double number_attr(const tinyxml2::XMLElement* e, const char* name, double fallback) {
+    // A length attribute; nullopt when absent or not a length (SVG 2: an
+    // invalid value counts as unset, with a warning here).
+    std::optional<double> length_attr(const tinyxml2::XMLElement* e, const char* name, const Style& st) {
         const char* v = e->Attribute(name);
-        if (!v) return fallback;
-        double x = 0;
-        if (!parse_length(v, x, percent_reference(name)))
-            throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is not a length");
-        if (!(std::fabs(x) <= kMaxCoordinate))
+        if (!v) return std::nullopt;
+        const auto x = parse_svg_length(v, length_context(name, st));
+        if (!x) {
+            warnings_.add(at(e).str() + ": <" + local_name(e) + "> attribute " + name + "=\"" + v +
+                          "\" is not a length; ignored");
+            return std::nullopt;
+        }
+        if (!(std::fabs(*x) <= kMaxCoordinate))
             throw input_error(at(e), std::string("attribute ") + name + "=\"" + v + "\" is beyond ±1e7 px");
         return x;
     }
+    double length_or(const tinyxml2::XMLElement* e, const char* name, const Style& st, double fallback) {
+        return length_attr(e, name, st).value_or(fallback);
+    }
+    // rx, ry and the like: SVG 2's "auto" for absent, negative or invalid values.
+    std::optional<double> auto_length(const tinyxml2::XMLElement* e, const char* name, const Style& st) {
+        const auto v = length_attr(e, name, st);
+        return v && *v >= 0 ? v : std::nullopt;
+    }
 
-    // Points of a points="" list (polyline, polygon).
+    // Points of a points="" list (polyline, polygon); an odd last number is dropped.
     std::vector<Vec2> point_list(const tinyxml2::XMLElement* e) {
         std::vector<Vec2> pts;
         const char* v = e->Attribute("points");
@@ -252,40 +304,108 @@ private:
         return pts;
     }
 
-    std::vector<Vec2> ellipse(double cx, double cy, double rx, double ry) {
-        // Enough segments for the flattening tolerance, at most 4096.
-        const double r = std::max(rx, ry);
-        const double needed = std::ceil(M_PI / std::acos(std::max(-1.0, 1.0 - opt_.flatten_tolerance / std::max(r, 1e-9))));
-        const int n = int(std::clamp(needed, 8.0, 4096.0));
-        std::vector<Vec2> pts;
-        for (int k = 0; k <= n; ++k) {
-            const double a = 2 * M_PI * k / n;
-            pts.emplace_back(cx + rx * std::cos(a), cy + ry * std::sin(a));
+    // The element's geometry as polylines in its own user space (empty when
+    // it draws nothing).
+    std::vector<std::vector<Vec2>> shape_geometry(const tinyxml2::XMLElement* e, const std::string& name,
+                                                  const Style& st, const Affine& m) {
+        const double tol = opt_.flatten_tolerance / std::max(m.mean_scale(), 1e-9);
+        if (name == "path") {
+            const char* d = e->Attribute("d");
+            if (!d) return {};
+            PathParseResult r = parse_svg_path(d);
+            // SVG's error rule: the path is drawn up to the error.
+            if (!r.ok)
+                warnings_.add(at(e).str() + ": malformed path data at byte " + std::to_string(r.error_offset) + ": " +
+                              r.error + "; drawn up to there");
+            return flatten_path(r.commands, tol);
         }
-        return pts;
+        if (name == "line")
+            return {{Vec2(length_or(e, "x1", st, 0), length_or(e, "y1", st, 0)),
+                     Vec2(length_or(e, "x2", st, 0), length_or(e, "y2", st, 0))}};
+        if (name == "polyline" || name == "polygon") {
+            std::vector<Vec2> pts = point_list(e);
+            if (name == "polygon" && pts.size() >= 2) pts.push_back(pts.front());
+            return {pts};
+        }
+        if (name == "rect") {
+            const double x = length_or(e, "x", st, 0), y = length_or(e, "y", st, 0);
+            const double w = length_or(e, "width", st, 0), h = length_or(e, "height", st, 0);
+            if (!(w > 0 && h > 0)) return {};
+            // SVG 2, 10.2: an auto radius takes the other's value; both are clamped to half the side.
+            const auto rx = auto_length(e, "rx", st), ry = auto_length(e, "ry", st);
+            const double rxv = std::min(rx ? *rx : ry.value_or(0), w / 2), ryv = std::min(ry ? *ry : rx.value_or(0), h / 2);
+            return {rect_outline(x, y, w, h, rxv, ryv, tol)};
+        }
+        if (name == "circle") {
+            const double r = length_or(e, "r", st, 0);
+            if (!(r > 0)) return {};
+            return {ellipse_outline({length_or(e, "cx", st, 0), length_or(e, "cy", st, 0)}, r, r, tol)};
+        }
+        if (name == "ellipse") {
+            // SVG 2, 10.4: an auto (absent or negative) radius takes the other's value.
+            const auto rx = auto_length(e, "rx", st), ry = auto_length(e, "ry", st);
+            const double rxv = rx ? *rx : ry.value_or(0), ryv = ry ? *ry : rx.value_or(0);
+            if (!(rxv > 0 && ryv > 0)) return {};
+            return {ellipse_outline({length_or(e, "cx", st, 0), length_or(e, "cy", st, 0)}, rxv, ryv, tol)};
+        }
+        if (ignored_.insert(name).second)
+            warnings_.add(at(e).str() + ": ignoring <" + name + "> elements (not a supported shape)");
+        return {};
     }
 
-    void add_polylines(const tinyxml2::XMLElement* e, std::vector<std::vector<Vec2>> polys, const Affine& m,
-                       const Style& st, Layer& layer) {
+    Stroke make_stroke(const tinyxml2::XMLElement* e, std::vector<Vec2> points, const Affine& m, const Style& st,
+                       int id) const {
+        Stroke s;
+        s.id = id;
+        for (Vec2& p : points) {
+            p = m.apply(p);
+            if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate))
+                throw input_error(at(e), "coordinates beyond ±1e7 px after transforms");
+        }
+        s.points = std::move(points);
+        s.pressure.assign(s.points.size(), 1.0);
+        s.thickness = st.stroke_width * m.mean_scale();
+        if (!(s.thickness <= kMaxStrokeWidth)) throw input_error(at(e), "stroke width beyond 1e6 px after transforms");
+        s.color = st.color();
+        return s;
+    }
+
+    void add_strokes(const tinyxml2::XMLElement* e, std::vector<std::vector<Vec2>> polys, const Affine& m,
+                     const Style& st, Layer& layer) {
         for (auto& poly : polys) {
-            Stroke s;
-            s.id = int(layer.strokes.size());
-            for (Vec2& p : poly) {
-                p = m.apply(p);
-                if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate))
-                    throw input_error(at(e), "coordinates beyond ±1e7 px after transforms");
-            }
-            s.points = std::move(poly);
-            if (!(arc_length(s.points) > 0)) continue;  // zero-length: nothing to draw
-            s.pressure.assign(s.points.size(), 1.0);
-            s.thickness = st.stroke_width * m.mean_scale();
-            if (!(s.thickness <= kMaxStrokeWidth)) throw input_error(at(e), "stroke width beyond 1e6 px after transforms");
-            s.color = st.color();
-            layer.strokes.push_back(std::move(s));
+            Stroke s = make_stroke(e, std::move(poly), m, st, int(layer.strokes.size()));
+            if (arc_length(s) > 0) layer.strokes.push_back(std::move(s));  // zero-length: nothing to draw
         }
     }
 
-    void walk(const tinyxml2::XMLElement* e, const Affine& parent, Style style, Layer& layer) {
+    // stroke="none" with a fill: each subpath is a brush-stroke outline, read
+    // as its centre line with the outline's width (geom/outline_centre_line).
+    void add_outline_strokes(const tinyxml2::XMLElement* e, std::vector<std::vector<Vec2>> polys, const Affine& m,
+                             const Style& st, Layer& layer) {
+        const std::string how = "; export centre lines instead (Blender Grease Pencil: SVG export with \"Normalize\" "
+                                "on; Inkscape: Path > Object to Path, with a stroke and no fill)";
+        for (size_t i = 0; i < polys.size(); ++i)
+            for (size_t j = 0; j < polys.size(); ++j)
+                if (i != j && polys[i].size() >= 3 && !polys[j].empty() && polygon_contains(polys[i], polys[j][0]))
+                    throw input_error(at(e), "filled outline with a hole (a closed stroke or a region) cannot be read as "
+                                             "a centre line" + how);
+        for (auto& poly : polys) {
+            for (Vec2& p : poly) p = m.apply(p);
+            CentreLine c;
+            std::string why;
+            if (!outline_centre_line(poly, c, why))
+                throw input_error(at(e), "filled outline (stroke=\"none\") is not a brush stroke: " + why + how);
+            Style width_style = st;
+            width_style.stroke_width = 1;
+            Stroke s = make_stroke(e, std::move(c.points), Affine{}, width_style, int(layer.strokes.size()));
+            s.thickness = *std::max_element(c.widths.begin(), c.widths.end());
+            for (size_t k = 0; k < s.size(); ++k) s.pressure[k] = s.thickness > 0 ? c.widths[k] / s.thickness : 1.0;
+            s.color = st.fill_color;
+            if (arc_length(s) > 0) layer.strokes.push_back(std::move(s));
+        }
+    }
+
+    void walk(const tinyxml2::XMLElement* e, const Affine& parent, Style style, Drawing& d, size_t layer, int depth = 0) {
         const std::string name = local_name(e);
         static const char* kSkipped[] = {"defs", "symbol", "clipPath", "mask", "pattern", "marker",
                                          "linearGradient", "radialGradient", "filter", "style", "title",
@@ -296,52 +416,71 @@ private:
         if (!style.display) return;
         const Affine m = element_transform(e, parent);
         if (name == "g" || name == "a" || name == "switch") {
+            if (depth > 0 && is_inkscape_layer(e)) {  // a sublayer: a layer of its own, "parent/child"
+                d.layers.emplace_back();
+                d.layers.back().name = d.layers[layer].name + "/" + layer_name(e, d.layers.size() - 1);
+                layer = d.layers.size() - 1;
+            }
             for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
-                walk(c, m, style, layer);
-        } else if (name == "path") {
-            const char* d = e->Attribute("d");
-            if (!d) return;
-            PathParseResult r = parse_svg_path(d);
-            // SVG's error rule: the path is drawn up to the error.
-            if (!r.ok)
-                warnings_.add(at(e).str() + ": malformed path data at byte " + std::to_string(r.error_offset) + ": " +
-                              r.error + "; drawn up to there");
-            add_polylines(e, flatten_path(r.commands, opt_.flatten_tolerance / std::max(m.mean_scale(), 1e-9)), m,
-                          style, layer);
-        } else if (name == "line") {
-            add_polylines(e,
-                          {{Vec2(number_attr(e, "x1", 0), number_attr(e, "y1", 0)),
-                            Vec2(number_attr(e, "x2", 0), number_attr(e, "y2", 0))}},
-                          m, style, layer);
-        } else if (name == "polyline" || name == "polygon") {
-            std::vector<Vec2> pts = point_list(e);
-            if (name == "polygon" && pts.size() >= 2) pts.push_back(pts.front());
-            add_polylines(e, {pts}, m, style, layer);
-        } else if (name == "rect") {
-            const double x = number_attr(e, "x", 0), y = number_attr(e, "y", 0);
-            const double w = number_attr(e, "width", 0), h = number_attr(e, "height", 0);
-            if (w <= 0 || h <= 0) return;
-            add_polylines(e, {{Vec2(x, y), Vec2(x + w, y), Vec2(x + w, y + h), Vec2(x, y + h), Vec2(x, y)}}, m, style,
-                          layer);
-        } else if (name == "circle") {
-            const double r = number_attr(e, "r", 0);
-            if (r <= 0) return;
-            add_polylines(e, {ellipse(number_attr(e, "cx", 0), number_attr(e, "cy", 0), r, r)}, m, style, layer);
-        } else if (name == "ellipse") {
-            const double rx = number_attr(e, "rx", 0), ry = number_attr(e, "ry", 0);
-            if (rx <= 0 || ry <= 0) return;
-            add_polylines(e, {ellipse(number_attr(e, "cx", 0), number_attr(e, "cy", 0), rx, ry)}, m, style, layer);
-        } else {
-            if (ignored_.insert(name).second)
-                warnings_.add(at(e).str() + ": ignoring <" + name + "> elements (not a supported shape)");
+                walk(c, m, style, d, layer, depth + 1);
+        } else if (name == "use") {
+            use(e, m, style, d, layer, depth);
+        } else if (style.visible) {
+            draw_shape(e, name, m, style, d.layers[layer]);
         }
+    }
+
+    void draw_shape(const tinyxml2::XMLElement* e, const std::string& name, const Affine& m, const Style& st, Layer& layer) {
+        std::vector<std::vector<Vec2>> polys = shape_geometry(e, name, st, m);
+        if (!st.stroke_none) add_strokes(e, std::move(polys), m, st, layer);
+        else if (st.fill && !polys.empty()) add_outline_strokes(e, std::move(polys), m, st, layer);
+    }
+
+    // <use href="#id" x y>: the referenced element drawn here, translated by
+    // (x, y), with the use's style inherited (a <symbol> as a group).
+    void use(const tinyxml2::XMLElement* e, const Affine& m, const Style& style, Drawing& d, size_t layer, int depth) {
+        const char* href = e->Attribute("href");
+        if (!href) href = e->Attribute("xlink:href");
+        auto target = href && href[0] == '#' ? ids_.find(href + 1) : ids_.end();
+        if (target == ids_.end()) {
+            warnings_.add(at(e).str() + ": <use> refers to no element of this file (" + (href ? href : "no href") + ")");
+            return;
+        }
+        if (active_uses_.count(target->second) || use_depth_ >= kMaxUseDepth) {
+            warnings_.add(at(e).str() + ": <use> of \"" + href + "\" refers to itself or nests deeper than " +
+                          std::to_string(kMaxUseDepth) + "; not drawn");
+            return;
+        }
+        if (++use_instances_ > kMaxUseInstances)
+            throw input_error(at(e), "more than " + std::to_string(kMaxUseInstances) + " elements drawn through <use>");
+        Affine shift;
+        shift.e = length_or(e, "x", style, 0);
+        shift.f = length_or(e, "y", style, 0);
+        active_uses_.insert(target->second);
+        ++use_depth_;
+        const tinyxml2::XMLElement* t = target->second;
+        if (std::strcmp(local_name(t), "symbol") == 0) {
+            Style inner = style;
+            apply_style(t, inner);
+            for (const tinyxml2::XMLElement* c = t->FirstChildElement(); c; c = c->NextSiblingElement())
+                walk(c, m * shift, inner, d, layer, depth + 1);
+        } else {
+            walk(t, m * shift, style, d, layer, depth + 1);
+        }
+        --use_depth_;
+        active_uses_.erase(t);
     }
 
     std::string file_;
     SvgReadOptions opt_;
     Warnings& warnings_;
     Vec2 viewport_{0, 0};  // the root viewBox size (or canvas), for percentages
+    double root_font_size_ = 16;
     std::set<std::string> ignored_;
+    std::map<std::string, const tinyxml2::XMLElement*> ids_;
+    std::set<const tinyxml2::XMLElement*> active_uses_;
+    int use_depth_ = 0;
+    size_t use_instances_ = 0;
 };
 
 }  // namespace

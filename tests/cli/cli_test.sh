@@ -123,9 +123,9 @@ check "malformed JSON one line" one_line
 printf '{"format": "inbetween-drawing", "version": 1, "canvas": {"width": 10, "height": 10},\n "layers": [{"strokes": [{"points": []}]}]}\n' >"$work/empty.json"
 run 3 "$k1" "$work/empty.json" -o "$work/g"
 check "empty stroke by pointer" grep -q "^inbetween: $work/empty.json:/layers/0/strokes/0/points: stroke has no points" "$work/stderr"
-printf '<svg width="10" height="10">\n<path transform="rotate(x)" d="M 0 0 L 1 1"/>\n</svg>\n' >"$work/bad.svg"
+printf '<?xml version="1.0"?>\n<svg width="10" height="10" viewBox="0 0 -1 5">\n<path d="M 0 0 L 1 1"/>\n</svg>\n' >"$work/bad.svg"
 run 3 "$k1" "$work/bad.svg" -o "$work/g"
-check "SVG error file:line" grep -q "^inbetween: $work/bad.svg:2: malformed transform" "$work/stderr"
+check "SVG error file:line" grep -q "^inbetween: $work/bad.svg:2: malformed viewBox" "$work/stderr"
 # Malformed path data is drawn up to the error (SVG's rule), with a warning.
 printf '<svg width="200" height="200">\n<path d="M 10 10 L 150 150 L 1 x" stroke="black"/>\n</svg>\n' >"$work/cut.svg"
 run 0 "$work/cut.svg" "$work/cut.svg" -n 1 -o "$work/cut"

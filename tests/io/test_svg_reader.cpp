@@ -70,8 +70,6 @@ TEST_CASE("basic shapes become closed strokes", "[io][svg]") {
 
 TEST_CASE("SVG errors name file and line", "[io][svg]") {
     CHECK_THAT(error_of("<svg width='10' height='10'>\n<path d='M0 0'>\n</svg>"), Catch::StartsWith("k.svg:2: malformed XML: mismatched element"));
-    CHECK(error_of("<svg width='10' height='10'>\n\n<g transform='translate(1'/></svg>") ==
-          "k.svg:3: malformed transform \"translate(1\" at byte 11");
     CHECK(error_of("<html/>") == "k.svg:1: root element is not <svg>");
     CHECK(error_of("<svg><path d='M0 0 L1 1'/></svg>") == "k.svg:1: <svg> has no usable width/height or viewBox");
 }
@@ -106,7 +104,6 @@ TEST_CASE("hostile sizes are refused before they cost memory", "[io][svg]") {
                Catch::Contains("canvas larger than 1e6 px"));
     CHECK_THAT(error_of(head + R"(<ellipse cx="5" cy="5" rx="8" ry="4e40"/></svg>)"), Catch::Contains("k.svg:1"));
     CHECK_THAT(error_of(head + R"(<circle cx="1e300" cy="5" r="8"/></svg>)"), Catch::Contains("beyond"));
-    CHECK_THAT(error_of(head + R"(<circle cx="nan" cy="5" r="8"/></svg>)"), Catch::Contains("not a length"));
     // A circle as large as coordinates allow is drawn with at most 4097 points.
     const Drawing d = read(head + R"(<circle cx="0" cy="0" r="9e6"/></svg>)");
     REQUIRE(d.layers.size() == 1);
@@ -141,9 +138,116 @@ TEST_CASE("lengths take CSS units and percentages of the viewport", "[io][svg]")
     double radius = 0;
     for (const Vec2& p : d.layers[0].strokes[2].points) radius = std::max(radius, glm::length(p));
     CHECK(radius == Approx(0.1 * std::sqrt((200.0 * 200 + 100 * 100) / 2)).epsilon(1e-3));
-    // An unknown unit is still an error naming the attribute.
-    CHECK_THAT(error_of(head + R"(<circle cx="5furlong" cy="5" r="8"/></svg>)"),
-               Catch::Contains("attribute cx=\"5furlong\" is not a length"));
+    // An unknown unit (or NaN) counts as unset (SVG 2), with a warning naming the attribute.
+    Warnings w;
+    const Drawing unset = read(head + R"(<circle cx="5furlong" cy="nan" r="8"/></svg>)", &w);
+    REQUIRE(unset.layers.size() == 1);
+    double far = 0;
+    for (const Vec2& p : unset.layers[0].strokes[0].points) far = std::max(far, glm::length(p));
+    CHECK(far == Approx(8));  // centred at (0, 0)
+    REQUIRE(w.list().size() == 2);
+    CHECK_THAT(w.list()[0], Catch::Contains("k.svg:1: <circle> attribute cx=\"5furlong\" is not a length; ignored"));
+}
+
+TEST_CASE("font-relative lengths follow font-size; rem the root's", "[io][svg]") {
+    const Drawing d = read(R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200" font-size="32">)"
+                           R"(<g font-size="20"><line x1="1em" y1="2ex" x2="1rem" y2="1ch" stroke="black"/></g></svg>)");
+    const auto& p = d.layers[0].strokes[0].points;
+    CHECK(p.front() == Vec2(20, 20));
+    CHECK(p.back() == Vec2(32, 10));
+}
+
+TEST_CASE("an invalid transform is ignored with a warning (SVG 2)", "[io][svg]") {
+    Warnings w;
+    const Drawing d = read("<svg width='10' height='10'>\n\n<path transform='translate(1' d='M0 0 L5 5'/></svg>", &w);
+    CHECK(d.layers[0].strokes[0].points[0] == Vec2(0, 0));
+    REQUIRE(w.list().size() == 1);
+    CHECK(w.list()[0] == "k.svg:3: ignoring malformed transform \"translate(1\" (at byte 11)");
+}
+
+TEST_CASE("rect and ellipse radii: auto values and clamping (SVG 2)", "[io][svg]") {
+    const std::string head = R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="200">)";
+    // ry missing takes rx; rx larger than half the width is clamped to it.
+    const Drawing d = read(head + R"(<rect x="0" y="0" width="100" height="50" rx="80"/>)"
+                                  R"(<ellipse cx="100" cy="100" ry="30"/><ellipse cx="0" cy="0" rx="-5" ry="20"/>)"
+                                  R"(<rect width="10" height="10" rx="-3"/></svg>)");
+    const auto& s = d.layers[0].strokes;
+    REQUIRE(s.size() == 4);
+    // Clamped to rx = 50, ry = 25: a stadium of perimeter 2*50*0 + ellipse(50, 25) = 242.2.
+    CHECK(arc_length(s[0]) == Approx(242.2).epsilon(0.01));
+    CHECK(arc_length(s[1]) == Approx(2 * M_PI * 30).epsilon(0.01));
+    CHECK(arc_length(s[2]) == Approx(2 * M_PI * 20).epsilon(0.01));
+    CHECK(arc_length(s[3]) == Approx(40));  // a negative radius is auto: square corners
+    // Rounded corners lie on the quarter ellipse: the middle of the first corner.
+    const Drawing r = read(head + R"(<rect x="10" y="10" width="100" height="60" rx="20" ry="10"/></svg>)");
+    double nearest = 1e9;
+    const Vec2 mid(90 + 20 * std::cos(-M_PI / 4), 20 + 10 * std::sin(-M_PI / 4));
+    for (const Vec2& p : r.layers[0].strokes[0].points) nearest = std::min(nearest, glm::length(p - mid));
+    CHECK(nearest < 1.5);
+    CHECK(r.layers[0].strokes[0].points.front() == r.layers[0].strokes[0].points.back());
+}
+
+TEST_CASE("preserveAspectRatio places the viewBox", "[io][svg]") {
+    auto first_point = [](const std::string& aspect) {
+        const Drawing d = read(R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100" viewBox="0 0 10 10" )"
+                               R"(preserveAspectRatio=")" + aspect + R"("><path d="M10 10 L0 0"/></svg>)");
+        return d.layers[0].strokes[0].points.front();
+    };
+    CHECK(first_point("xMidYMid meet") == Vec2(150, 100));
+    CHECK(first_point("xMinYMin meet") == Vec2(100, 100));
+    CHECK(first_point("xMaxYMax") == Vec2(200, 100));
+    CHECK(first_point("none") == Vec2(200, 100));
+    CHECK(first_point("xMinYMin slice") == Vec2(200, 200));
+    const Drawing stretched = read(R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100" viewBox="0 0 10 10" )"
+                                   R"(preserveAspectRatio="none"><path d="M0 0 L10 10"/></svg>)");
+    CHECK(stretched.layers[0].strokes[0].points.back() == Vec2(200, 100));
+}
+
+TEST_CASE("<use> draws what it refers to, with a depth and a size limit", "[io][svg]") {
+    Warnings w;
+    const Drawing d = read(R"(<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" width="100" height="100">)"
+                           R"(<defs><path id="tick" d="M0 0 L10 0" stroke-width="3"/>)"
+                           R"(<symbol id="pair"><use href="#tick"/><use href="#tick" y="5"/></symbol></defs>)"
+                           R"X(<use xlink:href="#tick" x="20" y="30"/><use href="#pair" transform="translate(50 0)"/>)X"
+                           R"(<use href="#nothing"/><g id="loop"><use href="#loop"/></g></svg>)", &w);
+    REQUIRE(d.layers.size() == 2);  // loose shapes, and the group "loop"
+    const auto& s = d.layers[0].strokes;
+    REQUIRE(s.size() == 3);
+    CHECK(s[0].points[0] == Vec2(20, 30));
+    CHECK(s[0].thickness == 3);
+    CHECK(s[1].points[0] == Vec2(50, 0));
+    CHECK(s[2].points[0] == Vec2(50, 5));
+    CHECK(w.list().size() == 2);  // #nothing, and the loop
+    // Ten uses of ten uses of ... of a path: refused, not expanded.
+    std::string bomb = R"(<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><defs><path id="l0" d="M0 0 L1 1"/>)";
+    for (int level = 1; level <= 6; ++level) {
+        bomb += "<g id=\"l" + std::to_string(level) + "\">";
+        for (int k = 0; k < 10; ++k) bomb += "<use href=\"#l" + std::to_string(level - 1) + "\"/>";
+        bomb += "</g>";
+    }
+    bomb += R"(</defs><use href="#l6"/></svg>)";
+    CHECK_THAT(error_of(bomb), Catch::Contains("more than 100000 elements drawn through <use>"));
+}
+
+TEST_CASE("Inkscape layers and sublayers become layers with their labels", "[io][svg]") {
+    const Drawing d = read(R"(<svg xmlns="http://www.w3.org/2000/svg" xmlns:inkscape="http://www.inkscape.org/namespaces/inkscape" width="100" height="100">)"
+                           R"(<g inkscape:groupmode="layer" inkscape:label="Body" id="layer1"><path d="M0 0 L5 0"/>)"
+                           R"(<g inkscape:groupmode="layer" inkscape:label="Arm"><path d="M0 5 L5 5"/></g>)"
+                           R"(<g id="plain"><path d="M0 9 L5 9"/></g></g></svg>)");
+    REQUIRE(d.layers.size() == 2);
+    CHECK(d.layers[0].name == "Body");
+    CHECK(d.layers[0].strokes.size() == 2);  // a plain group stays in its layer
+    CHECK(d.layers[1].name == "Body/Arm");
+    CHECK(d.layers[1].strokes.size() == 1);
+}
+
+TEST_CASE("visibility and stroke none: hidden shapes are not read", "[io][svg]") {
+    const Drawing d = read(R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">)"
+                           R"(<g visibility="hidden"><path d="M0 0 L5 0"/><path visibility="visible" d="M0 1 L5 1"/></g>)"
+                           R"(<path d="M0 2 L5 2" stroke="none" fill="none"/></svg>)");
+    REQUIRE(d.layers.size() == 1);
+    REQUIRE(d.layers[0].strokes.size() == 1);
+    CHECK(d.layers[0].strokes[0].points[0] == Vec2(0, 1));
 }
 
 TEST_CASE("malformed path data draws the path up to the error, with a warning", "[io][svg]") {

@@ -1,0 +1,21 @@
+// SVG lengths: a number with an optional CSS unit or a percentage (SVG 2,
+// 8.4 "Units"; CSS Values 3), resolved to px.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+namespace ib {
+
+// What relative units refer to where a length is read.
+struct LengthContext {
+    double percent_of = 0;       // 100%, px (0: percentages are not lengths here)
+    double font_size = 16;       // em; ex and ch are half of it, as resvg resolves them without fonts
+    double root_font_size = 16;  // rem: the root element's font size
+};
+
+// px; nullopt when `text` is not a length (an unknown unit, trailing text, a
+// non-finite number). Absolute units are at 96 px per inch.
+std::optional<double> parse_svg_length(std::string_view text, const LengthContext& context);
+
+}  // namespace ib
