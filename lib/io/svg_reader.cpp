@@ -415,7 +415,9 @@ private:
         apply_style(e, style);
         if (!style.display) return;
         const Affine m = element_transform(e, parent);
-        if (name == "g" || name == "a" || name == "switch") {
+        if (name == "g" && depth > 0 && e->Attribute("data-id")) {
+            if (style.visible) read_stroke_group(e, m, style, d.layers[layer]);
+        } else if (name == "g" || name == "a" || name == "switch") {
             if (depth > 0 && is_inkscape_layer(e)) {  // a sublayer: a layer of its own, "parent/child"
                 d.layers.emplace_back();
                 d.layers.back().name = d.layers[layer].name + "/" + layer_name(e, d.layers.size() - 1);
@@ -432,8 +434,55 @@ private:
 
     void draw_shape(const tinyxml2::XMLElement* e, const std::string& name, const Affine& m, const Style& st, Layer& layer) {
         std::vector<std::vector<Vec2>> polys = shape_geometry(e, name, st, m);
+        const size_t before = layer.strokes.size();
         if (!st.stroke_none) add_strokes(e, std::move(polys), m, st, layer);
         else if (st.fill && !polys.empty()) add_outline_strokes(e, std::move(polys), m, st, layer);
+        if (layer.strokes.size() == before + 1) apply_point_widths(e, m, layer.strokes.back());
+    }
+
+    // data-widths="w0 w1 ...": a frame's widths per point (io/svg_writer),
+    // used when there is one per point.
+    void apply_point_widths(const tinyxml2::XMLElement* e, const Affine& m, Stroke& s) const {
+        const char* v = e->Attribute("data-widths");
+        if (!v) return;
+        std::vector<double> widths;
+        std::string_view rest(v);
+        while (true) {
+            while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.front()))) rest.remove_prefix(1);
+            if (rest.empty()) break;
+            double w = 0;
+            auto r = std::from_chars(rest.data(), rest.data() + rest.size(), w);
+            if (r.ec != std::errc() || !(w >= 0 && w <= kMaxStrokeWidth)) return;
+            widths.push_back(w * m.mean_scale());
+            rest.remove_prefix(size_t(r.ptr - rest.data()));
+        }
+        if (widths.size() != s.size()) return;
+        s.thickness = *std::max_element(widths.begin(), widths.end());
+        if (!(s.thickness <= kMaxStrokeWidth)) throw input_error(at(e), "stroke width beyond 1e6 px after transforms");
+        for (size_t i = 0; i < s.size(); ++i) s.pressure[i] = s.thickness > 0 ? widths[i] / s.thickness : 1.0;
+    }
+
+    // <g data-id> of a frame: one stroke written as runs of paths of one
+    // width each, which share their end points (io/svg_writer).
+    void read_stroke_group(const tinyxml2::XMLElement* g, const Affine& m, const Style& style, Layer& layer) {
+        std::vector<Vec2> points;
+        std::vector<double> widths;
+        for (const tinyxml2::XMLElement* c = g->FirstChildElement("path"); c; c = c->NextSiblingElement("path")) {
+            Style st = style;
+            apply_style(c, st);
+            for (const std::vector<Vec2>& run : shape_geometry(c, "path", st, m)) {
+                const size_t skip = !points.empty() && !run.empty() && run.front() == points.back() ? 1 : 0;
+                points.insert(points.end(), run.begin() + std::ptrdiff_t(skip), run.end());
+                widths.resize(points.size(), st.stroke_width);
+            }
+        }
+        Stroke s = make_stroke(g, std::move(points), m, style, int(layer.strokes.size()));
+        if (!(arc_length(s) > 0)) return;
+        s.thickness = *std::max_element(widths.begin(), widths.end()) * m.mean_scale();
+        if (!(s.thickness <= kMaxStrokeWidth)) throw input_error(at(g), "stroke width beyond 1e6 px after transforms");
+        for (size_t i = 0; i < s.size(); ++i) s.pressure[i] = s.thickness > 0 ? widths[i] * m.mean_scale() / s.thickness : 1.0;
+        apply_point_widths(g, m, s);
+        layer.strokes.push_back(std::move(s));
     }
 
     // <use href="#id" x y>: the referenced element drawn here, translated by

@@ -45,6 +45,14 @@ std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
                          std::to_string(s.from.key_stroke) + "\" data-candidate=\"" + std::to_string(s.from.candidate) + "\"";
             attrs += " stroke=\"" + format_color(Color{s.color.r, s.color.g, s.color.b, 255}) + "\"";
             if (s.color.a != 255) attrs += " stroke-opacity=\"" + format_fixed(s.color.a / 255.0, 4) + "\"";
+            // Widths per point when they vary, so a frame read back as a key has the same widths.
+            bool varies = false;
+            for (size_t i = 1; i < s.size() && !varies; ++i) varies = format_fixed(s.width(i), 3) != format_fixed(s.width(0), 3);
+            if (varies) {
+                attrs += " data-widths=\"";
+                for (size_t i = 0; i < s.size(); ++i) attrs += (i ? " " : "") + format_fixed(s.width(i), 3);
+                attrs += "\"";
+            }
             auto path = [&](size_t from, size_t to) {
                 double w = 0;
                 for (size_t i = from; i <= to; ++i) w += s.width(i);

@@ -7,6 +7,11 @@
 #include <filesystem>
 
 #include "app/sequence.h"
+#include "io/drawing_file.h"
+#include "io/drawing_json.h"
+#include "io/text_file.h"
+#include "io/svg_reader.h"
+#include "io/svg_writer.h"
 #include "metrics/density_error.h"
 #include "support.h"
 
@@ -47,5 +52,61 @@ TEST_CASE("bundled samples meet their bounds on every inbetween", "[app][samples
         CHECK(checked >= 24);
         std::printf("%-28s %-8s inbetweens %3zu  max E_d %.4f\n", p.parent_path().filename().c_str(),
                     selection == Selection::Batched ? "batched" : "exact", checked, worst);
+    }
+}
+
+namespace {
+
+// Same strokes: layer by layer, stroke by stroke, the same points (to the
+// 3 decimals frames are written with), widths and colours.
+void require_same_strokes(const Drawing& a, const Drawing& b) {
+    REQUIRE(a.layers.size() == b.layers.size());
+    for (size_t l = 0; l < a.layers.size(); ++l) {
+        const auto& sa = a.layers[l].strokes;
+        const auto& sb = b.layers[l].strokes;
+        CHECK(a.layers[l].name == b.layers[l].name);
+        REQUIRE(sa.size() == sb.size());
+        for (size_t i = 0; i < sa.size(); ++i) {
+            REQUIRE(sa[i].size() == sb[i].size());
+            CHECK(sa[i].color == sb[i].color);
+            for (size_t k = 0; k < sa[i].size(); ++k) {
+                REQUIRE(std::fabs(sa[i].points[k].x - sb[i].points[k].x) <= 5e-4);
+                REQUIRE(std::fabs(sa[i].points[k].y - sb[i].points[k].y) <= 5e-4);
+                REQUIRE(std::fabs(sa[i].width(k) - sb[i].width(k)) <= 5e-4 + 1e-9 * sa[i].width(k));
+            }
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("SVG round trip on every sample: keys as SVG, and every frame read back as a key, give the same strokes",
+          "[app][samples][svg]") {
+    for (const auto& e : fs::directory_iterator(test::source_path("samples"))) {
+        const fs::path p = e.path() / "scene.json";
+        if (!fs::is_regular_file(p)) continue;
+        INFO(p.string());
+        Warnings w;
+        size_t keys = 0;
+        for (const auto& k : fs::directory_iterator(e.path())) {  // the key drawings, written as SVG and read back
+            if (k.path().extension() != ".json" || !json_declares_format(read_text_file(k.path().string()), "inbetween-drawing"))
+                continue;
+            const Drawing key = read_drawing_file(k.path().string(), w);
+            require_same_strokes(key, parse_drawing_svg(drawing_file_text(key, DrawingFormat::Svg), "key.svg", {}, w));
+            ++keys;
+        }
+        CHECK(keys >= 2);
+        const Scene scene = load_scene_file(p.string(), w);
+        RunOptions o;
+        o.threads = 2;
+        const SequenceResult r = run_sequence(scene, o, w);
+        size_t strokes = 0;
+        for (const OutputFrame& f : r.frames) {
+            INFO("frame " << f.info.frame);
+            const Drawing back = parse_drawing_svg(write_drawing_svg(f.drawing, f.info), "frame.svg", {}, w);
+            require_same_strokes(f.drawing, back);
+            for (const Layer& l : back.layers) strokes += l.strokes.size();
+        }
+        CHECK(strokes > 0);
     }
 }
