@@ -14,12 +14,14 @@ std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
     const std::string w = format_shortest(d.width), h = format_shortest(d.height);
     std::string o;
     o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    o += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +
+    o += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +
          "\" data-frame=\"" + std::to_string(info.frame) + "\">\n";
     for (size_t li = 0; li < d.layers.size(); ++li) {
         const Layer& l = d.layers[li];
         const LayerFrameInfo lf = info.layer(li);
-        o += "  <g data-layer=\"" + std::to_string(li) + "\" data-name=\"";
+        // An Inkscape layer with the layer's name, so Inkscape opens the frame with its layers.
+        o += "  <g inkscape:groupmode=\"layer\" inkscape:label=\"" + xml_escaped(l.name) + "\" data-layer=\"" +
+             std::to_string(li) + "\" data-name=\"";
         o += xml_escaped(l.name);
         o += "\" data-t=\"" + format_fixed(lf.t, 6) + "\"" + (lf.is_key ? " data-key=\"true\"" : "") +
              " fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
