@@ -108,21 +108,47 @@ public:
         Drawing d;
         const Affine view = canvas(root, d);
         d.layers.emplace_back();  // shapes directly under <svg>; dropped below when it stays empty
-        for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
-            if (std::strcmp(local_name(e), "g") == 0) {
-                d.layers.emplace_back();
-                d.layers.back().name = layer_name(e, d.layers.size() - 1 - (d.layers[0].strokes.empty() ? 1 : 0));
-                walk(e, view, style, d, d.layers.size() - 1);
-            } else {
-                walk(e, view, style, d, 0);
-            }
-        }
+        read_layers(root, view, style, d);
         if (d.layers[0].strokes.empty()) d.layers.erase(d.layers.begin());
         return d;
     }
 
 private:
     FileLoc at(const tinyxml2::XMLElement* e) const { return {file_, e->GetLineNum(), 0}; }
+
+    // The children of <svg> (or of a wrapper group): groups are layers,
+    // other shapes go to the first layer.
+    void read_layers(const tinyxml2::XMLElement* parent, const Affine& m, const Style& style, Drawing& d) {
+        for (const tinyxml2::XMLElement* e = parent->FirstChildElement(); e; e = e->NextSiblingElement()) {
+            if (std::strcmp(local_name(e), "g") != 0) {
+                walk(e, m, style, d, 0);
+            } else if (is_wrapper(e)) {
+                Style inner = style;
+                apply_style(e, inner);
+                if (inner.display) read_layers(e, element_transform(e, m), inner, d);
+            } else {
+                d.layers.emplace_back();
+                d.layers.back().name = layer_name(e, d.layers.size() - 1 - (d.layers[0].strokes.empty() ? 1 : 0));
+                walk(e, m, style, d, d.layers.size() - 1);
+            }
+        }
+    }
+
+    // A group that only holds groups, and is no layer itself: Blender's
+    // <g id="blender_frame_1"><g id="blender_object_Stroke"> around its
+    // layers' groups. Its groups are the layers.
+    static bool is_wrapper(const tinyxml2::XMLElement* g) {
+        if (is_inkscape_layer(g) || g->Attribute("data-layer")) return false;
+        bool groups = false;
+        for (const tinyxml2::XMLElement* c = g->FirstChildElement(); c; c = c->NextSiblingElement()) {
+            const char* n = local_name(c);
+            if (std::strcmp(n, "g") == 0 && !c->Attribute("data-id")) groups = true;
+            else if (std::strcmp(n, "title") != 0 && std::strcmp(n, "desc") != 0 && std::strcmp(n, "metadata") != 0 &&
+                     std::strcmp(n, "defs") != 0 && std::strcmp(n, "clipPath") != 0)
+                return false;
+        }
+        return groups;
+    }
 
     void index_ids(const tinyxml2::XMLElement* e) {
         for (; e; e = e->NextSiblingElement()) {

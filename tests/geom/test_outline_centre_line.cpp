@@ -91,8 +91,11 @@ TEST_CASE("Grease Pencil SVG exports (filled outlines) read as centre lines", "[
     // Blender's exporter writes each stroke as <path fill="#RRGGBB"
     // stroke="none" fill-opacity d="Mx,yLx,y..."> (std::to_string numbers)
     // inside a <g> per layer; this file is made the same way.
-    std::string svg = R"(<?xml version="1.0" standalone="no"?>
-<svg width="400" height="400" viewBox="0 0 400 400" version="1.1" xmlns="http://www.w3.org/2000/svg">
+    std::string svg = R"(<?xml version="1.0" encoding="UTF-8"?>
+<!-- Generator: Blender, SVG Export for Grease Pencil - v1.0 -->
+<!DOCTYPE svg PUBLIC "-//W3C//DTD SVG 1.1//EN" "http://www.w3.org/Graphics/SVG/1.1/DTD/svg11.dtd">
+<svg version="1.0" x="0px" y="0px" xmlns="http://www.w3.org/2000/svg" width="400px" height="400px" viewBox="0 0 400 400">
+<g id="blender_frame_1"><g id="blender_object_Stroke"><!--Layer: Lines-->
 <g id="Lines">
 )";
     const std::vector<Vec2> centre = arc_centre(50);
@@ -106,11 +109,16 @@ TEST_CASE("Grease Pencil SVG exports (filled outlines) read as centre lines", "[
         }
         svg += "<path fill-opacity=\"1.000000\" fill=\"#1A1A1A\" stroke=\"none\" d=\"" + d + "\"/>\n";
     }
-    svg += "</g>\n</svg>\n";
+    svg += "</g>\n<g id=\"Shading\"><path fill=\"#000000\" stroke=\"none\" d=\"M10,10L40,10L40,14L10,14\"/></g>\n";
+    svg += "</g></g>\n</svg>\n";
     Warnings w;
     const Drawing drawing = parse_drawing_svg(svg, "gp.svg", SvgReadOptions{}, w);
-    REQUIRE(drawing.layers.size() == 1);
+    // The frame and object groups around the layers are unwrapped: the layers are Blender's.
+    REQUIRE(drawing.layers.size() == 2);
     CHECK(drawing.layers[0].name == "Lines");
+    CHECK(drawing.layers[1].name == "Shading");
+    REQUIRE(drawing.layers[1].strokes.size() == 1);
+    CHECK(drawing.layers[1].strokes[0].width(2) == Approx(4).epsilon(0.05));
     REQUIRE(drawing.layers[0].strokes.size() == 2);
     for (const Stroke& s : drawing.layers[0].strokes) {
         CHECK(s.points.front() != s.points.back());  // a line, not a loop
