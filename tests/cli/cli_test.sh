@@ -92,6 +92,31 @@ check "--register: unknown mode is a usage error" grep -q "auto or none" "$work/
 run 2 register "$k1" "$k1" -o "$k1"
 check "register refuses to overwrite its input" grep -q "overwrite the input" "$work/stderr"
 
+# convert: drawings between .json, .svg and .scap by extension, and back.
+run 0 convert "$k1" "$work/k1.svg"
+run 0 convert "$work/k1.svg" "$work/k1.scap"
+run 0 convert "$work/k1.scap" "$work/k1_back.json"
+check "convert: json -> svg -> scap -> json keeps the strokes" python3 -c "
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+sa = [s for l in a['layers'] for s in l['strokes']]; sb = [s for l in b['layers'] for s in l['strokes']]
+assert len(sa) == len(sb), (len(sa), len(sb))
+for x, y in zip(sa, sb):
+    assert len(x['points']) == len(y['points'])
+    assert all(abs(p - q) <= 1e-3 for u, v in zip(x['points'], y['points']) for p, q in zip(u, v))
+" "$k1" "$work/k1_back.json"
+run 0 "$work/k1.scap" "$work/k1.svg" -n 1 -o "$work/from_scap"
+check "a .scap key inbetweens" test -f "$work/from_scap/frame_0001.svg"
+run 2 convert "$k1" "$work/k1.png"
+check "convert: unknown output format is a usage error naming it" grep -q "k1.png: output format unknown" "$work/stderr"
+check "convert: nothing written for an unknown format" test ! -e "$work/k1.png"
+run 2 convert "$work/k1.svg" "$work/k1.svg"
+check "convert refuses to overwrite its input" grep -q "output is the input file" "$work/stderr"
+printf '#10 10\n{\n1 2\n}\n' >"$work/bad.scap"
+run 3 convert "$work/bad.scap" "$work/bad_out.svg"
+check "convert: bad .scap names file:line" grep -q "^inbetween: $work/bad.scap:3: expected a point" "$work/stderr"
+check "convert: no partial output" test ! -e "$work/bad_out.svg"
+
 # A density grid too large for memory is refused up front, not crashed into.
 printf '{"format": "inbetween-drawing", "version": 1, "canvas": {"width": 900000, "height": 900000}, "layers": [{"strokes": [{"points": [[1, 1], [50, 50]]}]}]}\n' >"$work/huge.json"
 run 5 "$work/huge.json" "$work/huge.json" -n 1 -o "$work/huge"
