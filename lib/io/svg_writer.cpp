@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <charconv>
 #include <vector>
 
 #include "core/number_format.h"
@@ -9,6 +10,82 @@
 #include "io/color_parse.h"
 
 namespace ib {
+
+namespace {
+
+// A stroke's widths as written: to 3 decimals. Runs, mean widths and
+// data-widths are all computed from these, so a frame read back and written
+// again gives the same bytes.
+std::vector<double> written_widths(const Stroke& s) {
+    std::vector<double> w(s.size());
+    for (size_t i = 0; i < s.size(); ++i) {
+        const std::string text = format_fixed(s.width(i), 3);
+        std::from_chars(text.data(), text.data() + text.size(), w[i]);
+    }
+    return w;
+}
+
+// SVG has one width per path: a stroke whose width varies along it
+// (pressure, thickness map) is written as runs of points whose widths stay
+// within 20% of the run's first, each run with its mean width, sharing end
+// points with the next run.
+std::vector<std::pair<size_t, size_t>> width_runs(const std::vector<double>& w) {
+    std::vector<std::pair<size_t, size_t>> runs;
+    size_t a = 0;
+    for (size_t i = 1; i < w.size(); ++i) {
+        if (std::fabs(w[i] - w[a]) > 0.2 * w[a] + 0.1) {
+            runs.emplace_back(a, i);
+            a = i;
+        }
+    }
+    if (runs.empty() || a + 1 < w.size()) runs.emplace_back(a, w.size() - 1);
+    return runs;
+}
+
+// Provenance, colour and, when the widths vary, every point's width (so a
+// frame read back as a key has the same widths).
+std::string stroke_attributes(const Stroke& s, const std::vector<double>& w) {
+    std::string attrs;
+    if (s.from.key >= 0)
+        attrs += " data-key=\"" + std::to_string(s.from.key) + "\" data-key-stroke=\"" +
+                 std::to_string(s.from.key_stroke) + "\" data-candidate=\"" + std::to_string(s.from.candidate) + "\"";
+    attrs += " stroke=\"" + format_color(Color{s.color.r, s.color.g, s.color.b, 255}) + "\"";
+    if (s.color.a != 255) attrs += " stroke-opacity=\"" + format_fixed(s.color.a / 255.0, 4) + "\"";
+    if (std::any_of(w.begin(), w.end(), [&](double x) { return x != w[0]; })) {
+        attrs += " data-widths=\"";
+        for (size_t i = 0; i < w.size(); ++i) attrs += (i ? " " : "") + format_fixed(w[i], 3);
+        attrs += "\"";
+    }
+    return attrs;
+}
+
+// One run's stroke-width and path data.
+std::string run_path(const Stroke& s, const std::vector<double>& widths, size_t from, size_t to) {
+    double w = 0;
+    for (size_t i = from; i <= to; ++i) w += widths[i];
+    w /= double(to - from + 1);
+    std::string d = "M";
+    for (size_t i = from; i <= to; ++i) {
+        if (i == from + 1) d += " L";
+        d += " " + format_fixed(s.points[i].x, 3) + " " + format_fixed(s.points[i].y, 3);
+    }
+    if (to == from) d += " Z";
+    return "stroke-width=\"" + format_fixed(w, 3) + "\" d=\"" + d + "\"";
+}
+
+std::string stroke_element(const Stroke& s) {
+    const std::vector<double> w = written_widths(s);
+    const auto runs = width_runs(w);
+    const std::string attrs = stroke_attributes(s, w);
+    if (runs.size() == 1)
+        return "    <path data-id=\"" + std::to_string(s.id) + "\"" + attrs + " " + run_path(s, w, runs[0].first, runs[0].second) +
+               "/>\n";
+    std::string o = "    <g data-id=\"" + std::to_string(s.id) + "\"" + attrs + ">\n";
+    for (const auto& [from, to] : runs) o += "      <path " + run_path(s, w, from, to) + "/>\n";
+    return o + "    </g>\n";
+}
+
+}  // namespace
 
 std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
     const std::string w = format_shortest(d.width), h = format_shortest(d.height);
@@ -25,56 +102,8 @@ std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
         o += xml_escaped(l.name);
         o += "\" data-t=\"" + format_fixed(lf.t, 6) + "\"" + (lf.is_key ? " data-key=\"true\"" : "") +
              " fill=\"none\" stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
-        for (const Stroke& s : l.strokes) {
-            if (s.points.empty()) continue;
-            // SVG has one width per path: a stroke whose width varies along it
-            // (pressure, thickness map) is written as runs of points whose
-            // widths stay within 20% of the run's first, each run with its
-            // mean width, sharing end points with the next run.
-            std::vector<std::pair<size_t, size_t>> runs;
-            size_t a = 0;
-            for (size_t i = 1; i < s.size(); ++i) {
-                const double w0 = s.width(a), wi = s.width(i);
-                if (std::fabs(wi - w0) > 0.2 * w0 + 0.1) {
-                    runs.emplace_back(a, i);
-                    a = i;
-                }
-            }
-            if (runs.empty() || a + 1 < s.size()) runs.emplace_back(a, s.size() - 1);
-            std::string attrs;
-            if (s.from.key >= 0)
-                attrs += " data-key=\"" + std::to_string(s.from.key) + "\" data-key-stroke=\"" +
-                         std::to_string(s.from.key_stroke) + "\" data-candidate=\"" + std::to_string(s.from.candidate) + "\"";
-            attrs += " stroke=\"" + format_color(Color{s.color.r, s.color.g, s.color.b, 255}) + "\"";
-            if (s.color.a != 255) attrs += " stroke-opacity=\"" + format_fixed(s.color.a / 255.0, 4) + "\"";
-            // Widths per point when they vary, so a frame read back as a key has the same widths.
-            bool varies = false;
-            for (size_t i = 1; i < s.size() && !varies; ++i) varies = format_fixed(s.width(i), 3) != format_fixed(s.width(0), 3);
-            if (varies) {
-                attrs += " data-widths=\"";
-                for (size_t i = 0; i < s.size(); ++i) attrs += (i ? " " : "") + format_fixed(s.width(i), 3);
-                attrs += "\"";
-            }
-            auto path = [&](size_t from, size_t to) {
-                double w = 0;
-                for (size_t i = from; i <= to; ++i) w += s.width(i);
-                w /= double(to - from + 1);
-                std::string d = "M";
-                for (size_t i = from; i <= to; ++i) {
-                    if (i == from + 1) d += " L";
-                    d += " " + format_fixed(s.points[i].x, 3) + " " + format_fixed(s.points[i].y, 3);
-                }
-                if (to == from) d += " Z";
-                return "stroke-width=\"" + format_fixed(w, 3) + "\" d=\"" + d + "\"";
-            };
-            if (runs.size() == 1) {
-                o += "    <path data-id=\"" + std::to_string(s.id) + "\"" + attrs + " " + path(runs[0].first, runs[0].second) + "/>\n";
-            } else {
-                o += "    <g data-id=\"" + std::to_string(s.id) + "\"" + attrs + ">\n";
-                for (const auto& [from, to] : runs) o += "      <path " + path(from, to) + "/>\n";
-                o += "    </g>\n";
-            }
-        }
+        for (const Stroke& s : l.strokes)
+            if (!s.points.empty()) o += stroke_element(s);
         o += "  </g>\n";
     }
     o += "</svg>\n";
