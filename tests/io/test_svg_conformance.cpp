@@ -187,7 +187,7 @@ std::map<std::string, Exception> exceptions() {
 }  // namespace
 
 TEST_CASE("SVG conformance: resvg's shape, path and transform files read as librsvg draws them",
-          "[io][svg][shared][conformance]") {
+          "[io][svg][shared][conformance][fp-unsafe]") {
     const auto files = test::shared_files("resvg-tests", ".svg");
     if (files.empty() || !have_rsvg()) {
         WARN("../shared/data/resvg-tests or rsvg-convert is absent; skipped");
