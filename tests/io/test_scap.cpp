@@ -85,6 +85,7 @@ TEST_CASE("Every .scap sketch in ../shared/data/scap reads, with its strokes", "
         WARN("../shared/data/scap is absent; skipped");
         return;
     }
+    std::string counts;
     for (const std::string& f : files) {
         INFO(f);
         const std::string text = read_text_file(f);
@@ -96,6 +97,7 @@ TEST_CASE("Every .scap sketch in ../shared/data/scap reads, with its strokes", "
         CHECK(d.layers[0].strokes.size() == blocks);
         CHECK(d.width > 0);
         for (const Stroke& s : d.layers[0].strokes) CHECK(arc_length(s) > 0);
-        WARN(f << ": " << d.layers[0].strokes.size() << " strokes");
+        counts += " " + d.layers[0].name + " " + std::to_string(d.layers[0].strokes.size());
     }
+    WARN(files.size() << " sketches read, strokes each:" << counts);
 }
