@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/error.h"
 #include "geom/stroke.h"
 
 namespace ib::test {
@@ -31,6 +32,18 @@ inline std::vector<std::string> shared_files(const std::string& folder, const st
 
 // The Frite documents (.xml) under ../shared/data/frite.
 inline std::vector<std::string> frite_documents() { return shared_files("frite", ".xml"); }
+
+// What a reader's call `f` fails with: the message of the Input error it
+// throws, "no error", or "not an input error: ..." for another kind.
+template <class F>
+std::string input_error_of(F&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.kind() == ErrorKind::Input ? std::string(e.what()) : "not an input error: " + std::string(e.what());
+    }
+    return "no error";
+}
 
 // A straight stroke from a to b with n points and constant pressure.
 inline Stroke line_stroke(int id, Vec2 a, Vec2 b, int n, double thickness = 2.0) {

@@ -8,13 +8,7 @@ using namespace ib;
 
 namespace {
 std::string error_of(const std::string& text) {
-    try {
-        parse_drawing_json(text, "d.json");
-    } catch (const Error& e) {
-        CHECK(e.kind() == ErrorKind::Input);
-        return e.what();
-    }
-    return "no error";
+    return test::input_error_of([&] { parse_drawing_json(text, "d.json"); });
 }
 const char* kHeader = R"("format": "inbetween-drawing", "version": 1, "canvas": {"width": 100, "height": 50})";
 }  // namespace

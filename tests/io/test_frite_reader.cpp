@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "io/frite_reader.h"
+#include "support.h"
 
 using namespace ib;
 
@@ -20,12 +21,7 @@ const char* kDocument = R"(<!DOCTYPE FriteDocument>
 
 std::string error_of(const std::string& text) {
     Warnings w;
-    try {
-        parse_frite(text, "doc.xml", w);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "no error";
+    return test::input_error_of([&] { parse_frite(text, "doc.xml", w); });
 }
 
 }  // namespace

@@ -14,13 +14,7 @@ Drawing read(const std::string& text) {
     return parse_drawing_scap(text, "dir/sketch.scap", w);
 }
 std::string error_of(const std::string& text) {
-    try {
-        read(text);
-    } catch (const Error& e) {
-        CHECK(e.kind() == ErrorKind::Input);
-        return e.what();
-    }
-    return "no error";
+    return test::input_error_of([&] { read(text); });
 }
 }  // namespace
 

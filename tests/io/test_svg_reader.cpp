@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "io/svg_reader.h"
 #include "io/svg_writer.h"
+#include "support.h"
 
 using namespace ib;
 
@@ -12,13 +13,7 @@ Drawing read(const std::string& text, Warnings* w = nullptr) {
     return parse_drawing_svg(text, "k.svg", SvgReadOptions{}, w ? *w : local);
 }
 std::string error_of(const std::string& text) {
-    try {
-        read(text);
-    } catch (const Error& e) {
-        CHECK(e.kind() == ErrorKind::Input);
-        return e.what();
-    }
-    return "no error";
+    return test::input_error_of([&] { read(text); });
 }
 }  // namespace
 
