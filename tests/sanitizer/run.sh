@@ -11,8 +11,7 @@ cd "$(dirname "$0")/../.."
 build=build-asan
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" >/dev/null
-replays=(replay_drawing_json replay_scene replay_lattice_json replay_svg replay_svg_path replay_frite)
-cmake --build "$build" -j "$(nproc)" --target inbetween inbetween_tests "${replays[@]}" >/dev/null
+cmake --build "$build" -j "$(nproc)" --target inbetween inbetween_tests fuzz_replays >/dev/null
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 ASAN_OPTIONS=detect_leaks=1 "$build/tests/inbetween_tests" "~[gl]~[render]"
 ASAN_OPTIONS=detect_leaks=0 "$build/tests/inbetween_tests" "[gl],[render]"
