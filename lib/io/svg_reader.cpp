@@ -406,21 +406,25 @@ private:
 
     // stroke="none" with a fill: each subpath is a brush-stroke outline, read
     // as its centre line with the outline's width (geom/outline_centre_line).
+    // A filled region (a background, a shape with a hole) has no centre line:
+    // it is skipped with a warning that says how to export lines.
     void add_outline_strokes(const tinyxml2::XMLElement* e, std::vector<std::vector<Vec2>> polys, const Affine& m,
                              const Style& st, Layer& layer) {
+        const std::string skipped = ": <" + std::string(local_name(e)) + "> not read: a filled outline (stroke=\"none\") ";
         const std::string how = "; export centre lines instead (Blender Grease Pencil: SVG export with \"Normalize\" "
-                                "on; Inkscape: Path > Object to Path, with a stroke and no fill)";
-        for (size_t i = 0; i < polys.size(); ++i)
-            for (size_t j = 0; j < polys.size(); ++j)
-                if (i != j && polys[i].size() >= 3 && !polys[j].empty() && polygon_contains(polys[i], polys[j][0]))
-                    throw input_error(at(e), "filled outline with a hole (a closed stroke or a region) cannot be read as "
-                                             "a centre line" + how);
+                                "on; Inkscape: a stroke and no fill)";
+        if (has_hole(polys)) {
+            warnings_.add(at(e).str() + skipped + "with a hole or many parts is a region, not a brush stroke" + how);
+            return;
+        }
         for (auto& poly : polys) {
             for (Vec2& p : poly) p = m.apply(p);
             CentreLine c;
             std::string why;
-            if (!outline_centre_line(poly, c, why))
-                throw input_error(at(e), "filled outline (stroke=\"none\") is not a brush stroke: " + why + how);
+            if (!outline_centre_line(poly, c, why)) {
+                warnings_.add(at(e).str() + skipped + "is not a brush stroke: " + why + how);
+                continue;
+            }
             Style width_style = st;
             width_style.stroke_width = 1;
             Stroke s = make_stroke(e, std::move(c.points), Affine{}, width_style, int(layer.strokes.size()));
@@ -429,6 +433,17 @@ private:
             s.color = st.fill_color;
             if (arc_length(s) > 0) layer.strokes.push_back(std::move(s));
         }
+    }
+
+    // One subpath inside another (a ring, a letter "O"); more than 64
+    // subpaths count as a region too, which also bounds the pairwise test.
+    static bool has_hole(const std::vector<std::vector<Vec2>>& polys) {
+        if (polys.size() > 64) return true;
+        for (size_t i = 0; i < polys.size(); ++i)
+            for (size_t j = 0; j < polys.size(); ++j)
+                if (i != j && polys[i].size() >= 3 && !polys[j].empty() && polygon_contains(polys[i], polys[j][0]))
+                    return true;
+        return false;
     }
 
     void walk(const tinyxml2::XMLElement* e, const Affine& parent, Style style, Drawing& d, size_t layer, int depth = 0) {

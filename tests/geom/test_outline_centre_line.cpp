@@ -126,16 +126,17 @@ TEST_CASE("Grease Pencil SVG exports (filled outlines) read as centre lines", "[
         CHECK(s.color == Color{0x1a, 0x1a, 0x1a, 255});
         CHECK(arc_length(s) == Approx(arc_length(centre)).epsilon(0.05));
     }
-    // A filled shape with a hole, or a filled square, is refused with how to export lines.
+    // A filled square (a background) or a shape with a hole is skipped, with a warning saying how to export lines.
     const std::string head = R"(<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">)";
-    try {
-        parse_drawing_svg(head + R"(<rect x="10" y="10" width="50" height="50" fill="red" stroke="none"/></svg>)", "sq.svg",
-                          SvgReadOptions{}, w);
-        FAIL("no error");
-    } catch (const Error& e) {
-        CHECK_THAT(std::string(e.what()), Catch::StartsWith("sq.svg:1: filled outline") && Catch::Contains("export centre lines"));
-    }
-    CHECK_THROWS_WITH(parse_drawing_svg(head + R"(<path d="M0 0 H90 V90 H0 Z M30 30 H60 V60 H30 Z" stroke="none"/></svg>)",
-                                        "ring.svg", SvgReadOptions{}, w),
-                      Catch::Contains("hole"));
+    Warnings region;
+    const Drawing sq = parse_drawing_svg(head + R"(<rect x="10" y="10" width="50" height="50" fill="red" stroke="none"/>)"
+                                                R"(<path d="M0 0 H90 V90 H0 Z M30 30 H60 V60 H30 Z" stroke="none"/>)"
+                                                R"(<path d="M5 95 L95 95" stroke="black"/></svg>)",
+                                         "sq.svg", SvgReadOptions{}, region);
+    REQUIRE(sq.layers.size() == 1);
+    CHECK(sq.layers[0].strokes.size() == 1);  // the line only
+    REQUIRE(region.list().size() == 2);
+    CHECK_THAT(region.list()[0], Catch::StartsWith("sq.svg:1: <rect> not read: a filled outline") &&
+                                     Catch::Contains("not a brush stroke") && Catch::Contains("export centre lines"));
+    CHECK_THAT(region.list()[1], Catch::Contains("with a hole"));
 }
