@@ -31,29 +31,38 @@ double signed_area(const std::vector<Vec2>& ring) {
     return a / 2;
 }
 
-// Turning (radians, positive the way the ring winds) summed over 2h+1
-// points around each point of a closed ring.
-std::vector<double> windowed_turning(const std::vector<Vec2>& ring, int h, double orientation) {
+// Turning at each point of a closed ring (radians, positive the way it winds).
+std::vector<double> turning_angles(const std::vector<Vec2>& ring, double orientation) {
     const size_t n = ring.size();
-    std::vector<double> turn(n), out(n, 0.0);
+    std::vector<double> turn(n);
     for (size_t i = 0; i < n; ++i) {
         const Vec2 a = ring[i] - ring[(i + n - 1) % n], b = ring[(i + 1) % n] - ring[i];
         turn[i] = orientation * std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y);
     }
-    for (size_t i = 0; i < n; ++i)
-        for (int d = -h; d <= h; ++d) out[i] += turn[size_t(std::ptrdiff_t(i + n) + d) % n];
+    return turn;
+}
+
+// The turning summed over the 2h+1 points around each point (a sliding window).
+std::vector<double> window_sums(const std::vector<double>& turn, int h) {
+    const size_t n = turn.size();
+    auto at = [&](std::ptrdiff_t i) { return turn[size_t((i % std::ptrdiff_t(n) + std::ptrdiff_t(n)) % std::ptrdiff_t(n))]; };
+    std::vector<double> out(n);
+    double sum = 0;
+    for (int d = -h; d <= h; ++d) sum += at(d);
+    for (size_t i = 0; i < n; ++i) {
+        out[i] = sum;
+        sum += at(std::ptrdiff_t(i) + h + 1) - at(std::ptrdiff_t(i) - h);
+    }
     return out;
 }
 
-// The centroid of the turning within ±h of `peak`: the cap's middle, also
-// where a flat end's two corners make a plateau of window sums.
-size_t turning_centroid(const std::vector<Vec2>& ring, size_t peak, int h, double orientation) {
-    const size_t n = ring.size();
+// The centroid of the (positive) turning within ±h of `peak`: the cap's
+// middle, also where a flat end's two corners make a plateau of window sums.
+size_t turning_centroid(const std::vector<double>& turn, size_t peak, int h) {
+    const size_t n = turn.size();
     double sum = 0, moment = 0;
     for (int d = -h; d <= h; ++d) {
-        const size_t i = size_t(std::ptrdiff_t(peak + n) + d) % n;
-        const Vec2 a = ring[i] - ring[(i + n - 1) % n], b = ring[(i + 1) % n] - ring[i];
-        const double t = std::max(0.0, orientation * std::atan2(a.x * b.y - a.y * b.x, a.x * b.x + a.y * b.y));
+        const double t = std::max(0.0, turn[size_t(std::ptrdiff_t(peak + n) + d) % n]);
         sum += t;
         moment += t * d;
     }
@@ -73,8 +82,7 @@ std::vector<Vec2> ring_side(const std::vector<Vec2>& ring, size_t from, size_t t
 
 // Drops the cap ends: centre points closer to the tip than half the median width.
 void trim_caps(CentreLine& c) {
-    std::vector<double> w = c.widths;
-    const double half = median_of(w) / 2;
+    const double half = median_of(c.widths) / 2;
     size_t first = 0, last = c.points.size() - 1;
     while (first + 2 < last && glm::length(c.points[first] - c.points.front()) < half) ++first;
     while (last > first + 2 && glm::length(c.points[last] - c.points.back()) < half) --last;
@@ -104,7 +112,8 @@ bool outline_centre_line(const std::vector<Vec2>& outline, CentreLine& out, std:
     // Width estimate: a stroke of length L and width w has area ~ L w and perimeter ~ 2 L.
     const double width = 2 * std::fabs(area) / perimeter;
     const int h = std::clamp(int(std::ceil(0.75 * M_PI * width / 2 / step)), 1, int(n / 8));
-    const std::vector<double> turning = windowed_turning(ring, h, area > 0 ? 1.0 : -1.0);
+    const std::vector<double> turn = turning_angles(ring, area > 0 ? 1.0 : -1.0);
+    const std::vector<double> turning = window_sums(turn, h);
     const size_t cap1 = size_t(std::max_element(turning.begin(), turning.end()) - turning.begin());
     size_t cap2 = cap1;
     for (size_t i = 0; i < n; ++i) {
@@ -115,8 +124,7 @@ bool outline_centre_line(const std::vector<Vec2>& outline, CentreLine& out, std:
         why = "it has no two stroke ends (it is a filled region, not a brush stroke)";
         return false;
     }
-    const double orientation = area > 0 ? 1.0 : -1.0;
-    const size_t tip1 = turning_centroid(ring, cap1, h, orientation), tip2 = turning_centroid(ring, cap2, h, orientation);
+    const size_t tip1 = turning_centroid(turn, cap1, h), tip2 = turning_centroid(turn, cap2, h);
     const std::vector<Vec2> a = ring_side(ring, tip1, tip2);
     std::vector<Vec2> b = ring_side(ring, tip2, tip1);
     std::reverse(b.begin(), b.end());
