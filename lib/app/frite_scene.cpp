@@ -3,14 +3,13 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "io/text_file.h"
 
 namespace ib {
 
 bool is_frite_file(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (ext != ".xml") return false;
+    if (lower_extension(path) != ".xml") return false;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return false;
     return looks_like_frite(read_text_file(path));

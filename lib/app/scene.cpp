@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "density/grid.h"
 #include "io/drawing_json.h"
 #include "io/json_value.h"
@@ -13,12 +14,6 @@
 namespace ib {
 
 namespace fs = std::filesystem;
-
-static std::string lower_extension(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return ext;
-}
 
 bool is_scene_file(const std::string& path) {
     if (lower_extension(path) != ".json") return false;

@@ -1,6 +1,8 @@
 #include "core/text.h"
 
+#include <cctype>
 #include <cstdint>
+#include <filesystem>
 
 namespace ib {
 
@@ -58,6 +60,18 @@ std::string xml_escaped(const std::string& s) {
         }
     }
     return out;
+}
+
+std::string_view trim_blanks(std::string_view s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    return s;
+}
+
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
 }
 
 }  // namespace ib

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace ib {
 
@@ -14,5 +15,11 @@ std::string printable_utf8(const std::string& s, bool keep_controls = false);
 // `s` as XML character data or attribute text: printable_utf8, with
 // & < > " escaped.
 std::string xml_escaped(const std::string& s);
+
+// `s` without leading and trailing white space.
+std::string_view trim_blanks(std::string_view s);
+
+// A path's extension in lower case, with its dot (".svg"); empty when none.
+std::string lower_extension(const std::string& path);
 
 }  // namespace ib

@@ -48,4 +48,10 @@ BBox bbox(const std::vector<Vec2>& points) {
     return b;
 }
 
+void set_widths(Stroke& s, const std::vector<double>& widths) {
+    s.thickness = widths.empty() ? 0.0 : *std::max_element(widths.begin(), widths.end());
+    s.pressure.resize(widths.size());
+    for (size_t i = 0; i < widths.size(); ++i) s.pressure[i] = s.thickness > 0 ? widths[i] / s.thickness : 1.0;
+}
+
 }  // namespace ib

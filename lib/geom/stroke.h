@@ -45,6 +45,10 @@ struct Stroke {
     double width(size_t i) const { return pressure.empty() ? thickness : thickness * pressure[i]; }
 };
 
+// Gives `s` these drawn widths, one per point: thickness their largest,
+// pressure each one's share of it (1 where all are 0).
+void set_widths(Stroke& s, const std::vector<double>& widths);
+
 struct Layer {
     std::string name;
     std::vector<Stroke> strokes;

@@ -7,6 +7,8 @@
 #include <charconv>
 #include <string>
 
+#include "core/text.h"
+
 namespace ib {
 
 static int hex_digit(char c) {
@@ -16,14 +18,8 @@ static int hex_digit(char c) {
     return -1;
 }
 
-static std::string_view trim(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-    return s;
-}
-
 std::optional<Color> parse_color(std::string_view s) {
-    s = trim(s);
+    s = trim_blanks(s);
     if (s.empty()) return std::nullopt;
     if (s[0] == '#') {
         s.remove_prefix(1);
@@ -50,7 +46,7 @@ std::optional<Color> parse_color(std::string_view s) {
         std::string_view body = s.substr(4, s.size() - 5);
         int channel[3];
         for (int k = 0; k < 3; ++k) {
-            body = trim(body);
+            body = trim_blanks(body);
             double v = 0;
             auto r = std::from_chars(body.data(), body.data() + body.size(), v);
             if (r.ec != std::errc()) return std::nullopt;
@@ -60,13 +56,13 @@ std::optional<Color> parse_color(std::string_view s) {
                 body.remove_prefix(1);
             }
             channel[k] = int(std::clamp(v + 0.5, 0.0, 255.0));
-            body = trim(body);
+            body = trim_blanks(body);
             if (k < 2) {
                 if (body.empty() || body[0] != ',') return std::nullopt;
                 body.remove_prefix(1);
             }
         }
-        if (!trim(body).empty()) return std::nullopt;
+        if (!trim_blanks(body).empty()) return std::nullopt;
         return Color{uint8_t(channel[0]), uint8_t(channel[1]), uint8_t(channel[2]), 255};
     }
     struct Named {

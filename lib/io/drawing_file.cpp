@@ -1,7 +1,6 @@
 #include "io/drawing_file.h"
 
-#include <filesystem>
-
+#include "core/text.h"
 #include "io/drawing_json.h"
 #include "io/scap.h"
 #include "io/svg_reader.h"
@@ -11,8 +10,7 @@
 namespace ib {
 
 std::optional<DrawingFormat> drawing_format_for(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lower_extension(path);
     if (ext == ".json") return DrawingFormat::Json;
     if (ext == ".svg") return DrawingFormat::Svg;
     if (ext == ".scap") return DrawingFormat::Scap;

@@ -4,13 +4,9 @@
 #include <cmath>
 #include <string>
 
-namespace ib {
+#include "core/text.h"
 
-static std::string_view trimmed(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-    return s;
-}
+namespace ib {
 
 // px per unit; 0 for a unit SVG lengths do not take here.
 static double px_per_unit(std::string_view unit, const LengthContext& c) {
@@ -29,7 +25,7 @@ static double px_per_unit(std::string_view unit, const LengthContext& c) {
 }
 
 std::optional<double> parse_svg_length(std::string_view text, const LengthContext& context) {
-    const std::string_view s = trimmed(text);
+    const std::string_view s = trim_blanks(text);
     const char* b = s.data();
     const char* end = s.data() + s.size();
     if (!s.empty() && *b == '+') ++b;
@@ -41,6 +37,25 @@ std::optional<double> parse_svg_length(std::string_view text, const LengthContex
     const double scale = px_per_unit(unit, context);
     if (!(scale > 0) || !std::isfinite(v * scale)) return std::nullopt;
     return v * scale;
+}
+
+std::vector<double> parse_number_list(std::string_view s, size_t& error_offset) {
+    std::vector<double> out;
+    error_offset = std::string_view::npos;
+    size_t i = 0;
+    while (true) {
+        while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
+        if (i >= s.size()) return out;
+        double v = 0;
+        const size_t from = s[i] == '+' ? i + 1 : i;
+        auto r = std::from_chars(s.data() + from, s.data() + s.size(), v);
+        if (r.ec != std::errc() || !std::isfinite(v)) {
+            error_offset = i;
+            return out;
+        }
+        out.push_back(v);
+        i = size_t(r.ptr - s.data());
+    }
 }
 
 }  // namespace ib

@@ -1,9 +1,11 @@
 // SVG lengths: a number with an optional CSS unit or a percentage (SVG 2,
-// 8.4 "Units"; CSS Values 3), resolved to px.
+// 8.4 "Units"; CSS Values 3), resolved to px; and number lists (viewBox,
+// points).
 #pragma once
 
 #include <optional>
 #include <string_view>
+#include <vector>
 
 namespace ib {
 
@@ -17,5 +19,10 @@ struct LengthContext {
 // px; nullopt when `text` is not a length (an unknown unit, trailing text, a
 // non-finite number). Absolute units are at 96 px per inch.
 std::optional<double> parse_svg_length(std::string_view text, const LengthContext& context);
+
+// Finite numbers separated by white space and/or commas, each with an
+// optional sign: those before the first error; `error_offset` is that
+// error's byte offset, or npos when the whole text is a list.
+std::vector<double> parse_number_list(std::string_view text, size_t& error_offset);
 
 }  // namespace ib

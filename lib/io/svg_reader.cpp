@@ -10,6 +10,7 @@
 #include <tinyxml2.h>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "geom/outline_centre_line.h"
 #include "io/color_parse.h"
 #include "io/svg_length.h"
@@ -46,16 +47,20 @@ struct Style {
     }
 };
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-    return s;
-}
-
 const char* local_name(const tinyxml2::XMLElement* e) {
     const char* n = e->Name();
     const char* colon = std::strrchr(n, ':');
     return colon ? colon + 1 : n;
+}
+
+// Elements that draw nothing themselves (a <use> may draw what they hold).
+bool draws_nothing(const char* name) {
+    static const char* kSkipped[] = {"defs", "symbol", "clipPath", "mask", "pattern", "marker",
+                                     "linearGradient", "radialGradient", "filter", "style", "title",
+                                     "desc", "metadata", "namedview"};
+    for (const char* s : kSkipped)
+        if (std::strcmp(name, s) == 0) return true;
+    return false;
 }
 
 bool is_inkscape_layer(const tinyxml2::XMLElement* e) {
@@ -67,7 +72,7 @@ bool is_inkscape_layer(const tinyxml2::XMLElement* e) {
 // stretches; otherwise uniform scale (meet: fit inside; slice: cover),
 // aligned at xMin/xMid/xMax and yMin/yMid/yMax.
 Affine view_box_map(const double vb[4], double w, double h, std::string_view aspect) {
-    aspect = trim(aspect);
+    aspect = trim_blanks(aspect);
     Affine m;
     if (aspect.substr(0, 4) == "none") {
         m.a = w / vb[2];
@@ -143,9 +148,7 @@ private:
         for (const tinyxml2::XMLElement* c = g->FirstChildElement(); c; c = c->NextSiblingElement()) {
             const char* n = local_name(c);
             if (std::strcmp(n, "g") == 0 && !c->Attribute("data-id")) groups = true;
-            else if (std::strcmp(n, "title") != 0 && std::strcmp(n, "desc") != 0 && std::strcmp(n, "metadata") != 0 &&
-                     std::strcmp(n, "defs") != 0 && std::strcmp(n, "clipPath") != 0)
-                return false;
+            else if (!draws_nothing(n)) return false;
         }
         return groups;
     }
@@ -177,17 +180,10 @@ private:
         double vb[4] = {0, 0, 0, 0};
         bool has_vb = false;
         if (const char* v = root->Attribute("viewBox")) {
-            std::string_view s(v);
-            int n = 0;
-            size_t i = 0;
-            while (n < 4) {
-                while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
-                auto r = std::from_chars(s.data() + i, s.data() + s.size(), vb[n]);
-                if (r.ec != std::errc()) break;
-                i = size_t(r.ptr - s.data());
-                ++n;
-            }
-            has_vb = n == 4 && vb[2] > 0 && vb[3] > 0 && std::isfinite(vb[0]) && std::isfinite(vb[1]);
+            size_t error = 0;
+            const std::vector<double> nums = parse_number_list(v, error);
+            if (nums.size() >= 4) std::copy(nums.begin(), nums.begin() + 4, vb);
+            has_vb = nums.size() >= 4 && vb[2] > 0 && vb[3] > 0;
             if (!has_vb) throw input_error(at(root), std::string("malformed viewBox \"") + v + "\"");
         }
         double w = has_w ? pw : has_vb ? vb[2] : 0;
@@ -220,7 +216,7 @@ private:
                 rest = semi == std::string_view::npos ? std::string_view() : rest.substr(semi + 1);
                 const size_t colon = decl.find(':');
                 if (colon == std::string_view::npos) continue;
-                props[std::string(trim(decl.substr(0, colon)))] = std::string(trim(decl.substr(colon + 1)));
+                props[std::string(trim_blanks(decl.substr(0, colon)))] = std::string(trim_blanks(decl.substr(colon + 1)));
             }
         }
         const auto prop = [&](const char* name) -> const std::string* {
@@ -232,11 +228,11 @@ private:
                 st.font_size = *px;  // keywords (medium, larger...) keep the inherited size
         }
         if (const std::string* v = prop("stroke")) {
-            if (trim(*v) == "none") st.stroke_none = true;
+            if (trim_blanks(*v) == "none") st.stroke_none = true;
             else if (auto c = parse_color(*v)) st.stroke = *c, st.stroke_none = false;
         }
         if (const std::string* v = prop("fill")) {
-            st.fill = trim(*v) != "none";
+            st.fill = trim_blanks(*v) != "none";
             if (auto c = parse_color(*v)) st.fill_color = *c;
         }
         if (const std::string* v = prop("stroke-width")) {
@@ -249,10 +245,10 @@ private:
             if (o && *o >= 0) st.stroke_opacity = std::min(*o, 1.0);
             else warnings_.add(at(e).str() + ": ignoring stroke-opacity \"" + *v + "\"");
         }
-        if (const std::string* v = prop("display")) st.display = trim(*v) != "none";
+        if (const std::string* v = prop("display")) st.display = trim_blanks(*v) != "none";
         if (const std::string* v = prop("visibility")) {
-            if (trim(*v) == "visible") st.visible = true;
-            else if (trim(*v) == "hidden" || trim(*v) == "collapse") st.visible = false;
+            if (trim_blanks(*v) == "visible") st.visible = true;
+            else if (trim_blanks(*v) == "hidden" || trim_blanks(*v) == "collapse") st.visible = false;
         }
     }
 
@@ -309,23 +305,11 @@ private:
         std::vector<Vec2> pts;
         const char* v = e->Attribute("points");
         if (!v) return pts;
-        std::string_view s(v);
-        std::vector<double> nums;
-        size_t i = 0;
-        while (true) {
-            while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
-            if (i >= s.size()) break;
-            double x = 0;
-            const size_t from = s[i] == '+' ? i + 1 : i;
-            auto r = std::from_chars(s.data() + from, s.data() + s.size(), x);
-            if (r.ec != std::errc() || !std::isfinite(x)) {
-                // SVG: render the points up to the error.
-                warnings_.add(at(e).str() + ": malformed points list at byte " + std::to_string(i) + "; using the points before it");
-                break;
-            }
-            i = size_t(r.ptr - s.data());
-            nums.push_back(x);
-        }
+        size_t error = 0;
+        const std::vector<double> nums = parse_number_list(v, error);
+        if (error != std::string_view::npos)  // SVG: render the points up to the error.
+            warnings_.add(at(e).str() + ": malformed points list at byte " + std::to_string(error) +
+                          "; using the points before it");
         for (size_t k = 0; k + 1 < nums.size(); k += 2) pts.emplace_back(nums[k], nums[k + 1]);
         return pts;
     }
@@ -425,11 +409,8 @@ private:
                 warnings_.add(at(e).str() + skipped + "is not a brush stroke: " + why + how);
                 continue;
             }
-            Style width_style = st;
-            width_style.stroke_width = 1;
-            Stroke s = make_stroke(e, std::move(c.points), Affine{}, width_style, int(layer.strokes.size()));
-            s.thickness = *std::max_element(c.widths.begin(), c.widths.end());
-            for (size_t k = 0; k < s.size(); ++k) s.pressure[k] = s.thickness > 0 ? c.widths[k] / s.thickness : 1.0;
+            Stroke s = make_stroke(e, std::move(c.points), Affine{}, st, int(layer.strokes.size()));
+            set_checked_widths(e, s, c.widths);
             s.color = st.fill_color;
             if (arc_length(s) > 0) layer.strokes.push_back(std::move(s));
         }
@@ -448,11 +429,7 @@ private:
 
     void walk(const tinyxml2::XMLElement* e, const Affine& parent, Style style, Drawing& d, size_t layer, int depth = 0) {
         const std::string name = local_name(e);
-        static const char* kSkipped[] = {"defs", "symbol", "clipPath", "mask", "pattern", "marker",
-                                         "linearGradient", "radialGradient", "filter", "style", "title",
-                                         "desc", "metadata", "namedview"};
-        for (const char* s : kSkipped)
-            if (name == s) return;
+        if (draws_nothing(name.c_str())) return;
         apply_style(e, style);
         if (!style.display) return;
         const Affine m = element_transform(e, parent);
@@ -486,21 +463,20 @@ private:
     void apply_point_widths(const tinyxml2::XMLElement* e, const Affine& m, Stroke& s) const {
         const char* v = e->Attribute("data-widths");
         if (!v) return;
-        std::vector<double> widths;
-        std::string_view rest(v);
-        while (true) {
-            while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.front()))) rest.remove_prefix(1);
-            if (rest.empty()) break;
-            double w = 0;
-            auto r = std::from_chars(rest.data(), rest.data() + rest.size(), w);
-            if (r.ec != std::errc() || !(w >= 0 && w <= kMaxStrokeWidth)) return;
-            widths.push_back(w * m.mean_scale());
-            rest.remove_prefix(size_t(r.ptr - rest.data()));
+        size_t error = 0;
+        std::vector<double> widths = parse_number_list(v, error);
+        if (error != std::string_view::npos || widths.size() != s.size()) return;
+        for (double& w : widths) {
+            if (!(w >= 0 && w <= kMaxStrokeWidth)) return;
+            w *= m.mean_scale();
         }
-        if (widths.size() != s.size()) return;
-        s.thickness = *std::max_element(widths.begin(), widths.end());
+        set_checked_widths(e, s, widths);
+    }
+
+    // set_widths, refusing widths beyond kMaxStrokeWidth (after transforms).
+    void set_checked_widths(const tinyxml2::XMLElement* e, Stroke& s, const std::vector<double>& widths) const {
+        set_widths(s, widths);
         if (!(s.thickness <= kMaxStrokeWidth)) throw input_error(at(e), "stroke width beyond 1e6 px after transforms");
-        for (size_t i = 0; i < s.size(); ++i) s.pressure[i] = s.thickness > 0 ? widths[i] / s.thickness : 1.0;
     }
 
     // <g data-id> of a frame: one stroke written as runs of paths of one
@@ -514,14 +490,12 @@ private:
             for (const std::vector<Vec2>& run : shape_geometry(c, "path", st, m)) {
                 const size_t skip = !points.empty() && !run.empty() && run.front() == points.back() ? 1 : 0;
                 points.insert(points.end(), run.begin() + std::ptrdiff_t(skip), run.end());
-                widths.resize(points.size(), st.stroke_width);
+                widths.resize(points.size(), st.stroke_width * m.mean_scale());
             }
         }
         Stroke s = make_stroke(g, std::move(points), m, style, int(layer.strokes.size()));
         if (!(arc_length(s) > 0)) return;
-        s.thickness = *std::max_element(widths.begin(), widths.end()) * m.mean_scale();
-        if (!(s.thickness <= kMaxStrokeWidth)) throw input_error(at(g), "stroke width beyond 1e6 px after transforms");
-        for (size_t i = 0; i < s.size(); ++i) s.pressure[i] = s.thickness > 0 ? widths[i] * m.mean_scale() / s.thickness : 1.0;
+        set_checked_widths(g, s, widths);
         apply_point_widths(g, m, s);
         layer.strokes.push_back(std::move(s));
     }
