@@ -163,7 +163,7 @@ int register_command(const ib::cli::Options& options) {
         }
         const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
         const ib::Registration r = ib::register_layer_interval(track, 0, cell);
-        const std::string problem = ib::registration_problem(r.fit, cell);
+        const std::string problem = ib::registration_problem(r.stiff_fit, cell);
         if (!problem.empty()) warnings.add(problem);
         ib::LatticeFile file;
         file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear()}, {}, {}});

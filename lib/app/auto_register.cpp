@@ -51,7 +51,7 @@ std::string registration_problem(const RegistrationFit& fit, double cell) {
 
 Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell) {
     RegistrationParams params;
-    params.cell = cell;
+    params.cell = 0.5 * cell;  // twice as fine as the scene's lattice: articulated parts follow
     return register_keys(track.keys[interval].strokes, track.keys[interval + 1].strokes, params);
 }
 
@@ -78,7 +78,7 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings) {
                 spec.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{r.lattice, Spacing::linear()}});
                 spec.allow_outside = true;  // key-2 ink beyond the fitted lattice follows its nearest quad
             }
-            const std::string problem = registration_problem(record.used ? r.fit : r.identity_fit, cell);
+            const std::string problem = registration_problem(record.used ? r.stiff_fit : r.identity_fit, cell);
             if (!problem.empty()) warnings.add(interval_name(track, i) + ": " + problem);
         }
 }

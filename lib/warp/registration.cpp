@@ -300,6 +300,14 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
     return least_motion_fit(fits, P);
 }
 
+// Stage 1 on the ink sampled at twice the step.
+Affine coarse_alignment(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2, const RegistrationParams& params) {
+    RegistrationParams coarse = params;
+    coarse.sample_step = 2 * params.sample_step;
+    const std::vector<Vec2> P = sample_points(key1, coarse.sample_step), Q = sample_points(key2, coarse.sample_step);
+    return global_alignment(P, Q, PointIndex(Q), coarse);
+}
+
 // The lattice's edges and quad diagonals (diagonals resist shear).
 std::vector<std::pair<int, int>> lattice_edges(const Lattice& l) {
     std::set<std::pair<int, int>> edges;
@@ -333,7 +341,7 @@ void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, 
         for (int it = 0; it < params.iterations_per_level; ++it) {
             for (size_t i = 0; i < P.size(); ++i)
                 moved[i] = at[i].quad < 0 ? P[i] : bilinear(l.second, l.quads[size_t(at[i].quad)], at[i].u, at[i].v);
-            const std::vector<Pair> pairs = correspondences(moved, Q, q_index, 3.0, params.sample_step);
+            const std::vector<Pair> pairs = correspondences(moved, Q, q_index, params.trim, params.trim_floor_cells * params.cell);
             // Local step: each vertex's rotation from its edges.
             std::vector<double> s00(nv, 0), s01(nv, 0), s10(nv, 0), s11(nv, 0);
             for (const auto& [i, j] : edges) {
@@ -429,7 +437,25 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
     return moved;
 }
 
-constexpr double kLevelGain = 0.85;
+// Stage 2 over the rigidities, rigid to flexible: a level is kept only when
+// it brings the ink closer (by level_gain). The fit after the stiff levels
+// (rigidity >= 1) is what says whether the keys show the same shape: softer
+// lattices can fold one shape onto another.
+void fit_levels(Registration& r, const std::vector<Vec2>& P, const std::vector<Vec2>& Q, const PointIndex& q_index,
+                const RegistrationParams& params) {
+    const std::vector<Vec2> aligned = r.lattice.second;
+    r.fit = r.stiff_fit = r.global_fit;
+    for (double rigidity : params.rigidity) {
+        Lattice trial = r.lattice;
+        fit_lattice(trial, aligned, rigidity, P, Q, q_index, params);
+        const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index);
+        if (fit.mean < params.level_gain * r.fit.mean) {
+            r.lattice = std::move(trial);
+            r.fit = fit;
+        }
+        if (rigidity >= 1) r.stiff_fit = r.fit;
+    }
+}
 
 }  // namespace
 
@@ -448,24 +474,14 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     if (P.size() < 3 || Q.size() < 3) return r;
     const PointIndex q_index(Q);
     r.identity_fit = residuals(P, Q, q_index);
-    const Affine a = global_alignment(P, Q, q_index, params);
+    // The global alignment on ink sampled twice as coarsely (a quarter of the
+    // points): it only has to find the affine part, which the lattice then refines.
+    const Affine a = coarse_alignment(key1, key2, params);
     for (Vec2& v : r.lattice.second) v = a(v);
     std::vector<Vec2> moved(P.size());
     for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
     r.global_fit = residuals(moved, Q, q_index);
-    // Rigid to flexible; a level is kept only when it brings the ink clearly
-    // closer (by kLevelGain), so rough noise is not fitted where a stiffer
-    // lattice already explains the motion.
-    const std::vector<Vec2> aligned = r.lattice.second;
-    r.fit = r.global_fit;
-    for (double rigidity : params.rigidity) {
-        Lattice trial = r.lattice;
-        fit_lattice(trial, aligned, rigidity, P, Q, q_index, params);
-        const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index);
-        if (!(fit.mean < kLevelGain * r.fit.mean)) continue;
-        r.lattice = std::move(trial);
-        r.fit = fit;
-    }
+    fit_levels(r, P, Q, q_index, params);
     return r;
 }
 

@@ -16,15 +16,19 @@
 namespace ib {
 
 struct RegistrationParams {
-    double cell = 32;          // lattice cell ℓ, px
+    double cell = 16;          // lattice cell, px (half the scene's lattice cell ℓ)
     int margin = 1;            // lattice cells around key 1's points
     double sample_step = 4;    // px between sampled stroke points
     int start_angles = 12;     // global alignment: ICP from this many start rotations
     int global_iterations = 25;
     // Non-rigid fit: ARAP weights from rigid to flexible, iterations each;
-    // a level is kept only when it brings the ink 15% closer.
-    std::vector<double> rigidity = {100, 30, 10, 3, 1};
-    int iterations_per_level = 8;
+    // a level is kept only when it brings the ink closer by level_gain.
+    std::vector<double> rigidity = {100, 30, 10, 3, 1, 0.3, 0.1, 0.03, 0.01};
+    int iterations_per_level = 6;
+    double level_gain = 0.98;
+    // Closest-point pairs further than `trim` times the median distance, and
+    // further than `trim_floor_cells` cells, are outliers.
+    double trim = 3.0, trim_floor_cells = 1.0;
 };
 
 // Residuals between the warped key-1 ink and the key-2 ink, both ways
@@ -37,6 +41,7 @@ struct Registration {
     Lattice lattice;       // first: over key 1; second: fitted onto key 2
     RegistrationFit fit;
     RegistrationFit global_fit;  // after the global alignment alone
+    RegistrationFit stiff_fit;   // after the levels of rigidity >= 1 (what poor_fit judges)
     RegistrationFit identity_fit;  // of the keys as they are (no warp)
 };
 

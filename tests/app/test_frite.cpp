@@ -10,6 +10,7 @@
 #include "app/outputs.h"
 #include "app/scene_writer.h"
 #include "app/sequence.h"
+#include "density/grid.h"
 #include "io/atomic_file.h"
 #include "app/auto_register.h"
 #include "warp/registration.h"
@@ -237,14 +238,15 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
     fs::remove_all(folder);
 }
 
-// The issue's target, fitted within 1.25x of the stored residual, is not
-// met: Frite's registrations were made by hand, group by group, and land
-// within 0.5 to 5 px; one lattice fitted to a whole layer's ink lands within
-// 1.5 to 12.6 px (docs/method.md, "Automatic registration", has the table).
-// What is asserted is what the run relies on: where the keys are apart, the
-// interval's residual as the run chooses it (the fit when it is 20% better
-// than the keys in place) is never worse than in place, and over all
-// intervals far below it.
+// The issue's target: the fitted residual within 1.25x of Frite's stored,
+// hand-made registration, per interval. Measured (docs/method.md,
+// "Automatic registration", has the table): 15 of the 20 intervals whose keys
+// are apart, and 1.21 px mean against 2.42 stored; not met where Frite's own
+// residual is near 0 (Lukas, key 2 made by deforming key 1: 0.00 stored,
+// 1.41 fitted) and on two walk and one cacarosa interval (1.3-2.3x). What is
+// asserted besides: where the keys are apart, the interval's residual as the
+// run chooses it (the fit when it is 20% better than the keys in place) is
+// never worse than in place, and over all intervals far below it.
 TEST_CASE("Frite documents: registration from the strokes alone, against the stored one", "[app][frite][shared][registration]") {
     const auto files = test::frite_documents();
     if (files.empty()) {
@@ -252,7 +254,7 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
         return;
     }
     std::printf("%-45s %5s %5s %9s %9s %9s\n", "document", "layer", "intv", "in place", "stored", "fitted");
-    size_t compared = 0;
+    size_t compared = 0, within = 0;
     double sum_in_place = 0, sum_chosen = 0, sum_stored = 0;
     for (const std::string& f : files) {
         Warnings w;
@@ -272,12 +274,13 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
                 std::printf("%-45s %5zu %5zu %9.2f %9.2f %9.2f\n",
                             fs::relative(f, fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite").c_str(), l, i, in_place,
                             stored, fitted);
-                if (in_place <= kInPlaceCells * RegistrationParams{}.cell) continue;  // the run leaves these in place
+                if (in_place <= kInPlaceCells * DensityParams{}.lattice_cell) continue;  // the run leaves these in place
                 const bool used = r.fit.mean < kRegistrationGain * r.identity_fit.mean;
                 const double chosen = used ? fitted : in_place;
                 INFO(f << " layer " << l << " interval " << i << ": stored " << stored << " px, fitted " << fitted
                        << " px, in place " << in_place << " px");
                 CHECK(chosen <= in_place * 1.05);
+                within += fitted <= 1.25 * stored;
                 sum_in_place += in_place;
                 sum_chosen += chosen;
                 sum_stored += stored;
@@ -285,8 +288,12 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
             }
         }
     }
-    std::printf("intervals apart: %zu; mean residual in place %.2f, stored %.2f, as the run registers %.2f px\n",
-                compared, sum_in_place / double(compared), sum_stored / double(compared), sum_chosen / double(compared));
+    std::printf("intervals apart: %zu; mean residual in place %.2f, stored %.2f, as the run registers %.2f px; "
+                "%zu within 1.25x of stored\n",
+                compared, sum_in_place / double(compared), sum_stored / double(compared), sum_chosen / double(compared),
+                within);
     CHECK(compared >= 10);
     CHECK(sum_chosen < 0.2 * sum_in_place);
+    CHECK(sum_chosen < 0.6 * sum_stored);  // measured 0.50x
+    CHECK(within * 4 >= compared * 3);     // measured 15 of 20
 }
