@@ -444,7 +444,6 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
 void fit_levels(Registration& r, const std::vector<Vec2>& P, const std::vector<Vec2>& Q, const PointIndex& q_index,
                 const RegistrationParams& params) {
     const std::vector<Vec2> aligned = r.lattice.second;
-    r.fit = r.stiff_fit = r.global_fit;
     for (double rigidity : params.rigidity) {
         Lattice trial = r.lattice;
         fit_lattice(trial, aligned, rigidity, P, Q, q_index, params);
@@ -481,6 +480,21 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     std::vector<Vec2> moved(P.size());
     for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
     r.global_fit = residuals(moved, Q, q_index);
+    r.fit = r.stiff_fit = r.global_fit;
+    if (params.coarse_factor > 1) {
+        // Coarse to fine: a lattice of coarse_factor times the cell takes the
+        // smooth part of the motion (a bend, which closest points on a fine
+        // lattice only slide along), the fine lattice starts from it.
+        RegistrationParams coarse = params;
+        coarse.cell = params.cell * params.coarse_factor;
+        coarse.rigidity = params.coarse_rigidity;
+        Registration c = r;
+        c.lattice = covering_lattice(P, coarse.cell, params.margin);
+        for (Vec2& v : c.lattice.second) v = a(v);
+        fit_levels(c, P, Q, q_index, coarse);
+        r.lattice.second = warp_points(c.lattice, r.lattice.first);
+        r.fit = r.stiff_fit = c.fit;
+    }
     fit_levels(r, P, Q, q_index, params);
     return r;
 }

@@ -29,6 +29,9 @@ struct RegistrationParams {
     // Closest-point pairs further than `trim` times the median distance, and
     // further than `trim_floor_cells` cells, are outliers.
     double trim = 3.0, trim_floor_cells = 1.0;
+    // Coarse to fine: first a lattice of this many cells per cell, over these rigidities.
+    double coarse_factor = 4;
+    std::vector<double> coarse_rigidity = {100, 30, 10, 3, 1};
 };
 
 // Residuals between the warped key-1 ink and the key-2 ink, both ways
@@ -61,9 +64,13 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
 RegistrationFit in_place_fit(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
                              const RegistrationParams& params = {});
 
-// A fit that leaves this much residual (mean, in lattice cells) is poor: the
-// keys probably do not show the same thing.
-constexpr double kPoorFitCells = 0.5;
-inline bool poor_fit(const RegistrationFit& fit, double cell) { return fit.mean > kPoorFitCells * cell; }
+// A fit (Registration::stiff_fit) that leaves this much residual, in scene
+// lattice cells, mean or 95th percentile, is poor: the keys probably do not
+// show the same thing (a ring against a cross: 9.9 px mean, 72 px p95; the
+// Frite documents' intervals: at most 5.0 px mean, 22 px p95).
+constexpr double kPoorFitCells = 0.5, kPoorFitP95Cells = 1.0;
+inline bool poor_fit(const RegistrationFit& fit, double cell) {
+    return fit.mean > kPoorFitCells * cell || fit.p95 > kPoorFitP95Cells * cell;
+}
 
 }  // namespace ib

@@ -99,9 +99,9 @@ TEST_CASE("registration recovers known deformations of a rough drawing", "[warp]
         {"rotation 90", rotation(90), rotation(45)},
         {"scale 1.3 x 0.8", rotation(0, 1.3, 0.8), rotation(0, 1.15, 0.9)},
     };
-    // Measured 1.96 to 2.35 px at key 2, 0.98 to 1.50 px in the middle frame
+    // Measured 1.98 to 2.39 px at key 2, 0.98 to 1.26 px in the middle frame
     // (the keys' strokes are offset by up to 3 px: the ink itself is that
-    // uncertain). The issue's 2 px at key 2 holds for rotation 60 only: the
+    // uncertain). The issue's 2 px at key 2 holds but for the scale: the
     // flexible levels that the Frite documents need (docs/method.md,
     // "Automatic registration") follow key 2's own rough ink, ~0.5 px away
     // from where the known deformation puts key 1 (1.67 to 1.82 px with the
@@ -118,16 +118,17 @@ TEST_CASE("registration recovers known deformations of a rough drawing", "[warp]
 
 TEST_CASE("a smooth bend is fitted better than left in place, though points slide", "[warp][registration]") {
     // y += 0.0015 (x - 256)^2, 38 px at the shape's sides. Not met: the 2 px
-    // target; closest points slide along the curve (10.5 px at key 2; 15.8
-    // before the outlier floor was one lattice cell, docs/method.md,
-    // "Automatic registration"). What holds: the fitted ink lands on key 2
-    // (0.95 px) far closer than the keys as they are (9.3 px).
+    // target; points slide along the strokes where the blob's sides run
+    // with the bend (9.0 px at key 2; 15.8 before this session's outlier
+    // floor and coarse lattice, docs/method.md, "Automatic registration").
+    // What holds: the fitted ink lands on key 2 (0.95 px) far closer than
+    // the keys as they are (9.3 px).
     const Errors e = register_and_measure(bend(0.0015), bend(0.00075));
     const Deformation none = [](const Vec2& p) { return p; };
     const Registration r = register_keys(rough_shape(1, 48, 3, none), rough_shape(2, 40, 3, bend(0.0015)));
     INFO("bend: at key 2 " << e.at_key2 << " px, fit " << r.fit.mean << ", in place " << r.identity_fit.mean);
     CHECK(r.fit.mean < 0.5 * r.identity_fit.mean);
-    CHECK(e.at_key2 < 14);
+    CHECK(e.at_key2 < 12);
 }
 
 TEST_CASE("identical keys register to the identity", "[warp][registration]") {
