@@ -456,6 +456,23 @@ void fit_levels(Registration& r, const std::vector<Vec2>& P, const std::vector<V
     }
 }
 
+// Coarse to fine: a lattice of coarse_factor times the cell, fitted over
+// the coarse rigidities, takes the smooth part of the motion (cells that
+// span opposite sides of the drawing, before fine cells can slide along its
+// strokes); the fine lattice starts from where it carries it.
+void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, const std::vector<Vec2>& Q,
+                const PointIndex& q_index, const RegistrationParams& params) {
+    RegistrationParams coarse = params;
+    coarse.cell = params.cell * params.coarse_factor;
+    coarse.rigidity = params.coarse_rigidity;
+    Registration c = r;
+    c.lattice = covering_lattice(P, coarse.cell, params.margin);
+    for (Vec2& v : c.lattice.second) v = a(v);
+    fit_levels(c, P, Q, q_index, coarse);
+    r.lattice.second = warp_points(c.lattice, r.lattice.first);
+    r.fit = r.stiff_fit = c.fit;
+}
+
 }  // namespace
 
 RegistrationFit in_place_fit(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
@@ -481,20 +498,7 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
     r.global_fit = residuals(moved, Q, q_index);
     r.fit = r.stiff_fit = r.global_fit;
-    if (params.coarse_factor > 1) {
-        // Coarse to fine: a lattice of coarse_factor times the cell takes the
-        // smooth part of the motion (a bend, which closest points on a fine
-        // lattice only slide along), the fine lattice starts from it.
-        RegistrationParams coarse = params;
-        coarse.cell = params.cell * params.coarse_factor;
-        coarse.rigidity = params.coarse_rigidity;
-        Registration c = r;
-        c.lattice = covering_lattice(P, coarse.cell, params.margin);
-        for (Vec2& v : c.lattice.second) v = a(v);
-        fit_levels(c, P, Q, q_index, coarse);
-        r.lattice.second = warp_points(c.lattice, r.lattice.first);
-        r.fit = r.stiff_fit = c.fit;
-    }
+    if (params.coarse_factor > 1) fit_coarse(r, a, P, Q, q_index, params);
     fit_levels(r, P, Q, q_index, params);
     return r;
 }

@@ -5,7 +5,7 @@
 // registration"): a robust global affine alignment (ICP from several start
 // rotations), then an as-rigid-as-possible fit of the lattice vertices,
 // alternating closest-point correspondences in both directions with one
-// sparse solve, rigid to flexible.
+// sparse solve, coarse to fine and rigid to flexible.
 #pragma once
 
 #include <vector>
