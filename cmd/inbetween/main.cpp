@@ -181,18 +181,20 @@ int register_command(const ib::cli::Options& options) {
 
 // --stats: what automatic registration did.
 void print_registration_stats(const ib::Scene& scene) {
-    size_t fitted = 0, used = 0;
+    size_t checked = 0, used = 0;
     double worst = 0;
     for (const ib::LayerTrack& t : scene.layers)
         for (const ib::IntervalSpec& iv : t.intervals) {
             if (!iv.registration) continue;
-            ++fitted;
+            ++checked;
             used += iv.registration->used;
             worst = std::max(worst, iv.registration->used ? iv.registration->fit.mean : iv.registration->in_place.mean);
         }
-    if (fitted > 0)
-        std::fprintf(stderr, "inbetween: registration fitted %zu intervals, used %zu (worst residual %.2f px mean)\n",
-                     fitted, used, worst);
+    if (checked > 0)
+        std::fprintf(stderr,
+                     "inbetween: registration checked %zu intervals without a lattice, fitted one to %zu (worst residual "
+                     "%.2f px mean)\n",
+                     checked, used, worst);
 }
 
 // Per frame on a terminal (or with --progress): done/total, elapsed time and

@@ -1,5 +1,6 @@
 #include "app/auto_register.h"
 
+#include <algorithm>
 #include <memory>
 
 #include "app/scene.h"
@@ -41,6 +42,17 @@ void warn_if_unregistered(const LayerTrack& track, size_t i, double cell, Warnin
                      std::to_string(int(shift)) + " px; they are inbetweened as if registered (give a lattice)");
 }
 
+// A lattice none of whose units moves registers nothing (a Frite document of
+// keys only: every group has its lattice, never deformed onto the next key).
+bool still(const LatticeWarp& lattice) {
+    for (size_t u = 0; u < lattice.unit_count(); ++u) {
+        const Lattice& l = lattice.unit(u).lattice;
+        for (size_t v = 0; v < l.first.size(); ++v)
+            if (glm::distance(l.first[v], l.second[v]) > 1e-9) return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 std::string registration_problem(const RegistrationFit& fit, double cell) {
@@ -60,7 +72,7 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings) {
     for (LayerTrack& track : scene.layers)
         for (size_t i = 0; i < track.intervals.size(); ++i) {
             IntervalSpec& spec = track.intervals[i];
-            if (spec.lattice || spec.hold) continue;
+            if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
             if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
             if (mode == RegisterMode::None) {
                 warn_if_unregistered(track, i, cell, warnings);
@@ -68,15 +80,23 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings) {
             }
             IntervalRegistration& record = spec.registration.emplace();
             RegistrationParams params;
-            params.cell = cell;
             record.in_place = record.fit = in_place_fit(track.keys[i].strokes, track.keys[i + 1].strokes, params);
-            if (record.in_place.mean <= kInPlaceCells * cell) continue;  // in place: nothing to fit
+            // In place, nothing to fit: the keys' ink lies together, or one
+            // key's ink lies on the other's and the rest is drawn on or taken
+            // away (roots that grow, a line that goes: a fit would drag the
+            // drawing onto the new ink).
+            if (std::min(record.in_place.forward, record.in_place.backward) <= kInPlaceCells * cell) continue;
             const Registration r = register_layer_interval(track, i, cell);
             record.fit = r.fit;
             record.used = r.fit.mean < kRegistrationGain * r.identity_fit.mean;
             if (record.used) {
                 spec.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{r.lattice, Spacing::linear()}});
-                spec.allow_outside = true;  // key-2 ink beyond the fitted lattice follows its nearest quad
+                // Every stroke follows the fitted lattice (a still lattice's
+                // groups are dropped); key-2 ink beyond it follows its nearest quad.
+                spec.stroke_unit[0].clear();
+                spec.stroke_unit[1].clear();
+                spec.require_unit = false;
+                spec.allow_outside = true;
             }
             const std::string problem = registration_problem(record.used ? r.stiff_fit : r.identity_fit, cell);
             if (!problem.empty()) warnings.add(interval_name(track, i) + ": " + problem);

@@ -21,8 +21,9 @@ enum class RegisterMode { Auto, None };
 std::optional<RegisterMode> parse_register_mode(const std::string& name);
 
 // A fitted lattice is used when the keys in place are further apart than
-// kInPlaceCells lattice cells (mean residual; rough keys drawn in place are
-// 2 to 3 px apart) and the fit brings them below kRegistrationGain of that.
+// kInPlaceCells lattice cells (mean residual both ways, and each one way;
+// rough keys drawn in place are 2 to 3 px apart) and the fit brings them
+// below kRegistrationGain of that.
 // Otherwise the keys are taken as registered: fitting a drawing that did not
 // move only trades its rough noise for sliding (sample 03, a circle: E_s
 // 0.23 -> 0.66 with the fit).

@@ -419,8 +419,10 @@ RegistrationFit residuals(const std::vector<Vec2>& moved, const std::vector<Vec2
         m_index.nearest(q, d2);
         d.push_back(std::sqrt(d2));
     }
-    for (double x : d) fit.mean += x;
-    fit.mean /= double(d.size());
+    for (size_t i = 0; i < d.size(); ++i) (i < moved.size() ? fit.forward : fit.backward) += d[i];
+    fit.mean = (fit.forward + fit.backward) / double(d.size());
+    fit.forward /= double(moved.size());
+    fit.backward /= double(Q.size());
     std::sort(d.begin(), d.end());
     fit.p95 = d[std::min(d.size() - 1, size_t(std::ceil(0.95 * double(d.size()))) - 1)];
     return fit;

@@ -38,6 +38,7 @@ struct RegistrationParams {
 // (each point to the nearest point of the other drawing), px.
 struct RegistrationFit {
     double mean = 0, p95 = 0;
+    double forward = 0, backward = 0;  // means one way: key 1 -> key 2, key 2 -> key 1
 };
 
 struct Registration {

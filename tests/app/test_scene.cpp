@@ -9,6 +9,7 @@
 
 #include "app/scene.h"
 #include "app/scene_writer.h"
+#include "warp/lattice_warp.h"
 #include "core/error.h"
 #include "support.h"
 
@@ -134,6 +135,65 @@ TEST_CASE("keys that do not line up are registered, or warned about with --regis
     register_intervals(same, RegisterMode::Auto, quiet);
     CHECK(quiet.list().empty());
     CHECK_FALSE(same.layers[0].intervals[0].lattice);
+}
+
+TEST_CASE("a lattice that never moves registers nothing: its keys are fitted, a moving one wins", "[app][scene]") {
+    // A Frite document of keys only: each group has a lattice, never
+    // deformed onto the next key (hand/keys.xml).
+    SceneSpec s;
+    Warnings w;
+    Drawing a = read_drawing_file(key_path(1), w), b = a;
+    for (Stroke& st : b.layers[0].strokes)
+        for (Vec2& p : st.points) p += Vec2(150, 0);
+    s.keys = {a, b};
+    s.key_paths = {"a", "b"};
+    s.key_frames = {0, 5};
+    std::vector<Vec2> ink;
+    for (const Stroke& st : a.layers[0].strokes) ink.insert(ink.end(), st.points.begin(), st.points.end());
+    const Lattice still = covering_lattice(ink, 32, 1);
+    Lattice moving = still;
+    for (Vec2& v : moving.second) v += Vec2(150, 0);
+    for (const Lattice* given : {&still, static_cast<const Lattice*>(&moving)}) {
+        Scene scene = assemble_scene(s, w);
+        IntervalSpec& iv = scene.layers[0].intervals[0];
+        iv.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{*given, Spacing::linear()}});
+        for (const Stroke& st : a.layers[0].strokes) iv.stroke_unit[0][st.id] = 0;
+        const auto before = iv.lattice;
+        register_intervals(scene, RegisterMode::Auto, w);
+        if (given == &moving) {
+            CHECK(iv.lattice == before);  // a given registration always wins
+            CHECK_FALSE(iv.registration);
+            continue;
+        }
+        REQUIRE(iv.registration);
+        CHECK(iv.registration->used);
+        CHECK(iv.lattice != before);
+        CHECK(iv.stroke_unit[0].empty());  // every stroke follows the fitted lattice
+        CHECK(iv.registration->fit.mean < 1.0);
+    }
+    CHECK(w.list().empty());
+}
+
+TEST_CASE("a key that only adds ink where the other key is still is not fitted", "[app][scene]") {
+    // Roots that grow: key 1's ink lies on key 2's, key 2 draws more beside
+    // it. Both ways the keys are far apart on average, one way they are in
+    // place; a fit would drag key 1 onto the new ink.
+    SceneSpec s;
+    Warnings w;
+    Drawing a = read_drawing_file(key_path(1), w), b = a;
+    for (int k = 0; k < 6; ++k) b.layers[0].strokes.push_back(test::line_stroke(900 + k, Vec2(20, 20 + 12 * k), Vec2(700, 60 + 12 * k), 60));
+    s.keys = {a, b};
+    s.key_paths = {"a", "b"};
+    s.key_frames = {0, 5};
+    Scene scene = assemble_scene(s, w);
+    register_intervals(scene, RegisterMode::Auto, w);
+    const IntervalSpec& iv = scene.layers[0].intervals[0];
+    REQUIRE(iv.registration);
+    CHECK(iv.registration->in_place.mean > 4.0);
+    CHECK(iv.registration->in_place.forward < 0.5);
+    CHECK_FALSE(iv.registration->used);
+    CHECK_FALSE(iv.lattice);
+    CHECK(w.list().empty());
 }
 
 TEST_CASE("convert writes valid JSON whatever the layer names hold", "[app][scene]") {

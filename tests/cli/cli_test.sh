@@ -76,7 +76,7 @@ for l in d['layers']:
     for s in l['strokes']: s['points'] = [[x + 150, y + 40] for x, y in s['points']]
 json.dump(d, open(sys.argv[2], 'w'))" "$k2" "$work/moved.json"
 run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_auto" --stats
-check "auto registration is used for moved keys" grep -q "used 1" "$work/stderr"
+check "auto registration is used for moved keys" grep -q "fitted one to 1 " "$work/stderr"
 check "no 'no lattice' warning once registered" bash -c "! grep -q 'no lattice' '$work/stderr'"
 run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_none" --register none
 check "--register none warns that the keys are not registered" grep -q "no lattice" "$work/stderr"
