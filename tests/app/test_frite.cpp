@@ -298,3 +298,30 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
     CHECK(sum_chosen < 0.6 * sum_stored);  // measured 0.49x
     CHECK(within * 20 >= compared * 13);   // measured 14 of 20
 }
+
+TEST_CASE("a Frite document of keys only is registered from its strokes, not cross-faded", "[app][frite][shared][registration]") {
+    // hand/keys.xml: every group has a lattice that is never deformed onto
+    // the next key, so the stored registration is the identity (an open hand
+    // and a fist, 20 px apart); automatic registration fits one instead.
+    const fs::path doc = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite" / "hand" / "keys.xml";
+    std::error_code ec;
+    if (!fs::is_regular_file(doc, ec)) {
+        WARN("../shared/data/frite is absent: skipped");
+        return;
+    }
+    Warnings w;
+    Scene scene = scene_from_frite(read_frite(doc.string(), w), doc.string(), w);
+    register_intervals(scene, RegisterMode::Auto, w);
+    const IntervalSpec& iv = scene.layers[0].intervals[0];
+    REQUIRE(iv.registration);
+    CHECK(iv.registration->used);
+    INFO("in place " << iv.registration->in_place.mean << " px, fitted " << iv.registration->fit.mean << " px");
+    CHECK(iv.registration->fit.mean < 0.2 * iv.registration->in_place.mean);  // measured 2.4 vs 20.0
+    // The moving registrations of the other documents are left as they are.
+    const fs::path animated = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite" / "hand" / "animated.xml";
+    Scene kept = scene_from_frite(read_frite(animated.string(), w), animated.string(), w);
+    const auto stored = kept.layers[0].intervals[0].lattice;
+    register_intervals(kept, RegisterMode::Auto, w);
+    CHECK(kept.layers[0].intervals[0].lattice == stored);
+    CHECK_FALSE(kept.layers[0].intervals[0].registration);
+}
