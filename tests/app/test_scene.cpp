@@ -101,15 +101,25 @@ TEST_CASE("key frames must increase", "[app][scene]") {
     CHECK_NOTHROW(assemble_scene(s, w));
 }
 
-TEST_CASE("keys that do not line up are registered, or warned about with --register none", "[app][scene]") {
+// Two keys, frames 0 and 5: key 1 of the test drawings, and `second` (key 1
+// moved by `shift` when not given).
+static SceneSpec two_keys(Vec2 shift, const Drawing* second = nullptr) {
     SceneSpec s;
     Warnings w;
-    Drawing a = read_drawing_file(key_path(1), w), b = a;
+    const Drawing a = read_drawing_file(key_path(1), w);
+    Drawing b = second ? *second : a;
     for (Stroke& st : b.layers[0].strokes)
-        for (Vec2& p : st.points) p += Vec2(150, 0);
+        for (Vec2& p : st.points) p += shift;
     s.keys = {a, b};
     s.key_paths = {"a", "b"};
     s.key_frames = {0, 5};
+    return s;
+}
+
+TEST_CASE("keys that do not line up are registered, or warned about with --register none", "[app][scene]") {
+    SceneSpec s = two_keys(Vec2(150, 0));
+    Warnings w;
+    const Drawing a = s.keys[0];
     Scene unregistered = assemble_scene(s, w);
     CHECK(w.list().empty());  // nothing is said before registration has run
     register_intervals(unregistered, RegisterMode::None, w);
@@ -140,14 +150,9 @@ TEST_CASE("keys that do not line up are registered, or warned about with --regis
 TEST_CASE("a lattice that never moves registers nothing: its keys are fitted, a moving one wins", "[app][scene]") {
     // A Frite document of keys only: each group has a lattice, never
     // deformed onto the next key (hand/keys.xml).
-    SceneSpec s;
+    const SceneSpec s = two_keys(Vec2(150, 0));
+    const Drawing& a = s.keys[0];
     Warnings w;
-    Drawing a = read_drawing_file(key_path(1), w), b = a;
-    for (Stroke& st : b.layers[0].strokes)
-        for (Vec2& p : st.points) p += Vec2(150, 0);
-    s.keys = {a, b};
-    s.key_paths = {"a", "b"};
-    s.key_frames = {0, 5};
     std::vector<Vec2> ink;
     for (const Stroke& st : a.layers[0].strokes) ink.insert(ink.end(), st.points.begin(), st.points.end());
     const Lattice still = covering_lattice(ink, 32, 1);
@@ -178,13 +183,11 @@ TEST_CASE("a key that only adds ink where the other key is still is not fitted",
     // Roots that grow: key 1's ink lies on key 2's, key 2 draws more beside
     // it. Both ways the keys are far apart on average, one way they are in
     // place; a fit would drag key 1 onto the new ink.
-    SceneSpec s;
     Warnings w;
-    Drawing a = read_drawing_file(key_path(1), w), b = a;
-    for (int k = 0; k < 6; ++k) b.layers[0].strokes.push_back(test::line_stroke(900 + k, Vec2(20, 20 + 12 * k), Vec2(700, 60 + 12 * k), 60));
-    s.keys = {a, b};
-    s.key_paths = {"a", "b"};
-    s.key_frames = {0, 5};
+    Drawing grown = read_drawing_file(key_path(1), w);
+    for (int k = 0; k < 6; ++k)
+        grown.layers[0].strokes.push_back(test::line_stroke(900 + k, Vec2(20, 20 + 12 * k), Vec2(700, 60 + 12 * k), 60));
+    const SceneSpec s = two_keys(Vec2(0, 0), &grown);
     Scene scene = assemble_scene(s, w);
     register_intervals(scene, RegisterMode::Auto, w);
     const IntervalSpec& iv = scene.layers[0].intervals[0];
