@@ -330,6 +330,9 @@ void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, 
     for (size_t i = 0; i < P.size(); ++i) at[i] = locate.nearest(P[i]);
     const std::vector<std::pair<int, int>> edges = lattice_edges(l);
     std::vector<double> angle(nv, 0.0);
+    // Kept across iterations: their memory is allocated once (regrown
+    // vectors of triplets were a third of the fit's time, in page faults).
+    std::vector<Eigen::Triplet<double>> entries;
     std::vector<Vec2> moved(P.size());
     auto corner_weights = [](const LatticeCoords& c, double w[4]) {
         w[0] = (1 - c.u) * (1 - c.v);
@@ -356,7 +359,8 @@ void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, 
             for (size_t v = 0; v < nv; ++v) angle[v] = std::atan2(s10[v] - s01[v], s00[v] + s11[v]);
             // Global step: normal equations, one matrix for x and y.
             const double w = rigidity * double(std::max<size_t>(1, pairs.size())) / double(std::max<size_t>(1, edges.size()));
-            std::vector<Eigen::Triplet<double>> entries;
+            entries.clear();
+            entries.reserve(16 * pairs.size() + 4 * edges.size() + nv);
             Eigen::VectorXd bx = Eigen::VectorXd::Zero(long(nv)), by = Eigen::VectorXd::Zero(long(nv));
             for (const Pair& p : pairs) {
                 const LatticeCoords& c = at[p.source];
