@@ -471,7 +471,8 @@ void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, co
     RegistrationParams coarse = params;
     coarse.cell = params.cell * params.coarse_factor;
     coarse.rigidity = params.coarse_rigidity;
-    Registration c = r;
+    Registration c;
+    c.fit = c.stiff_fit = r.fit;
     c.lattice = covering_lattice(P, coarse.cell, params.margin);
     for (Vec2& v : c.lattice.second) v = a(v);
     fit_levels(c, P, Q, q_index, coarse);
