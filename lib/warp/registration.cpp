@@ -1,6 +1,7 @@
 #include "warp/registration.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -51,27 +52,43 @@ struct Affine {
 
 // The drawing's ink as a point set: stroke points every `step` px, one per
 // `step`-sized cell, so that where rough strokes overlap the shape does not
-// weigh more (the fit matches shapes, not amounts of ink).
-std::vector<Vec2> sample_points(const std::vector<Stroke>& strokes, double step) {
-    std::vector<Vec2> out;
+// weigh more (the fit matches shapes, not amounts of ink); with each point,
+// the unit normal of its stroke there (0 for a lone dot).
+struct Ink {
+    std::vector<Vec2> points, normals;
+};
+
+Ink sample_ink(const std::vector<Stroke>& strokes, double step) {
+    Ink out;
     std::set<std::pair<long, long>> occupied;
-    auto add = [&](const Vec2& p) {
-        if (occupied.insert({long(std::floor(p.x / step)), long(std::floor(p.y / step))}).second) out.push_back(p);
+    auto add = [&](const Vec2& p, const Vec2& tangent) {
+        if (!occupied.insert({long(std::floor(p.x / step)), long(std::floor(p.y / step))}).second) return;
+        const double len = glm::length(tangent);
+        out.points.push_back(p);
+        out.normals.push_back(len > 0 ? Vec2(-tangent.y, tangent.x) / len : Vec2(0, 0));
     };
     std::vector<WeightedPoint> samples;
     for (const Stroke& s : strokes) {
-        if (s.points.size() == 1) add(s.points[0]);
+        if (s.points.size() == 1) add(s.points[0], Vec2(0, 0));
         samples.clear();
         resample_weighted(s.points, step, samples);
-        for (const WeightedPoint& w : samples) add(w.p);
+        for (size_t k = 0; k < samples.size(); ++k) {
+            const size_t prev = k == 0 ? 0 : k - 1, next = std::min(samples.size() - 1, k + 1);
+            add(samples[k].p, samples[next].p - samples[prev].p);
+        }
     }
     return out;
+}
+
+std::vector<Vec2> sample_points(const std::vector<Stroke>& strokes, double step) {
+    return sample_ink(strokes, step).points;
 }
 
 struct Pair {
     size_t source;  // index into the key-1 points
     Vec2 target;    // a key-2 point
     double d2;      // squared distance now
+    size_t target_index;  // of `target` in the key-2 points
 };
 
 // Closest points both ways: each key-1 point (at `moved`) to its nearest key-2
@@ -85,12 +102,12 @@ std::vector<Pair> correspondences(const std::vector<Vec2>& moved, const std::vec
     for (size_t i = 0; i < moved.size(); ++i) {
         double d2 = 0;
         const size_t j = q_index.nearest(moved[i], d2);
-        pairs.push_back({i, Q[j], d2});
+        pairs.push_back({i, Q[j], d2, j});
     }
-    for (const Vec2& q : Q) {
+    for (size_t j = 0; j < Q.size(); ++j) {
         double d2 = 0;
-        const size_t i = m_index.nearest(q, d2);
-        pairs.push_back({i, q, d2});
+        const size_t i = m_index.nearest(Q[j], d2);
+        pairs.push_back({i, Q[j], d2, j});
     }
     std::vector<double> d2s;
     for (const Pair& p : pairs) d2s.push_back(p.d2);
@@ -317,90 +334,164 @@ std::vector<std::pair<int, int>> lattice_edges(const Lattice& l) {
     return {edges.begin(), edges.end()};
 }
 
+// Bilinear weights of a quad's four corners at c.
+void corner_weights(const LatticeCoords& c, double w[4]) {
+    w[0] = (1 - c.u) * (1 - c.v);
+    w[1] = c.u * (1 - c.v);
+    w[2] = c.u * c.v;
+    w[3] = (1 - c.u) * c.v;
+}
+
+// ARAP's local step: each vertex's best rotation (an angle) from its edges,
+// rest shape `aligned`, current shape l.second.
+void local_rotations(const Lattice& l, const std::vector<Vec2>& aligned, const std::vector<std::pair<int, int>>& edges,
+                     std::vector<double>& angle) {
+    const size_t nv = l.second.size();
+    std::vector<double> s00(nv, 0), s01(nv, 0), s10(nv, 0), s11(nv, 0);
+    for (const auto& [i, j] : edges) {
+        const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)], e = l.second[size_t(i)] - l.second[size_t(j)];
+        for (int v : {i, j}) {
+            s00[size_t(v)] += e.x * e0.x;
+            s01[size_t(v)] += e.x * e0.y;
+            s10[size_t(v)] += e.y * e0.x;
+            s11[size_t(v)] += e.y * e0.y;
+        }
+    }
+    angle.resize(nv);
+    for (size_t v = 0; v < nv; ++v) angle[v] = std::atan2(s10[v] - s01[v], s00[v] + s11[v]);
+}
+
+// The lattice solve's normal equations in the unknowns (x_0, y_0, x_1, ...),
+// kept from iteration to iteration: its buffers, and the factorization's
+// ordering (every quad contributes a block, zero where no pair falls, so the
+// sparsity pattern never changes and is analysed once).
+class LatticeSystem {
+public:
+    explicit LatticeSystem(const Lattice& l) : l_(l), blocks_(l.quads.size()), used_(l.quads.size(), 0) {}
+
+    void clear() {
+        entries_.clear();
+        b_ = Eigen::VectorXd::Zero(long(2 * l_.second.size()));
+    }
+
+    // The data term: a pair's residual r = B_p V - q weighs r^T M r,
+    // M = (1 - α) I + α n n^T, n key 2's normal at q (α = point_to_line): the
+    // ink pins a point across its stroke, less along it. Pairs are summed per
+    // quad (an 8 x 8 block over its corners' x and y) before they become
+    // matrix entries: ten or so pairs share a quad.
+    void add_pairs(const std::vector<Pair>& pairs, const std::vector<LatticeCoords>& at,
+                   const std::vector<Vec2>& q_normals, double alpha) {
+        for (const Pair& p : pairs) {
+            const LatticeCoords& c = at[p.source];
+            if (c.quad < 0) continue;
+            const Vec2 n = q_normals[p.target_index];
+            const bool line = n.x != 0 || n.y != 0;  // a lone dot has no direction
+            const double a = line ? alpha : 0.0;
+            const double m[2][2] = {{1 - a + a * n.x * n.x, a * n.x * n.y}, {a * n.x * n.y, 1 - a + a * n.y * n.y}};
+            const double mq[2] = {m[0][0] * p.target.x + m[0][1] * p.target.y, m[1][0] * p.target.x + m[1][1] * p.target.y};
+            double wc[4];
+            corner_weights(c, wc);
+            const size_t quad = size_t(c.quad);
+            if (!used_[quad]) blocks_[quad].fill(0.0);
+            used_[quad] = 1;
+            std::array<double, 64>& block = blocks_[quad];
+            const Quad& q = l_.quads[quad];
+            for (int i = 0; i < 4; ++i) {
+                for (int j = 0; j < 4; ++j)
+                    for (int r = 0; r < 2; ++r)
+                        for (int k = 0; k < 2; ++k) block[size_t((2 * i + r) * 8 + 2 * j + k)] += wc[i] * wc[j] * m[r][k];
+                b_[2 * q[size_t(i)]] += wc[i] * mq[0];
+                b_[2 * q[size_t(i)] + 1] += wc[i] * mq[1];
+            }
+        }
+        for (size_t quad = 0; quad < l_.quads.size(); ++quad) {
+            const Quad& q = l_.quads[quad];
+            for (int row = 0; row < 8; ++row)
+                for (int col = 0; col < 8; ++col)
+                    entries_.emplace_back(2 * q[size_t(row / 2)] + row % 2, 2 * q[size_t(col / 2)] + col % 2,
+                                          used_[quad] ? blocks_[quad][size_t(row * 8 + col)] : 0.0);
+            used_[quad] = 0;
+        }
+    }
+
+    // The rigidity term: w |(V_i - V_j) - R_ij (A_i - A_j)|^2 per edge, R_ij
+    // the mean of its vertices' rotations; and a faint pull to the current
+    // positions, which keeps parts without data where they are.
+    void add_rigidity(const std::vector<std::pair<int, int>>& edges, const std::vector<double>& angle,
+                      const std::vector<Vec2>& aligned, double w) {
+        for (const auto& [i, j] : edges) {
+            const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
+            const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
+            const Vec2 r(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
+            for (int d = 0; d < 2; ++d) {
+                entries_.emplace_back(2 * i + d, 2 * i + d, w);
+                entries_.emplace_back(2 * j + d, 2 * j + d, w);
+                entries_.emplace_back(2 * i + d, 2 * j + d, -w);
+                entries_.emplace_back(2 * j + d, 2 * i + d, -w);
+                b_[2 * i + d] += w * r[d];
+                b_[2 * j + d] -= w * r[d];
+            }
+        }
+        for (size_t v = 0; v < l_.second.size(); ++v)
+            for (int d = 0; d < 2; ++d) {
+                entries_.emplace_back(int(2 * v) + d, int(2 * v) + d, 1e-6 * w);
+                b_[long(2 * v) + d] += 1e-6 * w * l_.second[v][d];
+            }
+    }
+
+    // Solves for the vertices; false when the factorization fails.
+    bool solve(std::vector<Vec2>& vertices) {
+        const Eigen::Index n = Eigen::Index(2 * vertices.size());
+        Eigen::SparseMatrix<double> A(n, n);
+        A.setFromTriplets(entries_.begin(), entries_.end());
+        if (!analysed_) solver_.analyzePattern(A);
+        analysed_ = true;
+        solver_.factorize(A);
+        if (solver_.info() != Eigen::Success) return false;
+        const Eigen::VectorXd x = solver_.solve(b_);
+        for (size_t v = 0; v < vertices.size(); ++v)
+            if (std::isfinite(x[long(2 * v)]) && std::isfinite(x[long(2 * v) + 1]))
+                vertices[v] = Vec2(x[long(2 * v)], x[long(2 * v) + 1]);
+        return true;
+    }
+
+private:
+    const Lattice& l_;
+    std::vector<std::array<double, 64>> blocks_;  // per quad, summed pairs
+    std::vector<char> used_;                      // quads with a pair this iteration
+    // Kept across iterations: their memory is allocated once (regrown
+    // vectors of triplets were a third of the fit's time, in page faults).
+    std::vector<Eigen::Triplet<double>> entries_;
+    Eigen::VectorXd b_;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+    bool analysed_ = false;
+};
+
 // Stage 2: the lattice vertices V (second configuration) minimizing
-// sum_pairs |B_p V - q|^2 + w sum_edges |(V_i - V_j) - R_ij (A_i - A_j)|^2,
+// sum_pairs r^T M r + w sum_edges |(V_i - V_j) - R_ij (A_i - A_j)|^2,
 // A the globally aligned lattice (so the affine part of the motion costs
-// nothing), R_ij the mean of the two vertices' best rotations (local step),
-// one sparse solve per iteration (global step), w from rigid to flexible.
+// nothing), alternating closest points, local rotations and one sparse
+// solve per iteration; w from rigid to flexible over the levels.
 void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, const std::vector<Vec2>& P,
-                 const std::vector<Vec2>& Q, const PointIndex& q_index, const RegistrationParams& params) {
-    const size_t nv = l.first.size();
+                 const Ink& key2, const PointIndex& q_index, const RegistrationParams& params) {
     const QuadLocator locate(l, l.first);
     std::vector<LatticeCoords> at(P.size());
     for (size_t i = 0; i < P.size(); ++i) at[i] = locate.nearest(P[i]);
     const std::vector<std::pair<int, int>> edges = lattice_edges(l);
-    std::vector<double> angle(nv, 0.0);
-    // Kept across iterations: their memory is allocated once (regrown
-    // vectors of triplets were a third of the fit's time, in page faults).
-    std::vector<Eigen::Triplet<double>> entries;
+    std::vector<double> angle;
     std::vector<Vec2> moved(P.size());
-    auto corner_weights = [](const LatticeCoords& c, double w[4]) {
-        w[0] = (1 - c.u) * (1 - c.v);
-        w[1] = c.u * (1 - c.v);
-        w[2] = c.u * c.v;
-        w[3] = (1 - c.u) * c.v;
-    };
-    {
-        for (int it = 0; it < params.iterations_per_level; ++it) {
-            for (size_t i = 0; i < P.size(); ++i)
-                moved[i] = at[i].quad < 0 ? P[i] : bilinear(l.second, l.quads[size_t(at[i].quad)], at[i].u, at[i].v);
-            const std::vector<Pair> pairs = correspondences(moved, Q, q_index, params.trim, params.trim_floor_cells * params.cell);
-            // Local step: each vertex's rotation from its edges.
-            std::vector<double> s00(nv, 0), s01(nv, 0), s10(nv, 0), s11(nv, 0);
-            for (const auto& [i, j] : edges) {
-                const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)], e = l.second[size_t(i)] - l.second[size_t(j)];
-                for (int v : {i, j}) {
-                    s00[size_t(v)] += e.x * e0.x;
-                    s01[size_t(v)] += e.x * e0.y;
-                    s10[size_t(v)] += e.y * e0.x;
-                    s11[size_t(v)] += e.y * e0.y;
-                }
-            }
-            for (size_t v = 0; v < nv; ++v) angle[v] = std::atan2(s10[v] - s01[v], s00[v] + s11[v]);
-            // Global step: normal equations, one matrix for x and y.
-            const double w = rigidity * double(std::max<size_t>(1, pairs.size())) / double(std::max<size_t>(1, edges.size()));
-            entries.clear();
-            entries.reserve(16 * pairs.size() + 4 * edges.size() + nv);
-            Eigen::VectorXd bx = Eigen::VectorXd::Zero(long(nv)), by = Eigen::VectorXd::Zero(long(nv));
-            for (const Pair& p : pairs) {
-                const LatticeCoords& c = at[p.source];
-                if (c.quad < 0) continue;
-                const Quad& q = l.quads[size_t(c.quad)];
-                double wc[4];
-                corner_weights(c, wc);
-                for (int a = 0; a < 4; ++a) {
-                    for (int b = 0; b < 4; ++b) entries.emplace_back(q[size_t(a)], q[size_t(b)], wc[a] * wc[b]);
-                    bx[q[size_t(a)]] += wc[a] * p.target.x;
-                    by[q[size_t(a)]] += wc[a] * p.target.y;
-                }
-            }
-            for (const auto& [i, j] : edges) {
-                const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
-                const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
-                const Vec2 r(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
-                entries.emplace_back(i, i, w);
-                entries.emplace_back(j, j, w);
-                entries.emplace_back(i, j, -w);
-                entries.emplace_back(j, i, -w);
-                bx[i] += w * r.x;
-                by[i] += w * r.y;
-                bx[j] -= w * r.x;
-                by[j] -= w * r.y;
-            }
-            // A faint pull to the current positions keeps parts without data fixed.
-            for (size_t v = 0; v < nv; ++v) {
-                entries.emplace_back(int(v), int(v), 1e-6 * w);
-                bx[long(v)] += 1e-6 * w * l.second[v].x;
-                by[long(v)] += 1e-6 * w * l.second[v].y;
-            }
-            Eigen::SparseMatrix<double> A(static_cast<Eigen::Index>(nv), static_cast<Eigen::Index>(nv));
-            A.setFromTriplets(entries.begin(), entries.end());
-            Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-            if (solver.info() != Eigen::Success) return;
-            const Eigen::VectorXd x = solver.solve(bx), y = solver.solve(by);
-            for (size_t v = 0; v < nv; ++v)
-                if (std::isfinite(x[long(v)]) && std::isfinite(y[long(v)])) l.second[v] = Vec2(x[long(v)], y[long(v)]);
-        }
+    LatticeSystem system(l);
+    for (int it = 0; it < params.iterations_per_level; ++it) {
+        for (size_t i = 0; i < P.size(); ++i)
+            moved[i] = at[i].quad < 0 ? P[i] : bilinear(l.second, l.quads[size_t(at[i].quad)], at[i].u, at[i].v);
+        const std::vector<Pair> pairs =
+            correspondences(moved, key2.points, q_index, params.trim, params.trim_floor_cells * params.cell);
+        local_rotations(l, aligned, edges, angle);
+        const double w = rigidity * double(std::max<size_t>(1, pairs.size())) / double(std::max<size_t>(1, edges.size()));
+        system.clear();
+        system.add_pairs(pairs, at, key2.normals, params.point_to_line);
+        system.add_rigidity(edges, angle, aligned, w);
+        if (!system.solve(l.second)) return;
     }
 }
 
@@ -447,12 +538,13 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
 // it brings the ink closer (by level_gain). The fit after the stiff levels
 // (rigidity >= 1) is what says whether the keys show the same shape: softer
 // lattices can fold one shape onto another.
-void fit_levels(Registration& r, const std::vector<Vec2>& P, const std::vector<Vec2>& Q, const PointIndex& q_index,
+void fit_levels(Registration& r, const std::vector<Vec2>& P, const Ink& key2, const PointIndex& q_index,
                 const RegistrationParams& params) {
+    const std::vector<Vec2>& Q = key2.points;
     const std::vector<Vec2> aligned = r.lattice.second;
     for (double rigidity : params.rigidity) {
         Lattice trial = r.lattice;
-        fit_lattice(trial, aligned, rigidity, P, Q, q_index, params);
+        fit_lattice(trial, aligned, rigidity, P, key2, q_index, params);
         const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index);
         if (fit.mean < params.level_gain * r.fit.mean) {
             r.lattice = std::move(trial);
@@ -466,7 +558,7 @@ void fit_levels(Registration& r, const std::vector<Vec2>& P, const std::vector<V
 // the coarse rigidities, takes the smooth part of the motion (cells that
 // span opposite sides of the drawing, before fine cells can slide along its
 // strokes); the fine lattice starts from where it carries it.
-void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, const std::vector<Vec2>& Q,
+void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, const Ink& key2,
                 const PointIndex& q_index, const RegistrationParams& params) {
     RegistrationParams coarse = params;
     coarse.cell = params.cell * params.coarse_factor;
@@ -475,7 +567,7 @@ void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, co
     c.fit = c.stiff_fit = r.fit;
     c.lattice = covering_lattice(P, coarse.cell, params.margin);
     for (Vec2& v : c.lattice.second) v = a(v);
-    fit_levels(c, P, Q, q_index, coarse);
+    fit_levels(c, P, key2, q_index, coarse);
     r.lattice.second = warp_points(c.lattice, r.lattice.first);
     r.fit = r.stiff_fit = c.fit;
 }
@@ -492,7 +584,9 @@ RegistrationFit in_place_fit(const std::vector<Stroke>& key1, const std::vector<
 Registration register_keys(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
                            const RegistrationParams& params) {
     Registration r;
-    const std::vector<Vec2> P = sample_points(key1, params.sample_step), Q = sample_points(key2, params.sample_step);
+    const std::vector<Vec2> P = sample_points(key1, params.sample_step);
+    const Ink ink2 = sample_ink(key2, params.sample_step);
+    const std::vector<Vec2>& Q = ink2.points;
     r.lattice = covering_lattice(P, params.cell, params.margin);
     if (P.size() < 3 || Q.size() < 3) return r;
     const PointIndex q_index(Q);
@@ -505,8 +599,8 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
     r.global_fit = residuals(moved, Q, q_index);
     r.fit = r.stiff_fit = r.global_fit;
-    if (params.coarse_factor > 1) fit_coarse(r, a, P, Q, q_index, params);
-    fit_levels(r, P, Q, q_index, params);
+    if (params.coarse_factor > 1) fit_coarse(r, a, P, ink2, q_index, params);
+    fit_levels(r, P, ink2, q_index, params);
     return r;
 }
 

@@ -29,6 +29,9 @@ struct RegistrationParams {
     // Closest-point pairs further than `trim` times the median distance, and
     // further than `trim_floor_cells` cells, are outliers.
     double trim = 3.0, trim_floor_cells = 1.0;
+    // How much of a pair's distance along key 2's stroke is forgiven: 0
+    // point-to-point, 1 point-to-line (docs/method.md, "Automatic registration").
+    double point_to_line = 0.5;
     // Coarse to fine: first a lattice of this many cells per cell, over these rigidities.
     double coarse_factor = 4;
     std::vector<double> coarse_rigidity = {100, 30, 10, 3, 1};

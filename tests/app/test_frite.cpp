@@ -240,14 +240,14 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
 
 // The issue's target: the fitted residual within 1.25x of Frite's stored,
 // hand-made registration, per interval. Measured (docs/method.md,
-// "Automatic registration", has the table): 14 of the 20 intervals whose keys
-// are apart, and 1.19 px mean against 2.42 stored; not met where Frite's own
+// "Automatic registration", has the table): 15 of the 20 intervals whose keys
+// are apart, and 1.13 px mean against 2.42 stored; not met where Frite's own
 // residual is near 0 (Lukas, key 2 made by deforming key 1: 0.00 stored,
-// 1.49 fitted) and on three walk, one cacarosa and one more Lukas interval
-// (1.3-1.9x). What is
-// asserted besides: where the keys are apart, the interval's residual as the
-// run chooses it (the fit when it is 20% better than the keys in place) is
-// never worse than in place, and over all intervals far below it.
+// 1.46 fitted) and on two walk, one cacarosa and one more Lukas interval
+// (1.3-1.7x). What is asserted besides: where the keys are apart, the
+// interval's residual as the run chooses it (the fit when it is 20% better
+// than the keys in place) is never worse than in place, and over all
+// intervals far below it.
 TEST_CASE("Frite documents: registration from the strokes alone, against the stored one", "[app][frite][shared][registration]") {
     const auto files = test::frite_documents();
     if (files.empty()) {
@@ -295,8 +295,8 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
                 within);
     CHECK(compared >= 10);
     CHECK(sum_chosen < 0.2 * sum_in_place);
-    CHECK(sum_chosen < 0.6 * sum_stored);  // measured 0.49x
-    CHECK(within * 20 >= compared * 13);   // measured 14 of 20
+    CHECK(sum_chosen < 0.55 * sum_stored);  // measured 0.47x
+    CHECK(within * 20 >= compared * 14);    // measured 15 of 20
 }
 
 TEST_CASE("a Frite document of keys only is registered from its strokes, not cross-faded", "[app][frite][shared][registration]") {

@@ -99,18 +99,19 @@ TEST_CASE("registration recovers known deformations of a rough drawing", "[warp]
         {"rotation 90", rotation(90), rotation(45)},
         {"scale 1.3 x 0.8", rotation(0, 1.3, 0.8), rotation(0, 1.15, 0.9)},
     };
-    // Measured 1.98 to 2.39 px at key 2, 0.98 to 1.26 px in the middle frame
-    // (the keys' strokes are offset by up to 3 px: the ink itself is that
-    // uncertain). The issue's 2 px at key 2 holds but for the scale: the
-    // flexible levels that the Frite documents need (docs/method.md,
-    // "Automatic registration") follow key 2's own rough ink, ~0.5 px away
-    // from where the known deformation puts key 1 (1.67 to 1.82 px with the
-    // stiff levels alone, whose middle frames were 0.85 to 2.52 px).
+    // Measured 1.96 to 2.17 px at key 2, 0.99 to 1.25 px in the middle frame
+    // (the keys' strokes are offset by up to 3 px each, so ink lands on ink
+    // about 2 px from where the known deformation puts it: E|U1 - U2| = 2 px
+    // for two offsets uniform in [-3, 3]). The issue's 2 px at key 2 holds
+    // but for the scale (2.17): the flexible levels that the Frite documents
+    // need (docs/method.md, "Automatic registration") follow key 2's own
+    // rough ink (1.67 to 1.82 px with the stiff levels alone, whose middle
+    // frames were 0.85 to 2.52 px).
     for (const Case& c : cases) {
         const Errors e = register_and_measure(c.full, c.half);
         INFO(c.name << ": at key 2 " << e.at_key2 << " px, middle " << e.middle << " px, fit " << e.fit.mean << " / "
                     << e.fit.p95);
-        CHECK(e.at_key2 < 2.5);
+        CHECK(e.at_key2 < 2.3);
         CHECK(e.middle < 2.0);
         CHECK_FALSE(poor_fit(e.stiff_fit, 32));
     }
@@ -119,16 +120,19 @@ TEST_CASE("registration recovers known deformations of a rough drawing", "[warp]
 TEST_CASE("a smooth bend is fitted better than left in place, though points slide", "[warp][registration]") {
     // y += 0.0015 (x - 256)^2, 38 px at the shape's sides. Not met: the 2 px
     // target; points slide along the strokes where the blob's sides run
-    // with the bend (9.0 px at key 2; 15.8 before this session's outlier
-    // floor and coarse lattice, docs/method.md, "Automatic registration").
-    // What holds: the fitted ink lands on key 2 (0.95 px) far closer than
+    // with the bend (8.3 px at key 2, 4.1 px in the middle frame; 9.0 and
+    // 4.6 with point-to-point pairs, 15.8 before the outlier floor and the
+    // coarse lattice, docs/method.md, "Automatic registration").
+    // What holds: the fitted ink lands on key 2 (0.98 px) far closer than
     // the keys as they are (9.3 px).
     const Errors e = register_and_measure(bend(0.0015), bend(0.00075));
     const Deformation none = [](const Vec2& p) { return p; };
     const Registration r = register_keys(rough_shape(1, 48, 3, none), rough_shape(2, 40, 3, bend(0.0015)));
-    INFO("bend: at key 2 " << e.at_key2 << " px, fit " << r.fit.mean << ", in place " << r.identity_fit.mean);
+    INFO("bend: at key 2 " << e.at_key2 << " px, middle " << e.middle << " px, fit " << r.fit.mean << ", in place "
+                           << r.identity_fit.mean);
     CHECK(r.fit.mean < 0.5 * r.identity_fit.mean);
-    CHECK(e.at_key2 < 12);
+    CHECK(e.at_key2 < 10);
+    CHECK(e.middle < 5);
 }
 
 TEST_CASE("identical keys register to the identity", "[warp][registration]") {
