@@ -44,12 +44,12 @@ struct Errors {
     RegistrationFit fit, stiff_fit;
 };
 
-Errors register_and_measure(const Deformation& deform, const Deformation& half) {
+Errors register_and_measure(const Deformation& deform, const Deformation& half, const RegistrationParams& params = {}) {
     const Deformation none = [](const Vec2& p) { return p; };
     // The noise of the sample generator's rough keys (offset 3 px).
     const std::vector<Stroke> key1 = rough_shape(1, 48, 3, none);
     const std::vector<Stroke> key2 = rough_shape(2, 40, 3, deform);  // other strokes, other count
-    const Registration r = register_keys(key1, key2);
+    const Registration r = register_keys(key1, key2, params);
     LatticeWarp warp({LatticeUnit{r.lattice, {}}});
     Errors e;
     e.fit = r.fit;
@@ -133,6 +133,14 @@ TEST_CASE("a smooth bend is fitted better than left in place, though points slid
     CHECK(r.fit.mean < 0.5 * r.identity_fit.mean);
     CHECK(e.at_key2 < 10);
     CHECK(e.middle < 5);
+    // Pairs that pin points across key 2's strokes more than along them let
+    // the lattice carry the bend further than point-to-point pairs (9.0 px).
+    RegistrationParams point_to_point;
+    point_to_point.point_to_line = 0;
+    const Errors p2p = register_and_measure(bend(0.0015), bend(0.00075), point_to_point);
+    INFO("point-to-point: at key 2 " << p2p.at_key2 << " px, middle " << p2p.middle << " px");
+    CHECK(e.at_key2 < p2p.at_key2 - 0.5);
+    CHECK(e.middle < p2p.middle);
 }
 
 TEST_CASE("identical keys register to the identity", "[warp][registration]") {
