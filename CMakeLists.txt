@@ -12,6 +12,9 @@ option(INBETWEEN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(INBETWEEN_WERROR "Treat warnings as errors" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# No fused multiply-add: results stay the same bits on every machine and in
+# every run-time clone (lib/core/simd.h).
+add_compile_options(-ffp-contract=off)
 if(INBETWEEN_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -1,8 +1,28 @@
 #include "density/density_engine.h"
 
+#include "core/simd.h"
+
 namespace ib {
 
 namespace {
+
+// delta += scale * the stamps of the samples, listing in `touched` each cell
+// the first time a stamp reaches it (its delta still 0): the order of
+// `touched` fixes the order in which covered densities change, so it is kept
+// sample by sample.
+IB_SIMD_CLONES void accumulate_stamps(const std::vector<WeightedPoint>& samples, const GridSpec& grid,
+                                      const DensityParams& params, double scale, std::vector<double>& delta,
+                                      std::vector<uint32_t>& touched) {
+    double* __restrict dl = delta.data();
+    for (const WeightedPoint& wp : samples)
+        for_each_stamp_row(grid, params, wp.p, scale * wp.weight,
+                           [&](size_t first, int n, double gy, const double* __restrict gx) {
+                               double* __restrict row = dl + first;
+                               for (int i = 0; i < n; ++i)
+                                   if (row[i] == 0) touched.push_back(uint32_t(first + size_t(i)));
+                               for (int i = 0; i < n; ++i) row[i] += gy * gx[i];
+                           });
+}
 
 // Covered densities kept exact under D* updates: a cell -> candidate points
 // index (CSR, one entry per point) is built once; subtracting a stroke's
@@ -54,11 +74,7 @@ public:
         resample_weighted(stroke, params_.resample_step, s_.samples);
         s_.touched.clear();
         std::vector<double>& delta = s_.delta;
-        for (const WeightedPoint& wp : s_.samples)
-            for_each_stamp_cell(target_.grid, params_, wp.p, scale * wp.weight, [&](size_t c, double g) {
-                if (delta[c] == 0) s_.touched.push_back(uint32_t(c));
-                delta[c] += g;
-            });
+        accumulate_stamps(s_.samples, target_.grid, params_, scale, delta, s_.touched);
         std::vector<double>& D = target_.value;
         std::vector<double>& covered = s_.covered;
         for (uint32_t c : s_.touched) {

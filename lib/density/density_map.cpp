@@ -1,5 +1,7 @@
 #include "density/density_map.h"
 
+#include "core/simd.h"
+
 namespace ib {
 
 double DensityMap::integral() const {
@@ -14,25 +16,44 @@ void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params
     stamp_polyline(points, params, scale, density, attribute, attribute_value, samples);
 }
 
+namespace {
+
+// The stamps of a resampled polyline (stamp_polyline's inner loops).
+IB_SIMD_CLONES void stamp_samples(const std::vector<WeightedPoint>& samples, const DensityParams& params, double sign,
+                                  DensityMap& density, DensityMap* attribute, double attribute_value) {
+    double* __restrict d = density.value.data();
+    if (attribute) {
+        double* __restrict a = attribute->value.data();
+        const double av = sign * attribute_value;
+        for (const WeightedPoint& s : samples)
+            for_each_stamp_row(density.grid, params, s.p, s.weight,
+                               [&](size_t first, int n, double gy, const double* __restrict gx) {
+                                   double* __restrict dr = d + first;
+                                   double* __restrict ar = a + first;
+                                   for (int i = 0; i < n; ++i) {
+                                       const double g = gy * gx[i];
+                                       dr[i] += sign * g;
+                                       ar[i] += av * g;
+                                   }
+                               });
+    } else {
+        for (const WeightedPoint& s : samples)
+            for_each_stamp_row(density.grid, params, s.p, sign * s.weight,
+                               [&](size_t first, int n, double gy, const double* __restrict gx) {
+                                   double* __restrict dr = d + first;
+                                   for (int i = 0; i < n; ++i) dr[i] += gy * gx[i];
+                               });
+    }
+}
+
+}  // namespace
+
 void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
                     DensityMap& density, DensityMap* attribute, double attribute_value,
                     std::vector<WeightedPoint>& samples) {
-    const double sign = scale;
     samples.clear();
     resample_weighted(points, params.resample_step, samples);
-    double* d = density.value.data();
-    if (attribute) {
-        double* a = attribute->value.data();
-        const double av = sign * attribute_value;
-        for (const WeightedPoint& s : samples)
-            for_each_stamp_cell(density.grid, params, s.p, s.weight, [&](size_t c, double g) {
-                d[c] += sign * g;
-                a[c] += av * g;
-            });
-    } else {
-        for (const WeightedPoint& s : samples)
-            for_each_stamp_cell(density.grid, params, s.p, sign * s.weight, [&](size_t c, double g) { d[c] += g; });
-    }
+    stamp_samples(samples, params, scale, density, attribute, attribute_value);
 }
 
 void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams& params, double scale,

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/simd.h"
 #include "density/grid.h"
 #include "geom/resample.h"
 
@@ -36,6 +37,11 @@ struct DensityMap {
 template <class F>
 void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
 
+// The same stamp a row at a time: f(first_cell, n, gy, gx) for each row of
+// the stamp, whose cells first_cell .. first_cell + n - 1 get g = gy * gx[i].
+template <class F>
+void for_each_stamp_row(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
+
 // Stamps a polyline resampled every params.resample_step px: adds
 // scale * w * G into `density` for every sample of weight w and, when
 // `attribute` is not null, scale * w * attribute_value * G into `attribute`
@@ -62,7 +68,8 @@ double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid,
 // ---------------------------------------------------------------------------
 
 template <class F>
-void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f) {
+IB_INLINE_INTO_CLONES void for_each_stamp_row(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w,
+                                              F&& f) {
     const double sigma = params.sigma(), r = params.support();
     const double inv_h = 1.0 / grid.h;
     // Cells whose centres origin + (i + 1/2) h lie in [p - r, p + r] (clamped
@@ -100,11 +107,17 @@ void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, cons
     const double d = grid.origin.y + (iy0 + 0.5) * h - p.y;
     double gy = norm * std::exp(-d * d * inv2s2), ry = std::exp(-(2 * d * h + h * h) * inv2s2);
     for (int iy = iy0; iy <= iy1; ++iy) {
-        const size_t row = size_t(iy) * size_t(grid.nx);
-        for (int i = 0; i < nx; ++i) f(row + size_t(ix0 + i), gy * gx[i]);
+        f(size_t(iy) * size_t(grid.nx) + size_t(ix0), nx, gy, static_cast<const double*>(gx));
         gy *= ry;
         ry *= c;
     }
+}
+
+template <class F>
+void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f) {
+    for_each_stamp_row(grid, params, p, w, [&](size_t first, int n, double gy, const double* gx) {
+        for (int i = 0; i < n; ++i) f(first + size_t(i), gy * gx[i]);
+    });
 }
 
 }  // namespace ib
