@@ -4,12 +4,11 @@
 // x86-64, and the loader picks the one the processor runs (GCC's
 // target_clones, an ifunc). The build turns floating-point contraction off
 // (CMakeLists.txt: no fused multiply-add), so both clones compute the same
-// bits and the output does not depend on the machine.
+// bits and the output does not depend on the machine. A clone only
+// vectorizes what is compiled inside it: the loop templates it calls are
+// marked IB_INLINE_INTO_CLONES so that they are.
 #pragma once
 
-//
-// A clone only vectorizes what is compiled inside it: the loop templates it
-// calls are marked IB_INLINE_INTO_CLONES so that they are.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define IB_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else

@@ -87,7 +87,9 @@ double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid,
     resample_weighted(points, params.resample_step, samples);
     double sum = 0;
     for (const WeightedPoint& wp : samples)
-        for_each_stamp_cell(grid, params, wp.p, wp.weight, [&](size_t, double g) { sum += g; });
+        for_each_stamp_row(grid, params, wp.p, wp.weight, [&](size_t, int n, double gy, const double* gx) {
+            for (int i = 0; i < n; ++i) sum += gy * gx[i];
+        });
     return sum * grid.cell_area();
 }
 

@@ -31,14 +31,11 @@ struct DensityMap {
     double integral() const;
 };
 
-// Calls f(cell_index, g) for every cell of the stamp of one point p with weight
-// w, where g = w * G_sigma(center - p) and G_sigma is the normalized 2-D
+// Calls f(first_cell, n, gy, gx) for each row of the stamp of one point p
+// with weight w: cells first_cell .. first_cell + n - 1 of the row get
+// g = gy * gx[i] = w * G_sigma(center - p), G_sigma the normalized 2-D
 // Gaussian, for cells whose centre lies within `support` of p in x and y.
-template <class F>
-void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
-
-// The same stamp a row at a time: f(first_cell, n, gy, gx) for each row of
-// the stamp, whose cells first_cell .. first_cell + n - 1 get g = gy * gx[i].
+// A row is one loop, which the compiler vectorizes.
 template <class F>
 void for_each_stamp_row(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
 
@@ -111,13 +108,6 @@ IB_INLINE_INTO_CLONES void for_each_stamp_row(const GridSpec& grid, const Densit
         gy *= ry;
         ry *= c;
     }
-}
-
-template <class F>
-void for_each_stamp_cell(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f) {
-    for_each_stamp_row(grid, params, p, w, [&](size_t first, int n, double gy, const double* gx) {
-        for (int i = 0; i < n; ++i) f(first + size_t(i), gy * gx[i]);
-    });
 }
 
 }  // namespace ib
