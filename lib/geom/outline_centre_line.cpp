@@ -111,7 +111,9 @@ bool outline_centre_line(const std::vector<Vec2>& outline, CentreLine& out, std:
     }
     // Width estimate: a stroke of length L and width w has area ~ L w and perimeter ~ 2 L.
     const double width = 2 * std::fabs(area) / perimeter;
-    const int h = std::clamp(int(std::ceil(0.75 * M_PI * width / 2 / step)), 1, int(n / 8));
+    // Clamped as a double first: a degenerate outline (a scale of 1e-98 on
+    // one axis) can put width / step far beyond what an int holds.
+    const int h = int(std::clamp(std::ceil(0.75 * M_PI * width / 2 / step), 1.0, double(n / 8)));
     const std::vector<double> turn = turning_angles(ring, area > 0 ? 1.0 : -1.0);
     const std::vector<double> turning = window_sums(turn, h);
     const size_t cap1 = size_t(std::max_element(turning.begin(), turning.end()) - turning.begin());
