@@ -22,6 +22,10 @@
 //   count          number of strokes (default: coverage * curve length / len)
 // Layers with the same name are merged into one layer (several shapes).
 //
+// With --curve FILE, also writes the base curves themselves (one stroke per
+// --layer spec, in its layer): the true curves that the rough strokes
+// sketch, for measuring how far a frame's ink lies from them.
+//
 // With --lattice FILE --move "rot=A,scale=S,dx=X,dy=Y,px=PX,py=PY", also
 // writes a lattice (docs/formats.md) covering the drawing, whose second
 // configuration is the first rotated by A degrees and scaled by S about
@@ -179,6 +183,29 @@ ib::Layer make_layer(const Spec& spec) {
     return layer;
 }
 
+// The base curve of each layer spec, as one stroke in a layer of the spec's name.
+ib::Drawing base_curves(const ib::Drawing& canvas, const std::vector<std::string>& layers) {
+    ib::Drawing d;
+    d.width = canvas.width;
+    d.height = canvas.height;
+    for (const std::string& l : layers) {
+        const Spec spec = parse_spec(l);
+        const std::string name = spec.str("name", "");
+        auto same = std::find_if(d.layers.begin(), d.layers.end(), [&](const ib::Layer& x) { return x.name == name; });
+        if (same == d.layers.end()) {
+            d.layers.push_back({name, {}});
+            same = d.layers.end() - 1;
+        }
+        bool closed = false;
+        ib::Stroke st;
+        st.id = int(same->strokes.size());
+        st.points = base_curve(spec, closed);
+        st.thickness = 1;
+        same->strokes.push_back(std::move(st));
+    }
+    return d;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -193,6 +220,8 @@ int main(int argc, char** argv) {
     app.add_option("--lattice", lattice_out, "Also write a lattice covering the drawing");
     app.add_option("--move", move, "Motion of the lattice's second configuration");
     app.add_option("--cell", cell, "Lattice cell size, px");
+    std::string curve_out;
+    app.add_option("--curve", curve_out, "Also write the base curves (the truth the strokes sketch)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -215,6 +244,7 @@ int main(int argc, char** argv) {
             }
         }
         ib::write_file_atomic(out, ib::write_drawing_json(d));
+        if (!curve_out.empty()) ib::write_file_atomic(curve_out, ib::write_drawing_json(base_curves(d, layers)));
         if (!lattice_out.empty()) {
             const Spec m = parse_spec(move);
             const Spec first = parse_spec(layers.front());

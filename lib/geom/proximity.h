@@ -1,7 +1,10 @@
-// "Is there ink near this point?": a bucket grid of polyline segments for
-// fixed-radius proximity queries (the key-coverage diagnostic, docs/metrics.md).
+// "Is there ink near this point, and how far is it?": a bucket grid of
+// polyline segments for proximity queries up to a fixed radius (the
+// key-coverage and ink-distance diagnostics, docs/metrics.md; the candidates'
+// ink offset, docs/method.md).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -13,20 +16,41 @@ namespace ib {
 class SegmentIndex {
 public:
     // Indexes every segment of the polylines (a single point counts as a
-    // zero-length segment) for queries of distance `radius`.
-    SegmentIndex(const std::vector<const std::vector<Vec2>*>& polylines, double radius);
+    // zero-length segment) for queries up to distance `radius`, in buckets
+    // of `cell` px (default: the radius; smaller buckets pay off for nearest
+    // queries in dense ink).
+    SegmentIndex(const std::vector<const std::vector<Vec2>*>& polylines, double radius, double cell = 0);
 
     // True when some indexed segment passes within `radius` of p.
-    bool near(const Vec2& p) const;
+    bool near(const Vec2& p) const { return nearest(p, true, radius_) <= radius_; }
+    // Distance from p to the nearest indexed segment, or `radius` when none
+    // lies closer (so means of it are capped at the radius).
+    double distance(const Vec2& p) const { return std::min(radius_, nearest(p, false, radius_)); }
+    // The same, searching only out to `within` (at most the radius): `within`
+    // when nothing is closer. Cheaper where a caller needs no more.
+    double distance(const Vec2& p, double within) const {
+        const double r = std::min(radius_, within);
+        return std::min(r, nearest(p, false, r));
+    }
+    double radius() const { return radius_; }
 
 private:
     struct Segment {
-        Vec2 a, b;
+        Vec2 a, ab;       // start and direction (b - a)
+        double inv_len2;  // 1 / |ab|², 0 for a point
+        double squared_distance(const Vec2& p) const;
     };
     int64_t key(int64_t ix, int64_t iy) const { return ix * 0x100000 + iy; }
-    double radius_;
+    int64_t cell_of(double v) const;
+    // The nearest segment's distance (infinity when none is within
+    // `within`), searching rings of buckets around p's, nearest first; stops
+    // once a ring cannot hold anything closer, or with `any` at the first
+    // segment within `within`.
+    double nearest(const Vec2& p, bool any, double within) const;
+    double radius_, cell_;
+    int rings_;
     std::vector<Segment> segments_;
-    std::unordered_map<int64_t, std::vector<uint32_t>> buckets_;  // cell (size radius) -> segments
+    std::unordered_map<int64_t, std::vector<uint32_t>> buckets_;  // cell -> segments
 };
 
 // Distance from p to the segment ab.

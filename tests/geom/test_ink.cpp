@@ -1,0 +1,87 @@
+// Rendered ink and ink distances (geom/ink.h, geom/proximity.h): the ink
+// diagnostics of the metrics report and the candidates' ink filter.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/rng.h"
+#include "geom/ink.h"
+#include "geom/proximity.h"
+#include "support.h"
+
+using namespace ib;
+
+TEST_CASE("rendered ink: a stroke's area, overlaps saturate, opacity composites over", "[geom][ink]") {
+    const Stroke a = test::line_stroke(0, {100.3, 100.6}, {200.3, 100.6}, 26, 4.0);
+    // 100 px x 4 px plus two round caps of radius 2.
+    const double area = 100 * 4 + M_PI * 4;
+    CHECK(rendered_ink({&a}) == Approx(area).epsilon(0.02));
+    // The same stroke twice is not twice the ink (only its anti-aliased
+    // edges darken, as in any renderer), a stroke elsewhere is.
+    const double twice = rendered_ink({&a, &a});
+    CHECK(twice > rendered_ink({&a}));
+    CHECK(twice < 1.15 * rendered_ink({&a}));
+    Stroke b = a;
+    for (Vec2& p : b.points) p.y += 50;
+    CHECK(rendered_ink({&a, &b}) == Approx(2 * rendered_ink({&a})).epsilon(1e-6));
+    // Half-opaque: half the ink, and two on top of each other three quarters.
+    Stroke h = a;
+    h.color.a = 128;
+    const double alpha = 128.0 / 255.0;
+    CHECK(rendered_ink({&h}) == Approx(alpha * rendered_ink({&a})).epsilon(1e-3));
+    CHECK(rendered_ink({&h, &h}) == Approx((1 - (1 - alpha) * (1 - alpha)) * rendered_ink({&a})).epsilon(0.06));
+    // Pressure narrows it; a scale changes the pixels, not the answer.
+    Stroke thin = a;
+    thin.pressure.assign(thin.points.size(), 0.5);
+    CHECK(rendered_ink({&thin}) == Approx(100 * 2 + M_PI).epsilon(0.03));
+    CHECK(rendered_ink({&a}, 0.5) == Approx(rendered_ink({&a})).epsilon(0.03));
+    // Far off the canvas costs only its ink.
+    Stroke far = a;
+    for (Vec2& p : far.points) p += Vec2(-3e6, 2e6);
+    CHECK(rendered_ink({&far}) == Approx(rendered_ink({&a})).epsilon(1e-3));
+}
+
+TEST_CASE("rendered ink: the scale bounds the pixels a hostile width would touch", "[geom][ink]") {
+    const Stroke wide = test::line_stroke(0, {0, 0}, {1000, 0}, 11, 5000.0);
+    const double scale = ink_scale_for({&wide}, 1e6);
+    CHECK(scale < 0.1);
+    CHECK(rendered_ink({&wide}, scale) == Approx(1000 * 5000 + M_PI * 2500 * 2500).epsilon(0.05));
+    const Stroke normal = test::line_stroke(0, {0, 0}, {100, 0}, 11, 2.0);
+    CHECK(ink_scale_for({&normal}, 1e6) == 1.0);
+}
+
+TEST_CASE("segment index: nearest distance matches brute force, capped at the radius", "[geom][proximity]") {
+    Rng rng(5);
+    std::vector<std::vector<Vec2>> lines(40);
+    for (auto& l : lines) {
+        Vec2 p(rng.uniform(0, 200), rng.uniform(0, 200));
+        for (int i = 0; i < 6; ++i) {
+            l.push_back(p);
+            p += Vec2(rng.uniform(-6, 6), rng.uniform(-6, 6));
+        }
+    }
+    std::vector<const std::vector<Vec2>*> ptrs;
+    for (const auto& l : lines) ptrs.push_back(&l);
+    for (const double cell : {0.0, 4.0, 2.5}) {
+        const SegmentIndex index(ptrs, 16, cell);
+        for (int q = 0; q < 300; ++q) {
+            const Vec2 p(rng.uniform(-20, 220), rng.uniform(-20, 220));
+            double best = 1e300;
+            for (const auto& l : lines)
+                for (size_t i = 1; i < l.size(); ++i) best = std::min(best, point_segment_distance(p, l[i - 1], l[i]));
+            INFO("cell " << cell << " query " << p.x << ", " << p.y);
+            CHECK(index.distance(p) == Approx(std::min(best, 16.0)));
+            CHECK(index.near(p) == (best <= 16.0));
+        }
+    }
+}
+
+TEST_CASE("mean ink distance: a parallel line 2 px off is 2 px away", "[geom][ink]") {
+    const Stroke a = test::line_stroke(0, {0, 0}, {100, 0}, 11);
+    const Stroke b = test::line_stroke(1, {0, 2}, {100, 2}, 7);
+    const SegmentIndex index({&a.points}, 32, 4);
+    CHECK(mean_ink_distance({&b.points}, index) == Approx(2.0));
+    CHECK(mean_ink_distance({&a.points}, index) == Approx(0.0).margin(1e-12));
+    const Stroke far = test::line_stroke(2, {0, 100}, {100, 100}, 7);
+    CHECK(mean_ink_distance({&far.points}, index) == Approx(32.0));  // capped
+}
