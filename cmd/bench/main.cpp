@@ -75,6 +75,10 @@ Workload load(const std::string& name, const std::string& scene_path, int per_st
     w.name = name;
     w.scene = ib::load_scene_file(scene_path, warnings);
     if (per_stroke >= 0) w.scene.params.candidates.per_stroke = per_stroke;
+    // The paper's Table 2 workloads are its candidate counts (1,048 and 4,330
+    // on its two scenes): the ink filter, which keeps about one candidate per
+    // key stroke, is off here (docs/performance.md).
+    w.scene.params.candidates.max_ink_offset = ib::PaperRules::max_ink_offset;
     const ib::LayerTrack& t = w.scene.layers.at(0);
     for (int k = 0; k < 2; ++k) w.strokes[k] = ib::prepare_key_strokes(t.keys[size_t(k)].strokes, w.scene.max_segment);
     w.grid = ib::GridSpec::for_canvas(w.scene.width, w.scene.height, w.scene.params.density);

@@ -95,10 +95,13 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--filter-level", o.filter_level,
                    "Candidate filter: share of the key stroke's peak density counted as covered (default 0.45; 0: the paper's)")
         ->check(kFinite)->check(CLI::Range(0.0, 0.99));
+    app.add_option("--ink-offset", o.ink_offset,
+                   "Ink filter: keep a perturbed candidate only when its mean distance to its key's ink is at most PX "
+                   "(default 0.25; off: the paper's candidates)");
     app.add_option("--limit", o.limits,
                    "Raise or lower a resource limit: NAME=N (points-per-stroke, strokes-per-key, frames, "
                    "candidate-points-per-key, lattice-quads; docs/cli.md)");
-    app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0");
+    app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off");
     app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
         ->check(CLI::Range(0, 10000));
     app.add_option("--cell", o.cell, "Lattice cell size l in px; sets the density kernel sigma = 3/4 l (default 32)")
@@ -221,6 +224,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         params.rule = PaperRules::rule();
         params.key_fade = PaperRules::key_fade;
         params.candidates.filter_level = PaperRules::filter_level;
+        params.candidates.max_ink_offset = PaperRules::max_ink_offset;
     }
     if (!o.coverage.empty()) {
         const auto c = parse_coverage_criterion(o.coverage);
@@ -234,6 +238,11 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     }
     if (o.key_fade >= 0) params.key_fade = o.key_fade;
     if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
+    if (!o.ink_offset.empty()) {
+        const auto offset = parse_ink_offset(o.ink_offset);
+        if (!offset) throw Error(ErrorKind::Usage, "--ink-offset: expected a distance in px (0 to 1000) or off");
+        params.candidates.max_ink_offset = *offset;
+    }
 }
 
 RegisterMode register_mode(const Options& o) {

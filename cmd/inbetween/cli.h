@@ -58,6 +58,7 @@ struct Options {
     std::string coverage, budget;
     std::vector<std::string> limits;  // NAME=VALUE
     double key_fade = -1, filter_level = -1;
+    std::string ink_offset;  // px or "off"; empty: the default
     bool paper = false;
     std::string backend;
     bool sheet = false;

@@ -160,15 +160,17 @@ std::string summary_table(const std::vector<PlotSeries>& runs) {
     o += buf;
     // The paper's metrics over the inbetweens; E_p into the keys over the key
     // rows; the fidelity diagnostics as errors: 1 - key coverage, and the
-    // median stroke length's relative distance to the keys' interpolated median.
-    const char* names[] = {"E_f", "E_p", "E_s", "E_m", "E_d", "E_p key", "uncover", "length"};
+    // median stroke length's relative distance to the keys' interpolated median;
+    // the ink diagnostics as they are (rows that have them).
+    const char* names[] = {"E_f", "E_p", "E_s", "E_m", "E_d", "E_p key", "uncover", "length", "ink", "loose"};
     for (const PlotSeries& r : runs) {
-        for (int m = 0; m < 8; ++m) {
+        for (int m = 0; m < 10; ++m) {
             std::vector<double> v;
             for (const MetricsRow& row : m == 5 ? r.key_rows : r.rows) {
+                if (m >= 8 && !row.has_ink) continue;
                 const double ratio = row.key_median_length > 0 ? row.median_length / row.key_median_length - 1 : 0;
                 const double x[] = {row.E_f, row.E_p, row.E_s, row.E_m, row.E_d, row.E_p, 1 - row.key_coverage,
-                                    std::fabs(ratio)};
+                                    std::fabs(ratio), row.ink_ratio, row.looseness};
                 v.push_back(x[m]);
             }
             if (v.empty()) continue;

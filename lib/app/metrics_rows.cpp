@@ -21,6 +21,7 @@ void append_metrics_rows(const OutputFrame& f, std::vector<MetricsRow>& rows) {
         r.length = lf.metrics.length;
         r.E_f = lf.metrics.E_f;
         r.E_p = lf.metrics.E_p;
+        r.has_ink = true;  // key rows: the key itself (1, 0, 0)
         if (lf.registration) {
             r.has_registration = true;
             r.registration_mean = lf.registration->mean;
@@ -42,6 +43,9 @@ void append_metrics_rows(const OutputFrame& f, std::vector<MetricsRow>& rows) {
         r.key_coverage = lf.synthesis.key_coverage;
         r.median_length = lf.synthesis.median_length;
         r.key_median_length = lf.synthesis.key_median_length;
+        r.ink_ratio = lf.synthesis.ink_ratio;
+        r.ink_distance = lf.synthesis.ink_distance;
+        r.looseness = lf.synthesis.looseness;
         r.synthesis_ms = lf.synthesis.seconds * 1e3;
         rows.push_back(r);
     }

@@ -74,6 +74,15 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
     }
     if (o.has("key_fade")) p.key_fade = o.get("key_fade").number_in(0, 1);
     if (o.has("filter_level")) p.candidates.filter_level = o.get("filter_level").number_in(0, 0.99);
+    if (o.has("ink_offset")) {
+        const JsonValue v = o.get("ink_offset");
+        if (v.is_string()) {
+            if (v.string() != "off") v.fail("expected a distance in px or \"off\"");
+            p.candidates.max_ink_offset = PaperRules::max_ink_offset;
+        } else {
+            p.candidates.max_ink_offset = v.number_in(0, 1000);
+        }
+    }
     if (o.has("batch_gamma")) p.batch.gamma = o.get("batch_gamma").number_in(0, 1);
     if (o.has("batch_omega")) p.batch.omega = o.get("batch_omega").number_in(1e-3, 1);
     o.finish();

@@ -1,5 +1,7 @@
 #include "app/scene_writer.h"
 
+#include <cmath>
+
 #include <filesystem>
 
 #include "io/drawing_json.h"
@@ -29,6 +31,8 @@ std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene,
          ", \"slide_fraction\": " + format_shortest(p.candidates.slide_fraction) +
          ", \"min_coverage\": " + format_shortest(p.candidates.min_coverage) +
          ", \"filter_level\": " + format_shortest(p.candidates.filter_level) +
+         ", \"ink_offset\": " + (std::isfinite(p.candidates.max_ink_offset) ? format_shortest(p.candidates.max_ink_offset)
+                                                                              : std::string("\"off\"")) +
          ", \"coverage\": \"" + coverage_criterion_name(p.rule.criterion) + "\"" +
          ", \"budget\": \"" + length_budget_name(p.rule.budget) + "\"" +
          ", \"key_fade\": " + format_shortest(p.key_fade) +

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <exception>
 #include <thread>
 
@@ -142,6 +144,9 @@ public:
           range_{std::max(scene.first_frame, scene.output.first_frame),
                  std::min(scene.last_frame, scene.output.last_frame)} {
         grid_ = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+        synthesis_params_ = scene.params;
+        synthesis_params_.ink_diagnostics = options.metrics;
+        synthesis_params_.candidates.max_ink_offset = ink_offset_for(scene.params);
         prepared_.resize(nlayers_);
         candidates_.resize(nlayers_);
         pending_.resize(nlayers_);
@@ -214,11 +219,14 @@ private:
     void make_key_candidates(const Job& w) {
         const size_t l = w.layer, k = w.index;
         prepared_[l][k] = prepare_key_strokes(scene_.layers[l].keys[k].strokes, scene_.max_segment);
+        const CandidateParams& cp = synthesis_params_.candidates;
+        const std::optional<SegmentIndex> key_ink =
+            std::isfinite(cp.max_ink_offset) ? std::optional<SegmentIndex>(key_ink_index(prepared_[l][k])) : std::nullopt;
         for (size_t i = 0; i < prepared_[l][k].size(); ++i) {
             const Stroke& s = prepared_[l][k][i];
             const uint64_t seed = hash_key({scene_.seed, 0x63616e64u /* "cand" */, l, k, uint64_t(int64_t(s.id))});
             std::vector<Candidate> c =
-                generate_candidates(s, int(i), grid_, scene_.params.density, scene_.params.candidates, seed);
+                generate_candidates(s, int(i), grid_, scene_.params.density, cp, seed, key_ink ? &*key_ink : nullptr);
             candidates_[l][k].insert(candidates_[l][k].end(), std::make_move_iterator(c.begin()),
                                      std::make_move_iterator(c.end()));
         }
@@ -367,7 +375,7 @@ private:
         if (options_.backend != Backend::Gl) {
             // Threads the jobs leave idle prepare frames ahead within a job.
             const int per_job = options_.threads >= 2 * int(interval_jobs_.size()) ? 2 : 1;
-            synthesize_interval(a, b, reg, grid_, times, scene_.params, seed, consume, nullptr, nullptr, per_job);
+            synthesize_interval(a, b, reg, grid_, times, synthesis_params_, seed, consume, nullptr, nullptr, per_job);
             return;
         }
 #ifdef INBETWEEN_HAVE_GL
@@ -381,7 +389,7 @@ private:
             consume(index, std::move(f));
             if (!context->make_current()) throw Error(ErrorKind::Internal, "cannot make the GL context current again");
         };
-        synthesize_interval(a, b, reg, grid_, times, scene_.params, seed, consume_here, nullptr, &engine);
+        synthesize_interval(a, b, reg, grid_, times, synthesis_params_, seed, consume_here, nullptr, &engine);
 #else
         throw Error(ErrorKind::Usage, "--backend gl: this build has no GL backend");
 #endif
@@ -527,6 +535,7 @@ private:
     const FrameRange range_;
     const IdentityWarp identity_;
     GridSpec grid_;
+    SynthesisParams synthesis_params_;  // the scene's, with the ink diagnostics when metrics are asked for
     SequenceStats stats_;
     std::vector<Job> key_jobs_, interval_jobs_;
     // Per layer and key: prepared strokes and candidates.

@@ -30,6 +30,7 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
         const char* name;
         std::function<double(const MetricsRow&)> get;
         bool normalize;
+        bool ink = false;  // an ink diagnostic: rows without one are left out
     };
     const std::vector<Panel> panels = {
         {"E_f flickering", [](const MetricsRow& r) { return r.E_f; }, false},
@@ -37,6 +38,10 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
         {"E_s smoothness of stroke motion", [](const MetricsRow& r) { return r.E_s; }, false},
         {"E_m motion incoherence (normalized by its maximum)", [](const MetricsRow& r) { return r.E_m; }, true},
         {"E_d total density", [](const MetricsRow& r) { return r.E_d; }, false},
+        {"ink ratio: rendered ink over the keys' (1: as dark as the keys)", [](const MetricsRow& r) { return r.ink_ratio; },
+         false, true},
+        {"looseness: distance to the keys' ink over theirs to each other", [](const MetricsRow& r) { return r.looseness; },
+         false, true},
     };
     long f0 = 0, f1 = 1;
     bool any = false;
@@ -60,7 +65,8 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
         const double y0 = top + p * (ph + gap) + 10;
         double vmax = 0;
         for (const PlotSeries& s : series)
-            for (const MetricsRow& r : s.rows) vmax = std::max(vmax, panel.get(r));
+            for (const MetricsRow& r : s.rows)
+                if (!panel.ink || r.has_ink) vmax = std::max(vmax, panel.get(r));
         const double scale = panel.normalize && vmax > 0 ? 1.0 / vmax : 1.0;
         const double ymax = panel.normalize ? 1.0 : nice_max(vmax);
         o += "  <g>\n    <text x=\"" + format_fixed(left, 0) + "\" y=\"" + format_fixed(y0 - 4, 1) + "\">" + xml_escaped(panel.name) + "</text>\n";
@@ -83,6 +89,7 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
         for (size_t s = 0; s < series.size(); ++s) {
             std::string pts;
             for (const MetricsRow& r : series[s].rows) {
+                if (panel.ink && !r.has_ink) continue;
                 const double x = left + pw * double(r.frame - f0) / double(f1 - f0);
                 const double y = y0 + ph - ph * std::min(1.0, panel.get(r) * scale / ymax);
                 pts += (pts.empty() ? "" : " ") + format_fixed(x, 2) + "," + format_fixed(y, 2);

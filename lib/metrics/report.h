@@ -22,6 +22,12 @@ struct MetricsRow {
     // frame's median stroke length against the keys' interpolated median.
     double key_coverage = 1;
     double median_length = 0, key_median_length = 0;
+    // Ink diagnostics: rendered ink over the keys' interpolated ink, and the
+    // distance of the frame's ink to the keys' ink, in px and relative to
+    // the keys' distance to each other (key rows: 1, 0, 0).
+    // Rows that were not synthesized (evaluate's cross-fade) have none.
+    bool has_ink = false;
+    double ink_ratio = 1, ink_distance = 0, looseness = 0;
     bool key = false;  // a key frame's row: the pop from the last inbetween into it
     // The interval's automatic registration (app/auto_register), when it ran:
     // the residual of the fitted lattice if used, else of the keys in place.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <glm/geometric.hpp>
 
@@ -50,9 +51,29 @@ std::vector<Vec2> slide(const std::vector<Vec2>& points, size_t j) {
     return out;
 }
 
+SegmentIndex key_ink_index(const std::vector<Stroke>& key_strokes) {
+    std::vector<const std::vector<Vec2>*> lines;
+    for (const Stroke& s : key_strokes) lines.push_back(&s.points);
+    return SegmentIndex(lines, kInkOffsetCap, 4.0);
+}
+
+// Mean distance of a candidate's points to the key's ink; once the sum shows
+// the mean must pass `limit`, it stops (the candidate is rejected anyway)
+// and returns a value above it.
+static double ink_offset(const std::vector<Vec2>& points, const SegmentIndex& ink, double limit) {
+    const double budget = limit * double(points.size());
+    double sum = 0;
+    for (const Vec2& p : points) {
+        // Nothing beyond what is left of the budget can keep it: search no further.
+        sum += ink.distance(p, budget - sum + 1e-9);
+        if (sum > budget) return sum / double(points.size());
+    }
+    return points.empty() ? 0.0 : sum / double(points.size());
+}
+
 std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_stroke_index, const GridSpec& grid,
                                            const DensityParams& density, const CandidateParams& params,
-                                           uint64_t seed) {
+                                           uint64_t seed, const SegmentIndex* key_ink) {
     std::vector<Candidate> out;
     out.push_back({key_stroke_index, key_stroke.id, 0, key_stroke.points});
     if (key_stroke.points.size() < 2 || params.per_stroke <= 0) return out;
@@ -61,6 +82,10 @@ std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_str
     const DensityMap key_density = polyline_density(key_stroke.points, grid, density);
     const double threshold =
         params.filter_level * *std::max_element(key_density.value.begin(), key_density.value.end());
+
+    const bool ink_filter = params.max_ink_offset < std::numeric_limits<double>::infinity();
+    std::optional<SegmentIndex> own_ink;
+    if (ink_filter && !key_ink) key_ink = &own_ink.emplace(key_ink_index({key_stroke}));
 
     Rng rng(seed);
     for (int k = 0; k < params.per_stroke; ++k) {
@@ -83,8 +108,11 @@ std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_str
         size_t covered = 0;
         for (const Vec2& p : pts)
             if (key_density.at(p) > threshold) ++covered;
-        if (double(covered) >= params.min_coverage * double(pts.size()))
-            out.push_back({key_stroke_index, key_stroke.id, k + 1, std::move(pts)});
+        if (double(covered) < params.min_coverage * double(pts.size())) continue;
+        // (d) the ink filter: on the key's ink, on average.
+        const double offset = ink_filter ? ink_offset(pts, *key_ink, params.max_ink_offset) : 0.0;
+        if (offset > params.max_ink_offset) continue;
+        out.push_back({key_stroke_index, key_stroke.id, k + 1, std::move(pts), offset});
     }
     return out;
 }

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "density/grid.h"
+#include "geom/proximity.h"
 #include "geom/stroke.h"
 
 namespace ib {
@@ -20,6 +22,12 @@ struct CandidateParams {
     // 0 is the paper's literal rule, which with a 3-sigma stamp keeps nearly
     // every perturbation; the default keeps about 44% of them, as in the paper's Table 2 (docs/method.md).
     double filter_level = 0.45;
+    // Ink filter (not in the paper; docs/method.md, "Tight inbetweens"): a
+    // perturbation is kept only when its mean distance to the key's ink (all
+    // strokes of its key layer, in the key's configuration) is at most this
+    // many px, so that candidates lie where the artist put ink. Infinity:
+    // off (the paper's candidates).
+    double max_ink_offset = 0.25;
 };
 
 // One candidate stroke in the configuration of its key; it has the key
@@ -30,6 +38,7 @@ struct Candidate {
     int key_stroke_id = 0;
     int index = 0;             // 0: the key stroke itself; 1..: perturbations in generation order
     std::vector<Vec2> points;
+    double ink_offset = 0;     // mean distance of its points to the key's ink, px (capped at kInkOffsetCap)
 };
 
 // Eq. 1: x'_i = (I + L)(x_i - x_m) + x_m for a 2x2 matrix L (row-major
@@ -43,10 +52,17 @@ Vec2 tangent_at(const std::vector<Vec2>& points, size_t i);
 // tangent at the median aligned to the tangent at j.
 std::vector<Vec2> slide(const std::vector<Vec2>& points, size_t j);
 
+// Ink offsets are measured up to this distance, px.
+constexpr double kInkOffsetCap = 32.0;
+
+// The key's ink for the ink filter: every stroke of its layer.
+SegmentIndex key_ink_index(const std::vector<Stroke>& key_strokes);
+
 // Candidates of one key stroke, deterministic in `seed` (callers pass
 // hash(seed, key, layer, stroke id)). The result starts with the key stroke.
+// `key_ink` is its key's ink (key_ink_index); without it, the key stroke alone.
 std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_stroke_index, const GridSpec& grid,
                                            const DensityParams& density, const CandidateParams& params,
-                                           uint64_t seed);
+                                           uint64_t seed, const SegmentIndex* key_ink = nullptr);
 
 }  // namespace ib

@@ -41,10 +41,22 @@ struct FrameSynthesis {
     std::vector<double> part_coverage;
     double median_length = 0;            // median L of the frame's strokes
     double key_median_length = 0;        // (1-t) median L(S1) + t median L(S2), at t
+    // Ink diagnostics (SynthesisParams::ink_diagnostics; docs/metrics.md):
+    // the frame's rendered ink over (1-t) ink(S1(t)) + t ink(S2(t)), and the
+    // mean distance of its ink to the keys' ink at t (px), alone and over the
+    // mean distance between the two keys' ink (looseness).
+    double ink_ratio = 1;
+    double ink_distance = 0;
+    double looseness = 0;
     double seconds = 0;                  // wall time of this frame's synthesis (not written unless asked)
 };
 
 // Radius of the key-coverage diagnostic, px.
 constexpr double kCoverageRadius = 8.0;
+// Ink distances are capped here (px): a stray further off counts this much.
+constexpr double kInkDistanceCap = 32.0;
+// The looseness divides by the keys' mutual ink distance, at least this (px),
+// so that keys drawn on top of each other do not make it infinite.
+constexpr double kMinKeyInkDistance = 0.5;
 
 }  // namespace ib

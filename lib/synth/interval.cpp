@@ -4,9 +4,11 @@
 #include <chrono>
 #include <climits>
 #include <future>
+#include <limits>
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "geom/ink.h"
 #include "geom/proximity.h"
 #include "synth/key_embedding.h"
 #include "synth/profile_timer.h"
@@ -19,6 +21,23 @@ namespace {
 // of L* by this share of L* before they are let go (a little slack keeps
 // Δa's lifetimes; none would release strokes every frame as the share shrinks).
 constexpr double kKeptSlack = 0.1;
+
+// β's perturbation L scaled down, when needed, so that the stroke's points
+// move `max_mean` px on average at most: under the ink filter a kept stroke's
+// jitter may not take it further off the ink than a candidate may lie
+// (docs/method.md, "Tight inbetweens"). Infinity: L as drawn (the paper's).
+void bound_perturbation(const std::vector<Vec2>& points, double max_mean, double L[4]) {
+    if (!(max_mean < std::numeric_limits<double>::infinity()) || points.empty()) return;
+    const Vec2 xm = points[points.size() / 2];
+    double moved = 0;
+    for (const Vec2& x : points) {
+        const Vec2 d = x - xm;
+        moved += glm::length(Vec2(L[0] * d.x + L[1] * d.y, L[2] * d.x + L[3] * d.y));
+    }
+    moved /= double(points.size());
+    if (moved <= max_mean) return;
+    for (int i = 0; i < 4; ++i) L[i] *= max_mean / moved;
+}
 
 // A candidate's state across the frames of the interval (Sec. 3.4).
 struct History {
@@ -125,7 +144,9 @@ public:
     FrameSynthesis frame(int fi, const PreparedFrame& pf);
     // Stage 9 on a synthesized frame (reads only `pf` and the constructor's
     // state, so it may run on another thread).
-    void measure_key_coverage(const PreparedFrame& pf, FrameSynthesis& out) const;
+    void measure_diagnostics(const PreparedFrame& pf, FrameSynthesis& out) const;
+    // Stage 9's ink diagnostics (SynthesisParams::ink_diagnostics).
+    void measure_ink(const PreparedFrame& pf, FrameSynthesis& out) const;
 
 private:
     const Candidate& candidate_of(size_t g) const {
@@ -276,7 +297,8 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
             if (strategy.beta > 0) {
                 Rng rng(hash_key({seed_, 0x6265u /* "be" */, uint64_t(fi), g}));
                 const double b = strategy.beta;
-                const double L[4] = {rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b)};
+                double L[4] = {rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b)};
+                bound_perturbation(pts, ink_offset_for(params_), L);
                 pts = linear_perturbation(pts, L);
             }
             const int side = side_of(g);
@@ -386,7 +408,7 @@ void IntervalSynthesis::update_histories(int fi, const std::vector<char>& now) {
 
 // Stage 9: diagnostics. Key coverage (weighted by 1 - t and t) overall and
 // per part, and the frame's median stroke length against the keys'.
-void IntervalSynthesis::measure_key_coverage(const PreparedFrame& pf, FrameSynthesis& out) const {
+void IntervalSynthesis::measure_diagnostics(const PreparedFrame& pf, FrameSynthesis& out) const {
     const double t = pf.t;
     std::vector<const std::vector<Vec2>*> lines;
     std::vector<double> lengths;
@@ -413,6 +435,51 @@ void IntervalSynthesis::measure_key_coverage(const PreparedFrame& pf, FrameSynth
     out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
     out.median_length = median_of(lengths);
     out.key_median_length = (1 - t) * median_of(pf.warped_key_length[0]) + t * median_of(pf.warped_key_length[1]);
+    if (params_.ink_diagnostics) measure_ink(pf, out);
+}
+
+// The frame's rendered ink against its keys' (each warped to t, interpolated
+// by t), and how far its ink lies from theirs: the mean distance of its ink
+// to the nearest ink of either key at t, over the keys' own mean distance
+// to each other (both ways): 0 when every stroke lies on key ink, 1 when the
+// frame's ink is as far from the keys' as the keys are from each other.
+void IntervalSynthesis::measure_ink(const PreparedFrame& pf, FrameSynthesis& out) const {
+    std::vector<Stroke> keys[2];
+    std::vector<const Stroke*> drawn[3];
+    std::vector<const std::vector<Vec2>*> lines[3];
+    for (int k = 0; k < 2; ++k) {
+        const std::vector<Stroke>& key = *sides_[k].key->strokes;
+        for (size_t i = 0; i < key.size(); ++i) {
+            Stroke s = key[i];
+            s.points = pf.warped_keys[k][i];
+            keys[k].push_back(std::move(s));
+        }
+        for (const Stroke& s : keys[k]) {
+            drawn[k].push_back(&s);
+            lines[k].push_back(&s.points);
+        }
+    }
+    for (const Stroke& s : out.strokes) {
+        drawn[2].push_back(&s);
+        lines[2].push_back(&s.points);
+    }
+    // One scale for the three, so their ink compares (1 unless widths are hostile).
+    std::vector<const Stroke*> all = drawn[0];
+    all.insert(all.end(), drawn[1].begin(), drawn[1].end());
+    all.insert(all.end(), drawn[2].begin(), drawn[2].end());
+    const double scale = ink_scale_for(all, 2e7);
+    const double t = pf.t;
+    const double key_ink = (1 - t) * rendered_ink(drawn[0], scale) + t * rendered_ink(drawn[1], scale);
+    out.ink_ratio = key_ink > 0 ? rendered_ink(drawn[2], scale) / key_ink : 1.0;
+
+    std::vector<const std::vector<Vec2>*> both = lines[0];
+    both.insert(both.end(), lines[1].begin(), lines[1].end());
+    constexpr double kCell = 4;
+    const SegmentIndex key_ink_index(both, kInkDistanceCap, kCell);
+    const SegmentIndex first(lines[0], kInkDistanceCap, kCell), second(lines[1], kInkDistanceCap, kCell);
+    out.ink_distance = mean_ink_distance(lines[2], key_ink_index);
+    const double between = 0.5 * (mean_ink_distance(lines[0], second) + mean_ink_distance(lines[1], first));
+    out.looseness = out.ink_distance / std::max(kMinKeyInkDistance, between);
 }
 
 FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
@@ -468,7 +535,7 @@ void synthesize_ahead(IntervalSynthesis& synthesis, const GridSpec& grid, const 
     auto started = std::chrono::steady_clock::now();
     for (size_t f = 0; f <= times.size(); ++f) {
         std::future<void> helper = std::async(std::launch::async, [&, f] {
-            if (f > 0) synthesis.measure_key_coverage(slots[(f - 1) % 2], made);
+            if (f > 0) synthesis.measure_diagnostics(slots[(f - 1) % 2], made);
             if (f + 1 < times.size()) synthesis.prepare(times[f + 1], slots[(f + 1) % 2], &stamper);
         });
         FrameSynthesis next;
@@ -508,7 +575,7 @@ void synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second
         timer.charge(&SynthesisProfile::warping);
         FrameSynthesis frame = synthesis.frame(int(f), pf);
         timer = PhaseTimer(profile);
-        synthesis.measure_key_coverage(pf, frame);
+        synthesis.measure_diagnostics(pf, frame);
         timer.charge(&SynthesisProfile::other);
         frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         consume(f, std::move(frame));

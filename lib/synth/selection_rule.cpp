@@ -1,5 +1,10 @@
 #include "synth/selection_rule.h"
 
+#include <cmath>
+#include <cstdlib>
+
+#include "core/number_format.h"
+
 namespace ib {
 
 std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name) {
@@ -17,5 +22,16 @@ std::optional<LengthBudget> parse_length_budget(const std::string& name) {
 const char* coverage_criterion_name(CoverageCriterion c) { return c == CoverageCriterion::Paper ? "paper" : "share"; }
 
 const char* length_budget_name(LengthBudget b) { return b == LengthBudget::Paper ? "paper" : "balanced"; }
+
+std::optional<double> parse_ink_offset(const std::string& text) {
+    if (text == "off") return std::numeric_limits<double>::infinity();
+    if (text.empty()) return std::nullopt;
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(v) || v < 0 || v > 1000) return std::nullopt;
+    return v;
+}
+
+std::string format_ink_offset(double px) { return std::isfinite(px) ? format_shortest(px) : "off"; }
 
 }  // namespace ib

@@ -3,6 +3,7 @@
 // and scene files spell them.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -34,7 +35,14 @@ struct PaperRules {
     static SelectionRule rule() { return {CoverageCriterion::Paper, LengthBudget::Paper}; }
     static constexpr double key_fade = 0.0;
     static constexpr double filter_level = 0.0;
+    static constexpr double max_ink_offset = std::numeric_limits<double>::infinity();  // no ink filter
 };
+
+// The ink filter's distance (CandidateParams::max_ink_offset): px in
+// [0, 1000], or "off" (infinity).
+std::optional<double> parse_ink_offset(const std::string& text);
+// "off" or the distance, shortest form.
+std::string format_ink_offset(double px);
 
 // "paper" | "share"; "paper" | "balanced".
 std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name);

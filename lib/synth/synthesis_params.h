@@ -2,6 +2,7 @@
 // selection rule and the key fade (docs/method.md).
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -32,6 +33,16 @@ struct SynthesisParams {
     // (t for key 1, 1 - t for key 2), so frames meet their keys without a jump
     // (docs/method.md). 0: the paper's fixed candidates.
     double key_fade = 0.25;
+    // Also measure the ink diagnostics of every frame (FrameSynthesis::ink_ratio,
+    // looseness): read-only, for metrics runs; frames are the same without.
+    bool ink_diagnostics = false;
 };
+
+// The ink filter's distance as synthesis applies it (candidates and β's
+// bound): Algorithm 2's overlap count relies on the paper's spread
+// candidates, so batched selection keeps them (docs/method.md).
+inline double ink_offset_for(const SynthesisParams& p) {
+    return p.selection == Selection::Batched ? std::numeric_limits<double>::infinity() : p.candidates.max_ink_offset;
+}
 
 }  // namespace ib

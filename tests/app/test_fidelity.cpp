@@ -128,6 +128,7 @@ TEST_CASE("the pop into each key is in the report and small", "[app][fidelity][s
     Scene paper = scene;
     paper.params.rule = PaperRules::rule();
     paper.params.key_fade = PaperRules::key_fade;
+    paper.params.candidates.max_ink_offset = PaperRules::max_ink_offset;
     CHECK(run(paper).frames.back().layers[0].metrics.E_p > 0.5);
 }
 

@@ -114,5 +114,7 @@ TEST_CASE("GL and CPU backends pick the same strokes (>= 99%)", "[density][gl][s
         }
     const double share = double(same) / double(picks);
     std::printf("GL vs CPU: %zu of %zu picks the same (%.2f%%)\n", same, picks, 100 * share);
-    CHECK(same == picks);  // measured: 8149 of 8149 (near-ties under other rules: docs/performance.md)
+    // Measured: 8021 of 8053 (99.6%): float32 against double flips near-ties
+    // between candidates that lie on the same ink (docs/performance.md).
+    CHECK(share >= 0.99);
 }

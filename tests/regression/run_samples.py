@@ -27,7 +27,7 @@ binary, source, build = sys.argv[1], pathlib.Path(sys.argv[2]), pathlib.Path(sys
 only = set(sys.argv[4:])
 update = os.environ.get("INBETWEEN_UPDATE_GOLDENS") == "1"
 HEADER = ("frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
-          "key_median_length,registration_mean,registration_p95").split(",")
+          "key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95").split(",")
 passed = failed = 0
 PNG_TOLERANCE = 16        # per channel
 PNG_MAX_DIFFERENT = 0.002  # share of pixels allowed beyond the tolerance
@@ -136,6 +136,9 @@ for sample in sorted(p for p in (source / "samples").iterdir() if (p / "scene.js
     check(f"{sample.name}: mean E_f <= {bounds['E_f_mean_max']}", mean_f <= bounds["E_f_mean_max"], f"{mean_f}")
     least = min(float(r["key_coverage"]) for r in rows)
     check(f"{sample.name}: key coverage >= {bounds['key_coverage_min']}", least >= bounds["key_coverage_min"], f"min {least}")
+    ink = [float(r["ink_ratio"]) for r in rows]
+    lo, hi = bounds["ink_ratio_range"]
+    check(f"{sample.name}: ink ratio in [{lo}, {hi}]", lo <= min(ink) and max(ink) <= hi, f"{min(ink)} to {max(ink)}")
     # A PNG of the middle golden frame, at half size (GL builds only).
     png_frame = bounds["golden_frames"][len(bounds["golden_frames"]) // 2]
     png_name = f"frame_{png_frame:04d}.png"

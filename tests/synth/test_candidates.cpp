@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "density/density_map.h"
 #include "synth/candidates.h"
+#include "synth/selection_rule.h"
 #include "support.h"
 
 using namespace ib;
@@ -37,6 +40,7 @@ TEST_CASE("candidates: key stroke first, same point count, filtered by density",
     const GridSpec g = GridSpec::for_canvas(400, 400, dp);
     const Stroke s = test::arc_stroke(42, {200, 200}, 80, 0, 2.5, 60);
     CandidateParams cp;
+    cp.max_ink_offset = PaperRules::max_ink_offset;  // the density filter alone
     const auto c = generate_candidates(s, 3, g, dp, cp, 1234);
     REQUIRE(c.size() >= 2);
     REQUIRE(int(c.size()) <= cp.per_stroke + 1);
@@ -75,4 +79,41 @@ TEST_CASE("a narrow density kernel rejects candidates that leave the stroke", "[
     const auto c = generate_candidates(s, 0, g, dp, cp, 99);
     CHECK(int(c.size()) < cp.per_stroke + 1);
     CHECK(c[0].points == s.points);  // the key stroke is always kept
+}
+
+TEST_CASE("the ink filter keeps candidates that lie on their key's ink", "[synth][candidates]") {
+    DensityParams dp;
+    const GridSpec g = GridSpec::for_canvas(400, 400, dp);
+    // A rough bundle: five arcs of one circle, 0 to 2 px apart.
+    std::vector<Stroke> key;
+    for (int k = 0; k < 5; ++k) key.push_back(test::arc_stroke(k, {200, 200}, 100 + 0.5 * k, 0.3 * k, 0.3 * k + 1.5, 40));
+    const SegmentIndex ink = key_ink_index(key);
+    CandidateParams off;
+    off.max_ink_offset = PaperRules::max_ink_offset;
+    const auto all = generate_candidates(key[2], 2, g, dp, off, 77, &ink);
+    size_t loose = 0;  // perturbations further than 1 px from the ink, on average
+    for (const Candidate& c : all) {
+        double sum = 0;
+        for (const Vec2& p : c.points) sum += ink.distance(p);
+        loose += sum / double(c.points.size()) > 1.0;
+    }
+    REQUIRE(loose > 0);  // the paper's candidates leave the ink
+    for (const double tau : {0.5, 1.0}) {
+        CandidateParams cp;
+        cp.max_ink_offset = tau;
+        const auto kept = generate_candidates(key[2], 2, g, dp, cp, 77, &ink);
+        INFO("tau " << tau);
+        CHECK(kept.front().points == key[2].points);  // the key stroke always stays
+        CHECK(kept.size() < all.size());
+        for (const Candidate& c : kept) {
+            double sum = 0;
+            for (const Vec2& p : c.points) sum += ink.distance(p);
+            CHECK(c.ink_offset == Approx(sum / double(c.points.size())));
+            CHECK(c.ink_offset <= tau);
+            // The same perturbations as without the filter, fewer of them.
+            const auto same = std::find_if(all.begin(), all.end(), [&](const Candidate& a) { return a.index == c.index; });
+            REQUIRE(same != all.end());
+            CHECK(same->points == c.points);
+        }
+    }
 }
