@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <thread>
 
@@ -98,6 +97,10 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--ink-offset", o.ink_offset,
                    "Ink filter: keep a perturbed candidate only when its mean distance to its key's ink is at most PX "
                    "(default 0.25; off: the paper's candidates)");
+    app.add_option("--consensus", o.consensus,
+                   "Rank key strokes that lie on the other key's ink first, by 1/(1+(d/PX)^2), at least 0.9 "
+                   "(default 0: off; 4 is what docs/method.md measured)")
+        ->check(kFinite)->check(CLI::Range(0.0, 1000.0));
     app.add_option("--limit", o.limits,
                    "Raise or lower a resource limit: NAME=N (points-per-stroke, strokes-per-key, frames, "
                    "candidate-points-per-key, lattice-quads; docs/cli.md)");
@@ -238,6 +241,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     }
     if (o.key_fade >= 0) params.key_fade = o.key_fade;
     if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
+    if (o.consensus >= 0) params.rule.consensus = o.consensus;
     if (!o.ink_offset.empty()) {
         const auto offset = parse_ink_offset(o.ink_offset);
         if (!offset) throw Error(ErrorKind::Usage, "--ink-offset: expected a distance in px (0 to 1000) or off");

@@ -59,6 +59,7 @@ struct Options {
     std::vector<std::string> limits;  // NAME=VALUE
     double key_fade = -1, filter_level = -1;
     std::string ink_offset;  // px or "off"; empty: the default
+    double consensus = -1;
     bool paper = false;
     std::string backend;
     bool sheet = false;

@@ -74,6 +74,7 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
     }
     if (o.has("key_fade")) p.key_fade = o.get("key_fade").number_in(0, 1);
     if (o.has("filter_level")) p.candidates.filter_level = o.get("filter_level").number_in(0, 0.99);
+    if (o.has("consensus")) p.rule.consensus = o.get("consensus").number_in(0, 1000);
     if (o.has("ink_offset")) {
         const JsonValue v = o.get("ink_offset");
         if (v.is_string()) {

@@ -36,6 +36,7 @@ std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene,
          ", \"coverage\": \"" + coverage_criterion_name(p.rule.criterion) + "\"" +
          ", \"budget\": \"" + length_budget_name(p.rule.budget) + "\"" +
          ", \"key_fade\": " + format_shortest(p.key_fade) +
+         ", \"consensus\": " + format_shortest(p.rule.consensus) +
          ", \"max_segment\": " + format_shortest(scene.max_segment) +
          ", \"selection\": \"" + (p.selection == Selection::Batched ? "batched" : "exact") + "\"" +
          ", \"batch_gamma\": " + format_shortest(p.batch.gamma) + ", \"batch_omega\": " + format_shortest(p.batch.omega) + "},\n";

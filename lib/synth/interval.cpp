@@ -130,6 +130,7 @@ public:
         const size_t n = n0_ + second.candidates->size();
         history_.resize(n);
         for (int k = 0; k < 2; ++k) key_history_[k].resize(sides_[k].key->strokes->size());
+        consensus_weights();
         // Candidate positions at the previous frame, for the reference flow.
         PreparedFrame start;
         prepare(0.0, start, nullptr);
@@ -186,6 +187,10 @@ private:
     // reference flow is the contour's motion (no key fade).
     std::vector<std::vector<Vec2>> previous_;
     std::vector<std::vector<size_t>> candidates_of_key_stroke_[2];  // per side and key stroke: candidate ids
+    // Per side and key stroke: its candidates' weight in the share score,
+    // from how close it lies to the other key's ink (consensus_weights).
+    std::vector<double> consensus_weight_[2];
+    void consensus_weights();
     // Per frame and part: D* before synthesis and A*, read for thickness
     // (stamped here, or the prepared frame's).
     DensityMap own_target_, own_attribute_;
@@ -195,6 +200,31 @@ private:
     std::vector<std::vector<Vec2>> kept_points_;
     std::vector<size_t> kept_ids_;
 };
+
+// Once per interval: each key stroke's mean distance to the other key's ink,
+// both warped to the middle of the interval, turned into a weight
+// 1 / (1 + (d / scale)²), at least `floor`: strokes where both keys drew
+// ink are ranked first, so a middle frame's strokes gather where the keys
+// agree (docs/method.md, "Tight inbetweens").
+void IntervalSynthesis::consensus_weights() {
+    const double scale = params_.rule.consensus, floor = params_.rule.consensus_floor;
+    for (int k = 0; k < 2; ++k) consensus_weight_[k].assign(sides_[k].key->strokes->size(), 1.0);
+    if (!(scale > 0) || params_.rule.criterion != CoverageCriterion::Share) return;
+    const std::unique_ptr<FrameWarp> middle = warp_.at(0.5);
+    std::vector<std::vector<Vec2>> warped[2];
+    std::vector<const std::vector<Vec2>*> lines[2];
+    for (int k = 0; k < 2; ++k) {
+        warp_embedded(*middle, sides_[k].stroke_embeddings, warped[k]);
+        for (const auto& w : warped[k]) lines[k].push_back(&w);
+    }
+    for (int k = 0; k < 2; ++k) {
+        const SegmentIndex other(lines[1 - k], kInkDistanceCap, 4.0);
+        for (size_t i = 0; i < warped[k].size(); ++i) {
+            const double d = mean_ink_distance({&warped[k][i]}, other) / scale;
+            consensus_weight_[k][i] = std::max(floor, 1 / (1 + d * d));
+        }
+    }
+}
 
 double IntervalSynthesis::fade(int side, double t) const {
     if (!(params_.key_fade > 0)) return 1.0;
@@ -230,6 +260,7 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
                 fc.points[i] = key[i] + a * (fc.points[i] - key[i]);
         }
         fc.length = arc_length(fc.points);
+        fc.weight = consensus_weight_[side][size_t(fc.key_stroke)];
     }
     pf.parts.clear();
     if (!stamper) return;

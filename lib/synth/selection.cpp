@@ -62,7 +62,7 @@ int arg_max_under_rule(const std::vector<FrameCandidate>& candidates, const std:
         const bool share = rule.criterion == CoverageCriterion::Share;
         if (share ? !(initial[i] > 0) : !(c > 0)) continue;
         if (rule.budget == LengthBudget::Balanced && candidates[i].length > 2 * remaining) continue;
-        const double score = share ? c / initial[i] : c;
+        const double score = share ? candidates[i].weight * c / initial[i] : c;
         if (best < 0 || score > best_score || (score == best_score && c > best_c)) {
             best = int(i);
             best_score = score;

@@ -18,6 +18,9 @@ struct FrameCandidate {
     int key_stroke = -1;  // index of its key stroke on its side (one-per-key-stroke rule)
     std::vector<Vec2> points;
     double length = 0;  // L(S') at this frame
+    // Under the share criterion the score C / C_0 is multiplied by this
+    // (SelectionRule::consensus): 1 where the other key drew ink too.
+    double weight = 1;
 };
 
 // Targets of one frame: L* = (1-t) L(S1) + t L(S2) and the ratio

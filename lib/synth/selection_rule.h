@@ -26,6 +26,11 @@ enum class LengthBudget {
 struct SelectionRule {
     CoverageCriterion criterion = CoverageCriterion::Share;
     LengthBudget budget = LengthBudget::Balanced;
+    // Under Share: the score is weighted by how close a candidate's key
+    // stroke lies to the other key's ink, 1 / (1 + (d / consensus)²) but at
+    // least consensus_floor (px; 0: no weight).
+    double consensus = 0;
+    double consensus_floor = 0.9;
 };
 
 // Parameters that make the whole method the paper's literal one: its

@@ -124,8 +124,9 @@ struct Measured {
     double min_feature_coverage = 1;  // least share of a feature's curve within 8 px of a frame's ink
 };
 
-Measured measure(const TrueScene& ts, Scene scene, double ink_offset) {
+Measured measure(const TrueScene& ts, Scene scene, double ink_offset, double consensus = 0) {
     scene.params.candidates.max_ink_offset = ink_offset;
+    scene.params.rule.consensus = consensus;
     std::vector<std::vector<Vec2>> curves;
     for (const Sketch& s : ts.parts) curves.push_back(sampled(s.curve));
     std::vector<const std::vector<Vec2>*> lines;
@@ -187,17 +188,24 @@ TEST_CASE("inbetweens lie as close to the true curves as their keys, every featu
         const Scene scene = two_key_scene(ts);
         const Measured tight = measure(ts, scene, CandidateParams{}.max_ink_offset);
         const Measured paper = measure(ts, scene, PaperRules::max_ink_offset);
+        const Measured consensus = measure(ts, scene, CandidateParams{}.max_ink_offset, 4.0);
         INFO(ts.name);
         for (size_t f = 0; f < tight.truth_ratio.size(); ++f) {
             INFO("inbetween " << f + 1);
             CHECK(tight.truth_ratio[f] <= 1.15);
         }
         CHECK(tight.min_feature_coverage >= 0.9);
+        // Ranking key strokes by the other key's ink (--consensus 4) keeps
+        // every feature and the frames at least as close to the curves.
+        CHECK(consensus.min_feature_coverage >= 0.9);
+        CHECK(*std::max_element(consensus.truth_ratio.begin(), consensus.truth_ratio.end()) <= 1.15);
         // The paper's candidates (no ink filter) are looser on average.
         CHECK(mean(paper.truth_ratio) > mean(tight.truth_ratio) + 0.05);
-        std::printf("%-13s distance to the curve / keys': ink filter %.3f mean, %.3f max; paper's candidates %.3f mean\n",
+        std::printf("%-13s distance to the curve / keys': ink filter %.3f mean, %.3f max; with consensus %.3f, %.3f; "
+                    "paper's candidates %.3f mean\n",
                     ts.name.c_str(), mean(tight.truth_ratio),
-                    *std::max_element(tight.truth_ratio.begin(), tight.truth_ratio.end()), mean(paper.truth_ratio));
+                    *std::max_element(tight.truth_ratio.begin(), tight.truth_ratio.end()), mean(consensus.truth_ratio),
+                    *std::max_element(consensus.truth_ratio.begin(), consensus.truth_ratio.end()), mean(paper.truth_ratio));
     }
 }
 
