@@ -96,7 +96,8 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->check(kFinite)->check(CLI::Range(0.0, 0.99));
     app.add_option("--ink-offset", o.ink_offset,
                    "Ink filter: keep a perturbed candidate only when its mean distance to its key's ink is at most PX "
-                   "(default 0.25; off: the paper's candidates)");
+                   "(default 0.25; off: the paper's candidates)")
+        ->each([&o](const std::string&) { o.ink_offset_given = true; });
     app.add_option("--consensus", o.consensus,
                    "Rank key strokes that lie on the other key's ink first, by 1/(1+(d/PX)^2), at least 0.9 "
                    "(default 0: off; 4 is what docs/method.md measured)")
@@ -242,7 +243,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.key_fade >= 0) params.key_fade = o.key_fade;
     if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
     if (o.consensus >= 0) params.rule.consensus = o.consensus;
-    if (!o.ink_offset.empty()) {
+    if (o.ink_offset_given) {
         const auto offset = parse_ink_offset(o.ink_offset);
         if (!offset) throw Error(ErrorKind::Usage, "--ink-offset: expected a distance in px (0 to 1000) or off");
         params.candidates.max_ink_offset = *offset;

@@ -58,7 +58,8 @@ struct Options {
     std::string coverage, budget;
     std::vector<std::string> limits;  // NAME=VALUE
     double key_fade = -1, filter_level = -1;
-    std::string ink_offset;  // px or "off"; empty: the default
+    std::string ink_offset;  // px or "off"
+    bool ink_offset_given = false;
     double consensus = -1;
     bool paper = false;
     std::string backend;

@@ -51,7 +51,7 @@ void cover_stroke(const Stroke& s, double scale, TiledImage& cover) {
         for (int64_t y = y0; y <= y1; ++y)
             for (int64_t x = x0; x <= x1; ++x) {
                 const Vec2 c(double(x) + 0.5, double(y) + 0.5);
-                const double u = len2 > 0 ? std::clamp(glm::dot(c - a, ab) / len2, 0.0, 1.0) : 0.0;
+                const double u = len2 > 1e-200 ? std::clamp(glm::dot(c - a, ab) / len2, 0.0, 1.0) : 0.0;
                 const double d = glm::length(c - (a + u * ab));
                 const double cov = edge_coverage(d, ra + u * (rb - ra));
                 if (cov <= 0) continue;
@@ -65,11 +65,13 @@ void cover_stroke(const Stroke& s, double scale, TiledImage& cover) {
 
 double ink_scale_for(const std::vector<const Stroke*>& strokes, double max_pixels) {
     double pixels = 0;  // about what cover_stroke visits at scale 1
-    for (const Stroke* s : strokes)
+    for (const Stroke* s : strokes) {
+        if (s->points.size() == 1) pixels += (s->width(0) + 2) * (s->width(0) + 2);  // a dot
         for (size_t i = 0; i + 1 < s->points.size(); ++i) {
             const double reach = std::max(s->width(i), s->width(i + 1)) + 2;
             pixels += (glm::distance(s->points[i], s->points[i + 1]) + reach) * reach;
         }
+    }
     return pixels > max_pixels ? std::sqrt(max_pixels / pixels) : 1.0;
 }
 

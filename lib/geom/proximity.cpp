@@ -29,7 +29,8 @@ SegmentIndex::SegmentIndex(const std::vector<const std::vector<Vec2>*>& polyline
         const std::vector<Vec2>& pts = *line;
         auto add = [&](const Vec2& a, const Vec2& b) {
             const double len2 = glm::dot(b - a, b - a);
-            segments_.push_back({a, b - a, len2 > 0 ? 1 / len2 : 0.0});
+            // A segment too short to invert counts as its first point.
+            segments_.push_back({a, b - a, len2 > 1e-200 ? 1 / len2 : 0.0});
         };
         if (pts.size() == 1) add(pts[0], pts[0]);
         for (size_t i = 1; i < pts.size(); ++i) add(pts[i - 1], pts[i]);

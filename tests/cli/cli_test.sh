@@ -311,6 +311,24 @@ for opt in "--cell nan" "--beta nan" "--scale inf" "--key-fade nan" "--filter-le
   check "$opt: one line naming the option" bash -c "grep -q -- '${opt%% *}: not a finite number' '$work/stderr'"
 done
 
+# The ink filter: a distance in px or off; anything else is a usage error
+# that names the option and leaves nothing behind.
+for bad in abc -1 nan 1e9 ""; do
+  run 2 "$k1" "$k2" -n 1 -o "$work/ink_bad" --ink-offset "$bad"
+  check "--ink-offset '$bad': one line naming the option" bash -c "one_line() { test \$(wc -l <'$work/stderr') -eq 1; }; one_line && grep -q -- '--ink-offset' '$work/stderr'"
+  check "--ink-offset '$bad': no files" no_files "$work/ink_bad"
+done
+run 0 "$k1" "$k2" -n 3 -o "$work/ink_off" --ink-offset off --format json
+run 0 "$k1" "$k2" -n 3 -o "$work/ink_paper" --paper --format json
+check "--ink-offset off with --paper's other rules is --paper" \
+  bash -c "cmp -s <('$bin' '$k1' '$k2' -n 3 -o '$work/ink_p2' --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off --format json -q && cat '$work'/ink_p2/*.json) <(cat '$work'/ink_paper/*.json)"
+run 0 "$k1" "$k2" -n 3 -o "$work/ink_wide" --ink-offset 1000 --format json
+check "--ink-offset 1000 keeps the paper's candidates" bash -c "cmp -s <(cat '$work'/ink_wide/*.json) <(cat '$work'/ink_off/*.json)"
+printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "%s", "frame": 0}, {"drawing": "%s", "frame": 3}], "parameters": {"ink_offset": "loose"}}' "$k1" "$k2" >"$work/ink_scene.json"
+run 3 "$work/ink_scene.json" -o "$work/ink_scene_out"
+check "scene ink_offset: pointer in the message" bash -c "grep -q '/parameters/ink_offset' '$work/stderr'"
+run 2 "$k1" "$k2" -n 1 -o "$work/consensus_bad" --consensus -2
+
 # Frite documents (skipped without ../shared).
 frite=$src/../shared/data/frite/spiral/spiral.xml
 if [ -f "$frite" ]; then

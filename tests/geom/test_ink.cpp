@@ -46,6 +46,11 @@ TEST_CASE("rendered ink: the scale bounds the pixels a hostile width would touch
     const double scale = ink_scale_for({&wide}, 1e6);
     CHECK(scale < 0.1);
     CHECK(rendered_ink({&wide}, scale) == Approx(1000 * 5000 + M_PI * 2500 * 2500).epsilon(0.05));
+    Stroke dot;  // one point: a round dot of the stroke's width
+    dot.points = {{10, 10}};
+    dot.thickness = 20000.0;
+    CHECK(ink_scale_for({&dot}, 1e6) < 0.1);
+    CHECK(rendered_ink({&dot}, ink_scale_for({&dot}, 1e6)) == Approx(M_PI * 1e8).epsilon(0.05));
     const Stroke normal = test::line_stroke(0, {0, 0}, {100, 0}, 11, 2.0);
     CHECK(ink_scale_for({&normal}, 1e6) == 1.0);
 }
