@@ -126,6 +126,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--metrics", o.metrics, "Write the metrics report as CSV to FILE (or - for stdout)");
     app.add_flag("--timings", o.timings, "Add each frame's synthesis time to the metrics report (not reproducible)");
     app.add_flag("-q,--quiet", o.quiet, "No progress or warnings on stderr");
+    app.add_flag("-v,--verbose", o.verbose, "Also list what inputs hold that inbetween knowingly does not use");
     app.add_flag("--progress", o.progress, "Show per-frame progress on stderr even when it is not a terminal");
     app.add_flag("--stats", o.stats, "Print candidate counts and timings on stderr");
     try {

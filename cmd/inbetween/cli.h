@@ -22,6 +22,7 @@ enum ExitCode {
 struct Options {
     std::vector<std::string> inputs;
     bool quiet = false;
+    bool verbose = false;  // also the notes: what was read and knowingly left unused
     bool progress = false;  // progress also when stderr is not a terminal
     bool stats = false;
     int threads = 1;

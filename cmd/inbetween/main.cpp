@@ -35,15 +35,18 @@ int exit_code_for(ib::ErrorKind kind) {
 }
 
 // Runs `body(warnings)` with the error handling every command shares: an
-// ib::Error becomes its one line and exit code; warnings are printed after a
-// success (unless --quiet), never after a failure.
+// ib::Error becomes its one line and exit code; warnings (and with --verbose
+// the notes) are printed after a success (unless --quiet), never after a failure.
 template <class Body>
 int guarded(const ib::cli::Options& options, Body&& body) {
     ib::Warnings warnings;
     try {
         const int code = body(warnings);
-        if (!options.quiet)
+        if (!options.quiet) {
             for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
+            if (options.verbose)
+                for (const std::string& n : warnings.notes()) std::cerr << "inbetween: note: " << n << "\n";
+        }
         return code;
     } catch (const ib::Error& e) {
         std::cerr << "inbetween: " << e.what() << "\n";

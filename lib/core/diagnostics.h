@@ -1,5 +1,7 @@
 // Warnings collected while working, printed by the caller (the library never
 // writes to stderr itself). Each job owns one; the caller merges them.
+// Notes are details a user need not act on (what a reader knowingly left
+// unused): the caller shows them only when asked (--verbose).
 #pragma once
 
 #include <set>
@@ -14,14 +16,20 @@ public:
     void add(const std::string& text) {
         if (seen_.insert(text).second) list_.push_back(text);
     }
+    // Records a note; an identical text is kept once.
+    void note(const std::string& text) {
+        if (seen_notes_.insert(text).second) notes_.push_back(text);
+    }
     void merge(const Warnings& other) {
         for (const std::string& w : other.list_) add(w);
+        for (const std::string& n : other.notes_) note(n);
     }
     const std::vector<std::string>& list() const { return list_; }
+    const std::vector<std::string>& notes() const { return notes_; }
 
 private:
-    std::vector<std::string> list_;
-    std::set<std::string> seen_;
+    std::vector<std::string> list_, notes_;
+    std::set<std::string> seen_, seen_notes_;
 };
 
 }  // namespace ib

@@ -50,16 +50,21 @@ public:
             warnings_.add(file_ + ": some groups hold only part of a stroke; each stroke follows the group holding most of it");
         if (invisible_)
             warnings_.add(file_ + ": " + std::to_string(invisible_) + " invisible strokes ignored");
+        if (!ignored_.empty())
+            warnings_.add(file_ + ": " + std::to_string(ignored_.size()) +
+                          " kinds of Frite element not used by inbetween were skipped (--verbose lists them)");
         return d;
     }
 
 private:
     FileLoc at(const XMLElement* e) const { return {file_, e->GetLineNum()}; }
 
+    // Elements inbetween knowingly does not use: one note per kind, where
+    // it first appears, and one warning line for them all.
     void ignore(const XMLElement* e) {
         if (ignored_.insert(e->Name()).second)
-            warnings_.add(file_ + ":" + std::to_string(e->GetLineNum()) + ": ignoring <" + e->Name() +
-                          "> (not used by inbetween)");
+            warnings_.note(file_ + ":" + std::to_string(e->GetLineNum()) + ": ignoring <" + e->Name() +
+                           "> (not used by inbetween)");
     }
 
     double number(const XMLElement* e, const char* name) {

@@ -333,6 +333,12 @@ run 2 "$k1" "$k2" -n 1 -o "$work/consensus_bad" --consensus -2
 frite=$src/../shared/data/frite/spiral/spiral.xml
 if [ -f "$frite" ]; then
   run 0 "$frite" -o "$work/frite" -q
+  run 0 "$frite" -o "$work/frite_warn"
+  check "Frite: elements knowingly unused are one warning line" \
+    test "$(grep -c 'not used by inbetween' "$work/stderr")" -eq 1
+  run 0 "$frite" -o "$work/frite_verbose" --verbose
+  check "Frite --verbose: one note per unused kind, with its line" \
+    bash -c "test \$(grep -c '^inbetween: note: .*spiral.xml:[0-9]*: ignoring <' '$work/stderr') -gt 3"
   check "Frite frames 1..31" test "$(ls "$work/frite" | wc -l)" -eq 31
   run 0 convert "$frite" "$work/converted" -q
   check "converted scene" test -f "$work/converted/scene.json"
