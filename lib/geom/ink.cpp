@@ -10,22 +10,32 @@ namespace ib {
 
 namespace {
 
-constexpr int kTile = 64;  // pixels per tile side
+constexpr int kTile = 16;  // pixels per tile side (a stroke's tiles are cleared and scanned: small ones waste little)
 
 // Pixels in sparse square tiles, created on first touch.
 class TiledImage {
 public:
     float& at(int64_t x, int64_t y) {
         const int64_t tx = floor_div(x), ty = floor_div(y);
-        std::vector<float>& tile = tiles_[tx * 0x1000000 + ty];
-        if (tile.empty()) tile.assign(kTile * kTile, 0.0f);
-        return tile[size_t((y - ty * kTile) * kTile + (x - tx * kTile))];
+        const int64_t key = tx * 0x1000000 + ty;
+        if (!last_ || key != last_key_) {  // neighbouring pixels share a tile: look it up once
+            std::vector<float>& tile = tiles_[key];
+            if (tile.empty()) tile.assign(kTile * kTile, 0.0f);
+            last_ = tile.data();
+            last_key_ = key;
+        }
+        return last_[size_t((y - ty * kTile) * kTile + (x - tx * kTile))];
     }
-    std::unordered_map<int64_t, std::vector<float>>& tiles() { return tiles_; }
+    std::unordered_map<int64_t, std::vector<float>>& tiles() {
+        last_ = nullptr;  // the caller may add tiles
+        return tiles_;
+    }
 
 private:
     static int64_t floor_div(int64_t v) { return v >= 0 ? v / kTile : -((-v + kTile - 1) / kTile); }
-    std::unordered_map<int64_t, std::vector<float>> tiles_;
+    std::unordered_map<int64_t, std::vector<float>> tiles_;  // rehashing moves no vector's data
+    float* last_ = nullptr;
+    int64_t last_key_ = 0;
 };
 
 // Coverage of a pixel whose centre lies d px from the centre line of a
