@@ -8,6 +8,9 @@ namespace {
 
 // `n` points at equal arc-length spacing along a polyline, both ends kept.
 std::vector<Vec2> uniform_points(const std::vector<Vec2>& line, size_t n) {
+    // A polyline collapsed to one point (a hostile viewBox scale can do
+    // that) has nothing to space along: n copies of it.
+    if (line.size() < 2 || n < 2) return std::vector<Vec2>(line.empty() ? 0 : n, line.empty() ? Vec2() : line.front());
     const std::vector<double> s = cumulative_length(line);
     std::vector<Vec2> out;
     size_t seg = 0;
