@@ -63,11 +63,19 @@ TEST_CASE("candidates are deterministic in the seed", "[synth][candidates]") {
     DensityParams dp;
     const GridSpec g = GridSpec::for_canvas(400, 400, dp);
     const Stroke s = test::arc_stroke(0, {200, 200}, 80, 0, 2.5, 60);
-    const auto a = generate_candidates(s, 0, g, dp, {}, 7), b = generate_candidates(s, 0, g, dp, {}, 7);
-    const auto other = generate_candidates(s, 0, g, dp, {}, 8);
+    CandidateParams cp;
+    cp.max_ink_offset = PaperRules::max_ink_offset;  // perturbations to compare (the ink filter keeps none here)
+    const auto a = generate_candidates(s, 0, g, dp, cp, 7), b = generate_candidates(s, 0, g, dp, cp, 7);
+    const auto other = generate_candidates(s, 0, g, dp, cp, 8);
     REQUIRE(a.size() == b.size());
     for (size_t i = 0; i < a.size(); ++i) CHECK(a[i].points == b[i].points);
+    REQUIRE(a.size() >= 2);
+    REQUIRE(other.size() >= 2);
     CHECK(other[1].points != a[1].points);
+    // With the ink filter too: the same candidates for the same seed.
+    const auto fa = generate_candidates(s, 0, g, dp, {}, 7), fb = generate_candidates(s, 0, g, dp, {}, 7);
+    REQUIRE(fa.size() == fb.size());
+    for (size_t i = 0; i < fa.size(); ++i) CHECK(fa[i].points == fb[i].points);
 }
 
 TEST_CASE("a narrow density kernel rejects candidates that leave the stroke", "[synth][candidates]") {
@@ -76,6 +84,7 @@ TEST_CASE("a narrow density kernel rejects candidates that leave the stroke", "[
     const GridSpec g = GridSpec::for_canvas(400, 400, dp);
     const Stroke s = test::arc_stroke(0, {200, 200}, 120, 0, 4, 200);  // long, curved
     CandidateParams cp;
+    cp.max_ink_offset = PaperRules::max_ink_offset;  // the density filter alone
     const auto c = generate_candidates(s, 0, g, dp, cp, 99);
     CHECK(int(c.size()) < cp.per_stroke + 1);
     CHECK(c[0].points == s.points);  // the key stroke is always kept
