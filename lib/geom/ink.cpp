@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <unordered_map>
 
 #include "geom/resample.h"
@@ -10,31 +12,36 @@ namespace ib {
 
 namespace {
 
-constexpr int kTile = 16;  // pixels per tile side (a stroke's tiles are cleared and scanned: small ones waste little)
+constexpr int kTile = 16;  // pixels per tile side
+
+// A pixel of the canvas: its alpha, and for the stroke being added (the
+// one tagged `stroke`) the alpha before it and its coverage so far, so that
+// a stroke composites once whatever number of its segments cover the pixel.
+struct Pixel {
+    float alpha = 0, before = 0, cover = 0;
+    uint32_t stroke = 0;  // 0: none yet; strokes are numbered from 1
+};
 
 // Pixels in sparse square tiles, created on first touch.
 class TiledImage {
 public:
-    float& at(int64_t x, int64_t y) {
+    Pixel& at(int64_t x, int64_t y) {
         const int64_t tx = floor_div(x), ty = floor_div(y);
         const int64_t key = tx * 0x1000000 + ty;
         if (!last_ || key != last_key_) {  // neighbouring pixels share a tile: look it up once
-            std::vector<float>& tile = tiles_[key];
-            if (tile.empty()) tile.assign(kTile * kTile, 0.0f);
+            std::vector<Pixel>& tile = tiles_[key];
+            if (tile.empty()) tile.resize(kTile * kTile);
             last_ = tile.data();
             last_key_ = key;
         }
         return last_[size_t((y - ty * kTile) * kTile + (x - tx * kTile))];
     }
-    std::unordered_map<int64_t, std::vector<float>>& tiles() {
-        last_ = nullptr;  // the caller may add tiles
-        return tiles_;
-    }
+    const std::unordered_map<int64_t, std::vector<Pixel>>& tiles() const { return tiles_; }
 
 private:
     static int64_t floor_div(int64_t v) { return v >= 0 ? v / kTile : -((-v + kTile - 1) / kTile); }
-    std::unordered_map<int64_t, std::vector<float>> tiles_;  // rehashing moves no vector's data
-    float* last_ = nullptr;
+    std::unordered_map<int64_t, std::vector<Pixel>> tiles_;  // rehashing moves no vector's data
+    Pixel* last_ = nullptr;
     int64_t last_key_ = 0;
 };
 
@@ -46,29 +53,96 @@ double edge_coverage(double d, double r) {
     return 2 * r * std::clamp(1.0 - d, 0.0, 1.0);
 }
 
-// One stroke's coverage (max over its segments: round joins and caps) into `cover`.
-void cover_stroke(const Stroke& s, double scale, TiledImage& cover) {
+// The x range, on the line y = yc, of the points within R of segment ab
+// (a capsule: convex, so the range is the hull of its two end discs' and
+// its band's), widened by a hair so that rounding loses no pixel the
+// distance test would keep. False when the line misses it.
+bool capsule_row(Vec2 a, Vec2 b, double R, double yc, double& lo, double& hi) {
+    lo = std::numeric_limits<double>::infinity();
+    hi = -lo;
+    for (const Vec2& e : {a, b}) {
+        const double dy = yc - e.y;
+        if (dy * dy >= R * R) continue;
+        const double half = std::sqrt(R * R - dy * dy);
+        lo = std::min(lo, e.x - half);
+        hi = std::max(hi, e.x + half);
+    }
+    const Vec2 ab = b - a;
+    const double len = glm::length(ab);
+    if (len > 0) {
+        // Points a + s ab/len + w n/len with s in [0, len], |w| <= R; on
+        // the line, x is linear in (s, w): the band's range is that of its
+        // four corners' crossings, found by clipping the band to the row.
+        double band_lo = -std::numeric_limits<double>::infinity(), band_hi = -band_lo;
+        auto clip = [&](double k, double c, double min, double max) {  // min <= k x + c <= max
+            if (k == 0) {
+                if (c < min || c > max) band_lo = std::numeric_limits<double>::infinity();
+                return;
+            }
+            double x0 = (min - c) / k, x1 = (max - c) / k;
+            if (x0 > x1) std::swap(x0, x1);
+            band_lo = std::max(band_lo, x0);
+            band_hi = std::min(band_hi, x1);
+        };
+        const double dy = yc - a.y;
+        clip(ab.x, ab.y * dy - ab.x * a.x, 0, len * len);            // 0 <= (p - a) . ab <= |ab|^2
+        clip(-ab.y, ab.x * dy + ab.y * a.x, -R * len, R * len);       // |ab x (p - a)| <= R |ab|
+        if (band_lo <= band_hi) {
+            lo = std::min(lo, band_lo);
+            hi = std::max(hi, band_hi);
+        }
+    }
+    if (!(lo <= hi)) return false;
+    const double hair = 1e-6 * (1 + std::fabs(lo) + std::fabs(hi));
+    lo -= hair;
+    hi += hair;
+    return true;
+}
+
+// One stroke composited "over" the image, A <- A + a c (1 - A), with c its
+// coverage of the pixel (the max over its segments: round joins and caps)
+// and a its opacity. Returns the alpha it added.
+double composite_stroke(const Stroke& s, uint32_t id, double scale, double width_scale, TiledImage& image) {
+    const float opacity = float(s.color.a) / 255.0f;
+    double added = 0;
     const size_t n = s.points.size();
     for (size_t i = 0; i < std::max<size_t>(n, 2) - 1; ++i) {
         const size_t j = std::min(i + 1, n - 1);
         const Vec2 a = s.points[i] * scale, b = s.points[j] * scale;
-        const double ra = 0.5 * s.width(i) * scale, rb = 0.5 * s.width(j) * scale;
-        const double reach = std::max(ra, rb) + 1;
-        const int64_t x0 = int64_t(std::floor(std::min(a.x, b.x) - reach)), x1 = int64_t(std::ceil(std::max(a.x, b.x) + reach));
-        const int64_t y0 = int64_t(std::floor(std::min(a.y, b.y) - reach)), y1 = int64_t(std::ceil(std::max(a.y, b.y) + reach));
+        const double ra = 0.5 * s.width(i) * width_scale * scale, rb = 0.5 * s.width(j) * width_scale * scale;
         const Vec2 ab = b - a;
         const double len2 = glm::dot(ab, ab);
-        for (int64_t y = y0; y <= y1; ++y)
+        const double inv_len2 = len2 > 1e-200 ? 1 / len2 : 0.0;  // a dot: u = 0
+        const double outside2 = std::max(1.0, (std::max(ra, rb) + 0.5) * (std::max(ra, rb) + 0.5));  // no coverage beyond
+        const double R = std::sqrt(outside2);
+        const int64_t y0 = int64_t(std::floor(std::min(a.y, b.y) - R)), y1 = int64_t(std::ceil(std::max(a.y, b.y) + R));
+        for (int64_t y = y0; y <= y1; ++y) {
+            double lo, hi;  // pixel centres of this row within R of the segment
+            if (!capsule_row(a, b, R, double(y) + 0.5, lo, hi)) continue;
+            const int64_t x0 = int64_t(std::floor(lo - 0.5)), x1 = int64_t(std::ceil(hi - 0.5));
             for (int64_t x = x0; x <= x1; ++x) {
                 const Vec2 c(double(x) + 0.5, double(y) + 0.5);
-                const double u = len2 > 1e-200 ? std::clamp(glm::dot(c - a, ab) / len2, 0.0, 1.0) : 0.0;
-                const double d = glm::length(c - (a + u * ab));
-                const double cov = edge_coverage(d, ra + u * (rb - ra));
-                if (cov <= 0) continue;
-                float& v = cover.at(x, y);
-                v = std::max(v, float(cov));
+                const double u = std::clamp(glm::dot(c - a, ab) * inv_len2, 0.0, 1.0);
+                const Vec2 off = c - (a + u * ab);
+                const double d2 = glm::dot(off, off);
+                if (d2 >= outside2) continue;
+                const float cov = float(edge_coverage(std::sqrt(d2), ra + u * (rb - ra)));
+                if (!(cov > 0)) continue;
+                Pixel& p = image.at(x, y);
+                if (p.stroke != id) {
+                    p.stroke = id;
+                    p.before = p.alpha;
+                    p.cover = 0;
+                }
+                if (!(cov > p.cover)) continue;
+                p.cover = cov;
+                const float alpha = p.before + opacity * cov * (1 - p.before);
+                added += double(alpha - p.alpha);
+                p.alpha = alpha;
             }
+        }
     }
+    return added;
 }
 
 }  // namespace
@@ -85,33 +159,41 @@ double ink_scale_for(const std::vector<const Stroke*>& strokes, double max_pixel
     return pixels > max_pixels ? std::sqrt(max_pixels / pixels) : 1.0;
 }
 
-double rendered_ink(const std::vector<const Stroke*>& strokes, double scale) {
-    TiledImage alpha;
-    for (const Stroke* s : strokes) {
-        if (s->points.empty()) continue;
-        TiledImage cover;
-        cover_stroke(*s, scale, cover);
-        const float opacity = float(s->color.a) / 255.0f;
-        // "Over": A <- A + a (1 - A), pixel by pixel of the stroke's tiles.
-        for (auto& [key, tile] : cover.tiles()) {
-            std::vector<float>& out = alpha.tiles()[key];
-            if (out.empty()) out.assign(kTile * kTile, 0.0f);
-            for (size_t p = 0; p < tile.size(); ++p)
-                if (tile[p] > 0) out[p] += opacity * tile[p] * (1 - out[p]);
-        }
-    }
+struct InkCanvas::Pixels {
+    TiledImage image;
+    uint32_t strokes = 0;
+};
+
+InkCanvas::InkCanvas(double scale) : scale_(scale), pixels_(std::make_unique<Pixels>()) {}
+InkCanvas::~InkCanvas() = default;
+
+double InkCanvas::add(const Stroke& s, double width_scale) {
+    if (s.points.empty()) return 0.0;
+    const double added =
+        composite_stroke(s, ++pixels_->strokes, scale_, width_scale, pixels_->image) / (scale_ * scale_);
+    ink_ += added;
+    return added;
+}
+
+double InkCanvas::summed_ink() const {
     // Summed tile by tile in key order, so the total does not depend on the
     // hash map's layout.
     std::vector<std::pair<int64_t, double>> sums;
-    for (auto& [key, tile] : alpha.tiles()) {
+    for (const auto& [key, tile] : pixels_->image.tiles()) {
         double t = 0;
-        for (float v : tile) t += v;
+        for (const Pixel& p : tile) t += p.alpha;
         sums.push_back({key, t});
     }
     std::sort(sums.begin(), sums.end());
     double sum = 0;
     for (const auto& [key, t] : sums) sum += t;
-    return sum / (scale * scale);
+    return sum / (scale_ * scale_);
+}
+
+double rendered_ink(const std::vector<const Stroke*>& strokes, double scale) {
+    InkCanvas canvas(scale);
+    for (const Stroke* s : strokes) canvas.add(*s);
+    return canvas.summed_ink();
 }
 
 double mean_ink_distance(const std::vector<const std::vector<Vec2>*>& polylines, const SegmentIndex& index,

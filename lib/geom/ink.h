@@ -3,6 +3,7 @@
 // ink_ratio and looseness) and the candidates' ink offset (docs/method.md).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "geom/proximity.h"
@@ -17,6 +18,29 @@ namespace ib {
 // the summed darkness (alpha) in canvas px², whatever the scale. Pixels are
 // kept in sparse tiles, so strokes far off the canvas cost only their ink.
 double rendered_ink(const std::vector<const Stroke*>& strokes, double scale = 1.0);
+
+// The same rendering one stroke at a time, for budgets that watch the ink
+// grow (docs/method.md, "The ink budget"): add() composites a stroke, its
+// widths times `width_scale`, and returns the ink it added.
+class InkCanvas {
+public:
+    explicit InkCanvas(double scale = 1.0);
+    ~InkCanvas();
+    InkCanvas(const InkCanvas&) = delete;
+    InkCanvas& operator=(const InkCanvas&) = delete;
+    double add(const Stroke& s, double width_scale = 1.0);
+    // The sum of what add() returned (in the order added).
+    double ink() const { return ink_; }
+    // The same ink summed pixel by pixel, tile by tile in a fixed order:
+    // what rendered_ink returns.
+    double summed_ink() const;
+
+private:
+    struct Pixels;
+    double scale_;
+    std::unique_ptr<Pixels> pixels_;
+    double ink_ = 0;
+};
 
 // The scale at which rendered_ink of these strokes touches at most about
 // `max_pixels` pixels (1 when they fit): hostile widths cannot make the

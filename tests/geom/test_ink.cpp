@@ -41,6 +41,22 @@ TEST_CASE("rendered ink: a stroke's area, overlaps saturate, opacity composites 
     CHECK(rendered_ink({&far}) == Approx(rendered_ink({&a})).epsilon(1e-3));
 }
 
+TEST_CASE("ink canvas: each stroke's added ink, summing to the rendered ink", "[geom][ink]") {
+    const Stroke a = test::line_stroke(0, {100.3, 100.6}, {200.3, 100.6}, 26, 4.0);
+    Stroke b = a;
+    for (Vec2& p : b.points) p.y += 2;  // half on top of a
+    InkCanvas canvas;
+    const double first = canvas.add(a);
+    CHECK(first == Approx(rendered_ink({&a})).epsilon(1e-6));
+    const double second = canvas.add(b);
+    CHECK(second > 0.3 * first);  // its lower half is new ink
+    CHECK(second < 0.7 * first);
+    CHECK(canvas.add(a) < 0.1 * first);  // a again: only its anti-aliased edges darken
+    CHECK(canvas.ink() == Approx(canvas.summed_ink()).epsilon(1e-6));
+    CHECK(canvas.summed_ink() == Approx(rendered_ink({&a, &b, &a})).epsilon(1e-9));
+    CHECK(InkCanvas().add(Stroke{}) == 0.0);
+}
+
 TEST_CASE("rendered ink: the scale bounds the pixels a hostile width would touch", "[geom][ink]") {
     const Stroke wide = test::line_stroke(0, {0, 0}, {1000, 0}, 11, 5000.0);
     const double scale = ink_scale_for({&wide}, 1e6);
