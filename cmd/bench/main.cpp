@@ -186,6 +186,7 @@ int main(int argc, char** argv) {
             {"D(S): stroke (covered) densities", &ib::SynthesisProfile::stroke_densities},
             {"S^: stroke selection", &ib::SynthesisProfile::selection},
             {"D*: density map update", &ib::SynthesisProfile::density_update},
+            {"ink budget", &ib::SynthesisProfile::ink_budget},
             {"other", &ib::SynthesisProfile::other},
         };
         std::printf("inbetween_bench: %d repetitions, medians, one thread, CPU backend\n\n", reps);

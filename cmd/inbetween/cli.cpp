@@ -88,7 +88,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--coverage", o.coverage,
                    "Algorithm 1's criterion: share (default: C/C0, one candidate per key stroke) or paper (C)");
     app.add_option("--budget", o.budget,
-                   "Length budget: balanced (default: each pick brings L closer to L*) or paper (stop at L >= L*)");
+                   "Length budget: ink (default: balanced, then the frame's rendered ink matched to its keys'), balanced (each pick brings L closer to L*) or paper (stop at L >= L*)");
     app.add_option("--key-fade", o.key_fade, "Time over which candidates fade in from their key stroke (default 0.25; 0: the paper's)")
         ->check(kFinite)->check(CLI::Range(0.0, 1.0));
     app.add_option("--filter-level", o.filter_level,
@@ -238,7 +238,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     }
     if (!o.budget.empty()) {
         const auto b = parse_length_budget(o.budget);
-        if (!b) throw Error(ErrorKind::Usage, "--budget: expected balanced or paper");
+        if (!b) throw Error(ErrorKind::Usage, "--budget: expected ink, balanced or paper");
         params.rule.budget = *b;
     }
     if (o.key_fade >= 0) params.key_fade = o.key_fade;

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Before/after contact sheets of real Frite documents and of a synthetic
 # tight circle, under three rules: the paper's literal method (--paper), the
-# paper's candidates with the default selection (--ink-offset off: the tool
-# before the ink filter) and the defaults; onion-skin sheets (keys grey,
+# paper's candidates with the length budget (--ink-offset off --budget
+# balanced: the tool before the ink filter and the ink budget) and the
+# defaults; onion-skin sheets (keys grey,
 # frames black) and one middle inbetween at full size, written next to this
 # script as NAME_RULES.png and NAME_frameF_RULES.png. Needs a GL build and
 # ../shared/data.
@@ -21,7 +22,7 @@ render() {  # name frames one-frame inputs...
   for rules in paper loose default; do
     flags=()
     [ "$rules" = paper ] && flags=(--paper)
-    [ "$rules" = loose ] && flags=(--ink-offset off)
+    [ "$rules" = loose ] && flags=(--ink-offset off --budget balanced)
     "$bin" "$@" "${flags[@]}" --frames "$frames" --format svg --sheet --name "$name" -o "$tmp/$name-$rules" -q
     cp "$tmp/$name-$rules/${name}_sheet.png" "$here/${name}_$rules.png"
     # One inbetween at full size, where the sheet is too small to judge.

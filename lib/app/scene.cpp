@@ -69,7 +69,7 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
     if (o.has("budget")) {
         const JsonValue b = o.get("budget");
         const auto parsed = parse_length_budget(b.string());
-        if (!parsed) b.fail("expected \"balanced\" or \"paper\"");
+        if (!parsed) b.fail("expected \"ink\", \"balanced\" or \"paper\"");
         p.rule.budget = *parsed;
     }
     if (o.has("key_fade")) p.key_fade = o.get("key_fade").number_in(0, 1);

@@ -22,6 +22,17 @@ namespace {
 // Δa's lifetimes; none would release strokes every frame as the share shrinks).
 constexpr double kKeptSlack = 0.1;
 
+// The ink budget (LengthBudget::Ink): a part's rendered ink may differ from
+// its keys' interpolated ink I* by this share before its widths are scaled;
+// at most kInkRounds corrections, the factor within [1 / kInkGrowth,
+// kInkGrowth] (docs/method.md, "The ink budget").
+constexpr double kInkSlack = 0.03;
+constexpr int kInkRounds = 2;
+constexpr double kInkGrowth = 1.25;
+// The ink budget renders on pixels of 2 px: a quarter of the work, and the
+// keys' ink and the frame's are measured alike.
+constexpr double kInkBudgetScale = 0.5;
+
 // β's perturbation L scaled down, when needed, so that the stroke's points
 // move `max_mean` px on average at most: under the ink filter a kept stroke's
 // jitter may not take it further off the ink than a candidate may lie
@@ -59,6 +70,10 @@ struct Part {
     int unit = -1;
     std::vector<size_t> strokes[2];
     std::vector<size_t> candidates;
+    // The ink budget: rendered_ink's scale for the part's strokes (hostile
+    // widths), and per key the ink and length of the part's key strokes.
+    double ink_scale = 1;
+    double key_ink[2] = {0, 0}, key_length[2] = {0, 0};
 };
 
 // Stage 1 (once per interval): key strokes and candidates embedded in the warp.
@@ -121,6 +136,7 @@ public:
         sides_[0] = embed_side(first, KeySide::First, reg);
         sides_[1] = embed_side(second, KeySide::Second, reg);
         parts_ = make_parts(sides_);
+        if (params.rule.budget == LengthBudget::Ink) measure_key_ink();
         for (size_t g = 0, k = 0; k < 2; ++k) {
             candidates_of_key_stroke_[k].resize(sides_[k].key->strokes->size());
             for (const Candidate& c : *sides_[k].key->candidates)
@@ -165,6 +181,9 @@ private:
     std::vector<int> select(const Part& part, const std::vector<char>& eligible, const SelectionTargets& targets,
                             double selected[2]);
     void emit(size_t g, const std::vector<Vec2>& pts, bool kept, FrameSynthesis& out) const;
+    void measure_key_ink();
+    void match_ink(size_t p, size_t first, const SelectionTargets& targets, FrameSynthesis& out) const;
+    void exclude_with_siblings(size_t g, std::vector<char>& eligible) const;
     void update_histories(int fi, const std::vector<char>& now);
 
 
@@ -271,6 +290,23 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
     }
 }
 
+// Stage 2 for the ink budget (once per interval): each part's key strokes'
+// rendered ink and length, per key.
+void IntervalSynthesis::measure_key_ink() {
+    for (Part& part : parts_) {
+        std::vector<const Stroke*> strokes[2];
+        for (int k = 0; k < 2; ++k)
+            for (size_t i : part.strokes[k]) strokes[k].push_back(&(*sides_[k].key->strokes)[i]);
+        std::vector<const Stroke*> both = strokes[0];
+        both.insert(both.end(), strokes[1].begin(), strokes[1].end());
+        part.ink_scale = kInkBudgetScale * ink_scale_for(both, 2e7);
+        for (int k = 0; k < 2; ++k) {
+            part.key_ink[k] = rendered_ink(strokes[k], part.ink_scale);
+            for (const Stroke* s : strokes[k]) part.key_length[k] += arc_length(*s);
+        }
+    }
+}
+
 // Stage 4: a part's D* = (1 - t) D1(t) + t D2(t) from its warped key strokes
 // (Sec. 3.2), stamped directly with weights 1 - t and t (the maps are linear
 // in the stamps); the thickness attribute map likewise, normalized by D*
@@ -334,7 +370,7 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
             }
             const int side = side_of(g);
             const double length = arc_length(pts);
-            if (params_.rule.budget == LengthBudget::Balanced &&
+            if (balanced(params_.rule.budget) &&
                 selected[side] + length > targets.side_target(side) + kKeptSlack * targets.L_star())
                 continue;
             engine_.stamp(pts, -1.0, 0.0);
@@ -348,11 +384,15 @@ void IntervalSynthesis::keep_strokes(const Part& part, int fi, const SelectionTa
             if (!kh.present && fi - 1 - kh.last_present < strategy.delta_d) eligible[g] = 0;
         }
     }
-    for (size_t g : kept_ids_) {
-        eligible[g] = 0;
-        if (params_.rule.criterion != CoverageCriterion::Share) continue;
-        for (size_t o : candidates_of_key_stroke_[side_of(g)][size_t(candidate_of(g).key_stroke_index)]) eligible[o] = 0;
-    }
+    for (size_t g : kept_ids_) exclude_with_siblings(g, eligible);
+}
+
+// A shown candidate leaves the frame's selection, and under the share
+// criterion so do the other candidates of its key stroke.
+void IntervalSynthesis::exclude_with_siblings(size_t g, std::vector<char>& eligible) const {
+    eligible[g] = 0;
+    if (params_.rule.criterion != CoverageCriterion::Share) return;
+    for (size_t o : candidates_of_key_stroke_[side_of(g)][size_t(candidate_of(g).key_stroke_index)]) eligible[o] = 0;
 }
 
 // Stage 6: Algorithm 1 (or its batched / naive variants) on the part's candidates.
@@ -373,6 +413,42 @@ std::vector<int> IntervalSynthesis::select(const Part& part, const std::vector<c
             for (size_t i : part.strokes[k]) stamp_polyline_direct(now_->warped_keys[k][i], dp, k == 0 ? 1 - t : t, d);
         for (const auto& kp : kept_points_) stamp_polyline_direct(kp, dp, -1.0, d);
     });
+}
+
+// Stage 7b, the ink budget (LengthBudget::Ink): strokes that add up to L*
+// may still render more or less ink than the keys, because they overlap each
+// other less or more than each key's own strokes do, or their thickness
+// (read from A*) is not what the keys' pressure gave them. The part's
+// strokes get one width factor that brings their rendered ink to I*, within
+// kInkSlack (at most kInkRounds corrections, the factor within
+// [1 / kInkGrowth, kInkGrowth]). Geometry, and so every density measure, is
+// left as Algorithm 1 picked it (docs/method.md, "The ink budget").
+void IntervalSynthesis::match_ink(size_t p, size_t first, const SelectionTargets& targets, FrameSynthesis& out) const {
+    // I_k(t): key k's ink scaled by how the warp stretched its length (exact
+    // for rigid warps; widths do not scale).
+    const Part& part = parts_[p];
+    double target = 0;
+    for (int k = 0; k < 2; ++k) {
+        const double weight = k == 0 ? 1 - targets.t : targets.t;
+        if (weight > 0 && part.key_length[k] > 0)
+            target += weight * part.key_ink[k] * targets.key_length[k] / part.key_length[k];
+    }
+    if (!(target > 0) || first == out.strokes.size()) return;
+    PhaseTimer timer(profile_);
+    auto ink_at = [&](double factor) {
+        InkCanvas canvas(part.ink_scale);
+        for (size_t i = first; i < out.strokes.size(); ++i) canvas.add(out.strokes[i], factor);
+        return canvas.ink();
+    };
+    double factor = 1, ink = ink_at(1);
+    for (int round = 1; ink > 0 && std::fabs(ink / target - 1) > kInkSlack; ++round) {
+        factor = std::clamp(factor * target / ink, 1 / kInkGrowth, kInkGrowth);
+        if (round == kInkRounds) break;  // the last correction is not measured
+        ink = ink_at(factor);
+    }
+    if (factor != 1)
+        for (size_t i = first; i < out.strokes.size(); ++i) out.strokes[i].thickness *= factor;
+    timer.charge(&SynthesisProfile::ink_budget);
 }
 
 // Stage 7: an output stroke, its thickness per point read from the part's
@@ -538,8 +614,14 @@ FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
         timer.charge(&SynthesisProfile::selection);
         const std::vector<int> picks = select(part, eligible, targets, selected);
         timer = PhaseTimer(profile_);
+        const size_t first = out.strokes.size();
         for (size_t k = 0; k < kept_ids_.size(); ++k) emit(kept_ids_[k], kept_points_[k], true, out);
         for (int pick : picks) emit(size_t(pick), pf.cands[size_t(pick)].points, false, out);
+        if (params_.rule.budget == LengthBudget::Ink) {
+            timer.charge(&SynthesisProfile::other);
+            match_ink(p, first, targets, out);
+            timer = PhaseTimer(profile_);
+        }
         for (size_t g : kept_ids_) now[g] = 1;
         for (int pick : picks) now[size_t(pick)] = 1;
         for (size_t g : part.candidates) eligible[g] = 0;

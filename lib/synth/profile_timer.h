@@ -16,6 +16,7 @@ struct SynthesisProfile {
     double stroke_densities = 0;  // C(S') of every candidate: point index and initial sums
     double selection = 0;         // arg-max picks (and the strategy's bookkeeping)
     double density_update = 0;    // D* -= D_Ŝ and the C(S') it changes
+    double ink_budget = 0;        // the ink budget's rendered ink (LengthBudget::Ink)
     double other = 0;             // output strokes, thickness lookups, histories
     size_t frames = 0, picks = 0;
 };

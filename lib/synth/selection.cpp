@@ -61,7 +61,7 @@ int arg_max_under_rule(const std::vector<FrameCandidate>& candidates, const std:
         // ranked by what is left along it; Paper: C > 0 (line 10).
         const bool share = rule.criterion == CoverageCriterion::Share;
         if (share ? !(initial[i] > 0) : !(c > 0)) continue;
-        if (rule.budget == LengthBudget::Balanced && candidates[i].length > 2 * remaining) continue;
+        if (balanced(rule.budget) && candidates[i].length > 2 * remaining) continue;
         const double score = share ? candidates[i].weight * c / initial[i] : c;
         if (best < 0 || score > best_score || (score == best_score && c > best_c)) {
             best = int(i);
@@ -185,7 +185,7 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
         coverage->subtract(s.points);  // D* <- D* - D_Ŝ (line 13)
         timer.charge(&SynthesisProfile::density_update);
     }
-    if (rule.budget == LengthBudget::Balanced && rule.criterion == CoverageCriterion::Share)
+    if (balanced(rule.budget) && rule.criterion == CoverageCriterion::Share)
         refine_lengths(candidates, siblings, initial, targets, picks, selected_length, *coverage);
     timer.charge(&SynthesisProfile::selection);
     return picks;

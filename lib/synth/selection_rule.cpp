@@ -16,12 +16,20 @@ std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& nam
 std::optional<LengthBudget> parse_length_budget(const std::string& name) {
     if (name == "paper") return LengthBudget::Paper;
     if (name == "balanced") return LengthBudget::Balanced;
+    if (name == "ink") return LengthBudget::Ink;
     return std::nullopt;
 }
 
 const char* coverage_criterion_name(CoverageCriterion c) { return c == CoverageCriterion::Paper ? "paper" : "share"; }
 
-const char* length_budget_name(LengthBudget b) { return b == LengthBudget::Paper ? "paper" : "balanced"; }
+const char* length_budget_name(LengthBudget b) {
+    switch (b) {
+    case LengthBudget::Paper: return "paper";
+    case LengthBudget::Balanced: return "balanced";
+    case LengthBudget::Ink: break;
+    }
+    return "ink";
+}
 
 std::optional<double> parse_ink_offset(const std::string& text) {
     if (text == "off") return std::numeric_limits<double>::infinity();

@@ -22,10 +22,15 @@ enum class LengthBudget {
     Paper,     // line 6's ratio test picks the side; stop once L(Ŝ) >= L*
     Balanced,  // the side furthest below its share of L* picks; a pick must bring
                // L(Ŝ) closer to L* (so short L* cannot be overshot by a long stroke)
+    Ink,       // balanced, then the frame's rendered ink brought to its keys'
+               // interpolated ink: trailing picks dropped, or more picked
+               // (docs/method.md, "The ink budget")
 };
+// Balanced and Ink spend L* the same way inside Algorithm 1.
+inline bool balanced(LengthBudget b) { return b != LengthBudget::Paper; }
 struct SelectionRule {
     CoverageCriterion criterion = CoverageCriterion::Share;
-    LengthBudget budget = LengthBudget::Balanced;
+    LengthBudget budget = LengthBudget::Ink;
     // Under Share: the score is weighted by how close a candidate's key
     // stroke lies to the other key's ink, 1 / (1 + (d / consensus)²) but at
     // least consensus_floor (px; 0: no weight).
@@ -49,7 +54,7 @@ std::optional<double> parse_ink_offset(const std::string& text);
 // "off" or the distance, shortest form.
 std::string format_ink_offset(double px);
 
-// "paper" | "share"; "paper" | "balanced".
+// "paper" | "share"; "paper" | "balanced" | "ink".
 std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name);
 std::optional<LengthBudget> parse_length_budget(const std::string& name);
 const char* coverage_criterion_name(CoverageCriterion c);

@@ -209,6 +209,44 @@ TEST_CASE("inbetweens lie as close to the true curves as their keys, every featu
     }
 }
 
+TEST_CASE("the ink budget brings every inbetween's ink to its keys', moving no stroke", "[app][tightness][metrics]") {
+    for (const TrueScene& ts : true_scenes()) {
+        Scene scene = two_key_scene(ts);
+        Warnings w;
+        RunOptions o;
+        o.metrics = true;
+        scene.params.rule.budget = LengthBudget::Balanced;
+        const SequenceResult balanced = run_sequence(scene, o, w);
+        scene.params.rule.budget = LengthBudget::Ink;
+        const SequenceResult ink = run_sequence(scene, o, w);
+        INFO(ts.name);
+        REQUIRE(ink.frames.size() == balanced.frames.size());
+        double worst_balanced = 0, worst_ink = 0;
+        for (size_t f = 0; f < ink.frames.size(); ++f) {
+            const LayerFrame& a = balanced.frames[f].layers[0];
+            const LayerFrame& b = ink.frames[f].layers[0];
+            if (b.state != LayerState::Inbetween) continue;
+            INFO("frame " << f);
+            const std::vector<Stroke>& sa = balanced.frames[f].drawing.layers[0].strokes;
+            const std::vector<Stroke>& sb = ink.frames[f].drawing.layers[0].strokes;
+            REQUIRE(sa.size() == sb.size());
+            // The same strokes, one width factor for the frame (one part).
+            const double factor = sb[0].thickness / sa[0].thickness;
+            for (size_t i = 0; i < sa.size(); ++i) {
+                CHECK(sb[i].points == sa[i].points);
+                CHECK(sb[i].pressure == sa[i].pressure);
+                CHECK(sb[i].thickness == Approx(factor * sa[i].thickness).epsilon(1e-12));
+            }
+            CHECK(std::fabs(b.synthesis.ink_ratio - 1) <= 0.05);
+            worst_balanced = std::max(worst_balanced, std::fabs(a.synthesis.ink_ratio - 1));
+            worst_ink = std::max(worst_ink, std::fabs(b.synthesis.ink_ratio - 1));
+        }
+        CHECK(worst_ink <= worst_balanced);
+        std::printf("%-13s |ink ratio - 1| at most: balanced budget %.3f, ink budget %.3f\n", ts.name.c_str(),
+                    worst_balanced, worst_ink);
+    }
+}
+
 TEST_CASE("looseness ranks frames as the distance to the true curve does", "[app][tightness][metrics]") {
     for (const TrueScene& ts : true_scenes()) {
         const Scene scene = two_key_scene(ts);

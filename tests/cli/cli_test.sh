@@ -329,6 +329,29 @@ run 3 "$work/ink_scene.json" -o "$work/ink_scene_out"
 check "scene ink_offset: pointer in the message" bash -c "grep -q '/parameters/ink_offset' '$work/stderr'"
 run 2 "$k1" "$k2" -n 1 -o "$work/consensus_bad" --consensus -2
 
+# The ink budget (default) scales widths only: --budget balanced gives the
+# same strokes, points and pressures; a bad name is a usage error.
+run 0 "$k1" "$k2" -n 3 -o "$work/budget_ink" --format json
+run 0 "$k1" "$k2" -n 3 -o "$work/budget_ink2" --budget ink --format json
+check "--budget ink is the default" bash -c "cmp -s <(cat '$work'/budget_ink/*.json) <(cat '$work'/budget_ink2/*.json)"
+run 0 "$k1" "$k2" -n 3 -o "$work/budget_bal" --budget balanced --format json
+check "--budget ink moves no point of --budget balanced" bash -c "python3 - '$work/budget_bal' '$work/budget_ink' <<'PY'
+import json, glob, os, sys
+a, b = sys.argv[1:3]
+names = sorted(os.path.basename(f) for f in glob.glob(a + '/*.json'))
+changed = 0
+for n in names:
+    fa, fb = (json.load(open(os.path.join(d, n))) for d in (a, b))
+    for la, lb in zip(fa['layers'], fb['layers']):
+        assert len(la['strokes']) == len(lb['strokes'])
+        for sa, sb in zip(la['strokes'], lb['strokes']):
+            assert sa['points'] == sb['points'] and sa.get('pressure') == sb.get('pressure')
+            changed += sa.get('thickness') != sb.get('thickness')
+assert changed > 0, 'no width changed'
+PY"
+run 2 "$k1" "$k2" -n 1 -o "$work/budget_bad" --budget heavy
+check "--budget heavy: names the choices" bash -c "grep -q -- '--budget: expected ink, balanced or paper' '$work/stderr'"
+
 # Frite documents (skipped without ../shared).
 frite=$src/../shared/data/frite/spiral/spiral.xml
 if [ -f "$frite" ]; then

@@ -200,12 +200,34 @@ TEST_CASE("synthesized thickness follows the thickness map", "[synth][interval]"
             s.strokes[k].push_back(st);
             s.candidates[k].push_back({i, i, 0, st.points});
         }
-    const auto frames = s.run(3);  // t = 1/4, 1/2, 3/4
+    s.params.rule.budget = LengthBudget::Balanced;  // A* alone
+    const auto frames = s.run(3);                   // t = 1/4, 1/2, 3/4
     for (const FrameSynthesis& f : frames) {
         const double expected = 2 + 4 * f.t;
         REQUIRE(!f.strokes.empty());
         for (const Stroke& st : f.strokes) CHECK(st.width(st.size() / 2) == Approx(expected).epsilon(1e-6));
     }
+    // The ink budget: key 2's 6-px strokes 4 px apart overlap, so the keys'
+    // interpolated ink is less than the middle frame's 4-px strokes render;
+    // one factor thins every stroke of a frame until its ink is the keys'.
+    s.params.rule.budget = LengthBudget::Ink;
+    s.params.ink_diagnostics = true;
+    const auto matched = s.run(3);
+    REQUIRE(matched.size() == frames.size());
+    double thinnest = 1;
+    for (size_t i = 0; i < matched.size(); ++i) {
+        const FrameSynthesis& f = matched[i];
+        REQUIRE(f.strokes.size() == frames[i].strokes.size());
+        const double factor = f.strokes[0].thickness / frames[i].strokes[0].thickness;
+        CHECK(factor <= 1);
+        thinnest = std::min(thinnest, factor);
+        for (size_t k = 0; k < f.strokes.size(); ++k) {
+            CHECK(f.strokes[k].points == frames[i].strokes[k].points);
+            CHECK(f.strokes[k].thickness == Approx(factor * frames[i].strokes[k].thickness).epsilon(1e-12));
+        }
+        CHECK(std::fabs(f.ink_ratio - 1) <= 0.03);
+    }
+    CHECK(thinnest < 0.9);
 }
 
 TEST_CASE("frames prepared ahead on a second thread are the same frames", "[synth][interval][sample]") {
