@@ -99,17 +99,52 @@ bool capsule_row(Vec2 a, Vec2 b, double R, double yc, double& lo, double& hi) {
     return true;
 }
 
+// A stroke's centre line in pixels: points and half-widths.
+struct Outline {
+    std::vector<Vec2> p;
+    std::vector<double> r;
+};
+
+// Drops points that lie within `tolerance` px of the chord between their kept
+// neighbours, half-width within `tolerance` of the chord's interpolated one
+// (at most 16 points per chord, so the check stays cheap).
+void simplify(Outline& o, double tolerance) {
+    const size_t n = o.p.size();
+    if (n < 3) return;
+    auto fits = [&](size_t i, size_t m) {
+        const Vec2 ab = o.p[m] - o.p[i];
+        const double len2 = glm::dot(ab, ab);
+        for (size_t q = i + 1; q < m; ++q) {
+            const double u = len2 > 0 ? std::clamp(glm::dot(o.p[q] - o.p[i], ab) / len2, 0.0, 1.0) : 0.0;
+            if (glm::length(o.p[q] - (o.p[i] + u * ab)) > tolerance) return false;
+            if (std::fabs(o.r[q] - (o.r[i] + u * (o.r[m] - o.r[i]))) > tolerance) return false;
+        }
+        return true;
+    };
+    Outline kept;
+    size_t i = 0;
+    kept.p.push_back(o.p[0]);
+    kept.r.push_back(o.r[0]);
+    while (i + 1 < n) {
+        size_t j = i + 1;
+        while (j + 1 < n && j + 1 - i <= 16 && fits(i, j + 1)) ++j;
+        kept.p.push_back(o.p[j]);
+        kept.r.push_back(o.r[j]);
+        i = j;
+    }
+    o = std::move(kept);
+}
+
 // One stroke composited "over" the image, A <- A + a c (1 - A), with c its
 // coverage of the pixel (the max over its segments: round joins and caps)
 // and a its opacity. Returns the alpha it added.
-double composite_stroke(const Stroke& s, uint32_t id, double scale, double width_scale, TiledImage& image) {
-    const float opacity = float(s.color.a) / 255.0f;
+double composite_stroke(const Outline& o, float opacity, uint32_t id, TiledImage& image) {
     double added = 0;
-    const size_t n = s.points.size();
+    const size_t n = o.p.size();
     for (size_t i = 0; i < std::max<size_t>(n, 2) - 1; ++i) {
         const size_t j = std::min(i + 1, n - 1);
-        const Vec2 a = s.points[i] * scale, b = s.points[j] * scale;
-        const double ra = 0.5 * s.width(i) * width_scale * scale, rb = 0.5 * s.width(j) * width_scale * scale;
+        const Vec2 a = o.p[i], b = o.p[j];
+        const double ra = o.r[i], rb = o.r[j];
         const Vec2 ab = b - a;
         const double len2 = glm::dot(ab, ab);
         const double inv_len2 = len2 > 1e-200 ? 1 / len2 : 0.0;  // a dot: u = 0
@@ -162,15 +197,25 @@ double ink_scale_for(const std::vector<const Stroke*>& strokes, double max_pixel
 struct InkCanvas::Pixels {
     TiledImage image;
     uint32_t strokes = 0;
+    Outline outline;  // the stroke being added
 };
 
-InkCanvas::InkCanvas(double scale) : scale_(scale), pixels_(std::make_unique<Pixels>()) {}
+InkCanvas::InkCanvas(double scale, double tolerance)
+    : scale_(scale), tolerance_(tolerance), pixels_(std::make_unique<Pixels>()) {}
 InkCanvas::~InkCanvas() = default;
 
 double InkCanvas::add(const Stroke& s, double width_scale) {
     if (s.points.empty()) return 0.0;
-    const double added =
-        composite_stroke(s, ++pixels_->strokes, scale_, width_scale, pixels_->image) / (scale_ * scale_);
+    Outline& o = pixels_->outline;
+    o.p.resize(s.points.size());
+    o.r.resize(s.points.size());
+    for (size_t i = 0; i < s.points.size(); ++i) {
+        o.p[i] = s.points[i] * scale_;
+        o.r[i] = 0.5 * s.width(i) * width_scale * scale_;
+    }
+    if (tolerance_ > 0) simplify(o, tolerance_);
+    const float opacity = float(s.color.a) / 255.0f;
+    const double added = composite_stroke(o, opacity, ++pixels_->strokes, pixels_->image) / (scale_ * scale_);
     ink_ += added;
     return added;
 }

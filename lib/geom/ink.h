@@ -21,10 +21,12 @@ double rendered_ink(const std::vector<const Stroke*>& strokes, double scale = 1.
 
 // The same rendering one stroke at a time, for budgets that watch the ink
 // grow (docs/method.md, "The ink budget"): add() composites a stroke, its
-// widths times `width_scale`, and returns the ink it added.
+// widths times `width_scale`, and returns the ink it added. With a
+// `tolerance` (px), points within it of the line through their neighbours
+// (and widths within it) are dropped first: fewer segments, about the same ink.
 class InkCanvas {
 public:
-    explicit InkCanvas(double scale = 1.0);
+    explicit InkCanvas(double scale = 1.0, double tolerance = 0.0);
     ~InkCanvas();
     InkCanvas(const InkCanvas&) = delete;
     InkCanvas& operator=(const InkCanvas&) = delete;
@@ -37,7 +39,7 @@ public:
 
 private:
     struct Pixels;
-    double scale_;
+    double scale_, tolerance_;
     std::unique_ptr<Pixels> pixels_;
     double ink_ = 0;
 };

@@ -30,8 +30,11 @@ constexpr double kInkSlack = 0.03;
 constexpr int kInkRounds = 2;
 constexpr double kInkGrowth = 1.25;
 // The ink budget renders on pixels of 2 px: a quarter of the work, and the
-// keys' ink and the frame's are measured alike.
+// keys' ink and the frame's are measured alike ...
 constexpr double kInkBudgetScale = 0.5;
+// ... on strokes whose points within 0.1 of those pixels of the line through
+// their neighbours are dropped (fewer segments to rasterize).
+constexpr double kInkTolerance = 0.1;
 
 // β's perturbation L scaled down, when needed, so that the stroke's points
 // move `max_mean` px on average at most: under the ink filter a kept stroke's
@@ -70,10 +73,7 @@ struct Part {
     int unit = -1;
     std::vector<size_t> strokes[2];
     std::vector<size_t> candidates;
-    // The ink budget: rendered_ink's scale for the part's strokes (hostile
-    // widths), and per key the ink and length of the part's key strokes.
-    double ink_scale = 1;
-    double key_ink[2] = {0, 0}, key_length[2] = {0, 0};
+    double ink_scale = 1;  // the ink budget's pixel size for the part (hostile widths: larger)
 };
 
 // Stage 1 (once per interval): key strokes and candidates embedded in the warp.
@@ -125,6 +125,7 @@ struct PreparedFrame {
         SelectionTargets targets;
     };
     std::vector<PartTarget> parts;                  // empty: stamped on the engine in stage 4
+    std::vector<double> key_ink;                    // per part: I* (the ink budget)
 };
 
 // The frame loop of one interval, stage by stage.
@@ -136,7 +137,7 @@ public:
         sides_[0] = embed_side(first, KeySide::First, reg);
         sides_[1] = embed_side(second, KeySide::Second, reg);
         parts_ = make_parts(sides_);
-        if (params.rule.budget == LengthBudget::Ink) measure_key_ink();
+        if (params.rule.budget == LengthBudget::Ink) choose_ink_scales();
         for (size_t g = 0, k = 0; k < 2; ++k) {
             candidates_of_key_stroke_[k].resize(sides_[k].key->strokes->size());
             for (const Candidate& c : *sides_[k].key->candidates)
@@ -181,8 +182,9 @@ private:
     std::vector<int> select(const Part& part, const std::vector<char>& eligible, const SelectionTargets& targets,
                             double selected[2]);
     void emit(size_t g, const std::vector<Vec2>& pts, bool kept, FrameSynthesis& out) const;
-    void measure_key_ink();
-    void match_ink(size_t p, size_t first, const SelectionTargets& targets, FrameSynthesis& out) const;
+    void choose_ink_scales();
+    void measure_key_ink(PreparedFrame& pf) const;
+    void match_ink(size_t p, size_t first, FrameSynthesis& out) const;
     void exclude_with_siblings(size_t g, std::vector<char>& eligible) const;
     void update_histories(int fi, const std::vector<char>& now);
 
@@ -281,6 +283,7 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
         fc.length = arc_length(fc.points);
         fc.weight = consensus_weight_[side][size_t(fc.key_stroke)];
     }
+    if (params_.rule.budget == LengthBudget::Ink) measure_key_ink(pf);
     pf.parts.clear();
     if (!stamper) return;
     pf.parts.resize(parts_.size());
@@ -290,21 +293,41 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
     }
 }
 
-// Stage 2 for the ink budget (once per interval): each part's key strokes'
-// rendered ink and length, per key.
-void IntervalSynthesis::measure_key_ink() {
+// Stage 2 for the ink budget (once per interval): the pixel size each part
+// is rendered at, 2 px (kInkBudgetScale) unless hostile widths need larger.
+void IntervalSynthesis::choose_ink_scales() {
     for (Part& part : parts_) {
-        std::vector<const Stroke*> strokes[2];
+        std::vector<const Stroke*> strokes;
         for (int k = 0; k < 2; ++k)
-            for (size_t i : part.strokes[k]) strokes[k].push_back(&(*sides_[k].key->strokes)[i]);
-        std::vector<const Stroke*> both = strokes[0];
-        both.insert(both.end(), strokes[1].begin(), strokes[1].end());
-        part.ink_scale = kInkBudgetScale * ink_scale_for(both, 2e7);
-        for (int k = 0; k < 2; ++k) {
-            part.key_ink[k] = rendered_ink(strokes[k], part.ink_scale);
-            for (const Stroke* s : strokes[k]) part.key_length[k] += arc_length(*s);
-        }
+            for (size_t i : part.strokes[k]) strokes.push_back(&(*sides_[k].key->strokes)[i]);
+        part.ink_scale = kInkBudgetScale * ink_scale_for(strokes, 2e7);
     }
+}
+
+// Stage 3 for the ink budget: each part's I* = (1 - t) I1(t) + t I2(t), the
+// rendered ink of its key strokes warped to t. Measured at every frame: a
+// key warped far from its own pose can overlap itself more or less than
+// either end of the interval suggests (the flour sack's key 15 warped to
+// t = 0 renders 41% more ink than at t = 1/4). History-free, so prepared
+// ahead on the helper thread.
+void IntervalSynthesis::measure_key_ink(PreparedFrame& pf) const {
+    pf.key_ink.assign(parts_.size(), 0.0);
+    Stroke s;
+    for (size_t p = 0; p < parts_.size(); ++p)
+        for (int k = 0; k < 2; ++k) {
+            const double weight = k == 0 ? 1 - pf.t : pf.t;
+            if (!(weight > 0)) continue;
+            InkCanvas canvas(parts_[p].ink_scale, kInkTolerance);
+            for (size_t i : parts_[p].strokes[k]) {
+                const Stroke& key = (*sides_[k].key->strokes)[i];
+                s.thickness = key.thickness;
+                s.pressure = key.pressure;
+                s.color = key.color;
+                s.points = pf.warped_keys[k][i];
+                canvas.add(s);
+            }
+            pf.key_ink[p] += weight * canvas.ink();
+        }
 }
 
 // Stage 4: a part's D* = (1 - t) D1(t) + t D2(t) from its warped key strokes
@@ -423,20 +446,13 @@ std::vector<int> IntervalSynthesis::select(const Part& part, const std::vector<c
 // kInkSlack (at most kInkRounds corrections, the factor within
 // [1 / kInkGrowth, kInkGrowth]). Geometry, and so every density measure, is
 // left as Algorithm 1 picked it (docs/method.md, "The ink budget").
-void IntervalSynthesis::match_ink(size_t p, size_t first, const SelectionTargets& targets, FrameSynthesis& out) const {
-    // I_k(t): key k's ink scaled by how the warp stretched its length (exact
-    // for rigid warps; widths do not scale).
+void IntervalSynthesis::match_ink(size_t p, size_t first, FrameSynthesis& out) const {
     const Part& part = parts_[p];
-    double target = 0;
-    for (int k = 0; k < 2; ++k) {
-        const double weight = k == 0 ? 1 - targets.t : targets.t;
-        if (weight > 0 && part.key_length[k] > 0)
-            target += weight * part.key_ink[k] * targets.key_length[k] / part.key_length[k];
-    }
+    const double target = now_->key_ink[p];
     if (!(target > 0) || first == out.strokes.size()) return;
     PhaseTimer timer(profile_);
     auto ink_at = [&](double factor) {
-        InkCanvas canvas(part.ink_scale);
+        InkCanvas canvas(part.ink_scale, kInkTolerance);
         for (size_t i = first; i < out.strokes.size(); ++i) canvas.add(out.strokes[i], factor);
         return canvas.ink();
     };
@@ -619,7 +635,7 @@ FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
         for (int pick : picks) emit(size_t(pick), pf.cands[size_t(pick)].points, false, out);
         if (params_.rule.budget == LengthBudget::Ink) {
             timer.charge(&SynthesisProfile::other);
-            match_ink(p, first, targets, out);
+            match_ink(p, first, out);
             timer = PhaseTimer(profile_);
         }
         for (size_t g : kept_ids_) now[g] = 1;

@@ -57,6 +57,27 @@ TEST_CASE("ink canvas: each stroke's added ink, summing to the rendered ink", "[
     CHECK(InkCanvas().add(Stroke{}) == 0.0);
 }
 
+TEST_CASE("ink canvas: a tolerance drops points, not ink", "[geom][ink]") {
+    // An arc of radius 80 px sampled every 0.5 px, with a pressure ramp.
+    Stroke arc;
+    arc.thickness = 3;
+    for (int i = 0; i <= 400; ++i) {
+        const double a = i * 0.5 / 80;
+        arc.points.push_back(Vec2(200, 200) + 80.0 * Vec2(std::cos(a), std::sin(a)));
+        arc.pressure.push_back(0.5 + 0.5 * i / 400.0);
+    }
+    const double exact = rendered_ink({&arc}, 0.5);
+    InkCanvas coarse(0.5, 0.1);
+    CHECK(coarse.add(arc) == Approx(exact).epsilon(0.01));
+    InkCanvas none(0.5, 0.0);
+    CHECK(none.add(arc) == Approx(exact).epsilon(1e-9));  // the same pixels, summed in another order
+    // A zig-zag keeps its corners: its ink is that of the full polyline.
+    Stroke zig = test::line_stroke(0, {0, 0}, {100, 0}, 11, 2.0);
+    for (size_t i = 0; i < zig.points.size(); ++i) zig.points[i].y = i % 2 ? 10 : 0;
+    InkCanvas z(1.0, 0.1);
+    CHECK(z.add(zig) == Approx(rendered_ink({&zig})).epsilon(1e-9));
+}
+
 TEST_CASE("rendered ink: the scale bounds the pixels a hostile width would touch", "[geom][ink]") {
     const Stroke wide = test::line_stroke(0, {0, 0}, {1000, 0}, 11, 5000.0);
     const double scale = ink_scale_for({&wide}, 1e6);
