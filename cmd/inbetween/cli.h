@@ -34,6 +34,7 @@ struct Options {
     std::string frames;
     long interval = -1;  // --interval K: farm job K's frames
     bool plan = false;   // `inbetween plan INPUTS`: print the farm jobs
+    bool stdout_closed = false;  // not an option: main() found fd 1 closed at start
     std::string register_mode = "auto";  // --register auto | none
     // `inbetween register KEY1 KEY2 -o LATTICE [--layer NAME]`.
     bool register_command = false;

@@ -1,6 +1,9 @@
 // inbetween: command line -> options -> scene -> frames -> files -> exit code.
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <fcntl.h>
 #include <functional>
 #include <iostream>
 #include <unistd.h>
@@ -60,6 +63,17 @@ int guarded(const ib::cli::Options& options, Body&& body) {
     }
 }
 
+// Text for stdout, checked: a closed stdout, a full disk or a broken pipe
+// is an output error (exit 4), never a silent success.
+void write_stdout(const ib::cli::Options& options, const std::string& text) {
+    if (options.stdout_closed) throw ib::Error(ib::ErrorKind::Output, ib::FileLoc{"stdout"}, "cannot write: it is closed");
+    errno = 0;
+    const size_t n = std::fwrite(text.data(), 1, text.size(), stdout);
+    if (n != text.size() || std::fflush(stdout) != 0 || std::ferror(stdout))
+        throw ib::Error(ib::ErrorKind::Output, ib::FileLoc{"stdout"},
+                        std::string("cannot write: ") + (errno ? std::strerror(errno) : "write failed"));
+}
+
 // What a run and `evaluate` share: threads, --limit, the GL context kind.
 ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene& scene) {
     ib::RunOptions run_options;
@@ -78,7 +92,9 @@ int convert(const ib::cli::Options& options) {
         const std::string& out = options.convert_output;
         if (ib::is_frite_file(in)) {
             const ib::Scene scene = ib::scene_from_frite(ib::read_frite(in, warnings), in, warnings);
-            ib::write_outputs(out, ib::scene_files(scene, out));
+            const auto files = ib::scene_files(scene, out);
+            ib::refuse_overwriting_inputs(files, {in});
+            ib::write_outputs(out, files);
             return int(ib::cli::kOk);
         }
         if (!ib::drawing_format_for(in))
@@ -124,9 +140,13 @@ int evaluate(const ib::cli::Options& options) {
             }
             files.emplace_back(options.eval_csv, csv);
         }
+        std::vector<std::string> inputs = ib::scene_inputs(scene);
+        inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
+        inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
+        ib::refuse_overwriting_inputs(files, inputs);
         const std::string folder = std::filesystem::path(plot).parent_path().string();
         ib::write_outputs(folder.empty() ? "." : folder, files);
-        std::fputs(ib::summary_table(runs).c_str(), stdout);
+        write_stdout(options, ib::summary_table(runs));
         return int(ib::cli::kOk);
     });
 }
@@ -135,7 +155,7 @@ int evaluate(const ib::cli::Options& options) {
 int plan(const ib::cli::Options& options) {
     return guarded(options, [&](ib::Warnings& warnings) {
         const ib::Scene scene = ib::cli::make_scene(options, warnings);
-        std::fputs(ib::farm_plan_text(ib::farm_jobs(scene)).c_str(), stdout);
+        write_stdout(options, ib::farm_plan_text(ib::farm_jobs(scene)));
         return int(ib::cli::kOk);
     });
 }
@@ -251,8 +271,10 @@ int run(const ib::cli::Options& options) {
             report = ib::metrics_csv(rows, options.timings);
             if (options.metrics != "-") folder.write(options.metrics, report);
         }
+        // stdout cannot be staged: written before the files land, so a
+        // failure there leaves the folder as it was.
+        if (options.metrics == "-") write_stdout(options, report);
         const auto written = folder.commit();
-        if (options.metrics == "-") std::fwrite(report.data(), 1, report.size(), stdout);
         if (options.stats) print_run_stats(options, scene, stats, written.size());
         return int(ib::cli::kOk);
     });
@@ -261,9 +283,20 @@ int run(const ib::cli::Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A closed stdout is held on /dev/null, so no file the run opens can land
+    // on fd 1; writing to it is then an error (write_stdout).
+    const bool stdout_closed = ::fcntl(STDOUT_FILENO, F_GETFD) < 0 && errno == EBADF;
+    if (stdout_closed) {
+        const int fd = ::open("/dev/null", O_WRONLY);
+        if (fd >= 0 && fd != STDOUT_FILENO) {
+            ::dup2(fd, STDOUT_FILENO);
+            ::close(fd);
+        }
+    }
     ib::cli::Options options;
     int exit_code = 0;
     if (!ib::cli::parse(argc, argv, options, exit_code)) return exit_code;
+    options.stdout_closed = stdout_closed;
     if (options.convert) return convert(options);
     if (options.plan) return plan(options);
     if (options.register_command) return register_command(options);

@@ -239,6 +239,11 @@ std::vector<std::string> scene_inputs(const Scene& scene) {
             if (!fs::exists(p, ec) && colon != std::string::npos) p.resize(colon);
             if (std::find(paths.begin(), paths.end(), p) == paths.end()) paths.push_back(p);
         }
+    for (const LayerTrack& t : scene.layers)
+        for (const IntervalSpec& iv : t.intervals)
+            if (!iv.lattice_source.empty() &&
+                std::find(paths.begin(), paths.end(), iv.lattice_source) == paths.end())
+                paths.push_back(iv.lattice_source);
     return paths;
 }
 

@@ -80,7 +80,7 @@ void refuse_overwriting_inputs(const std::vector<std::pair<std::string, std::str
                                const std::vector<std::string>& inputs);
 
 // The files a scene was read from: its keys' sources (a Frite key's
-// "path:line" counts as its path).
+// "path:line" counts as its path) and its intervals' lattice files.
 std::vector<std::string> scene_inputs(const Scene& scene);
 
 }  // namespace ib

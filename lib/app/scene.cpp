@@ -342,6 +342,7 @@ void load_interval_lattice(const std::string& path, IntervalSpec& spec) {
     }
     spec.require_unit = true;
     spec.lattice = std::make_shared<LatticeWarp>(std::move(units));
+    spec.lattice_source = path;
 }
 
 Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {

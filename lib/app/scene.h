@@ -56,6 +56,7 @@ struct LayerKey {
 // stroke must lie in a unit (lattice files).
 struct IntervalSpec : StrokeBinding {
     std::shared_ptr<const LatticeWarp> lattice;  // null: no lattice (identity)
+    std::string lattice_source;                  // the lattice file it was read from ("" if none)
     Spacing spacing;                             // frame time s -> interpolation time t
     // The second key is an end marker (Frite): the first key is shown, warped,
     // without synthesis.

@@ -69,16 +69,23 @@ void OutputSet::write(const std::string& path, const std::string& content) {
     Staged s;
     s.path = path;
     s.target = resolve_links(path);
+    // stat() follows links as open() will, also the kernel's (/proc/self/fd/1
+    // names "pipe:[...]", no path resolve_links could follow).
     struct stat st {};
-    if (::stat(s.target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
         if (!S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode))
             throw output_error(path, S_ISDIR(st.st_mode) ? "is a folder, not a file" : "is not a regular file");
+        s.target = path;
         s.in_place = true;  // a pipe or device: streamed at commit
         s.content = content;
         staged_.push_back(std::move(s));
         return;
     }
-    s.temporary = s.target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(staged_.size());
+    // A short name beside the target: a target name near the file system's
+    // limit still has a temporary (and ".inbetween-" hides it from globs).
+    const fs::path folder = fs::path(s.target).parent_path();
+    const std::string name = ".inbetween-" + std::to_string(::getpid()) + "-" + std::to_string(staged_.size()) + ".tmp";
+    s.temporary = (folder.empty() ? fs::path(name) : folder / name).string();
     const int fd = ::open(s.temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) throw output_error(path, std::string("cannot write: ") + std::strerror(errno));
     const bool ok = write_all(fd, content);
@@ -91,6 +98,20 @@ void OutputSet::write(const std::string& path, const std::string& content) {
 }
 
 void OutputSet::commit() {
+    // Pipes and devices first: what cannot be staged is written before any
+    // file lands, so a failing device leaves the files as they were.
+    for (Staged& s : staged_) {
+        if (!s.in_place) continue;
+        const int fd = ::open(s.target.c_str(), O_WRONLY | O_CLOEXEC);
+        if (fd < 0 || !write_all(fd, s.content)) {
+            const int err = errno;
+            if (fd >= 0) ::close(fd);
+            rollback();
+            throw output_error(s.path, std::string("cannot write: ") + std::strerror(err));
+        }
+        ::close(fd);
+        written_.push_back(s.path);
+    }
     for (size_t i = 0; i < staged_.size(); ++i) {
         Staged& s = staged_[i];
         if (!s.in_place) {
@@ -103,17 +124,6 @@ void OutputSet::commit() {
             s.temporary.clear();
             written_.push_back(s.path);
         }
-    }
-    for (Staged& s : staged_) {
-        if (!s.in_place) continue;
-        const int fd = ::open(s.target.c_str(), O_WRONLY | O_CLOEXEC);
-        if (fd < 0 || !write_all(fd, s.content)) {
-            const int err = errno;
-            if (fd >= 0) ::close(fd);
-            throw output_error(s.path, std::string("cannot write: ") + std::strerror(err));
-        }
-        ::close(fd);
-        written_.push_back(s.path);
     }
     staged_.clear();
     committed_ = true;

@@ -31,8 +31,9 @@ public:
     // kept for a FIFO or device. An existing folder or other non-file at
     // `path` is an Output error.
     void write(const std::string& path, const std::string& content);
-    // Renames every temporary into place, then writes the in-place targets.
-    // A failure there removes the temporaries not yet renamed and throws.
+    // Writes the in-place targets, then renames every temporary into place.
+    // A failure removes the temporaries not yet renamed and throws (a
+    // failing device: before any file has landed).
     void commit();
     // Removes every temporary (also done by the destructor without commit()).
     void rollback();

@@ -352,6 +352,41 @@ PY"
 run 2 "$k1" "$k2" -n 1 -o "$work/budget_bad" --budget heavy
 check "--budget heavy: names the choices" bash -c "grep -q -- '--budget: expected ink, balanced or paper' '$work/stderr'"
 
+# Output that cannot be written is an error, never a silent success
+# (issue: robustness II): stdout full or closed, a failing device, names
+# near the file system's limit, outputs that would overwrite an input.
+"$bin" plan "$k1" "$k2" -n 5 >/dev/full 2>"$work/stderr"; code=$?
+check "plan >/dev/full: exit 4" test "$code" -eq 4
+check "plan >/dev/full: one line naming stdout" bash -c "test \$(wc -l <'$work/stderr') -eq 1 && grep -q 'stdout: cannot write' '$work/stderr'"
+"$bin" plan "$k1" "$k2" -n 5 >&- 2>"$work/stderr"; code=$?
+check "plan with stdout closed: exit 4" test "$code" -eq 4
+check "plan with stdout closed: says so" grep -q "stdout: cannot write: it is closed" "$work/stderr"
+"$bin" "$k1" "$k2" -n 3 -o "$work/full_metrics" --metrics - >/dev/full 2>"$work/stderr"; code=$?
+check "--metrics - >/dev/full: exit 4" test "$code" -eq 4
+check "--metrics - >/dev/full: no frames land" test ! -e "$work/full_metrics"
+"$bin" "$k1" "$k2" -n 3 -o "$work/full_dev" --metrics /dev/full 2>"$work/stderr"; code=$?
+check "--metrics /dev/full: exit 4" test "$code" -eq 4
+check "--metrics /dev/full: no frames land" test ! -e "$work/full_dev"
+ln -s /proc/self/fd/1 "$work/fd1"
+run 0 "$k1" "$k2" -n 3 -o "$work/fd1_out" --metrics "$work/fd1"
+check "--metrics onto a link to /proc/self/fd/1: the CSV on stdout" bash -c "head -1 '$work/stdout' | grep -q '^frame,layer'"
+long=$(printf 'n%.0s' $(seq 240))
+run 0 "$k1" "$k2" -n 1 -o "$work/long_name" --name "$long"
+check "a 240-character --name: its frames" test -f "$work/long_name/${long}_0001.svg"
+cp "$k1" "$work/key_a.json"
+run 2 evaluate "$work/key_a.json" "$k2" -n 3 --plot "$work/key_a.json" -q
+check "evaluate --plot KEY1: the key is kept" cmp -s "$k1" "$work/key_a.json"
+run 2 evaluate "$work/key_a.json" "$k2" -n 3 --csv "$work/key_a.json" --plot "$work/ev_keep/plot.svg" -q
+check "evaluate --csv KEY1: the key is kept" cmp -s "$k1" "$work/key_a.json"
+check "evaluate --csv KEY1: no plot either" test ! -e "$work/ev_keep"
+mkdir -p "$work/lat_scene/out"
+run 0 register "$k1" "$k2" -o "$work/lat_scene/out/frame_0001.json"
+cp "$work/lat_scene/out/frame_0001.json" "$work/lat_before.json"
+printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "%s", "frame": 0}, {"drawing": "%s", "frame": 2}], "intervals": [{"lattice": "out/frame_0001.json"}]}' "$k1" "$k2" >"$work/lat_scene/scene.json"
+run 2 "$work/lat_scene/scene.json" -o "$work/lat_scene/out" --format json
+check "a frame that would overwrite the scene's lattice: usage error" grep -q "frame_0001.json" "$work/stderr"
+check "the scene's lattice is kept" cmp -s "$work/lat_before.json" "$work/lat_scene/out/frame_0001.json"
+
 # Frite documents (skipped without ../shared).
 frite=$src/../shared/data/frite/spiral/spiral.xml
 if [ -f "$frite" ]; then
@@ -366,6 +401,12 @@ if [ -f "$frite" ]; then
   run 0 convert "$frite" "$work/converted" -q
   check "converted scene" test -f "$work/converted/scene.json"
   run 0 "$work/converted/scene.json" -o "$work/frite2" -q
+  cp "$frite" "$work/doc.xml"
+  mkdir -p "$work/conv_link"
+  ln -s "$work/doc.xml" "$work/conv_link/scene.json"
+  run 2 convert "$work/doc.xml" "$work/conv_link" -q
+  check "convert into a folder whose scene.json links to the document: refused" cmp -s "$frite" "$work/doc.xml"
+
   check "converted scene gives the same frames" diff -r "$work/frite" "$work/frite2"
   run 2 "$frite" -n 3
   # A NaN thickness is refused at the reader, not written as stroke-width="nan".
