@@ -28,7 +28,7 @@ constexpr double kKeptSlack = 0.1;
 // kInkGrowth] (docs/method.md, "The ink budget").
 constexpr double kInkSlack = 0.03;
 constexpr int kInkRounds = 2;
-constexpr double kInkGrowth = 1.25;
+constexpr double kInkGrowth = 1.1;
 // The ink budget renders on pixels of 2 px: a quarter of the work, and the
 // keys' ink and the frame's are measured alike ...
 constexpr double kInkBudgetScale = 0.5;

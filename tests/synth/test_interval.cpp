@@ -201,7 +201,8 @@ TEST_CASE("synthesized thickness follows the thickness map", "[synth][interval]"
             s.candidates[k].push_back({i, i, 0, st.points});
         }
     s.params.rule.budget = LengthBudget::Balanced;  // A* alone
-    const auto frames = s.run(3);                   // t = 1/4, 1/2, 3/4
+    s.params.ink_diagnostics = true;
+    const auto frames = s.run(3);  // t = 1/4, 1/2, 3/4
     for (const FrameSynthesis& f : frames) {
         const double expected = 2 + 4 * f.t;
         REQUIRE(!f.strokes.empty());
@@ -209,9 +210,9 @@ TEST_CASE("synthesized thickness follows the thickness map", "[synth][interval]"
     }
     // The ink budget: key 2's 6-px strokes 4 px apart overlap, so the keys'
     // interpolated ink is less than the middle frame's 4-px strokes render;
-    // one factor thins every stroke of a frame until its ink is the keys'.
+    // one factor thins every stroke of a frame towards the keys' ink, by 10%
+    // at most (docs/method.md, "The ink budget").
     s.params.rule.budget = LengthBudget::Ink;
-    s.params.ink_diagnostics = true;
     const auto matched = s.run(3);
     REQUIRE(matched.size() == frames.size());
     double thinnest = 1;
@@ -220,14 +221,16 @@ TEST_CASE("synthesized thickness follows the thickness map", "[synth][interval]"
         REQUIRE(f.strokes.size() == frames[i].strokes.size());
         const double factor = f.strokes[0].thickness / frames[i].strokes[0].thickness;
         CHECK(factor <= 1);
+        CHECK(factor >= 1 / 1.1 - 1e-12);
         thinnest = std::min(thinnest, factor);
         for (size_t k = 0; k < f.strokes.size(); ++k) {
             CHECK(f.strokes[k].points == frames[i].strokes[k].points);
             CHECK(f.strokes[k].thickness == Approx(factor * frames[i].strokes[k].thickness).epsilon(1e-12));
         }
-        CHECK(std::fabs(f.ink_ratio - 1) <= 0.03);
+        if (frames[i].ink_ratio > 1.05) CHECK(f.ink_ratio < frames[i].ink_ratio);  // thinned towards the keys
+        if (std::fabs(frames[i].ink_ratio - 1) < 0.02) CHECK(factor == 1);           // within the slack: as drawn
     }
-    CHECK(thinnest < 0.9);
+    CHECK(thinnest < 0.95);
 }
 
 TEST_CASE("frames prepared ahead on a second thread are the same frames", "[synth][interval][sample]") {
