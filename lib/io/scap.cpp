@@ -94,7 +94,10 @@ private:
         s.thickness = thickness;
         while (true) {
             if (!next_line()) throw input_error({file_, opened, 0}, "stroke block is not closed with \"}\"");
-            if (line_[0] == '}') break;
+            if (line_[0] == '}') {
+                if (line_.size() > 1) fail("expected \"}\" alone on its line");
+                break;
+            }
             if (line_[0] == '#') continue;  // "#stroke_id cluster_id": ids are renumbered in order
             if (line_[0] == '@') {
                 s.thickness = width_value();
@@ -133,15 +136,22 @@ Drawing read_drawing_scap(const std::string& path, Warnings& warnings) {
 
 std::string write_drawing_scap(const Drawing& d) {
     std::string o = "#" + format_shortest(d.width) + "\t" + format_shortest(d.height) + "\n";
+    // A sketch whose pressures are all 0 reads back at full width (the
+    // format's "no pressure recorded"): such strokes are written as
+    // thickness 0 at pressure 1, which reads back as drawn.
+    bool any_pressure = false;
+    for (const Layer& l : d.layers)
+        for (const Stroke& s : l.strokes)
+            for (size_t i = 0; i < s.size(); ++i) any_pressure = any_pressure || s.pressure.empty() || s.pressure[i] > 0;
     int id = 0;
     for (size_t li = 0; li < d.layers.size(); ++li) {
         for (const Stroke& s : d.layers[li].strokes) {
             if (s.points.empty()) continue;
             o += "{\n\t#" + std::to_string(id++) + "\t" + std::to_string(li) + "\n";
-            o += "\t@" + format_shortest(s.thickness) + "\n";
+            o += "\t@" + format_shortest(any_pressure ? s.thickness : 0.0) + "\n";
             for (size_t i = 0; i < s.size(); ++i)
                 o += "\t" + format_fixed(s.points[i].x, 3) + "\t" + format_fixed(s.points[i].y, 3) + "\t" +
-                     format_shortest(s.pressure.empty() ? 1.0 : s.pressure[i]) + "\n";
+                     format_shortest(!any_pressure || s.pressure.empty() ? 1.0 : s.pressure[i]) + "\n";
             o += "}\n";
         }
     }

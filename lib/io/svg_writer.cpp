@@ -13,13 +13,14 @@ namespace ib {
 
 namespace {
 
-// A stroke's widths as written: to 3 decimals. Runs, mean widths and
-// data-widths are all computed from these, so a frame read back and written
-// again gives the same bytes.
+// A stroke's widths as written: to 3 decimals, at most kMaxStrokeWidth (the
+// readers' limit: thickness 1e6 x pressure 1e6 would be written as a width
+// no reader accepts). Runs, mean widths and data-widths are all computed
+// from these, so a frame read back and written again gives the same bytes.
 std::vector<double> written_widths(const Stroke& s) {
     std::vector<double> w(s.size());
     for (size_t i = 0; i < s.size(); ++i) {
-        const std::string text = format_fixed(s.width(i), 3);
+        const std::string text = format_fixed(std::min(s.width(i), kMaxStrokeWidth), 3);
         std::from_chars(text.data(), text.data() + text.size(), w[i]);
     }
     return w;

@@ -387,6 +387,24 @@ run 2 "$work/lat_scene/scene.json" -o "$work/lat_scene/out" --format json
 check "a frame that would overwrite the scene's lattice: usage error" grep -q "frame_0001.json" "$work/stderr"
 check "the scene's lattice is kept" cmp -s "$work/lat_before.json" "$work/lat_scene/out/frame_0001.json"
 
+# Frames read back as they were written: widths beyond the readers' limit
+# are clamped on write; an all-zero-pressure drawing survives .scap.
+python3 -c "import json; print(json.dumps({'format': 'inbetween-drawing', 'version': 1, 'canvas': {'width': 100, 'height': 100}, 'layers': [{'strokes': [{'points': [[10, 10], [50, 50]], 'pressure': [0, 0], 'thickness': 3}]}]}))" >"$work/zero_p.json"
+run 0 convert "$work/zero_p.json" "$work/zero_p.scap"
+run 0 convert "$work/zero_p.scap" "$work/zero_p_back.json"
+check "all-zero pressure reads back from .scap at width 0" python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))['layers'][0]['strokes'][0]
+sys.exit(0 if max(s.get('thickness', 1) * p for p in s.get('pressure', [1, 1])) == 0 else 1)" "$work/zero_p_back.json"
+python3 -c "import json; print(json.dumps({'format': 'inbetween-drawing', 'version': 1, 'canvas': {'width': 100, 'height': 100}, 'layers': [{'strokes': [{'points': [[10, 10], [50, 50]], 'pressure': [1e6, 1e6], 'thickness': 1e6}]}]}))" >"$work/wide.json"
+run 0 convert "$work/wide.json" "$work/wide.svg"
+check "a width beyond 1e6 is written as 1e6" grep -q 'stroke-width="1000000"' "$work/wide.svg"
+run 0 convert "$work/wide.svg" "$work/wide_back.json"
+check "and reads back as written" python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))['layers'][0]['strokes'][0]
+sys.exit(0 if abs(s.get('thickness', 1) * max(s.get('pressure', [1])) - 1e6) < 1 else 1)" "$work/wide_back.json"
+
 # Frite documents (skipped without ../shared).
 frite=$src/../shared/data/frite/spiral/spiral.xml
 if [ -f "$frite" ]; then
