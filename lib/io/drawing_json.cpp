@@ -1,5 +1,6 @@
 #include "io/drawing_json.h"
 
+#include <limits>
 #include <set>
 
 #include "core/number_format.h"
@@ -16,7 +17,9 @@ static constexpr long kVersion = 1;
 static Stroke parse_stroke(const JsonValue& v, int default_id) {
     JsonObject o(v);
     Stroke s;
-    s.id = int(o.integer_or("id", default_id));
+    // Ids are ints everywhere (lattice files list them): 2^31 and beyond
+    // would wrap, and a wrapped id reads as another stroke's.
+    s.id = o.has("id") ? int(o.get("id").integer_in(0, std::numeric_limits<int>::max())) : default_id;
     const JsonValue pts = o.get("points");
     const size_t n = pts.array_size();
     if (n == 0) pts.fail("stroke has no points");
