@@ -183,6 +183,11 @@ int register_command(const ib::cli::Options& options) {
         for (size_t k = 0; k < 2; ++k) {
             const std::string& path = options.register_keys[k];
             track.keys[k].strokes = layer_strokes(ib::read_drawing_file(path, warnings), options.register_layer, path);
+            size_t points = 0;
+            for (const ib::Stroke& st : track.keys[k].strokes) points += st.points.size();
+            if (points < 2)  // nothing to fit a lattice to: an identity would be a guess
+                throw ib::Error(ib::ErrorKind::Input, ib::FileLoc{path},
+                                points == 0 ? "has no strokes to register" : "has one point: nothing to register");
         }
         const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
         const ib::Registration r = ib::register_layer_interval(track, 0, cell);

@@ -387,6 +387,15 @@ run 2 "$work/lat_scene/scene.json" -o "$work/lat_scene/out" --format json
 check "a frame that would overwrite the scene's lattice: usage error" grep -q "frame_0001.json" "$work/stderr"
 check "the scene's lattice is kept" cmp -s "$work/lat_before.json" "$work/lat_scene/out/frame_0001.json"
 
+# `register` with nothing to fit refuses instead of writing an identity lattice.
+python3 -c "import json; print(json.dumps({'format': 'inbetween-drawing', 'version': 1, 'canvas': {'width': 100, 'height': 100}, 'layers': [{'strokes': [{'points': [[10, 10]]}]}]}))" >"$work/one_point.json"
+python3 -c "import json; print(json.dumps({'format': 'inbetween-drawing', 'version': 1, 'canvas': {'width': 100, 'height': 100}, 'layers': [{'strokes': []}]}))" >"$work/no_strokes.json"
+run 3 register "$work/one_point.json" "$k2" -o "$work/reg_one.json"
+check "register: a one-point key is named" grep -q "one_point.json: has one point" "$work/stderr"
+check "register: no lattice written" test ! -e "$work/reg_one.json"
+run 3 register "$k1" "$work/no_strokes.json" -o "$work/reg_none.json"
+check "register: a key without strokes is named" grep -q "no_strokes.json: has no strokes" "$work/stderr"
+
 # Frames read back as they were written: widths beyond the readers' limit
 # are clamped on write; an all-zero-pressure drawing survives .scap.
 python3 -c "import json; print(json.dumps({'format': 'inbetween-drawing', 'version': 1, 'canvas': {'width': 100, 'height': 100}, 'layers': [{'strokes': [{'points': [[10, 10], [50, 50]], 'pressure': [0, 0], 'thickness': 3}]}]}))" >"$work/zero_p.json"
