@@ -1,6 +1,7 @@
 #include "app/scene.h"
 
 #include <climits>
+#include <algorithm>
 #include <filesystem>
 
 #include "core/error.h"
@@ -345,6 +346,41 @@ void load_interval_lattice(const std::string& path, IntervalSpec& spec) {
     spec.lattice_source = path;
 }
 
+// Which layer of each key forms track l: by name when every key names its
+// layers uniquely with the first key's names (in any order), else by
+// position, with a warning where the names at a position differ.
+static std::vector<std::vector<int>> layer_pairing(const SceneSpec& spec, size_t layer_count, Warnings& warnings) {
+    auto names_of = [](const Drawing& d) {
+        std::vector<std::string> n;
+        for (const Layer& l : d.layers) n.push_back(l.name);
+        return n;
+    };
+    const std::vector<std::string> first = names_of(spec.keys.front());
+    std::vector<std::string> sorted_first = first;
+    std::sort(sorted_first.begin(), sorted_first.end());
+    const bool first_unique = std::adjacent_find(sorted_first.begin(), sorted_first.end()) == sorted_first.end() &&
+                              std::find(first.begin(), first.end(), "") == first.end();
+    std::vector<std::vector<int>> pairing(spec.keys.size(), std::vector<int>(layer_count, -1));
+    for (size_t k = 0; k < spec.keys.size(); ++k) {
+        const std::vector<std::string> names = names_of(spec.keys[k]);
+        std::vector<std::string> sorted = names;
+        std::sort(sorted.begin(), sorted.end());
+        const bool by_name = k > 0 && first_unique && sorted == sorted_first && names != first;
+        for (size_t l = 0; l < layer_count; ++l) {
+            if (by_name) {
+                pairing[k][l] = int(std::find(names.begin(), names.end(), first[l]) - names.begin());
+                continue;
+            }
+            if (l >= names.size()) continue;
+            pairing[k][l] = int(l);
+            if (k > 0 && l < first.size() && !names[l].empty() && !first[l].empty() && names[l] != first[l])
+                warnings.add(spec.key_paths[k] + ": layer " + std::to_string(l) + " is \"" + names[l] +
+                             "\" here and \"" + first[l] + "\" in the first key; paired by position");
+        }
+    }
+    return pairing;
+}
+
 Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
     if (spec.keys.size() < 2) throw Error(ErrorKind::Usage, "need at least two key drawings");
     if (spec.key_frames.size() != spec.keys.size()) throw Error(ErrorKind::Internal, "one frame number per key");
@@ -371,16 +407,18 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
     size_t layer_count = 0;
     for (const Drawing& d : spec.keys) layer_count = std::max(layer_count, d.layers.size());
     const size_t nintervals = spec.keys.size() - 1;
+    const std::vector<std::vector<int>> pairing = layer_pairing(spec, layer_count, warnings);
     for (size_t l = 0; l < layer_count; ++l) {
         LayerTrack track;
         for (size_t k = 0; k < spec.keys.size(); ++k) {
             const Drawing& d = spec.keys[k];
-            if (track.name.empty() && l < d.layers.size()) track.name = d.layers[l].name;
+            const int dl = pairing[k][l];
+            if (track.name.empty() && dl >= 0) track.name = d.layers[size_t(dl)].name;
             LayerKey key;
             key.frame = spec.key_frames[k];
             key.key_index = int(k);
             key.source = spec.key_paths[k];
-            if (l < d.layers.size()) key.strokes = d.layers[l].strokes;
+            if (dl >= 0) key.strokes = d.layers[size_t(dl)].strokes;
             track.keys.push_back(std::move(key));
         }
         track.intervals.resize(nintervals);

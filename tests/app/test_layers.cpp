@@ -116,3 +116,36 @@ TEST_CASE("a key stroke outside its lattice is an error unless extended", "[app]
     scene.layers[0].intervals[0].allow_outside = true;
     CHECK_NOTHROW(run_sequence(scene, RunOptions{}, w));
 }
+
+TEST_CASE("keys' layers pair by name when every key names them alike, else by position with a warning",
+          "[app][layers]") {
+    auto drawing = [](const std::vector<std::pair<std::string, double>>& layers) {
+        Drawing d;
+        d.width = d.height = 200;
+        for (const auto& [name, x] : layers) {
+            Layer l;
+            l.name = name;
+            l.strokes.push_back(test::line_stroke(0, {x, 10}, {x, 90}, 9, 2.0));
+            d.layers.push_back(l);
+        }
+        return d;
+    };
+    SceneSpec spec;
+    spec.keys = {drawing({{"head", 10}, {"body", 100}}), drawing({{"body", 110}, {"head", 20}})};
+    spec.key_paths = {"k1", "k2"};
+    spec.key_frames = {0, 4};
+    Warnings w;
+    const Scene by_name = assemble_scene(spec, w);
+    REQUIRE(by_name.layers.size() == 2);
+    CHECK(by_name.layers[0].name == "head");
+    CHECK(by_name.layers[0].keys[1].strokes.at(0).points[0].x == 20);  // key 2's head, not its body
+    CHECK(by_name.layers[1].keys[1].strokes.at(0).points[0].x == 110);
+    CHECK(w.list().empty());
+    // Names that do not match: by position, and the user is told.
+    spec.keys[1] = drawing({{"torso", 110}, {"face", 20}});
+    Warnings w2;
+    const Scene by_position = assemble_scene(spec, w2);
+    CHECK(by_position.layers[0].keys[1].strokes.at(0).points[0].x == 110);
+    REQUIRE(w2.list().size() == 2);
+    CHECK(w2.list()[0].find("k2: layer 0 is \"torso\" here and \"head\" in the first key") != std::string::npos);
+}
