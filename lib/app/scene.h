@@ -119,7 +119,7 @@ void respace_keys(Scene& scene, long inbetweens);        // keys at 0, n+1, 2(n+
 void set_timing(Scene& scene, const Spacing& spacing);   // every interval
 void set_lattices(Scene& scene, const std::vector<std::string>& files);  // one for all, or one per interval
 
-// Builds the layer tracks, one per layer of the first key: keys' layers pair
+// Builds the layer tracks, one per layer position: keys' layers pair
 // by name when every key names them as the first does (in any order), else
 // by position (warning where the names differ);
 // lattices are loaded; a layer without a lattice whose keys' bounding boxes
