@@ -96,10 +96,13 @@ void arc_to_cubics(Vec2 p0, double rx, double ry, double phi_deg, bool large, bo
     const double phi = phi_deg * M_PI / 180.0, cp = std::cos(phi), sp = std::sin(phi);
     const Vec2 d = 0.5 * (p0 - p1);
     const Vec2 q(cp * d.x + sp * d.y, -sp * d.x + cp * d.y);
-    const double lambda = q.x * q.x / (rx * rx) + q.y * q.y / (ry * ry);
-    if (lambda > 1) {
-        rx *= std::sqrt(lambda);
-        ry *= std::sqrt(lambda);
+    // Radii too small to reach p1 are scaled up (F.6.6): rx sqrt(lambda),
+    // computed from the radii's ratio so that tiny radii (1e-300) neither
+    // underflow nor overflow.
+    if (std::hypot(q.x / rx, q.y / ry) > 1) {
+        const double ratio = rx / ry;
+        rx = std::hypot(q.x, q.y * ratio);
+        ry = std::hypot(q.x / ratio, q.y);
     }
     const double num = rx * rx * ry * ry - rx * rx * q.y * q.y - ry * ry * q.x * q.x;
     const double den = rx * rx * q.y * q.y + ry * ry * q.x * q.x;

@@ -79,6 +79,17 @@ TEST_CASE("path data: arcs with single-character flags", "[io][svg]") {
     REQUIRE(polys.size() == 1);
     for (const Vec2& p : polys[0]) CHECK(glm::distance(p, Vec2(10, 0)) == Approx(10).margin(0.02));
     CHECK(polys[0][polys[0].size() / 2].y == Approx(-10).margin(0.1));  // sweep-flag 1 goes through y < 0
+    // Radii too small to reach the end point are scaled up, however small
+    // (SVG F.6.6): 1e-300 draws the same half circle as 1 (it underflowed
+    // to a point at infinity).
+    for (const char* d : {"M0 0 A1e-300 1e-300 0 0 1 20 0", "M0 0 A1 1 0 0 1 20 0"}) {
+        INFO(d);
+        const auto tiny = parse_svg_path(d);
+        REQUIRE(tiny.ok);
+        const auto flat = flatten_path(tiny.commands, 0.01);
+        REQUIRE(flat.size() == 1);
+        for (const Vec2& p : flat[0]) CHECK(glm::distance(p, Vec2(10, 0)) == Approx(10).margin(0.02));
+    }
 }
 
 TEST_CASE("path data: errors keep what came before and say where", "[io][svg]") {
