@@ -257,9 +257,12 @@ RegisterMode register_mode(const Options& o) {
     return *mode;
 }
 
-// --register: intervals without a lattice get a fitted one (auto) or none.
+// --register: intervals without a lattice get a fitted one (auto) or none;
+// only those the run makes frames of (a farm job pays for its own interval),
+// and none for `plan`, which needs only the key frames.
 static void register_unregistered(const Options& o, Scene& scene, Warnings& warnings) {
-    register_intervals(scene, register_mode(o), warnings);
+    if (o.plan) return;
+    register_intervals(scene, register_mode(o), warnings, scene.output.first_frame, scene.output.last_frame);
 }
 
 // --interval K: the frames of farm job K.
@@ -280,8 +283,8 @@ Scene make_scene(const Options& o, Warnings& warnings) {
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
         Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0], warnings);
         apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
-        register_unregistered(o, scene, warnings);
         select_interval(o, scene);
+        register_unregistered(o, scene, warnings);
         return scene;
     }
     Scene scene;
@@ -317,8 +320,8 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     }
     if (!o.lattices.empty()) set_lattices(scene, o.lattices);
     apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
-    register_unregistered(o, scene, warnings);
     select_interval(o, scene);
+    register_unregistered(o, scene, warnings);
     return scene;
 }
 

@@ -67,12 +67,17 @@ Registration register_layer_interval(const LayerTrack& track, size_t interval, d
     return register_keys(track.keys[interval].strokes, track.keys[interval + 1].strokes, params);
 }
 
-void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings) {
+void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, long first_frame, long last_frame) {
     const double cell = scene.params.density.lattice_cell;
     for (LayerTrack& track : scene.layers)
         for (size_t i = 0; i < track.intervals.size(); ++i) {
             IntervalSpec& spec = track.intervals[i];
             if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
+            // Needed when the run makes one of its inbetweens, or its second
+            // key (whose metrics row measures the pop into it): as SequenceRun picks.
+            const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
+            const bool inbetween_in_range = f1 - f0 > 1 && f0 + 1 <= last_frame && f1 - 1 >= first_frame;
+            if (!inbetween_in_range && !(f1 >= first_frame && f1 <= last_frame)) continue;
             if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
             if (mode == RegisterMode::None) {
                 warn_if_unregistered(track, i, cell, warnings);

@@ -6,6 +6,8 @@
 // fit is poor, a warning says that the keys are inbetweened as they are.
 #pragma once
 
+#include <climits>
+
 #include <optional>
 #include <string>
 
@@ -30,7 +32,11 @@ std::optional<RegisterMode> parse_register_mode(const std::string& name);
 constexpr double kInPlaceCells = 0.125;
 constexpr double kRegistrationGain = 0.8;
 
-void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings);
+// Only intervals with an inbetween or their second key in [first_frame,
+// last_frame] (a farm job's range) are registered; each interval's fit depends on its keys alone, so
+// a job's frames are those of the whole run.
+void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, long first_frame = LONG_MIN,
+                        long last_frame = LONG_MAX);
 
 // Why a fit is poor ("the keys do not register (...)"), empty when it is not.
 std::string registration_problem(const RegistrationFit& fit, double cell);

@@ -352,6 +352,13 @@ PY"
 run 2 "$k1" "$k2" -n 1 -o "$work/budget_bad" --budget heavy
 check "--budget heavy: names the choices" bash -c "grep -q -- '--budget: expected ink, balanced or paper' '$work/stderr'"
 
+# A farm job registers only its own interval; `plan` registers none.
+run 0 "$k1" "$work/moved.json" "$k1" "$work/moved.json" -n 2 -o "$work/reg_job" --interval 1 --stats
+check "--interval 1 registers its interval only" grep -q "registration checked 1 intervals" "$work/stderr"
+run 0 "$k1" "$work/moved.json" "$k1" "$work/moved.json" -n 2 -o "$work/reg_all" --stats
+check "the whole run registers all three" grep -q "registration checked 3 intervals" "$work/stderr"
+check "the job's frames are the whole run's" bash -c "for f in '$work'/reg_job/*; do cmp -s \"\$f\" '$work/reg_all/'\$(basename \"\$f\") || exit 1; done"
+
 # Output that cannot be written is an error, never a silent success
 # (issue: robustness II): stdout full or closed, a failing device, names
 # near the file system's limit, outputs that would overwrite an input.
