@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/auto_register.h"
+#include "app/limits.h"
 #include "app/farm.h"
 #include "app/frite_scene.h"
 #include "app/sequence.h"
@@ -262,6 +263,11 @@ RegisterMode register_mode(const Options& o) {
 // and none for `plan`, which needs only the key frames.
 static void register_unregistered(const Options& o, Scene& scene, Warnings& warnings) {
     if (o.plan) return;
+    // The limits first: registration's work grows with the points too, and a
+    // scene the run would refuse must not be fitted first.
+    ResourceLimits limits;
+    for (const std::string& l : o.limits) set_limit(limits, l);
+    check_limits(scene, limits);
     register_intervals(scene, register_mode(o), warnings, scene.output.first_frame, scene.output.last_frame);
 }
 
