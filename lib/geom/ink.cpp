@@ -121,18 +121,19 @@ void simplify(Outline& o, double tolerance) {
         }
         return true;
     };
-    Outline kept;
-    size_t i = 0;
-    kept.p.push_back(o.p[0]);
-    kept.r.push_back(o.r[0]);
+    // In place: the w-th kept point is written over index w <= j, and
+    // fits() only reads indices >= i, the last kept point's.
+    size_t i = 0, w = 1;
     while (i + 1 < n) {
         size_t j = i + 1;
         while (j + 1 < n && j + 1 - i <= 16 && fits(i, j + 1)) ++j;
-        kept.p.push_back(o.p[j]);
-        kept.r.push_back(o.r[j]);
+        o.p[w] = o.p[j];
+        o.r[w] = o.r[j];
+        ++w;
         i = j;
     }
-    o = std::move(kept);
+    o.p.resize(w);
+    o.r.resize(w);
 }
 
 // One stroke composited "over" the image, A <- A + a c (1 - A), with c its
@@ -183,7 +184,7 @@ double composite_stroke(const Outline& o, float opacity, uint32_t id, TiledImage
 }  // namespace
 
 double ink_scale_for(const std::vector<const Stroke*>& strokes, double max_pixels) {
-    double pixels = 0;  // about what cover_stroke visits at scale 1
+    double pixels = 0;  // about what composite_stroke visits at scale 1
     for (const Stroke* s : strokes) {
         if (s->points.size() == 1) pixels += (s->width(0) + 2) * (s->width(0) + 2);  // a dot
         for (size_t i = 0; i + 1 < s->points.size(); ++i) {
@@ -204,14 +205,18 @@ InkCanvas::InkCanvas(double scale, double tolerance)
     : scale_(scale), tolerance_(tolerance), pixels_(std::make_unique<Pixels>()) {}
 InkCanvas::~InkCanvas() = default;
 
-double InkCanvas::add(const Stroke& s, double width_scale) {
-    if (s.points.empty()) return 0.0;
+double InkCanvas::add(const Stroke& s, double width_scale) { return add_along(s, s.points, width_scale); }
+
+double InkCanvas::add(const Stroke& s, const std::vector<Vec2>& points) { return add_along(s, points, 1.0); }
+
+double InkCanvas::add_along(const Stroke& s, const std::vector<Vec2>& points, double width_scale) {
+    if (points.empty()) return 0.0;
     Outline& o = pixels_->outline;
-    o.p.resize(s.points.size());
-    o.r.resize(s.points.size());
-    for (size_t i = 0; i < s.points.size(); ++i) {
-        o.p[i] = s.points[i] * scale_;
-        o.r[i] = 0.5 * s.width(i) * width_scale * scale_;
+    o.p.resize(points.size());
+    o.r.resize(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+        o.p[i] = points[i] * scale_;
+        o.r[i] = 0.5 * (i < s.size() ? s.width(i) : s.thickness) * width_scale * scale_;
     }
     if (tolerance_ > 0) simplify(o, tolerance_);
     const float opacity = float(s.color.a) / 255.0f;

@@ -31,6 +31,8 @@ public:
     InkCanvas(const InkCanvas&) = delete;
     InkCanvas& operator=(const InkCanvas&) = delete;
     double add(const Stroke& s, double width_scale = 1.0);
+    // The stroke drawn along `points` instead of its own (as many: a warped copy).
+    double add(const Stroke& s, const std::vector<Vec2>& points);
     // The sum of what add() returned (in the order added).
     double ink() const { return ink_; }
     // The same ink summed pixel by pixel, tile by tile in a fixed order:
@@ -38,6 +40,7 @@ public:
     double summed_ink() const;
 
 private:
+    double add_along(const Stroke& s, const std::vector<Vec2>& points, double width_scale);
     struct Pixels;
     double scale_, tolerance_;
     std::unique_ptr<Pixels> pixels_;

@@ -137,7 +137,6 @@ public:
         sides_[0] = embed_side(first, KeySide::First, reg);
         sides_[1] = embed_side(second, KeySide::Second, reg);
         parts_ = make_parts(sides_);
-        if (params.rule.budget == LengthBudget::Ink) choose_ink_scales();
         for (size_t g = 0, k = 0; k < 2; ++k) {
             candidates_of_key_stroke_[k].resize(sides_[k].key->strokes->size());
             for (const Candidate& c : *sides_[k].key->candidates)
@@ -152,6 +151,8 @@ public:
         PreparedFrame start;
         prepare(0.0, start, nullptr);
         previous_ = std::move(start.warped);
+        // After `start`, which needs no key ink.
+        if (params.rule.budget == LengthBudget::Ink) choose_ink_scales();
     }
 
     // Stages 3 (and 4 with `stamper`): frame t's history-free work, into
@@ -207,7 +208,8 @@ private:
     // Candidates as the warp alone placed them at the previous frame: the
     // reference flow is the contour's motion (no key fade).
     std::vector<std::vector<Vec2>> previous_;
-    std::vector<std::vector<size_t>> candidates_of_key_stroke_[2];  // per side and key stroke: candidate ids
+    std::vector<std::vector<size_t>> candidates_of_key_stroke_[2];
+    bool ink_budget_ = false;  // LengthBudget::Ink, once the parts' ink scales are chosen  // per side and key stroke: candidate ids
     // Per side and key stroke: its candidates' weight in the share score,
     // from how close it lies to the other key's ink (consensus_weights).
     std::vector<double> consensus_weight_[2];
@@ -283,7 +285,7 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
         fc.length = arc_length(fc.points);
         fc.weight = consensus_weight_[side][size_t(fc.key_stroke)];
     }
-    if (params_.rule.budget == LengthBudget::Ink) measure_key_ink(pf);
+    if (ink_budget_) measure_key_ink(pf);
     pf.parts.clear();
     if (!stamper) return;
     pf.parts.resize(parts_.size());
@@ -296,6 +298,7 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
 // Stage 2 for the ink budget (once per interval): the pixel size each part
 // is rendered at, 2 px (kInkBudgetScale) unless hostile widths need larger.
 void IntervalSynthesis::choose_ink_scales() {
+    ink_budget_ = true;
     for (Part& part : parts_) {
         std::vector<const Stroke*> strokes;
         for (int k = 0; k < 2; ++k)
@@ -312,20 +315,12 @@ void IntervalSynthesis::choose_ink_scales() {
 // ahead on the helper thread.
 void IntervalSynthesis::measure_key_ink(PreparedFrame& pf) const {
     pf.key_ink.assign(parts_.size(), 0.0);
-    Stroke s;
     for (size_t p = 0; p < parts_.size(); ++p)
         for (int k = 0; k < 2; ++k) {
             const double weight = k == 0 ? 1 - pf.t : pf.t;
             if (!(weight > 0)) continue;
             InkCanvas canvas(parts_[p].ink_scale, kInkTolerance);
-            for (size_t i : parts_[p].strokes[k]) {
-                const Stroke& key = (*sides_[k].key->strokes)[i];
-                s.thickness = key.thickness;
-                s.pressure = key.pressure;
-                s.color = key.color;
-                s.points = pf.warped_keys[k][i];
-                canvas.add(s);
-            }
+            for (size_t i : parts_[p].strokes[k]) canvas.add((*sides_[k].key->strokes)[i], pf.warped_keys[k][i]);
             pf.key_ink[p] += weight * canvas.ink();
         }
 }
