@@ -4,6 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <sys/stat.h>
+
 #include "io/drawing_json.h"
 #include "io/svg_writer.h"
 #include "core/error.h"
@@ -193,7 +195,7 @@ OutputFolder::~OutputFolder() {
 }
 
 void OutputFolder::write(const std::string& path, const std::string& content) {
-    refuse_overwriting_inputs({{path, std::string()}}, inputs_);
+    inputs_.refuse(path);
     if (!made_) {
         make_directories(directory_);
         made_ = true;
@@ -218,15 +220,29 @@ std::vector<std::string> write_outputs(const std::string& directory,
     return folder.commit();
 }
 
+InputFiles::InputFiles(const std::vector<std::string>& paths) {
+    for (const std::string& p : paths) {
+        struct stat st;
+        if (::stat(p.c_str(), &st) == 0) files_.emplace(std::make_pair(st.st_dev, st.st_ino), p);
+    }
+}
+
+const std::string* InputFiles::find(const std::string& path) const {
+    struct stat st;
+    if (files_.empty() || ::stat(path.c_str(), &st) != 0) return nullptr;
+    const auto it = files_.find({st.st_dev, st.st_ino});
+    return it == files_.end() ? nullptr : &it->second;
+}
+
+void InputFiles::refuse(const std::string& path) const {
+    if (const std::string* in = find(path))
+        throw Error(ErrorKind::Usage, FileLoc{path}, "this output would overwrite the input " + *in);
+}
+
 void refuse_overwriting_inputs(const std::vector<std::pair<std::string, std::string>>& files,
                                const std::vector<std::string>& inputs) {
-    for (const auto& f : files) {
-        std::error_code ec;
-        if (!fs::exists(f.first, ec)) continue;
-        for (const std::string& in : inputs)
-            if (fs::equivalent(f.first, in, ec))
-                throw Error(ErrorKind::Usage, FileLoc{f.first}, "this output would overwrite the input " + in);
-    }
+    const InputFiles in(inputs);
+    for (const auto& f : files) in.refuse(f.first);
 }
 
 std::vector<std::string> scene_inputs(const Scene& scene) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -47,6 +48,21 @@ private:
 // Every output file of a collected sequence as (path, content), in frame order.
 std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result);
 
+// The files a run reads, identified once by device and inode (stat), so that
+// checking an output against them costs one stat however many inputs there
+// are (800 keys rerun over their old frames: 1.3 million stats before).
+class InputFiles {
+public:
+    explicit InputFiles(const std::vector<std::string>& paths);
+    // The input that `path` is (through any path or link), or null.
+    const std::string* find(const std::string& path) const;
+    // Throws a Usage error naming the input when `path` is one of them.
+    void refuse(const std::string& path) const;
+
+private:
+    std::map<std::pair<unsigned long, unsigned long>, std::string> files_;  // (device, inode) -> path
+};
+
 // A run's output folder: files are staged (temporaries beside their names)
 // as they come and land together at commit(); without commit() (a failure),
 // none does and the folder keeps what it held (one this run made is removed).
@@ -65,7 +81,7 @@ public:
 
 private:
     std::string directory_;
-    std::vector<std::string> inputs_;
+    InputFiles inputs_;
     bool existed_ = false, made_ = false, committed_ = false;
     OutputSet staged_;
 };
