@@ -164,7 +164,11 @@ static long parse_frame_number(const std::string& s, const std::string& whole) {
 // Options that apply to the scene whatever it was built from.
 static void apply_output_and_synthesis_options(const Options& o, OutputOptions& out, SynthesisParams& params,
                                                uint64_t& seed) {
-    if (!o.output.empty()) out.directory = o.output;
+    if (!o.output.empty()) {
+        out.directory = o.output;
+        out.directory_refused.reset();
+    }
+    if (out.directory_refused) throw *out.directory_refused;
     if (!o.formats.empty()) {
         out.svg = out.json = false;
         size_t start = 0;
@@ -268,7 +272,11 @@ static void register_unregistered(const Options& o, Scene& scene, Warnings& warn
     ResourceLimits limits;
     for (const std::string& l : o.limits) set_limit(limits, l);
     check_limits(scene, limits);
-    register_intervals(scene, register_mode(o), warnings, scene.output.first_frame, scene.output.last_frame);
+    RegistrationRequest request(register_mode(o));
+    request.first_frame = scene.output.first_frame;
+    request.last_frame = scene.output.last_frame;
+    request.max_lattice_quads = limits.lattice_quads;
+    register_intervals(scene, request, warnings);
 }
 
 // --interval K: the frames of farm job K.

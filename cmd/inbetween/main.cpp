@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "app/auto_register.h"
+#include "app/limits.h"
 #include "app/evaluate.h"
 #include "app/farm.h"
 #include "app/frite_scene.h"
@@ -180,9 +181,14 @@ int register_command(const ib::cli::Options& options) {
         track.name = options.register_layer;
         track.keys.resize(2);
         track.intervals.resize(1);
+        ib::ResourceLimits limits;
+        for (const std::string& l : options.limits) ib::set_limit(limits, l);
         for (size_t k = 0; k < 2; ++k) {
             const std::string& path = options.register_keys[k];
+            track.keys[k].source = path;
             track.keys[k].strokes = layer_strokes(ib::read_drawing_file(path, warnings), options.register_layer, path);
+            // The fit samples the ink every few px, as a run subdivides it.
+            ib::check_key_limits(track.keys[k].strokes, path, options.register_layer, ib::Scene{}.max_segment, 0, limits);
             size_t points = 0;
             for (const ib::Stroke& st : track.keys[k].strokes) points += st.points.size();
             if (points < 2)  // nothing to fit a lattice to: an identity would be a guess
@@ -190,7 +196,7 @@ int register_command(const ib::cli::Options& options) {
                                 points == 0 ? "has no strokes to register" : "has one point: nothing to register");
         }
         const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
-        const ib::Registration r = ib::register_layer_interval(track, 0, cell);
+        const ib::Registration r = ib::register_layer_interval(track, 0, cell, limits.lattice_quads);
         const std::string problem = ib::registration_problem(r.stiff_fit, cell);
         if (!problem.empty()) warnings.add(problem);
         ib::LatticeFile file;

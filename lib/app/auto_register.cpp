@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "app/limits.h"
 #include "app/scene.h"
 #include "core/number_format.h"
 #include "warp/lattice_warp.h"
@@ -18,7 +19,8 @@ std::optional<RegisterMode> parse_register_mode(const std::string& name) {
 namespace {
 
 std::string interval_name(const LayerTrack& track, size_t i) {
-    return "layer \"" + track.name + "\", keys " + std::to_string(i) + " and " + std::to_string(i + 1);
+    const std::string keys = "keys " + std::to_string(i) + " and " + std::to_string(i + 1);
+    return track.name.empty() ? keys : "layer \"" + track.name + "\", " + keys;
 }
 
 bool has_points(const std::vector<Stroke>& strokes) {
@@ -61,13 +63,21 @@ std::string registration_problem(const RegistrationFit& fit, double cell) {
            " px 95th percentile); they may not show the same drawing (give a lattice, or check the keys)";
 }
 
-Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell) {
+Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell,
+                                     long max_lattice_quads) {
     RegistrationParams params;
     params.cell = 0.5 * cell;  // twice as fine as the scene's lattice: articulated parts follow
+    const double quads = double(registration_quads(track.keys[interval].strokes, params));
+    if (quads > double(max_lattice_quads))
+        throw limit_exceeded(track.keys[interval].source,
+                             interval_name(track, interval) + ": the registration lattice's quad count", quads,
+                             max_lattice_quads, "lattice-quads");
     return register_keys(track.keys[interval].strokes, track.keys[interval + 1].strokes, params);
 }
 
-void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, long first_frame, long last_frame) {
+void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings) {
+    const RegisterMode mode = request.mode;
+    const long first_frame = request.first_frame, last_frame = request.last_frame;
     const double cell = scene.params.density.lattice_cell;
     for (LayerTrack& track : scene.layers)
         for (size_t i = 0; i < track.intervals.size(); ++i) {
@@ -91,7 +101,7 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, lon
             // away (roots that grow, a line that goes: a fit would drag the
             // drawing onto the new ink).
             if (std::min(record.in_place.forward, record.in_place.backward) <= kInPlaceCells * cell) continue;
-            const Registration r = register_layer_interval(track, i, cell);
+            const Registration r = register_layer_interval(track, i, cell, request.max_lattice_quads);
             record.fit = r.fit;
             record.used = r.fit.mean < kRegistrationGain * r.identity_fit.mean;
             if (record.used) {

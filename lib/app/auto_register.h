@@ -32,17 +32,28 @@ std::optional<RegisterMode> parse_register_mode(const std::string& name);
 constexpr double kInPlaceCells = 0.125;
 constexpr double kRegistrationGain = 0.8;
 
-// Only intervals with an inbetween or their second key in [first_frame,
-// last_frame] (a farm job's range) are registered; each interval's fit depends on its keys alone, so
-// a job's frames are those of the whole run.
-void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, long first_frame = LONG_MIN,
-                        long last_frame = LONG_MAX);
+// What register_intervals does: with `mode`, the intervals with an
+// inbetween or their second key in [first_frame, last_frame] (a farm job's
+// range; each interval's fit depends on its keys alone, so a job's frames are
+// those of the whole run), refusing a lattice of more than max_lattice_quads
+// before fitting it.
+struct RegistrationRequest {
+    RegistrationRequest(RegisterMode m = RegisterMode::Auto) : mode(m) {}
+    RegisterMode mode;
+    long first_frame = LONG_MIN, last_frame = LONG_MAX;
+    long max_lattice_quads = LONG_MAX;
+};
+
+// Throws a Limit error (lattice-quads) before a fit that would exceed it.
+void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings);
 
 // Why a fit is poor ("the keys do not register (...)"), empty when it is not.
 std::string registration_problem(const RegistrationFit& fit, double cell);
 
 // The fitted registration of one layer's interval, as register_intervals
-// makes it (for `inbetween register`).
-Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell);
+// makes it (for `inbetween register`); a Limit error (naming the layer and
+// keys) before fitting a lattice of more than max_lattice_quads.
+Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell,
+                                     long max_lattice_quads = LONG_MAX);
 
 }  // namespace ib

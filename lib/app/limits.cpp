@@ -26,12 +26,6 @@ constexpr Named kLimits[] = {
     {"grid-cells", &ResourceLimits::grid_cells},
 };
 
-Error exceeded(const std::string& where, const std::string& what, double value, long limit, const char* name) {
-    return Error(ErrorKind::Limit, FileLoc{where},
-                 what + " (" + std::to_string(long(std::min(value, 9e18))) + ") exceeds the limit of " +
-                     std::to_string(limit) + " (raise it with --limit " + name + "=N)");
-}
-
 // Points a stroke has once its long segments are subdivided to max_segment.
 double subdivided_points(const Stroke& s, double max_segment) {
     double n = double(s.points.size());
@@ -41,6 +35,12 @@ double subdivided_points(const Stroke& s, double max_segment) {
 }
 
 }  // namespace
+
+Error limit_exceeded(const std::string& where, const std::string& what, double value, long limit, const char* name) {
+    return Error(ErrorKind::Limit, FileLoc{where},
+                 what + " (" + std::to_string(long(std::min(value, 9e18))) + ") exceeds the limit of " +
+                     std::to_string(limit) + " (raise it with --limit " + name + "=N)");
+}
 
 void set_limit(ResourceLimits& limits, const std::string& assignment) {
     const size_t eq = assignment.find('=');
@@ -59,12 +59,32 @@ void set_limit(ResourceLimits& limits, const std::string& assignment) {
                                       "\" (points-per-stroke, strokes-per-key, frames, candidate-points-per-key, lattice-quads, grid-cells)");
 }
 
+void check_key_limits(const std::vector<Stroke>& strokes, const std::string& source, const std::string& layer,
+                      double max_segment, double candidates_per_stroke, const ResourceLimits& limits) {
+    if (double(strokes.size()) > double(limits.strokes_per_key))
+        throw limit_exceeded(source, "layer \"" + layer + "\": stroke count", double(strokes.size()),
+                             limits.strokes_per_key, "strokes-per-key");
+    double points = 0;
+    for (const Stroke& s : strokes) {
+        const double p = subdivided_points(s, max_segment);
+        if (p > double(limits.points_per_stroke))
+            throw limit_exceeded(source, "stroke " + std::to_string(s.id) + ": points after subdivision", p,
+                                 limits.points_per_stroke, "points-per-stroke");
+        points += p;
+    }
+    const double n = candidates_per_stroke + 1;
+    if (n * points > double(limits.candidate_points_per_key))
+        throw limit_exceeded(source, "layer \"" + layer + "\": candidate points (N + 1 = " + std::to_string(long(n)) +
+                                         " per key point)",
+                             n * points, limits.candidate_points_per_key, "candidate-points-per-key");
+}
+
 void check_limits(const Scene& scene, const ResourceLimits& limits) {
     // The frames this run makes: the scene's, within the output range.
     const double first = double(std::max(scene.first_frame, scene.output.first_frame));
     const double last = double(std::min(scene.last_frame, scene.output.last_frame));
     const double frames = std::max(0.0, last - first + 1);
-    if (frames > double(limits.frames)) throw exceeded("", "the run's frame count", frames, limits.frames, "frames");
+    if (frames > double(limits.frames)) throw limit_exceeded("", "the run's frame count", frames, limits.frames, "frames");
     // Each synthesis job holds a few density maps of the grid (Sec. 3.2).
     const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     const double cells = double(grid.nx) * double(grid.ny);
@@ -75,31 +95,16 @@ void check_limits(const Scene& scene, const ResourceLimits& limits) {
                                           std::to_string(grid.ny) + " cells, over the limit of " +
                                           std::to_string(limits.grid_cells) +
                                           " (use a larger --cell, or raise it with --limit grid-cells=N)");
-    const double n = double(scene.params.candidates.per_stroke) + 1;
     for (const LayerTrack& t : scene.layers) {
-        for (const LayerKey& k : t.keys) {
-            if (double(k.strokes.size()) > double(limits.strokes_per_key))
-                throw exceeded(k.source, "layer \"" + t.name + "\": stroke count", double(k.strokes.size()),
-                               limits.strokes_per_key, "strokes-per-key");
-            double points = 0;
-            for (const Stroke& s : k.strokes) {
-                const double p = subdivided_points(s, scene.max_segment);
-                if (p > double(limits.points_per_stroke))
-                    throw exceeded(k.source, "stroke " + std::to_string(s.id) + ": points after subdivision", p,
-                                   limits.points_per_stroke, "points-per-stroke");
-                points += p;
-            }
-            if (n * points > double(limits.candidate_points_per_key))
-                throw exceeded(k.source, "layer \"" + t.name + "\": candidate points (N + 1 = " + std::to_string(long(n)) +
-                                             " per key point)",
-                               n * points, limits.candidate_points_per_key, "candidate-points-per-key");
-        }
+        for (const LayerKey& k : t.keys)
+            check_key_limits(k.strokes, k.source, t.name, scene.max_segment, double(scene.params.candidates.per_stroke),
+                             limits);
         for (const IntervalSpec& iv : t.intervals) {
             if (!iv.lattice) continue;
             for (size_t u = 0; u < iv.lattice->unit_count(); ++u) {
                 const double quads = double(iv.lattice->unit(u).lattice.quads.size());
                 if (quads > double(limits.lattice_quads))
-                    throw exceeded("", "layer \"" + t.name + "\": lattice quads", quads, limits.lattice_quads,
+                    throw limit_exceeded("", "layer \"" + t.name + "\": lattice quads", quads, limits.lattice_quads,
                                    "lattice-quads");
             }
         }

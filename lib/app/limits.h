@@ -5,6 +5,10 @@
 #pragma once
 
 #include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "geom/stroke.h"
 
 namespace ib {
 
@@ -22,6 +26,16 @@ struct ResourceLimits {
 // Sets one limit from "NAME=VALUE" (names as in the struct, '-' for '_');
 // a Usage error for an unknown name or a value that is not a positive integer.
 void set_limit(ResourceLimits& limits, const std::string& assignment);
+
+// The Limit error for `what` (at `where`, a file or empty) of `value` over
+// `limit`, saying how to raise it (--limit NAME=N).
+Error limit_exceeded(const std::string& where, const std::string& what, double value, long limit, const char* name);
+
+// Throws a Limit error when one key layer's strokes (read from `source`)
+// exceed strokes-per-key, points-per-stroke (after subdivision to
+// max_segment) or, with `candidates_per_stroke` N, candidate-points-per-key.
+void check_key_limits(const std::vector<Stroke>& strokes, const std::string& source, const std::string& layer,
+                      double max_segment, double candidates_per_stroke, const ResourceLimits& limits);
 
 // Throws a Limit error naming the first limit the scene would exceed.
 void check_limits(const Scene& scene, const ResourceLimits& limits);

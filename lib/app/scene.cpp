@@ -93,8 +93,15 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
 static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& base) {
     JsonObject o(v);
     if (o.has("directory")) {
-        const fs::path d = o.get("directory").string();
-        scene.output.directory = (d.is_absolute() ? d : base / d).string();
+        // Inside the scene's folder (lexically: no absolute path, no ".."
+        // out of it), so a scene from elsewhere writes only beside itself.
+        const JsonValue dv = o.get("directory");
+        const fs::path d = fs::path(dv.string()).lexically_normal();
+        scene.output.directory = (base / d).string();
+        if (d.is_absolute() || d.has_root_name() || (!d.empty() && *d.begin() == ".."))
+            scene.output.directory_refused =
+                Error(ErrorKind::Input, dv.loc(),
+                      "\"" + dv.string() + "\" leaves the scene's folder; name a folder inside it, or give -o");
     }
     if (o.has("formats")) {
         const JsonValue f = o.get("formats");

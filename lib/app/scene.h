@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/diagnostics.h"
+#include "core/error.h"
 #include "geom/stroke.h"
 #include "io/drawing_file.h"
 #include "synth/interval.h"
@@ -32,6 +33,9 @@ struct OutputOptions {
     bool sheet = false;              // NAME_sheet.png: onion-skin contact sheet of the frames
     int gif_fps = 0;                 // > 0: NAME.gif, the frames as an animated GIF
     std::string name = "frame";  // files are NAME_NNNN.ext
+    // A scene's output.directory that leaves the scene's folder: refused
+    // (validate_output_directory) unless -o names the folder instead.
+    std::optional<Error> directory_refused;
     // Only frames in [first_frame, last_frame] are made and written; only
     // the intervals they need are synthesized, and a frame is the same
     // whatever the range (farm runs: docs/farm.md).

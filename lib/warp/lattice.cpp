@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 namespace ib {
 
@@ -141,24 +142,35 @@ LatticeCoords QuadLocator::closest_boundary_point(const Vec2& p) const {
     return best;
 }
 
+namespace {
+
+// The grid cells (row, column) within `margin` cells of a point.
+std::set<std::pair<long, long>> covered_cells(const std::vector<Vec2>& points, double cell, int margin) {
+    std::set<std::pair<long, long>> cells;
+    for (const Vec2& p : points) {
+        const long cx = long(std::floor(p.x / cell)), cy = long(std::floor(p.y / cell));
+        for (long dy = -margin; dy <= margin; ++dy)
+            for (long dx = -margin; dx <= margin; ++dx) cells.insert({cy + dy, cx + dx});
+    }
+    return cells;
+}
+
+}  // namespace
+
+size_t covering_quad_count(const std::vector<Vec2>& points, double cell, int margin) {
+    return covered_cells(points, cell, margin).size();
+}
+
 Lattice covering_lattice(const std::vector<Vec2>& points, double cell, int margin) {
     Lattice l;
     l.cell = cell;
     std::map<std::pair<long, long>, int> vertex;  // grid corner -> index
-    std::map<std::pair<long, long>, bool> cells;
-    for (const Vec2& p : points) {
-        const long cx = long(std::floor(p.x / cell)), cy = long(std::floor(p.y / cell));
-        for (long dy = -margin; dy <= margin; ++dy)
-            for (long dx = -margin; dx <= margin; ++dx) cells[{cy + dy, cx + dx}] = true;
-    }
     auto corner = [&](long gx, long gy) {
         auto [it, inserted] = vertex.try_emplace({gy, gx}, int(l.first.size()));
         if (inserted) l.first.push_back(Vec2(gx * cell, gy * cell));
         return it->second;
     };
-    for (const auto& [rc, on] : cells) {
-        (void)on;
-        const long r = rc.first, c = rc.second;
+    for (const auto& [r, c] : covered_cells(points, cell, margin)) {
         l.quads.push_back({corner(c, r), corner(c + 1, r), corner(c + 1, r + 1), corner(c, r + 1)});
     }
     l.second = l.first;

@@ -74,5 +74,7 @@ private:
 // A lattice of ℓ-sized quads over every cell touched by the points (dilated
 // by `margin` cells), with identical first and second configurations.
 Lattice covering_lattice(const std::vector<Vec2>& points, double cell, int margin);
+// The quad count covering_lattice would give, without building it.
+size_t covering_quad_count(const std::vector<Vec2>& points, double cell, int margin);
 
 }  // namespace ib

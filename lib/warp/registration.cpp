@@ -574,6 +574,10 @@ void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, co
 
 }  // namespace
 
+size_t registration_quads(const std::vector<Stroke>& key1, const RegistrationParams& params) {
+    return covering_quad_count(sample_points(key1, params.sample_step), params.cell, params.margin);
+}
+
 RegistrationFit in_place_fit(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
                              const RegistrationParams& params) {
     const std::vector<Vec2> P = sample_points(key1, params.sample_step), Q = sample_points(key2, params.sample_step);

@@ -63,6 +63,10 @@ struct IntervalRegistration {
 Registration register_keys(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
                            const RegistrationParams& params = {});
 
+// The quads of the lattice register_keys would fit (work and memory grow
+// with them), counted before any fit.
+size_t registration_quads(const std::vector<Stroke>& key1, const RegistrationParams& params = {});
+
 // The residual of the keys as they are (Registration::identity_fit, without
 // the fit).
 RegistrationFit in_place_fit(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
