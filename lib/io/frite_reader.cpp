@@ -1,8 +1,11 @@
 #include "io/frite_reader.h"
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -81,10 +84,25 @@ private:
         return v;
     }
     long integer(const XMLElement* e, const char* name) {
-        int64_t v = 0;
-        if (e->QueryInt64Attribute(name, &v) != tinyxml2::XML_SUCCESS)
-            throw input_error(at(e), std::string("<") + e->Name() + "> needs an integer attribute " + name);
-        return long(v);
+        const std::optional<long> v = optional_integer(e, name);
+        if (!v) throw input_error(at(e), std::string("<") + e->Name() + "> needs an integer attribute " + name);
+        return *v;
+    }
+
+    // An integer attribute, absent -> nullopt; one that is not an integer
+    // or out of range is an error (tinyxml2 saturates 1e20 to 2^63 - 1).
+    std::optional<long> optional_integer(const XMLElement* e, const char* name) {
+        const char* text = e->Attribute(name);
+        if (!text) return std::nullopt;
+        const char* end = text + std::strlen(text);
+        while (text < end && std::isspace((unsigned char)*text)) ++text;
+        while (end > text && std::isspace((unsigned char)end[-1])) --end;
+        long v = 0;
+        const auto r = std::from_chars(text, end, v);
+        if (text == end || r.ec != std::errc() || r.ptr != end)
+            throw input_error(at(e), std::string("<") + e->Name() + "> attribute " + name + " \"" + e->Attribute(name) +
+                                         "\" is not an integer in range");
+        return v;
     }
 
     std::vector<double> numbers(const XMLElement* e) {
@@ -263,9 +281,9 @@ private:
             l.second.push_back(Vec2(coordinate(c, "coord_TARGET_POS_x"), coordinate(c, "coord_TARGET_POS_y")) + centre_);
             for (int k = 0; k < 4; ++k) {
                 const std::string attr = "quadKey_" + std::to_string(k);
-                const long qk = c->Int64Attribute(attr.c_str(), 2147483647);
-                if (qk == 2147483647) continue;
-                auto it = corners_of.find(qk);
+                const std::optional<long> qk = optional_integer(c, attr.c_str());
+                if (!qk || *qk == 2147483647) continue;  // Frite writes INT_MAX for "no quad"
+                auto it = corners_of.find(*qk);
                 if (it != corners_of.end()) it->second[size_t(kRole[k])] = v;
             }
         }

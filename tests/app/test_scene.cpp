@@ -62,6 +62,28 @@ TEST_CASE("a scene file gives keys, frames, strategy, parameters and outputs", "
     CHECK_FALSE(is_scene_file(key_path(1)));
 }
 
+TEST_CASE("a scene's output folder must stay inside the scene's folder", "[app][scene]") {
+    for (const std::string& d : {"../up", "/abs/olute", "a/../../b"}) {
+        const std::string path = write_temp("dir.json", R"({
+          "format": "inbetween-scene", "version": 1,
+          "keys": [{"drawing": ")" + key_path(1) + R"(", "frame": 0}, {"drawing": ")" + key_path(2) + R"(", "frame": 3}],
+          "output": {"directory": ")" + d + R"("}})");
+        Warnings w;
+        const Scene s = load_scene_file(path, w);  // refused when the run has no -o of its own
+        INFO(d);
+        REQUIRE(s.output.directory_refused);
+        CHECK_THAT(s.output.directory_refused->what(), Catch::Contains("/output/directory"));
+    }
+    const std::string inside = write_temp("dir.json", R"({
+      "format": "inbetween-scene", "version": 1,
+      "keys": [{"drawing": ")" + key_path(1) + R"(", "frame": 0}, {"drawing": ")" + key_path(2) + R"(", "frame": 3}],
+      "output": {"directory": "a/../frames/./x"}})");
+    Warnings w;
+    const Scene s = load_scene_file(inside, w);
+    CHECK_FALSE(s.output.directory_refused);
+    CHECK(fs::path(s.output.directory) == fs::path(inside).parent_path() / "frames/x");
+}
+
 TEST_CASE("inbetween counts per interval", "[app][scene]") {
     const std::string path = write_temp("n.json", R"({"format": "inbetween-scene", "version": 1,
       "keys": [{"drawing": ")" + key_path(1) + R"("}, {"drawing": ")" + key_path(2) + R"("}, {"drawing": ")" +

@@ -74,6 +74,16 @@ TEST_CASE("a covering lattice holds every point", "[warp][lattice]") {
     CHECK(l.first == l.second);
 }
 
+TEST_CASE("the covering lattice's quads are counted without building it", "[warp][lattice]") {
+    const std::vector<Vec2> pts = {{3, 4}, {100, 40}, {-20, 75}, {101, 41}};
+    for (int margin : {0, 1, 2}) {
+        INFO("margin " << margin);
+        CHECK(covering_quad_count(pts, 32, margin) == covering_lattice(pts, 32, margin).quads.size());
+    }
+    CHECK(covering_quad_count({}, 32, 1) == 0);
+    CHECK(covering_quad_count(pts, 32, 0) == 3);  // two points share a cell
+}
+
 TEST_CASE("point location does not depend on the lattice's informative cell size", "[warp][lattice]") {
     Lattice l = covering_lattice({{100, 100}, {160, 130}}, 32, 1);
     for (double cell : {32.0, 0.01, 1e9}) {

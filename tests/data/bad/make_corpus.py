@@ -68,7 +68,8 @@ case("svg_external_entity.svg", '<?xml version="1.0"?><!DOCTYPE svg [<!ENTITY x 
      '<path d="M 10 10 L 90 90"/></svg>', 0, "")  # nor read from anywhere
 # Malformed path data draws the path up to the error (SVG), with a warning.
 case("svg_bad_path.svg", SVG.replace("M 10 10 L 90 90", "M 10 10 L 90 x"), 0, "")
-case("svg_bad_transform.svg", SVG.replace("<path", '<path transform="rotate(nan)"'), 3, "")
+# A transform that does not parse is ignored, with a warning (as browsers do).
+case("svg_bad_transform.svg", SVG.replace("<path", '<path transform="rotate(nan)"'), 0, "")
 case("svg_far.svg", SVG.replace("L 90 90", "L 9e9 90"), 3, "")
 case("svg_huge_canvas.svg", SVG.replace('width="100" height="100"', 'width="3e10" height="3e10"'), 3, "canvas")
 case("svg_large_canvas.svg", SVG.replace('width="100" height="100"', 'width="1e6" height="1e6"'), 5, "grid-cells")
@@ -108,6 +109,7 @@ case("scene_missing_lattice.json", scene(intervals=[{"lattice": "nowhere.json"}]
 case("scene_one_key.json", scene(keys=KEYS[:1]), 3, "", partner=False)
 
 # Lattice files (given with --lattice to two good keys).
+SQUARE = [[0, 0], [200, 0], [200, 200], [0, 200]]
 LATTICE = {"format": "inbetween-lattice", "version": 1, "units": [{"cell": 32, "quads": [[0, 1, 2, 3]],
            "first": [[0, 0], [100, 0], [100, 100], [0, 100]], "second": [[0, 0], [100, 0], [100, 100], [0, 100]]}]}
 
@@ -169,8 +171,125 @@ for name, args, code, fragment in [
     ("cli_limit_lattice", "--lattice @lattice_ok.json --limit lattice-quads=0", 2, "--limit"),
 ]:
     cases.append(("good.json", "@good " + args, code, fragment))
+# Recorded later (each with the issue that found it).
+lattice_case("lattice_repeated_vertex.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"first": SQUARE, "second": SQUARE, "quads": [[0, 1, 1, 3]]}]}, 3,
+    "/units/0/quads/0: on the first key uses vertex 1 twice")
+lattice_case("lattice_bow_tie.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"first": SQUARE, "second": SQUARE, "quads": [[0, 1, 3, 2]]}]}, 3, "bow-tie")
+lattice_case("lattice_turned_over.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"first": SQUARE, "second": SQUARE, "quads": [[0, 3, 2, 1]]}]}, 3, "turned over")
+LINE4 = [[0, 0], [200, 0], [400, 0], [600, 0]]
+lattice_case("lattice_no_area.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"first": LINE4, "second": LINE4, "quads": [[0, 1, 2, 3]]}]}, 3, "has no area")
+lattice_case("lattice_no_quads.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"first": SQUARE, "second": SQUARE, "quads": []}]}, 3, "/units/0/quads: a unit needs at least one quad")
+lattice_case("lattice_no_vertices.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"first": [], "second": [], "quads": []}]}, 3, "/units/0/quads")
+case("json_id_2_31.json", json.dumps(drawing([{"id": 2147483648, "points": [[1, 1], [5, 5]]}])), 3,
+     "/layers/0/strokes/0/id")
+case("json_id_wraps.json", json.dumps(drawing([{"id": 4294967296, "points": [[1, 1], [5, 5]]},
+                                               {"id": 0, "points": [[2, 2], [6, 6]]}])), 3, "/layers/0/strokes/0/id")
+case("json_long_strokes_registration.json", json.dumps(drawing([{"points": [[0, 0], [9e6, 0]]},
+                                                                {"points": [[0, 10], [9e6, 10]]}])), 5,
+     "points-per-stroke")
+case("scap_far.scap", "#100 100\n{\n1e12 2 0.5\n3 4 0.5\n}", 3, "1e7")
+case("scap_nan.scap", "#100 100\n{\n\t#0 0\n\t1 2 nan\n}", 3, "scap_nan.scap:4: expected a point")
+case("scap_no_canvas.scap", "#0 100", 3, "scap_no_canvas.scap:1")
+case("scap_unclosed.scap", "#100 100\n{\n\t#0 0\n\t1 2 0.5\n\t3 4 0.5\n", 3, "not closed")
+case("scap_text_after_brace.scap", "#100 100\n{\n\t#0\t0\n\t10 10 1\n\t20 20 1\n}junk", 3,
+     'scap_text_after_brace.scap:6: expected "}" alone')
+case("svg_filled_region.svg", '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">\n'
+     '<rect x="10" y="10" width="60" height="60" fill="#333" stroke="none"/></svg>', 0, "")
+USES = "".join(f'<g id="l{k}">' + f'<use href="#l{k - 1}"/>' * 10 + "</g>" for k in range(1, 7))
+case("svg_use_bomb.svg", '<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"><defs>'
+     '<path id="l0" d="M0 0 L1 1"/>' + USES + '</defs><use href="#l6"/></svg>', 3, "drawn through <use>")
 (here / "lattice_ok.json").write_text(json.dumps(LATTICE))
 cases.append(("good.json", "@good --lattice @lattice_ok.json --limit lattice-quads=1", 0, ""))
+# Robustness II (issue 26): subcommands, farm options, units, outlines,
+# limits, stdout. A file named "SUBCOMMAND:file" runs that subcommand.
+def key_file(name, text):
+    (here / name).write_text(text)
+
+
+# .scap sketches.
+case("scap_letters.scap", "#100 100\n{\n\t#0 0\n\t1 2 x\n}", 3, "scap_letters.scap:4")
+case("scap_negative_canvas.scap", "#-100 100\n{\n\t#0 0\n\t1 2 0.5\n}", 3, "scap_negative_canvas.scap:1")
+case("scap_negative_pressure.scap", "#100 100\n{\n\t#0 0\n\t1 2 -0.5\n\t3 4 0.5\n}", 3, "pressure")
+case("scap_brace_only.scap", "#100 100\n}", 3, "scap_brace_only.scap:2")
+case("scap_empty.scap", "", 3, "scap_empty.scap")
+# convert: formats, overwriting, unwritable targets.
+cases.append(("convert:good.json", "@out/x.pdf", 2, ".pdf"))
+cases.append(("convert:good.json", "@good", 2, "is the input"))
+cases.append(("convert:json_truncated.json", "@out/x.svg", 3, "malformed JSON"))
+cases.append(("convert:good.json", "@good/x.svg", 4, "x.svg"))
+cases.append(("convert:frite_ok.xml", "@frite_ok.xml", 4, "cannot create folder"))
+# register: keys that cannot be fitted, limits, overwriting.
+key_file("register_one_point.json", json.dumps(drawing([{"points": [[5, 5]]}])))
+key_file("register_two_layers.json", json.dumps({"format": "inbetween-drawing", "version": 1,
+                                                "canvas": {"width": 100, "height": 100},
+                                                "layers": [{"name": "a", "strokes": [LINE]},
+                                                           {"name": "b", "strokes": [LINE]}]}))
+ZIGZAG = [[500 + (9e6 if i % 2 else -9e6), 500 + i] for i in range(40)]
+key_file("register_zigzag.json", json.dumps(drawing([{"points": ZIGZAG}], width=1000, height=1000)))
+SWEEP = [[100 + (i % 2) * 900, 100 + 2 * i] for i in range(400)]
+key_file("register_sweep.json", json.dumps(drawing([{"points": SWEEP}], width=1200, height=1200)))
+key_file("register_sweep_moved.json", json.dumps(drawing([{"points": [[1.1 * x + 60, 1.2 * y + 40] for x, y in SWEEP]}],
+                                                         width=1200, height=1200)))
+cases.append(("register:register_one_point.json", "@good", 3, "one point"))
+cases.append(("register:register_two_layers.json", "@good", 2, "--layer"))
+cases.append(("register:register_two_layers.json", "@good --layer c", 2, 'no layer "c"'))
+cases.append(("register:register_zigzag.json", "@good", 5, "points-per-stroke"))
+cases.append(("register:register_sweep.json", "@register_sweep_moved.json --limit lattice-quads=1000", 5,
+              "lattice-quads"))
+cases.append(("register_sweep.json", "@register_sweep_moved.json -n 2 --limit lattice-quads=1000", 5,
+              "the registration lattice's quad count"))
+cases.append(("register:json_truncated.json", "@good", 3, "malformed JSON"))
+# plan, --interval and --frames.
+cases.append(("plan:good.json", "@good --interval 0", 0, ""))
+cases.append(("good.json", "@good --interval 1", 2, "--interval 1"))
+cases.append(("good.json", "@good --interval -2", 2, "--interval"))
+cases.append(("good.json", "@good --frames 10-x", 2, "--frames"))
+cases.append(("plan:json_truncated.json", "@good", 3, "malformed JSON"))
+cases.append(("good.json", "@good --frames 500-600", 0, ""))
+# evaluate: its files never replace an input.
+cases.append(("evaluate:good.json", "@good --plot @good", 2, "overwrite the input"))
+cases.append(("evaluate:good.json", "@good --csv @good", 2, "overwrite the input"))
+cases.append(("evaluate:good.json", "@good --strategies 1,x,3", 2, "--strategies"))
+cases.append(("evaluate:good.json", "", 2, ""))
+# SVG units and outlines.
+case("svg_unknown_unit.svg", SVG.replace('width="100"', 'width="100furlongs"'), 3, "width")
+case("svg_negative_width.svg", SVG.replace('width="100"', 'width="-5mm"'), 3, "width")
+case("svg_zero_viewbox.svg", SVG.replace('width="100" height="100"', 'viewBox="0 0 0 0"'), 3, "viewBox")
+case("svg_huge_unit.svg", SVG.replace('width="100" height="100"', 'width="1e6in" height="1in"'), 3, "canvas")
+case("svg_far_cubics.svg", SVG.replace("<path", "".join(
+    f'<path d="M {10 + i % 80} {10 + i // 20} C 1e7 -1e7 -1e7 1e7 {20 + i % 80} {20 + i // 20}"/>'
+    for i in range(1000)) + "<path"), 5, "points-per-stroke")
+case("svg_outline_nan.svg", '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="100">'
+     '<path d="M 10 10 L 60 10 L 60 nan Z" fill="#000" stroke="none"/></svg>', 0, "")
+# Limits.
+cases.append(("good.json", "@good --limit grid-cells=10", 5, "grid-cells"))
+cases.append(("good.json", "@good --limit no-such-limit=3", 2, "no-such-limit"))
+cases.append(("good.json", "@good --limit frames", 2, "--limit frames"))
+# Output onto a closed or full stdout.
+cases.append(("good.json", "@good --metrics - >full", 4, "stdout"))
+cases.append(("good.json", "@good --metrics - >closed", 4, "stdout"))
+cases.append(("plan:good.json", "@good >full", 4, "stdout"))
+cases.append(("plan:good.json", "@good >closed", 4, "stdout"))
+# A scene's output folder stays inside the scene's folder.
+case("scene_directory_up.json", scene(output={"directory": "../elsewhere"}), 3, "/output/directory",
+     args="@no-o", partner=False)
+case("scene_directory_absolute.json", scene(output={"directory": "/tmp/inbetween-elsewhere"}), 3,
+     "/output/directory", args="@no-o", partner=False)
+# Lattices whose quads are absurdly uneven (bucket counts that would overflow).
+UNEVEN = [[0, 0], [1e-4, 0], [1e-4, 1e-4], [0, 1e-4], [0, 0], [1e6, 0], [1e6, 1e6], [0, 1e6]]
+lattice_case("lattice_uneven.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"cell": 1e-3, "first": UNEVEN, "second": UNEVEN, "quads": [[0, 1, 2, 3], [4, 5, 6, 7]]}]}, 0, "")
+FRITE_GROUP = ('<postgroups size="1"><group type="1" id="0" size="1"><strokes>0 0 2</strokes>'
+               '<lattice cellSize="16" nbCols="99999999999999999999" nbRows="99999999999999999999">'
+               '<quad key="99999999999999999999"/></lattice></group></postgroups>')
+case("frite_quad_key_overflow.xml", FRITE.replace("</strokes></vectorkeyframe>", "</strokes>" + FRITE_GROUP +
+                                                  "</vectorkeyframe>", 1), 3, "key", partner=False)
 cases.append(("/dev/zero", "@good", 3, "input limit"))
 cases.append(("missing_file.json", "@good", 3, "missing_file.json"))
 cases.append((".", "@good", 3, "directory"))
