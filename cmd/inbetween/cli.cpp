@@ -301,6 +301,8 @@ Scene make_scene(const Options& o, Warnings& warnings) {
         register_unregistered(o, scene, warnings);
         return scene;
     }
+    // `plan` needs the keys' frames, not their strokes: it reads no drawing.
+    const DrawingReader read_key = o.plan ? key_placeholder : read_drawing_file;
     Scene scene;
     if (o.inputs.size() == 1) {
         if (!is_scene_file(o.inputs[0])) {
@@ -310,7 +312,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
             throw Error(ErrorKind::Usage,
                         o.inputs[0] + ": give two or more key drawings, one scene file or one Frite document");
         }
-        scene = load_scene_file(o.inputs[0], warnings);
+        scene = load_scene_file(o.inputs[0], warnings, read_key);
         if (o.inbetweens >= 0) respace_keys(scene, o.inbetweens);
         if (o.extend_lattice)
             for (LayerTrack& t : scene.layers)
@@ -321,7 +323,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
             if (is_scene_file(path) || is_frite_file(path))
                 throw Error(ErrorKind::Usage, path + ": a scene file or Frite document must be the only input");
             spec.key_paths.push_back(path);
-            spec.keys.push_back(read_drawing_file(path, warnings));
+            spec.keys.push_back(read_key(path, warnings));
         }
         spec.key_frames = evenly_spaced_frames(spec.keys.size(), o.inbetweens >= 0 ? o.inbetweens : 24);
         spec.extend_lattice = o.extend_lattice;

@@ -149,18 +149,29 @@ static std::string relative_to(const fs::path& base, const std::string& p) {
     return (path.is_absolute() ? path : base / path).string();
 }
 
-static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings);
+static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings, DrawingReader read_key);
 
-Scene load_scene_file(const std::string& path, Warnings& warnings) {
-    return parse_scene(read_text_file(path), path, warnings);
+Drawing key_placeholder(const std::string& path, Warnings&) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) throw Error(ErrorKind::Input, FileLoc{path}, "cannot open: No such file or directory");
+    if (!fs::is_regular_file(st)) throw Error(ErrorKind::Input, FileLoc{path}, "is a directory or device, not a drawing");
+    Drawing d;
+    d.width = d.height = 1;
+    d.layers.emplace_back();
+    return d;
 }
 
-Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings) {
+Scene load_scene_file(const std::string& path, Warnings& warnings, DrawingReader read_key) {
+    return parse_scene(read_text_file(path), path, warnings, read_key);
+}
+
+Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings, DrawingReader read_key) {
     const nlohmann::json j = parse_json(text, path);
     JsonObject root(JsonValue(j, path));
     root.expect_format("inbetween-scene", 1);
     const fs::path base = fs::path(path).parent_path();
-    if (root.has("layers")) return load_layered_scene(root, base, warnings);
+    if (root.has("layers")) return load_layered_scene(root, base, warnings, read_key);
     SceneSpec scene;
     const JsonValue keys = root.get("keys");
     if (keys.array_size() < 2) keys.fail("a scene needs at least 2 keys");
@@ -226,11 +237,11 @@ Scene parse_scene(const std::string& text, const std::string& path, Warnings& wa
     if (root.has("parameters")) read_parameters(root.get("parameters"), scene);
     if (root.has("output")) read_output(root.get("output"), scene, base);
     root.finish();
-    for (const std::string& k : scene.key_paths) scene.keys.push_back(read_drawing_file(k, warnings));
+    for (const std::string& k : scene.key_paths) scene.keys.push_back(read_key(k, warnings));
     return assemble_scene(scene, warnings);
 }
 
-static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings) {
+static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings, DrawingReader read_key) {
     Scene scene;
     {
         JsonObject canvas(root.get("canvas"));
@@ -254,7 +265,7 @@ static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings
             key.key_index = int(k);
             const JsonValue dv = ko.get("drawing");
             key.source = relative_to(base, dv.string());
-            const Drawing d = read_drawing_file(key.source, warnings);
+            const Drawing d = read_key(key.source, warnings);
             if (d.layers.size() > 1) dv.fail("a layer's key drawing must have one layer, this one has " + std::to_string(d.layers.size()));
             if (!d.layers.empty()) key.strokes = d.layers[0].strokes;
             if (!track.keys.empty() && key.frame <= track.keys.back().frame)

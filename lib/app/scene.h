@@ -110,13 +110,22 @@ struct SceneSpec {
     OutputOptions output;
 };
 
+// How a scene's key drawings are read: read_drawing_file, or
+// key_placeholder where only the scene's frames are needed (`plan`).
+using DrawingReader = Drawing (*)(const std::string& path, Warnings& warnings);
+
+// A key drawing that is not read: the file must exist and be a file; it has
+// one empty layer (so the scene keeps one track) and a 1 x 1 canvas.
+Drawing key_placeholder(const std::string& path, Warnings& warnings);
+
 // Reads a scene file, in either form (keys shared by all layers, or a list
 // of layers each with its own keys and intervals); paths inside it are
 // relative to the file's folder.
-Scene load_scene_file(const std::string& path, Warnings& warnings);
+Scene load_scene_file(const std::string& path, Warnings& warnings, DrawingReader read_key = read_drawing_file);
 // The same from the file's text; `path` names it in messages and gives the
 // folder that relative paths inside it start from.
-Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings);
+Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings,
+                  DrawingReader read_key = read_drawing_file);
 
 // Command-line overrides of a loaded scene.
 void respace_keys(Scene& scene, long inbetweens);        // keys at 0, n+1, 2(n+1), ... in every layer

@@ -362,6 +362,15 @@ check "the job's frames are the whole run's" bash -c "for f in '$work'/reg_job/*
 # Output that cannot be written is an error, never a silent success
 # (issue: robustness II): stdout full or closed, a failing device, names
 # near the file system's limit, outputs that would overwrite an input.
+# plan reads the keys' frames only: a drawing it would not parse still plans
+# (the job that reads it reports it), a missing one does not.
+head -c 40 "$k2" >"$work/truncated.json"
+run 0 plan "$k1" "$work/truncated.json" -n 5
+check "plan parses no drawing" test "$out" = "$(printf '0\t0-6')"
+run 3 plan "$k1" "$work/absent.json" -n 5
+check "plan: a missing drawing is named" grep -q "absent.json" "$work/stderr"
+run 3 "$k1" "$work/truncated.json" -n 5 --interval 0 -o "$work/trunc_out"
+check "the job reports the drawing plan did not parse" grep -q "malformed JSON" "$work/stderr"
 "$bin" plan "$k1" "$k2" -n 5 >/dev/full 2>"$work/stderr"; code=$?
 check "plan >/dev/full: exit 4" test "$code" -eq 4
 check "plan >/dev/full: one line naming stdout" bash -c "test \$(wc -l <'$work/stderr') -eq 1 && grep -q 'stdout: cannot write' '$work/stderr'"

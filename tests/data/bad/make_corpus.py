@@ -250,7 +250,7 @@ cases.append(("plan:good.json", "@good --interval 0", 0, ""))
 cases.append(("good.json", "@good --interval 1", 2, "--interval 1"))
 cases.append(("good.json", "@good --interval -2", 2, "--interval"))
 cases.append(("good.json", "@good --frames 10-x", 2, "--frames"))
-cases.append(("plan:json_truncated.json", "@good", 3, "malformed JSON"))
+cases.append(("plan:good.json", "@missing_key.json", 3, "missing_key.json"))  # plan parses no drawing
 cases.append(("good.json", "@good --frames 500-600", 0, ""))
 # evaluate: its files never replace an input.
 cases.append(("evaluate:good.json", "@good --plot @good", 2, "overwrite the input"))
