@@ -57,6 +57,14 @@ endforeach()
 add_test(NAME farm_ranges COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/ranges_test.sh $<TARGET_FILE:inbetween>
          ${PROJECT_SOURCE_DIR}/samples/05_multi_layer/scene.json ${PROJECT_SOURCE_DIR}/samples/02_style_change/scene.json
          ${PROJECT_SOURCE_DIR}/../shared/data/frite/floursack/animated.xml)
+# Faults a farm meets: concurrent jobs in one folder, a killed job rerun, a
+# rerun with other options; a full disk (a tmpfs; skipped where it cannot be mounted).
+add_test(NAME farm_faults COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/faults_test.sh $<TARGET_FILE:inbetween>
+         ${PROJECT_SOURCE_DIR}/samples/01_style/key1.json ${PROJECT_SOURCE_DIR}/samples/01_style/key2.json
+         ${PROJECT_SOURCE_DIR}/samples/07_table2_large/scene.json)
+add_test(NAME farm_full_disk COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/full_disk_test.sh $<TARGET_FILE:inbetween>
+         ${PROJECT_SOURCE_DIR}/samples/01_style/key1.json ${PROJECT_SOURCE_DIR}/samples/01_style/key2.json)
+set_tests_properties(farm_full_disk PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME slurm_job_array COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/farm/slurm_test.sh $<TARGET_FILE:inbetween>
          ${PROJECT_SOURCE_DIR}/samples/05_multi_layer/scene.json)
 set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)

@@ -17,6 +17,7 @@
 #include <sys/resource.h>
 
 #include "process_bench.h"
+#include "app/auto_register.h"
 #include "app/outputs.h"
 #include "app/scene.h"
 #include "app/sequence.h"
@@ -150,6 +151,40 @@ struct Row {
 };
 
 }  // namespace
+
+// Automatic registration of many short intervals whose keys barely differ
+// (sample 01's two keys, drawn in place, alternating over 200 keys): what a
+// long scene of keys at every frame or two pays before any synthesis.
+void many_short_intervals(const std::string& samples, int reps) {
+    ib::Warnings warnings;
+    const ib::Drawing k1 = ib::read_drawing_file(samples + "/01_style/key1.json", warnings);
+    const ib::Drawing k2 = ib::read_drawing_file(samples + "/01_style/key2.json", warnings);
+    constexpr int kKeys = 201;
+    ib::Scene scene;
+    scene.width = k1.width;
+    scene.height = k1.height;
+    ib::LayerTrack track;
+    for (int k = 0; k < kKeys; ++k) {
+        ib::LayerKey key;
+        key.frame = 2 * k;
+        key.strokes = (k % 2 ? k2 : k1).layers[0].strokes;
+        track.keys.push_back(std::move(key));
+    }
+    track.intervals.resize(kKeys - 1);
+    scene.layers.push_back(track);
+    std::vector<double> times;
+    size_t fitted = 0;
+    for (int rep = 0; rep < reps; ++rep) {
+        ib::Scene s = scene;
+        const auto t0 = Clock::now();
+        ib::register_intervals(s, ib::RegisterMode::Auto, warnings);
+        times.push_back(seconds_since(t0) / (kKeys - 1));
+        fitted = 0;
+        for (const ib::IntervalSpec& iv : s.layers[0].intervals) fitted += iv.registration && iv.registration->used;
+    }
+    std::printf("%-40s %14.2f   (%d intervals, %zu fitted)\n", "registration of short intervals, ms each",
+                median(times) * 1e3, kKeys - 1, fitted);
+}
 
 int main(int argc, char** argv) {
     CLI::App app{"inbetween_bench: Table 2 of the paper on this build (one thread, medians)", "inbetween_bench"};
@@ -396,6 +431,7 @@ int main(int argc, char** argv) {
             std::printf("%-40s %14.1f   (residual %.2f px, in place %.2f px)\n", label.c_str(), median(times) * 1e3,
                         r.fit.mean, r.identity_fit.mean);
         }
+        many_short_intervals(samples, reps);
         std::printf("%-40s %14ld\n", "peak memory (max RSS), KiB", peak_rss_kb());
     } catch (const ib::Error& e) {
         std::fprintf(stderr, "inbetween_bench: %s\n", e.what());

@@ -267,6 +267,7 @@ int run(const ib::cli::Options& options) {
         inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
         inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
         ib::OutputFolder folder(scene.output.directory, inputs);
+        folder.own_frames(scene.output.name, scene.output.first_frame, scene.output.last_frame);
         ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
         std::vector<ib::MetricsRow> rows;
         const ib::SequenceStats stats = ib::run_sequence(

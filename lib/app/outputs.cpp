@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
+#include <set>
 
 #include <sys/stat.h>
 
@@ -205,12 +207,52 @@ void OutputFolder::write(const std::string& path, const std::string& content) {
     staged_.write(path, content);
 }
 
+void OutputFolder::own_frames(const std::string& name, long first, long last) {
+    owned_ = OwnedFrames{name, first, last};
+}
+
 std::vector<std::string> OutputFolder::commit() {
     if (!made_) make_directories(directory_);  // a run with no files still leaves its folder
     made_ = true;
     staged_.commit();
     committed_ = true;
+    remove_stale_frames();
+    remove_stale_temporaries(directory_);
     return staged_.written();
+}
+
+namespace {
+
+// The frame number of "NAME_DIGITS.svg|json|png", or nullopt.
+std::optional<long> frame_of_file(const std::string& file, const std::string& name) {
+    if (file.size() <= name.size() + 1 || file.compare(0, name.size(), name) != 0 || file[name.size()] != '_')
+        return std::nullopt;
+    const size_t dot = file.rfind('.');
+    if (dot == std::string::npos || dot <= name.size() + 1) return std::nullopt;
+    const std::string ext = file.substr(dot + 1), digits = file.substr(name.size() + 1, dot - name.size() - 1);
+    if (ext != "svg" && ext != "json" && ext != "png") return std::nullopt;
+    if (digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    return std::stol(digits);
+}
+
+}  // namespace
+
+void OutputFolder::remove_stale_frames() const {
+    if (!owned_) return;
+    std::set<std::string> written;
+    for (const std::string& p : staged_.written()) written.insert(fs::path(p).filename().string());
+    std::error_code ec;
+    fs::directory_iterator it(directory_, ec);
+    for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        const std::string file = it->path().filename().string();
+        const std::optional<long> frame = frame_of_file(file, owned_->name);
+        if (!frame || *frame < owned_->first || *frame > owned_->last || written.count(file)) continue;
+        if (!it->is_regular_file(ec) || fs::is_symlink(it->symlink_status(ec))) continue;
+        std::error_code rm;
+        if (!fs::remove(it->path(), rm) && rm)
+            throw Error(ErrorKind::Output, FileLoc{it->path().string()},
+                        "cannot remove this stale frame of an earlier run: " + rm.message());
+    }
 }
 
 std::vector<std::string> write_outputs(const std::string& directory,

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -76,12 +77,25 @@ public:
     OutputFolder& operator=(const OutputFolder&) = delete;
 
     void write(const std::string& path, const std::string& content);
-    // Returns the paths written.
+    // The run owns the frames named NAME_N.svg/.json/.png (any digit count)
+    // for N in [first, last] (its output range): commit() removes those of
+    // them it did not write, so a rerun with fewer frames or other formats
+    // leaves no stale frame, and jobs with their own ranges sharing the
+    // folder never touch each other's.
+    void own_frames(const std::string& name, long first, long last);
+    // Lands the files, then removes this run's stale frames and temporaries
+    // that killed runs on this machine left; returns the paths written.
     std::vector<std::string> commit();
 
 private:
+    void remove_stale_frames() const;
     std::string directory_;
     InputFiles inputs_;
+    struct OwnedFrames {
+        std::string name;
+        long first = 0, last = -1;
+    };
+    std::optional<OwnedFrames> owned_;
     bool existed_ = false, made_ = false, committed_ = false;
     OutputSet staged_;
 };

@@ -1,6 +1,8 @@
 #include "io/atomic_file.h"
 
+#include <cctype>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -46,7 +48,53 @@ std::string resolve_links(const std::string& path) {
     return p.string();
 }
 
+// This machine's name as it goes into a temporary's name: letters, digits
+// and '.', at most 64 characters ("host" when it has none).
+std::string host_tag() {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) != 0 || name[0] == '\0') return "host";
+    std::string tag;
+    for (const char* c = name; *c && tag.size() < 64; ++c)
+        tag += (std::isalnum((unsigned char)*c) || *c == '.') ? *c : '_';
+    return tag;
+}
+
+// ".inbetween-HOST-PID-N.tmp": HOST and PID, or false for another name.
+bool parse_temporary_name(const std::string& name, std::string& host, long& pid) {
+    const std::string prefix = ".inbetween-", suffix = ".tmp";
+    if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+        name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+        return false;
+    const std::string middle = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    const size_t n_dash = middle.rfind('-');
+    if (n_dash == std::string::npos || n_dash == 0) return false;
+    const size_t pid_dash = middle.rfind('-', n_dash - 1);
+    if (pid_dash == std::string::npos) return false;
+    host = middle.substr(0, pid_dash);
+    const std::string digits = middle.substr(pid_dash + 1, n_dash - pid_dash - 1);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return false;
+    pid = std::stol(digits);
+    return true;
+}
+
 }  // namespace
+
+size_t remove_stale_temporaries(const std::string& folder) {
+    std::error_code ec;
+    fs::directory_iterator it(folder.empty() ? "." : folder, ec);
+    if (ec) return 0;
+    const std::string host = host_tag();
+    size_t removed = 0;
+    for (; it != fs::directory_iterator(); it.increment(ec)) {
+        if (ec) break;
+        std::string their_host;
+        long pid = 0;
+        if (!parse_temporary_name(it->path().filename().string(), their_host, pid) || their_host != host) continue;
+        if (::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive (or not ours to judge)
+        if (::unlink(it->path().c_str()) == 0) ++removed;
+    }
+    return removed;
+}
 
 void write_file_atomic(const std::string& path, const std::string& content) {
     OutputSet set;
@@ -84,7 +132,9 @@ void OutputSet::write(const std::string& path, const std::string& content) {
     // A short name beside the target: a target name near the file system's
     // limit still has a temporary (and ".inbetween-" hides it from globs).
     const fs::path folder = fs::path(s.target).parent_path();
-    const std::string name = ".inbetween-" + std::to_string(::getpid()) + "-" + std::to_string(staged_.size()) + ".tmp";
+    if (host_.empty()) host_ = host_tag();
+    const std::string name =
+        ".inbetween-" + host_ + "-" + std::to_string(::getpid()) + "-" + std::to_string(staged_.size()) + ".tmp";
     s.temporary = (folder.empty() ? fs::path(name) : folder / name).string();
     const int fd = ::open(s.temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) throw output_error(path, std::string("cannot write: ") + std::strerror(errno));

@@ -6,6 +6,7 @@
 // `/dev/stdout`) are written in place at commit, never renamed over.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,12 @@ void write_file_atomic(const std::string& path, const std::string& content);
 
 // Creates a folder (and its parents); throws an Output error when impossible.
 void make_directories(const std::string& path);
+
+// Removes the temporaries that a run on this machine left in `folder` when
+// it was killed (".inbetween-HOST-PID-N.tmp" of this host whose process is
+// gone); another machine's, or a live process's, are left alone. Returns how
+// many were removed.
+size_t remove_stale_temporaries(const std::string& folder);
 
 // The files of one run: all of them land, or none does and the folder keeps
 // what it held.
@@ -50,6 +57,7 @@ private:
     };
     std::vector<Staged> staged_;
     std::vector<std::string> written_;
+    std::string host_;  // this machine's name in temporaries' names
     bool committed_ = false;
 };
 

@@ -46,7 +46,7 @@ SlurmdUser=root
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 AuthType=auth/munge
-AuthInfo=socket=$dir/munge/socket
+AuthInfo=socket=$dir/munge/socket,cred_expire=5
 CredType=cred/munge
 StateSaveLocation=$dir/state
 SlurmdSpoolDir=$dir/spool
@@ -60,6 +60,8 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 MpiDefault=none
 ReturnToService=2
+KillWait=2
+SchedulerParameters=bf_interval=1,sched_interval=2
 JobCompType=jobcomp/none
 AccountingStorageType=accounting_storage/none
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
@@ -80,14 +82,30 @@ work="$dir/work"
 mkdir -p "$work"
 "$inbetween" plan "$scene" > "$work/plan.tsv" || exit 1
 jobs=$(wc -l < "$work/plan.tsv")
+# Task 0's first run is killed while it has staged files and requeued (as a
+# node failure or preemption would); its rerun must still give one run's bytes.
 cat > "$work/task.sh" <<TASK
 #!/usr/bin/env bash
-exec "$inbetween" "$scene" --interval "\$SLURM_ARRAY_TASK_ID" -j 1 -q -o "$work/farm" \
-  --metrics "$work/farm/metrics_\$SLURM_ARRAY_TASK_ID.csv"
+job=("$inbetween" "$scene" --interval "\$SLURM_ARRAY_TASK_ID" -j 1 -q -o "$work/farm" \
+  --metrics "$work/farm/metrics_\$SLURM_ARRAY_TASK_ID.csv")
+if [ "\$SLURM_ARRAY_TASK_ID" = 0 ] && [ "\${SLURM_RESTART_COUNT:-0}" = 0 ]; then
+  "\${job[@]}" &
+  pid=\$!
+  for _ in \$(seq 1 1000); do
+    [ -n "\$(find "$work/farm" -name '.inbetween-*' 2>/dev/null | head -1)" ] && break
+    sleep 0.005
+  done
+  kill -9 \$pid
+  find "$work/farm" -name '.inbetween-*' | wc -l > "$work/killed_with_staged"
+  scontrol requeue "\$SLURM_JOB_ID"
+  sleep 60  # requeue ends this run
+  exit 1
+fi
+exec "\${job[@]}"
 TASK
 chmod +x "$work/task.sh"
 start=$(date +%s)
-timeout 300 sbatch --wait --array=0-$((jobs - 1)) --output="$work/task_%a.log" --chdir="$work" "$work/task.sh" \
+timeout 300 sbatch --wait --requeue --array=0-$((jobs - 1)) --output="$work/task_%a.log" --chdir="$work" "$work/task.sh" \
   >"$work/sbatch.log" 2>&1
 status=$?
 farm_s=$(( $(date +%s) - start ))
@@ -107,4 +125,9 @@ if ! diff -r "$work/single" "$work/farm" >/dev/null; then
   exit 1
 fi
 cmp "$work/single.csv" "$work/gathered.csv" || { echo "slurm_test: gathered metrics differ"; exit 1; }
-echo "slurm_test: $jobs array tasks, $(ls "$work/farm" | wc -l) files and the gathered metrics equal to one run's (job array ${farm_s} s)"
+staged=$(cat "$work/killed_with_staged" 2>/dev/null || echo 0)
+[ "$staged" -gt 0 ] || { echo "slurm_test: task 0 was not killed while it had staged files"; exit 1; }
+if [ -n "$(find "$work/farm" -name '.inbetween-*')" ]; then
+  echo "slurm_test: temporaries left in the folder"; exit 1
+fi
+echo "slurm_test: $jobs array tasks (task 0 killed with $staged staged files and requeued), $(ls "$work/farm" | wc -l) files and the gathered metrics equal to one run's (job array ${farm_s} s)"
