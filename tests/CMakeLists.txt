@@ -43,7 +43,7 @@ set_tests_properties(regression PROPERTIES LABELS regression)
 # The fuzz targets' checks (tests/fuzz) replayed on their seed corpora and
 # committed regression inputs, with this compiler and without libFuzzer.
 add_custom_target(fuzz_replays)  # every replay executable (tests/sanitizer/run.sh builds this)
-foreach(target drawing_json scene lattice_json svg svg_path frite scap)
+foreach(target drawing_json scene lattice_json svg svg_path frite scap register scene_folder)
   add_executable(replay_${target} fuzz/fuzz_${target}.cpp fuzz/replay_main.cpp)
   add_dependencies(fuzz_replays replay_${target})
   target_link_libraries(replay_${target} PRIVATE ib_app)

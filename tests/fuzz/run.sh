@@ -11,7 +11,7 @@ cd "$(dirname "$0")/../.."
 seconds=${1:-30}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(drawing_json scene lattice_json svg svg_path frite scap)
+[ ${#targets[@]} -gt 0 ] || targets=(drawing_json scene lattice_json svg svg_path frite scap register scene_folder)
 build=build-fuzz
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g"
 CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DINBETWEEN_FUZZ=ON \
