@@ -20,7 +20,7 @@ target_link_libraries(inbetween_tests PRIVATE ib_app Catch2::Catch2)
 if(INBETWEEN_WITH_GL)
   target_sources(inbetween_tests PRIVATE render/test_render.cpp density/test_gl_density.cpp)
 endif()
-catch_discover_tests(inbetween_tests)
+catch_discover_tests(inbetween_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # The command line, run as a user would (exit codes, messages, no partial files).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})

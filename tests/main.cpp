@@ -37,4 +37,27 @@ public:
 CATCH_REGISTER_LISTENER(FpTrapListener)
 #endif
 
-int main(int argc, char* argv[]) { return Catch::Session().run(argc, argv); }
+#include <cstdio>
+#include <string>
+
+namespace {
+// Test cases of this process that skipped (test::skip).
+int& skipped_count() {
+    static int count = 0;
+    return count;
+}
+}  // namespace
+
+namespace ib::test {
+void skip(const std::string& why) {
+    std::fprintf(stderr, "skipped: %s\n", why.c_str());
+    WARN("skipped: " << why);
+    ++skipped_count();
+}
+}  // namespace ib::test
+
+// 77 (ctest: skipped) when every test case that ran passed and one skipped.
+int main(int argc, char* argv[]) {
+    const int failures = Catch::Session().run(argc, argv);
+    return failures == 0 && skipped_count() > 0 ? 77 : failures;
+}

@@ -16,8 +16,14 @@ namespace ib::test {
 
 inline std::string source_path(const std::string& relative) { return std::string(INBETWEEN_SOURCE_DIR) + "/" + relative; }
 
+// Marks the running test case skipped (data or a tool it needs is absent):
+// says why, and the test executable then exits 77, which ctest reports as
+// skipped (SKIP_RETURN_CODE), never as passed. The caller returns at once.
+// Defined in tests/main.cpp.
+void skip(const std::string& why);
+
 // The files with `extension` under ../shared/data/FOLDER, sorted; empty when
-// it is absent (tests then skip with a warning).
+// it is absent (tests then skip).
 inline std::vector<std::string> shared_files(const std::string& folder, const std::string& extension) {
     namespace fs = std::filesystem;
     std::vector<std::string> files;

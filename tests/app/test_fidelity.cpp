@@ -135,7 +135,7 @@ TEST_CASE("the pop into each key is in the report and small", "[app][fidelity][s
 TEST_CASE("every Frite document keeps its groups, stroke lengths and density", "[app][fidelity][frite]") {
     const auto docs = test::frite_documents();
     if (docs.empty()) {
-        WARN("../shared/data/frite is absent: skipped");
+        test::skip("../shared/data/frite is absent");
         return;
     }
     for (const std::string& path : docs) {

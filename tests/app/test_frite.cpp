@@ -139,7 +139,7 @@ double fitted_residual(const IntervalInk& ink, const Registration& r) {
 TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes", "[app][frite][shared]") {
     const auto files = test::frite_documents();
     if (files.empty()) {
-        WARN("../shared/data/frite is absent: skipped");
+        test::skip("../shared/data/frite is absent");
         return;
     }
     std::printf("%-45s %8s %8s %8s %8s %8s %8s\n", "document", "mean", "p95", "id mean", "id p95", "swap mean",
@@ -180,7 +180,7 @@ TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes"
 TEST_CASE("Frite documents run end to end", "[app][frite][shared]") {
     const auto files = test::frite_documents();
     if (files.empty()) {
-        WARN("../shared/data/frite is absent: skipped");
+        test::skip("../shared/data/frite is absent");
         return;
     }
     for (const std::string& f : files) {
@@ -216,7 +216,7 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
     const fs::path doc = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite" / "study" / "Lukas" / "animated.xml";
     std::error_code ec;
     if (!fs::is_regular_file(doc, ec)) {
-        WARN("../shared/data/frite is absent: skipped");
+        test::skip("../shared/data/frite is absent");
         return;
     }
     Warnings w;
@@ -251,7 +251,7 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
 TEST_CASE("Frite documents: registration from the strokes alone, against the stored one", "[app][frite][shared][registration]") {
     const auto files = test::frite_documents();
     if (files.empty()) {
-        WARN("../shared/data/frite is absent: skipped");
+        test::skip("../shared/data/frite is absent");
         return;
     }
     std::printf("%-45s %5s %5s %9s %9s %9s\n", "document", "layer", "intv", "in place", "stored", "fitted");
@@ -306,7 +306,7 @@ TEST_CASE("a Frite document of keys only is registered from its strokes, not cro
     const fs::path doc = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite" / "hand" / "keys.xml";
     std::error_code ec;
     if (!fs::is_regular_file(doc, ec)) {
-        WARN("../shared/data/frite is absent: skipped");
+        test::skip("../shared/data/frite is absent");
         return;
     }
     Warnings w;

@@ -63,7 +63,7 @@ TEST_CASE("a scene file gives keys, frames, strategy, parameters and outputs", "
 }
 
 TEST_CASE("a scene's output folder must stay inside the scene's folder", "[app][scene]") {
-    for (const std::string& d : {"../up", "/abs/olute", "a/../../b"}) {
+    for (const char* d : {"../up", "/abs/olute", "a/../../b"}) {
         const std::string path = write_temp("dir.json", R"({
           "format": "inbetween-scene", "version": 1,
           "keys": [{"drawing": ")" + key_path(1) + R"(", "frame": 0}, {"drawing": ")" + key_path(2) + R"(", "frame": 3}],

@@ -76,7 +76,7 @@ TEST_CASE(".scap: written and read back gives the same strokes", "[io][scap]") {
 TEST_CASE("Every .scap sketch in ../shared/data/scap reads, with its strokes", "[io][scap][shared]") {
     const auto files = test::shared_files("scap", ".scap");
     if (files.empty()) {
-        WARN("../shared/data/scap is absent; skipped");
+        test::skip("../shared/data/scap is absent");
         return;
     }
     std::string counts;

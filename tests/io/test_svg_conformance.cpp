@@ -190,7 +190,7 @@ TEST_CASE("SVG conformance: resvg's shape, path and transform files read as libr
           "[io][svg][shared][conformance][fp-unsafe]") {
     const auto files = test::shared_files("resvg-tests", ".svg");
     if (files.empty() || !have_rsvg()) {
-        WARN("../shared/data/resvg-tests or rsvg-convert is absent; skipped");
+        test::skip("../shared/data/resvg-tests or rsvg-convert is absent");
         return;
     }
     const fs::path dir = fs::temp_directory_path() / "ib_svg_conformance";

@@ -97,7 +97,7 @@ TEST_CASE("PNG encoding round-trips and is deterministic", "[render][gl]") {
 
 TEST_CASE("a frame's PNG and its SVG agree (inked IoU >= 0.9 against rsvg-convert)", "[render][gl][samples]") {
     if (!have_rsvg()) {
-        WARN("rsvg-convert not installed: skipped");
+        test::skip("rsvg-convert is not installed");
         return;
     }
     auto ctx = gl::create_context(gl::ContextKind::Auto);
