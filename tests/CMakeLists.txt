@@ -12,7 +12,7 @@ add_executable(inbetween_tests
   synth/test_interval.cpp
   warp/test_arap.cpp warp/test_lattice.cpp warp/test_timing.cpp warp/test_registration.cpp
   metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp
-  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp)
+  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp app/test_check.cpp)
 target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
@@ -24,6 +24,7 @@ catch_discover_tests(inbetween_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # The command line, run as a user would (exit codes, messages, no partial files).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})
 
 # The bad-input corpus (tests/data/bad): each case's exit code, one-line
 # message and no files left behind; none over 10 s or 1 GiB.

@@ -56,6 +56,18 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         "plan", "Print the scene's independent farm jobs, one per line: INDEX<TAB>FIRST-LAST (docs/farm.md)");
     plan->add_option("inputs", o.inputs, "Key drawings, a scene file or a Frite document")->required();
     plan->fallthrough();
+    CLI::App* check = app.add_subcommand(
+        "check", "Run the inputs as a normal run would and compare its files with approved ones (docs/check.md); "
+                 "exit 0 when they match, 1 when a file differs or a bound is broken");
+    check->add_option("inputs", o.inputs, "Key drawings, a scene file or a Frite document")->required();
+    check->add_option("--golden", o.golden, "The folder of approved files")->required();
+    check->add_option("--tolerance", o.tolerance, "How far a stroke may move, px (default 0.5)")
+        ->check(kFinite)
+        ->check(CLI::Range(0.0, 1e6));
+    check->add_option("--bounds", o.bounds, "Bounds on the run's metrics (JSON, docs/check.md)");
+    check->add_flag("--update", o.update, "Replace the approved files with this run's (all at once)");
+    check->add_option("--report", o.report, "Write junit.xml into this folder");
+    check->fallthrough();
     CLI::App* reg = app.add_subcommand(
         "register", "Fit a lattice that carries KEY1's strokes onto KEY2's and write it as a lattice file (-o, default lattice.json)");
     reg->add_option("keys", o.register_keys, "Two key drawings (.json, .svg or .scap)")->expected(2)->required();
@@ -136,6 +148,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         o.evaluate = evaluate->parsed();
         o.plan = plan->parsed();
         o.register_command = reg->parsed();
+        o.check = check->parsed();
         if (!o.convert && !o.register_command && o.inputs.empty()) throw CLI::RequiredError("inputs");
     } catch (const CLI::CallForHelp& e) {
         app.exit(e);  // prints the help of the (sub)command asked for

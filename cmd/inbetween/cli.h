@@ -12,11 +12,12 @@ namespace ib::cli {
 // Exit codes (docs/cli.md).
 enum ExitCode {
     kOk = 0,
-    kInternal = 1,
+    kDiffers = 1,  // `check`: a file differs from the approved one, or a bound is broken
     kUsage = 2,
     kInput = 3,
     kOutput = 4,
     kLimit = 5,
+    kInternal = 70,  // a bug (sysexits' EX_SOFTWARE)
 };
 
 struct Options {
@@ -70,6 +71,11 @@ struct Options {
     std::string background;
     std::string gl;
     bool timings = false;
+    // `inbetween check INPUTS --golden DIR`.
+    bool check = false;
+    std::string golden, bounds, report;
+    double tolerance = -1;
+    bool update = false;
     // `inbetween evaluate INPUTS --strategies ...`.
     bool evaluate = false;
     std::string strategies = "0,0,0;3,3,0;3,3,0.02;3,3,0.05;3,3,0,sync;crossfade";

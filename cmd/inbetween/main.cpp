@@ -1,5 +1,8 @@
 // inbetween: command line -> options -> scene -> frames -> files -> exit code.
+#include <algorithm>
 #include <cerrno>
+#include <cstdlib>
+#include <memory>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -11,6 +14,7 @@
 #include <filesystem>
 
 #include "app/auto_register.h"
+#include "app/check.h"
 #include "app/limits.h"
 #include "app/evaluate.h"
 #include "app/farm.h"
@@ -23,7 +27,11 @@
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/drawing_file.h"
+#include "io/text_file.h"
 #include "io/warp_json.h"
+#ifdef INBETWEEN_HAVE_GL
+#include "render/image_codec.h"
+#endif
 
 namespace {
 
@@ -254,41 +262,149 @@ void print_run_stats(const ib::cli::Options& options, const ib::Scene& scene, co
     print_registration_stats(scene);
 }
 
-// The frames go to their files as they are made; the files land together
-// once the run has succeeded (the report with them).
-int run(const ib::cli::Options& options) {
+// A run's frames into `scene.output.directory` as they are made; the files
+// land together once the run has succeeded, the report with them
+// (`metrics_path`: a file, "-" for stdout, empty for none).
+struct RunResult {
+    ib::SequenceStats stats;
+    std::vector<ib::MetricsRow> rows;
+    std::vector<std::string> written;
+};
+RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path,
+                    ib::Warnings& warnings) {
     const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO));
+    ib::RunOptions run_options = run_options_for(options, scene);
+    if (show_progress) run_options.progress = progress_printer();
+    run_options.metrics = !metrics_path.empty();
+    std::vector<std::string> inputs = ib::scene_inputs(scene);
+    inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
+    inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
+    ib::OutputFolder folder(scene.output.directory, inputs);
+    folder.own_frames(scene.output.name, scene.output.first_frame, scene.output.last_frame);
+    ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
+    RunResult result;
+    result.stats = ib::run_sequence(
+        scene, run_options,
+        [&](ib::OutputFrame&& frame) {
+            files.add(frame);
+            if (run_options.metrics) ib::append_metrics_rows(frame, result.rows);
+        },
+        warnings);
+    files.finish();
+    std::string report;
+    if (run_options.metrics) {
+        report = ib::metrics_csv(result.rows, options.timings);
+        if (metrics_path != "-") folder.write(metrics_path, report);
+    }
+    // stdout cannot be staged: written before the files land, so a
+    // failure there leaves the folder as it was.
+    if (metrics_path == "-") write_stdout(options, report);
+    result.written = folder.commit();
+    return result;
+}
+
+int run(const ib::cli::Options& options) {
+    return guarded(options, [&](ib::Warnings& warnings) {
+        const ib::Scene scene = ib::cli::make_scene(options, warnings);
+        const RunResult r = run_scene(options, scene, options.metrics, warnings);
+        if (options.stats) print_run_stats(options, scene, r.stats, r.written.size());
+        return int(ib::cli::kOk);
+    });
+}
+
+// A private temporary folder, removed with everything in it at the end of its scope.
+class TemporaryFolder {
+public:
+    TemporaryFolder() {
+        std::string pattern = (std::filesystem::temp_directory_path() / "inbetween-check-XXXXXX").string();
+        if (!::mkdtemp(pattern.data()))
+            throw ib::Error(ib::ErrorKind::Output, ib::FileLoc{pattern},
+                            std::string("cannot create a temporary folder: ") + std::strerror(errno));
+        path_ = pattern;
+    }
+    ~TemporaryFolder() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    TemporaryFolder(const TemporaryFolder&) = delete;
+    TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
+
+// What differs, one line each on stderr (unless --quiet).
+void print_check_details(const ib::cli::Options& options, const ib::FolderCheck& folders,
+                         const std::vector<ib::BoundCheck>& bounds) {
+    if (options.quiet) return;
+    for (const ib::FileCheck& f : folders.files)
+        if (f.verdict == ib::Verdict::Differs) std::fprintf(stderr, "inbetween: check: %s differs: %s\n", f.name.c_str(), f.detail.c_str());
+    for (const std::string& n : folders.missing)
+        std::fprintf(stderr, "inbetween: check: %s is approved, but the run did not make it\n", n.c_str());
+    for (const std::string& n : folders.extra)
+        std::fprintf(stderr, "inbetween: check: %s was made by the run, but is not approved\n", n.c_str());
+    for (const ib::BoundCheck& b : bounds)
+        if (!b.ok) std::fprintf(stderr, "inbetween: check: bound %s broken: %s\n", b.name.c_str(), b.detail.c_str());
+}
+
+// The run's files as (name, content), for --update.
+std::vector<std::pair<std::string, std::string>> folder_files(const std::string& dir) {
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.is_regular_file() && e.path().filename().string()[0] != '.')
+            files.emplace_back(e.path().filename().string(), ib::read_text_file(e.path().string()));
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// `inbetween check INPUTS --golden DIR`: the inputs run as a normal run
+// would, into a temporary folder, compared with the approved files
+// (docs/check.md). Exit 0 when everything matches, 1 when something differs
+// or a bound is broken.
+int check_command(const ib::cli::Options& options) {
     return guarded(options, [&](ib::Warnings& warnings) {
         ib::Scene scene = ib::cli::make_scene(options, warnings);
-        ib::RunOptions run_options = run_options_for(options, scene);
-        if (show_progress) run_options.progress = progress_printer();
-        run_options.metrics = !options.metrics.empty();
-        std::vector<std::string> inputs = ib::scene_inputs(scene);
-        inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
-        inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
-        ib::OutputFolder folder(scene.output.directory, inputs);
-        folder.own_frames(scene.output.name, scene.output.first_frame, scene.output.last_frame);
-        ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
-        std::vector<ib::MetricsRow> rows;
-        const ib::SequenceStats stats = ib::run_sequence(
-            scene, run_options,
-            [&](ib::OutputFrame&& frame) {
-                files.add(frame);
-                if (run_options.metrics) ib::append_metrics_rows(frame, rows);
-            },
-            warnings);
-        files.finish();
-        std::string report;
-        if (run_options.metrics) {
-            report = ib::metrics_csv(rows, options.timings);
-            if (options.metrics != "-") folder.write(options.metrics, report);
+        const TemporaryFolder tmp;
+        scene.output.directory = (std::filesystem::path(tmp.path()) / "run").string();
+        std::error_code ec;
+        const bool approved_metrics = std::filesystem::is_regular_file(
+            std::filesystem::path(options.golden) / "metrics.csv", ec);
+        const bool need_rows = options.update || approved_metrics || !options.bounds.empty();
+        const std::string metrics = need_rows ? (std::filesystem::path(scene.output.directory) / "metrics.csv").string() : "";
+        ib::MetricsBounds bounds;
+        if (!options.bounds.empty()) bounds = ib::parse_metrics_bounds(ib::read_text_file(options.bounds), options.bounds);
+        const RunResult r = run_scene(options, scene, metrics, warnings);
+        if (!approved_metrics && !options.update && !metrics.empty()) std::filesystem::remove(metrics, ec);
+        if (options.update) {
+            const auto files = folder_files(scene.output.directory);
+            ib::replace_folder(options.golden, files);
+            write_stdout(options, "check: " + std::to_string(files.size()) + " files approved in " + options.golden + "\n");
+            return int(ib::cli::kOk);
         }
-        // stdout cannot be staged: written before the files land, so a
-        // failure there leaves the folder as it was.
-        if (options.metrics == "-") write_stdout(options, report);
-        const auto written = folder.commit();
-        if (options.stats) print_run_stats(options, scene, stats, written.size());
-        return int(ib::cli::kOk);
+        ib::CheckTolerance tolerance;
+        if (options.tolerance >= 0) tolerance.geometry = options.tolerance;
+        ib::PngReader read_png;
+#ifdef INBETWEEN_HAVE_GL
+        std::shared_ptr<ib::ImageCodec> codec;
+        read_png = [&codec](const std::string& path) {
+            if (!codec) codec = std::make_shared<ib::ImageCodec>();
+            return codec->read_image(path);
+        };
+#endif
+        const ib::FolderCheck folders = ib::compare_folders(options.golden, scene.output.directory, tolerance, read_png);
+        size_t frame_files = 0;
+        for (const std::string& w : r.written) frame_files += w != metrics;
+        const std::vector<ib::BoundCheck> bound_checks =
+            options.bounds.empty() ? std::vector<ib::BoundCheck>{} : ib::check_bounds(bounds, r.rows, frame_files);
+        print_check_details(options, folders, bound_checks);
+        if (!options.report.empty()) {
+            const std::string junit = (std::filesystem::path(options.report) / "junit.xml").string();
+            ib::write_outputs(options.report, {{junit, ib::check_junit_xml(folders, bound_checks)}});
+        }
+        write_stdout(options, ib::check_summary(folders, bound_checks) + "\n");
+        const bool bounds_ok = std::all_of(bound_checks.begin(), bound_checks.end(), [](const ib::BoundCheck& b) { return b.ok; });
+        return folders.ok() && bounds_ok ? int(ib::cli::kOk) : int(ib::cli::kDiffers);
     });
 }
 
@@ -312,5 +428,6 @@ int main(int argc, char** argv) {
     if (options.convert) return convert(options);
     if (options.plan) return plan(options);
     if (options.register_command) return register_command(options);
+    if (options.check) return check_command(options);
     return options.evaluate ? evaluate(options) : run(options);
 }

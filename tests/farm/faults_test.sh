@@ -45,15 +45,14 @@ for attempt in 1 2 3 4 5; do
   rm -rf "$work/killed"
   "$bin" "$large" -q -o "$work/killed" --interval 0 -j 1 &
   pid=$!
-  for _ in $(seq 1 400); do  # until its first temporary is staged
-    [ -n "$(find "$work/killed" -name '.inbetween-*' 2>/dev/null | head -1)" ] && break
-    sleep 0.005
+  while kill -0 "$pid" 2>/dev/null && [ -z "$(find "$work/killed" -name '.inbetween-*' 2>/dev/null | head -1)" ]; do
+    sleep 0.002  # until its first temporary is staged
   done
-  if kill -9 "$pid" 2>/dev/null; then
-    wait "$pid" 2>/dev/null
-    [ -n "$(find "$work/killed" -name '.inbetween-*' 2>/dev/null | head -1)" ] && killed=1 && break
-  fi
+  kill -STOP "$pid" 2>/dev/null  # frozen at once, then killed
+  staged=$(find "$work/killed" -name '.inbetween-*' 2>/dev/null | wc -l)
+  kill -9 "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null
+  if [ "$staged" -gt 0 ]; then killed=1; break; fi
 done
 check "a job was killed while it had staged files" test "$killed" -eq 1
 check "the killed job landed no frame" test -z "$(find "$work/killed" -name 'frame_*' 2>/dev/null)"

@@ -89,14 +89,19 @@ cat > "$work/task.sh" <<TASK
 job=("$inbetween" "$scene" --interval "\$SLURM_ARRAY_TASK_ID" -j 1 -q -o "$work/farm" \
   --metrics "$work/farm/metrics_\$SLURM_ARRAY_TASK_ID.csv")
 if [ "\$SLURM_ARRAY_TASK_ID" = 0 ] && [ "\${SLURM_RESTART_COUNT:-0}" = 0 ]; then
-  "\${job[@]}" &
-  pid=\$!
-  for _ in \$(seq 1 1000); do
-    [ -n "\$(find "$work/farm" -name '.inbetween-*' 2>/dev/null | head -1)" ] && break
-    sleep 0.005
+  for attempt in 1 2 3 4 5; do  # until it is caught with staged files (a fast job may finish first)
+    "\${job[@]}" &
+    pid=\$!
+    while kill -0 \$pid 2>/dev/null && [ -z "\$(find "$work/farm" -name '.inbetween-*' 2>/dev/null | head -1)" ]; do
+      sleep 0.002
+    done
+    kill -STOP \$pid 2>/dev/null
+    staged=\$(find "$work/farm" -name '.inbetween-*' 2>/dev/null | wc -l)
+    kill -9 \$pid 2>/dev/null
+    wait \$pid 2>/dev/null
+    [ "\$staged" -gt 0 ] && break
   done
-  kill -9 \$pid
-  find "$work/farm" -name '.inbetween-*' | wc -l > "$work/killed_with_staged"
+  echo "\$staged" > "$work/killed_with_staged"
   scontrol requeue "\$SLURM_JOB_ID"
   sleep 60  # requeue ends this run
   exit 1

@@ -1,0 +1,425 @@
+#include "app/check.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "core/error.h"
+#include "core/number_format.h"
+#include "io/atomic_file.h"
+#include "io/drawing_file.h"
+#include "io/json_value.h"
+#include "io/text_file.h"
+
+namespace ib {
+
+namespace fs = std::filesystem;
+
+size_t FolderCheck::count(Verdict v) const {
+    return size_t(std::count_if(files.begin(), files.end(), [v](const FileCheck& f) { return f.verdict == v; }));
+}
+
+bool FolderCheck::ok() const { return missing.empty() && extra.empty() && count(Verdict::Differs) == 0; }
+
+namespace {
+
+std::string px(double v) { return format_fixed(v, 2) + " px"; }
+
+// Distance from p to the polyline (a single point when it has one).
+double distance_to_polyline(const Vec2& p, const std::vector<Vec2>& line) {
+    double best = INFINITY;
+    for (size_t i = 0; i + 1 < line.size(); ++i) {
+        const Vec2 a = line[i], ab = line[i + 1] - a;
+        const double len2 = glm::dot(ab, ab);
+        const double s = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, glm::distance(p, a + s * ab));
+    }
+    if (line.size() == 1) best = glm::distance(p, line[0]);
+    return best;
+}
+
+// How far two strokes' centre lines are apart: the largest distance of a
+// point of either to the other (symmetric Hausdorff over their points).
+double stroke_distance(const Stroke& a, const Stroke& b) {
+    if (a.points.size() == b.points.size()) {
+        double d = 0;  // same sampling: point to point
+        for (size_t i = 0; i < a.points.size(); ++i) d = std::max(d, glm::distance(a.points[i], b.points[i]));
+        return d;
+    }
+    double d = 0;
+    for (const Vec2& p : a.points) d = std::max(d, distance_to_polyline(p, b.points));
+    for (const Vec2& p : b.points) d = std::max(d, distance_to_polyline(p, a.points));
+    return d;
+}
+
+Drawing read_frame(const std::string& path, bool approved) {
+    Warnings ignored;
+    try {
+        return read_drawing_file(path, ignored);
+    } catch (const Error& e) {
+        if (!approved) throw;
+        throw Error(ErrorKind::Input, FileLoc{path}, std::string("is not a frame this tool reads: ") + e.what());
+    }
+}
+
+// Drawings: the first difference beyond tolerance, else the largest within.
+FileCheck compare_drawings(FileCheck c, const Drawing& want, const Drawing& got, const CheckTolerance& tol) {
+    if (want.layers.size() != got.layers.size()) {
+        c.verdict = Verdict::Differs;
+        c.detail = std::to_string(got.layers.size()) + " layers, approved " + std::to_string(want.layers.size());
+        return c;
+    }
+    double moved = 0, widened = 0;
+    for (size_t l = 0; l < want.layers.size(); ++l) {
+        const auto &ws = want.layers[l].strokes, &gs = got.layers[l].strokes;
+        const std::string layer = want.layers.size() > 1 ? "layer " + std::to_string(l) + ": " : "";
+        if (ws.size() != gs.size()) {
+            c.verdict = Verdict::Differs;
+            c.detail = layer + std::to_string(gs.size()) + " strokes, approved " + std::to_string(ws.size());
+            return c;
+        }
+        for (size_t i = 0; i < ws.size(); ++i) {
+            const std::string stroke = layer + "stroke " + std::to_string(i);
+            if (!(ws[i].color == gs[i].color)) {
+                c.verdict = Verdict::Differs;
+                c.detail = stroke + ": colour changed";
+                return c;
+            }
+            const double d = stroke_distance(ws[i], gs[i]);
+            const double w = std::fabs(gs[i].thickness - ws[i].thickness) / std::max(ws[i].thickness, 1e-9);
+            if (d > tol.geometry) {
+                c.verdict = Verdict::Differs;
+                c.detail = stroke + " moved " + px(d) + " (tolerance " + px(tol.geometry) + ")";
+                return c;
+            }
+            if (w > tol.width) {
+                c.verdict = Verdict::Differs;
+                c.detail = stroke + ": width " + format_fixed(gs[i].thickness, 3) + ", approved " +
+                           format_fixed(ws[i].thickness, 3);
+                return c;
+            }
+            moved = std::max(moved, d);
+            widened = std::max(widened, w);
+        }
+    }
+    c.verdict = Verdict::WithinTolerance;
+    c.detail = "strokes moved up to " + px(moved) + ", widths changed up to " + format_fixed(100 * widened, 2) + "%";
+    return c;
+}
+
+std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+        std::vector<std::string> cells;
+        std::string cell;
+        bool quoted = false;
+        for (char ch : line) {
+            if (ch == '"') quoted = !quoted;
+            else if (ch == ',' && !quoted) cells.push_back(std::exchange(cell, {}));
+            else cell += ch;
+        }
+        cells.push_back(cell);
+        rows.push_back(std::move(cells));
+    }
+    return rows;
+}
+
+std::optional<double> number(const std::string& s) {
+    if (s.empty()) return std::nullopt;
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (*end != '\0') return std::nullopt;
+    return v;
+}
+
+// Metrics CSVs: same header and rows; numbers within a relative tolerance.
+FileCheck compare_csv(FileCheck c, const std::string& want_text, const std::string& got_text, const CheckTolerance& tol) {
+    const auto want = csv_cells(want_text), got = csv_cells(got_text);
+    c.verdict = Verdict::Differs;
+    if (want.empty() || got.empty() || want[0] != got[0]) {
+        c.detail = "the columns differ";
+        return c;
+    }
+    if (want.size() != got.size()) {
+        c.detail = std::to_string(got.size() - 1) + " rows, approved " + std::to_string(want.size() - 1);
+        return c;
+    }
+    double worst = 0;
+    for (size_t r = 1; r < want.size(); ++r)
+        for (size_t k = 0; k < want[r].size(); ++k) {
+            const std::string& column = k < want[0].size() ? want[0][k] : std::to_string(k);
+            const std::string where = "row " + std::to_string(r) + ", " + column;
+            if (k >= got[r].size()) {
+                c.detail = where + ": missing";
+                return c;
+            }
+            if (want[r][k] == got[r][k]) continue;
+            const auto a = number(want[r][k]), b = number(got[r][k]);
+            if (!a || !b) {
+                c.detail = where + ": \"" + got[r][k] + "\", approved \"" + want[r][k] + "\"";
+                return c;
+            }
+            const double rel = std::fabs(*a - *b) / std::max({1.0, std::fabs(*a), std::fabs(*b)});
+            if (rel > tol.metrics) {
+                c.detail = where + ": " + got[r][k] + ", approved " + want[r][k];
+                return c;
+            }
+            worst = std::max(worst, rel);
+        }
+    c.verdict = Verdict::WithinTolerance;
+    c.detail = "cells changed up to " + format_shortest(worst) + " (relative)";
+    return c;
+}
+
+FileCheck compare_png(FileCheck c, const std::string& approved, const std::string& made, const CheckTolerance& tol,
+                      const PngReader& read_png) {
+    c.verdict = Verdict::Differs;
+    if (!read_png) {
+        c.detail = "the PNG's bytes differ (no image reader in this build)";
+        return c;
+    }
+    Image want;
+    try {
+        want = read_png(approved);
+    } catch (const Error& e) {
+        throw Error(ErrorKind::Input, FileLoc{approved}, std::string("is not a PNG this tool reads: ") + e.what());
+    }
+    const Image got = read_png(made);
+    if (want.width != got.width || want.height != got.height) {
+        c.detail = std::to_string(got.width) + "x" + std::to_string(got.height) + " pixels, approved " +
+                   std::to_string(want.width) + "x" + std::to_string(want.height);
+        return c;
+    }
+    size_t beyond = 0;
+    for (size_t p = 0; p + 3 < want.rgba.size(); p += 4) {
+        int d = 0;
+        for (size_t ch = 0; ch < 4; ++ch) d = std::max(d, std::abs(int(want.rgba[p + ch]) - int(got.rgba[p + ch])));
+        beyond += d > tol.pixel_level;
+    }
+    const double share = want.rgba.empty() ? 0 : double(beyond) / double(want.rgba.size() / 4);
+    c.detail = format_fixed(100 * share, 3) + "% of pixels differ by more than " + std::to_string(tol.pixel_level) +
+               " (tolerance " + format_fixed(100 * tol.pixel_share, 3) + "%)";
+    if (share <= tol.pixel_share) c.verdict = Verdict::WithinTolerance;
+    return c;
+}
+
+std::set<std::string> listed_files(const std::string& dir, bool approved) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw Error(approved ? ErrorKind::Input : ErrorKind::Internal, FileLoc{dir},
+                    approved ? "is not a folder of approved frames" : "the run's folder is missing");
+    std::set<std::string> names;
+    for (fs::directory_iterator it(dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.empty() || name[0] == '.') continue;
+        if (!it->is_regular_file(ec))
+            throw Error(ErrorKind::Input, FileLoc{it->path().string()}, "is not a file (approved folders hold files only)");
+        names.insert(name);
+    }
+    if (ec) throw Error(ErrorKind::Input, FileLoc{dir}, "cannot read: " + ec.message());
+    return names;
+}
+
+std::string xml_escape(const std::string& s) {
+    std::string out;
+    for (char ch : s) {
+        switch (ch) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default:
+                if ((unsigned char)ch >= 0x20 || ch == '\n' || ch == '\t') out += ch;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+FileCheck compare_file(const std::string& name, const std::string& approved, const std::string& made,
+                       const CheckTolerance& tolerance, const PngReader& read_png) {
+    FileCheck c;
+    c.name = name;
+    const std::string want = read_text_file(approved), got = read_text_file(made);
+    if (want == got) return c;
+    const std::string ext = fs::path(name).extension().string();
+    if (ext == ".svg" || ext == ".json")
+        return compare_drawings(c, read_frame(approved, true), read_frame(made, false), tolerance);
+    if (ext == ".csv") return compare_csv(c, want, got, tolerance);
+    if (ext == ".png") return compare_png(c, approved, made, tolerance, read_png);
+    c.verdict = Verdict::Differs;
+    c.detail = "the bytes differ";
+    return c;
+}
+
+FolderCheck compare_folders(const std::string& approved_dir, const std::string& made_dir,
+                            const CheckTolerance& tolerance, const PngReader& read_png) {
+    const std::set<std::string> approved = listed_files(approved_dir, true), made = listed_files(made_dir, false);
+    FolderCheck out;
+    for (const std::string& n : approved)
+        if (!made.count(n)) out.missing.push_back(n);
+    for (const std::string& n : made) {
+        if (!approved.count(n)) {
+            out.extra.push_back(n);
+            continue;
+        }
+        out.files.push_back(compare_file(n, (fs::path(approved_dir) / n).string(), (fs::path(made_dir) / n).string(),
+                                         tolerance, read_png));
+    }
+    return out;
+}
+
+MetricsBounds parse_metrics_bounds(const std::string& text, const std::string& path) {
+    const nlohmann::json j = parse_json(text, path);
+    JsonObject o(JsonValue(j, path));
+    MetricsBounds b;
+    if (o.has("frames")) b.frames = o.get("frames").integer_in(0, 100000000);
+    if (o.has("inbetween_rows")) b.inbetween_rows = o.get("inbetween_rows").integer_in(0, 100000000);
+    if (o.has("key_rows")) b.key_rows = o.get("key_rows").integer_in(0, 100000000);
+    if (o.has("E_d_max")) b.E_d_max = o.get("E_d_max").number_in(0, 1e9);
+    if (o.has("E_f_mean_max")) b.E_f_mean_max = o.get("E_f_mean_max").number_in(0, 1e9);
+    if (o.has("key_coverage_min")) b.key_coverage_min = o.get("key_coverage_min").number_in(0, 1);
+    if (o.has("ink_ratio_range")) {
+        const JsonValue r = o.get("ink_ratio_range");
+        if (r.array_size() != 2) r.fail("expected [low, high]");
+        b.ink_ratio_range = std::make_pair(r.at(0).number_in(0, 1e9), r.at(1).number_in(0, 1e9));
+        if (b.ink_ratio_range->first > b.ink_ratio_range->second) r.fail("low is above high");
+    }
+    if (o.has("golden_frames")) o.get("golden_frames");  // the bundled samples' committed frames (their suite)
+    o.finish();
+    return b;
+}
+
+std::vector<BoundCheck> check_bounds(const MetricsBounds& b, const std::vector<MetricsRow>& rows, size_t frame_count) {
+    std::vector<BoundCheck> out;
+    auto add = [&](const std::string& name, bool ok, const std::string& detail) { out.push_back({name, ok, detail}); };
+    std::vector<const MetricsRow*> inbetween;
+    long keys = 0;
+    for (const MetricsRow& r : rows) {
+        if (r.key) ++keys;
+        else inbetween.push_back(&r);
+    }
+    if (b.frames) add("frames", long(frame_count) == *b.frames,
+                      std::to_string(frame_count) + " frames, expected " + std::to_string(*b.frames));
+    if (b.inbetween_rows) add("inbetween_rows", long(inbetween.size()) == *b.inbetween_rows,
+                              std::to_string(inbetween.size()) + " rows, expected " + std::to_string(*b.inbetween_rows));
+    if (b.key_rows) add("key_rows", keys == *b.key_rows,
+                        std::to_string(keys) + " rows, expected " + std::to_string(*b.key_rows));
+    double e_d = 0, e_f = 0, coverage = 1, ink_lo = INFINITY, ink_hi = -INFINITY;
+    for (const MetricsRow* r : inbetween) {
+        e_d = std::max(e_d, r->E_d);
+        e_f += r->E_f;
+        coverage = std::min(coverage, r->key_coverage);
+        if (r->has_ink) {
+            ink_lo = std::min(ink_lo, r->ink_ratio);
+            ink_hi = std::max(ink_hi, r->ink_ratio);
+        }
+    }
+    if (!inbetween.empty()) e_f /= double(inbetween.size());
+    // The run's values to 6 decimals (the metrics CSV's), the bounds as given.
+    const auto num = [](double v) { return format_fixed(v, 6); };
+    const auto bound = [](double v) { return format_shortest(v); };
+    if (b.E_d_max) add("E_d_max", e_d < *b.E_d_max, "max E_d " + num(e_d) + ", bound " + bound(*b.E_d_max));
+    if (b.E_f_mean_max)
+        add("E_f_mean_max", e_f <= *b.E_f_mean_max, "mean E_f " + num(e_f) + ", bound " + bound(*b.E_f_mean_max));
+    if (b.key_coverage_min)
+        add("key_coverage_min", coverage >= *b.key_coverage_min,
+            "least key coverage " + num(coverage) + ", bound " + bound(*b.key_coverage_min));
+    if (b.ink_ratio_range) {
+        const auto [lo, hi] = *b.ink_ratio_range;
+        const bool none = ink_lo > ink_hi;
+        add("ink_ratio_range", none || (lo <= ink_lo && ink_hi <= hi),
+            none ? "no ink ratios" : "ink ratio " + num(ink_lo) + " to " + num(ink_hi) + ", bounds " + bound(lo) + " to " +
+                                         bound(hi));
+    }
+    return out;
+}
+
+std::string check_summary(const FolderCheck& f, const std::vector<BoundCheck>& bounds) {
+    const size_t broken = size_t(std::count_if(bounds.begin(), bounds.end(), [](const BoundCheck& b) { return !b.ok; }));
+    std::string s = "check: " + std::to_string(f.files.size() + f.missing.size() + f.extra.size()) + " files, " +
+                    std::to_string(f.count(Verdict::Identical)) + " identical, " +
+                    std::to_string(f.count(Verdict::WithinTolerance)) + " within tolerance, " +
+                    std::to_string(f.count(Verdict::Differs)) + " differ";
+    if (!f.missing.empty()) s += ", " + std::to_string(f.missing.size()) + " missing";
+    if (!f.extra.empty()) s += ", " + std::to_string(f.extra.size()) + " not approved";
+    if (!bounds.empty()) s += broken ? "; " + std::to_string(broken) + " bounds broken" : "; bounds ok";
+    return s;
+}
+
+std::string check_junit_xml(const FolderCheck& f, const std::vector<BoundCheck>& bounds) {
+    struct Case {
+        std::string name, failure;
+    };
+    std::vector<Case> frames, limits;
+    for (const FileCheck& c : f.files)
+        frames.push_back({c.name, c.verdict == Verdict::Differs ? c.detail : std::string()});
+    for (const std::string& n : f.missing) frames.push_back({n, "approved, but the run did not make it"});
+    for (const std::string& n : f.extra) frames.push_back({n, "made by the run, but not approved"});
+    for (const BoundCheck& b : bounds) limits.push_back({b.name, b.ok ? std::string() : b.detail});
+    auto suite = [](const std::string& name, const std::vector<Case>& cases) {
+        size_t failures = 0;
+        for (const Case& c : cases) failures += !c.failure.empty();
+        std::string s = "  <testsuite name=\"" + name + "\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
+                        std::to_string(failures) + "\" errors=\"0\" skipped=\"0\">\n";
+        for (const Case& c : cases) {
+            s += "    <testcase classname=\"inbetween.check." + name + "\" name=\"" + xml_escape(c.name) + "\"";
+            if (c.failure.empty()) {
+                s += "/>\n";
+            } else {
+                s += ">\n      <failure message=\"" + xml_escape(c.failure) + "\" type=\"" +
+                     (name == "bounds" ? "bound" : "difference") + "\">" + xml_escape(c.failure) + "</failure>\n    </testcase>\n";
+            }
+        }
+        return s + "  </testsuite>\n";
+    };
+    size_t failures = 0;
+    for (const auto* cases : {&frames, &limits})
+        for (const Case& c : *cases) failures += !c.failure.empty();
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"inbetween check\" tests=\"" +
+           std::to_string(frames.size() + limits.size()) + "\" failures=\"" + std::to_string(failures) +
+           "\" errors=\"0\">\n" + suite("frames", frames) + suite("bounds", limits) + "</testsuites>\n";
+}
+
+void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+    const fs::path target = fs::absolute(dir).lexically_normal();
+    const fs::path staging = target.parent_path() / ("." + target.filename().string() + ".inbetween-update-" +
+                                                      std::to_string(::getpid()));
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    make_directories(staging.string());
+    try {
+        for (const auto& [name, content] : files) write_file_atomic((staging / name).string(), content);
+    } catch (...) {
+        fs::remove_all(staging, ec);
+        throw;
+    }
+    if (!fs::exists(target, ec)) {
+        if (::rename(staging.c_str(), target.c_str()) != 0) {
+            const int err = errno;
+            fs::remove_all(staging, ec);
+            throw Error(ErrorKind::Output, FileLoc{dir}, std::string("cannot create: ") + std::strerror(err));
+        }
+        return;
+    }
+    // One atomic swap: a reader (or a kill) sees the old folder or the new one.
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+        const int err = errno;
+        fs::remove_all(staging, ec);
+        throw Error(ErrorKind::Output, FileLoc{dir}, std::string("cannot replace: ") + std::strerror(err));
+    }
+    fs::remove_all(staging, ec);  // now the old folder
+}
+
+}  // namespace ib

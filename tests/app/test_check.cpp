@@ -1,0 +1,130 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/check.h"
+#include "core/error.h"
+#include "io/text_file.h"
+
+using namespace ib;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path fresh_folder(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("inbetween_test_check_" + name);
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+std::string drawing_json(double dx, double thickness) {
+    return R"({"format":"inbetween-drawing","version":1,"canvas":{"width":100,"height":100},"layers":[{"strokes":[)"
+           R"({"id":0,"thickness":)" + std::to_string(thickness) + R"(,"points":[[)" + std::to_string(10 + dx) +
+           R"(,10],[50,50],[90,20]]}]}]})";
+}
+MetricsRow row(double e_d, double e_f, double coverage, double ink, bool key = false) {
+    MetricsRow r;
+    r.E_d = e_d;
+    r.E_f = e_f;
+    r.key_coverage = coverage;
+    r.has_ink = true;
+    r.ink_ratio = ink;
+    r.key = key;
+    return r;
+}
+}  // namespace
+
+TEST_CASE("check: drawings compare stroke by stroke within a tolerance in px", "[app][check]") {
+    const fs::path d = fresh_folder("drawings");
+    write(d / "a.json", drawing_json(0, 2));
+    write(d / "same.json", drawing_json(0, 2));
+    write(d / "moved.json", drawing_json(1.5, 2));
+    write(d / "wider.json", drawing_json(0, 2.5));
+    CheckTolerance tol;
+    CHECK(compare_file("f.json", (d / "a.json").string(), (d / "same.json").string(), tol, {}).verdict ==
+          Verdict::Identical);
+    const FileCheck moved = compare_file("f.json", (d / "a.json").string(), (d / "moved.json").string(), tol, {});
+    CHECK(moved.verdict == Verdict::Differs);
+    CHECK_THAT(moved.detail, Catch::Contains("stroke 0 moved 1.5 px"));
+    tol.geometry = 2;
+    CHECK(compare_file("f.json", (d / "a.json").string(), (d / "moved.json").string(), tol, {}).verdict ==
+          Verdict::WithinTolerance);
+    const FileCheck wider = compare_file("f.json", (d / "a.json").string(), (d / "wider.json").string(), tol, {});
+    CHECK(wider.verdict == Verdict::Differs);
+    CHECK_THAT(wider.detail, Catch::Contains("width 2.5"));
+}
+
+TEST_CASE("check: metrics CSVs compare cell by cell with a relative tolerance", "[app][check]") {
+    const fs::path d = fresh_folder("csv");
+    write(d / "a.csv", "frame,E_d,layer_name\n1,0.5,body\n");
+    write(d / "b.csv", "frame,E_d,layer_name\n1,0.5000001,body\n");
+    write(d / "c.csv", "frame,E_d,layer_name\n1,0.6,body\n");
+    write(d / "d.csv", "frame,E_d,layer_name\n1,0.5,head\n");
+    const CheckTolerance tol;
+    CHECK(compare_file("m.csv", (d / "a.csv").string(), (d / "b.csv").string(), tol, {}).verdict ==
+          Verdict::WithinTolerance);
+    const FileCheck c = compare_file("m.csv", (d / "a.csv").string(), (d / "c.csv").string(), tol, {});
+    CHECK(c.verdict == Verdict::Differs);
+    CHECK_THAT(c.detail, Catch::Contains("row 1, E_d: 0.6, approved 0.5"));
+    CHECK(compare_file("m.csv", (d / "a.csv").string(), (d / "d.csv").string(), tol, {}).verdict == Verdict::Differs);
+}
+
+TEST_CASE("check: folders list missing and unapproved files", "[app][check]") {
+    const fs::path a = fresh_folder("approved"), m = fresh_folder("made");
+    write(a / "frame_0.json", drawing_json(0, 2));
+    write(a / "frame_1.json", drawing_json(0, 2));
+    write(m / "frame_0.json", drawing_json(0, 2));
+    write(m / "frame_2.json", drawing_json(0, 2));
+    write(m / ".inbetween-host-1-0.tmp", "ignored");
+    const FolderCheck f = compare_folders(a.string(), m.string(), {}, {});
+    CHECK(f.files.size() == 1);
+    CHECK(f.missing == std::vector<std::string>{"frame_1.json"});
+    CHECK(f.extra == std::vector<std::string>{"frame_2.json"});
+    CHECK_FALSE(f.ok());
+    CHECK(check_summary(f, {}) == "check: 3 files, 1 identical, 0 within tolerance, 0 differ, 1 missing, 1 not approved");
+    CHECK_THROWS_AS(compare_folders((a / "nowhere").string(), m.string(), {}, {}), Error);
+}
+
+TEST_CASE("check: bounds on the run's metrics report their numbers", "[app][check]") {
+    const MetricsBounds b = parse_metrics_bounds(
+        R"({"inbetween_rows": 2, "key_rows": 1, "E_d_max": 0.05, "E_f_mean_max": 0.1, "key_coverage_min": 0.9,
+            "ink_ratio_range": [0.9, 1.1], "golden_frames": [1]})",
+        "bounds.json");
+    const std::vector<MetricsRow> good = {row(0.01, 0.1, 0.95, 1.0), row(0.02, 0.0, 0.99, 1.05), row(0, 0, 1, 1, true)};
+    for (const BoundCheck& c : check_bounds(b, good, 3)) CHECK(c.ok);
+    const std::vector<MetricsRow> bad = {row(0.06, 0.3, 0.8, 1.2), row(0.02, 0.0, 0.99, 1.05), row(0, 0, 1, 1, true)};
+    size_t broken = 0;
+    for (const BoundCheck& c : check_bounds(b, bad, 3)) {
+        broken += !c.ok;
+        if (c.name == "E_d_max") CHECK(c.detail == "max E_d 0.06, bound 0.05");
+        if (c.name == "ink_ratio_range") CHECK(c.detail == "ink ratio 1.05 to 1.2, bounds 0.9 to 1.1");
+    }
+    CHECK(broken == 4);
+    CHECK_THROWS_AS(parse_metrics_bounds(R"({"E_d_maks": 1})", "bounds.json"), Error);
+    CHECK_THROWS_AS(parse_metrics_bounds(R"({"ink_ratio_range": [2, 1]})", "bounds.json"), Error);
+}
+
+TEST_CASE("check: JUnit XML escapes names and counts failures", "[app][check]") {
+    FolderCheck f;
+    f.files.push_back({"a<b>.svg", Verdict::Differs, "stroke 0 moved 2 px & more"});
+    f.files.push_back({"c.svg", Verdict::Identical, ""});
+    const std::string xml = check_junit_xml(f, {{"E_d_max", true, "ok"}});
+    CHECK_THAT(xml, Catch::Contains(R"(tests="3" failures="1")"));
+    CHECK_THAT(xml, Catch::Contains("a&lt;b&gt;.svg"));
+    CHECK_THAT(xml, Catch::Contains("moved 2 px &amp; more"));
+    CHECK(xml.find("a<b>") == std::string::npos);
+}
+
+TEST_CASE("check: replace_folder swaps the whole folder at once", "[app][check]") {
+    const fs::path base = fresh_folder("replace");
+    const fs::path d = base / "gold";
+    replace_folder(d.string(), {{"x.svg", "one"}});
+    CHECK(read_text_file((d / "x.svg").string()) == "one");
+    replace_folder(d.string(), {{"y.svg", "two"}});
+    CHECK_FALSE(fs::exists(d / "x.svg"));
+    CHECK(read_text_file((d / "y.svg").string()) == "two");
+    size_t entries = 0;
+    for (const auto& e : fs::directory_iterator(base)) entries += bool(e.path().filename().string().size());
+    CHECK(entries == 1);  // no staging folder left
+}
