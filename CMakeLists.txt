@@ -51,6 +51,19 @@ if(INBETWEEN_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# A Debian package (cpack -G DEB in build/): the executable, the OpenImageIO
+# module and the man page; library dependencies found by dpkg-shlibdeps, plus
+# what is opened at run time (OSMesa, EGL and Mesa's drivers for PNG output).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME inbetween)
+set(CPACK_PACKAGE_CONTACT "inbetween developers <inbetween@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "inbetweening for rough 2D line animation")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libosmesa6, libegl1, libegl-mesa0, libgl1-mesa-dri")
+include(CPack)
+
 # libFuzzer targets for the readers (clang only; tests/fuzz/run.sh).
 option(INBETWEEN_FUZZ "Build the libFuzzer targets in tests/fuzz" OFF)
 if(INBETWEEN_FUZZ)

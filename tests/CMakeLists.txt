@@ -24,6 +24,9 @@ catch_discover_tests(inbetween_tests PROPERTIES SKIP_RETURN_CODE 77)
 
 # The command line, run as a user would (exit codes, messages, no partial files).
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})
+if(INBETWEEN_WITH_GL)  # the installed copy writes PNGs through its own module
+  add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
 add_test(NAME cli_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})
 
 # The bad-input corpus (tests/data/bad): each case's exit code, one-line
