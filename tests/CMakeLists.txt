@@ -28,6 +28,11 @@ if(INBETWEEN_WITH_GL)  # the installed copy writes PNGs through its own module
   add_test(NAME install COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 endif()
 add_test(NAME cli_check COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR})
+# The flipbook and check report pages in headless Chromium (skipped without one);
+# screenshots in build/report_test/.
+add_test(NAME html_pages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh $<TARGET_FILE:inbetween> ${PROJECT_SOURCE_DIR}
+         ${CMAKE_BINARY_DIR}/report_test)
+set_tests_properties(html_pages PROPERTIES SKIP_RETURN_CODE 77)
 
 # The bad-input corpus (tests/data/bad): each case's exit code, one-line
 # message and no files left behind; none over 10 s or 1 GiB.

@@ -76,7 +76,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
-    app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png (default svg)");
+    app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png, html (a flipbook page of the shot) (default svg)");
     app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(kFinite)->check(CLI::Range(0.01, 16.0));
     app.add_option("--background", o.background, "PNG background: white (default) or transparent");
     app.add_option("--gl", o.gl, "OpenGL context for PNG: auto (default), osmesa or egl");
@@ -189,7 +189,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
             const size_t comma = o.formats.find(',', start);
             const std::string f = o.formats.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
             if (!enable_output_format(out, f))
-                throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json, png)");
+                throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json, png, html)");
             if (comma == std::string::npos) break;
             start = comma + 1;
         }

@@ -1,5 +1,7 @@
 #include "app/check.h"
 
+#include "app/flipbook.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -390,6 +392,85 @@ std::string check_junit_xml(const FolderCheck& f, const std::vector<BoundCheck>&
     return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"inbetween check\" tests=\"" +
            std::to_string(frames.size() + limits.size()) + "\" failures=\"" + std::to_string(failures) +
            "\" errors=\"0\">\n" + suite("frames", frames) + suite("bounds", limits) + "</testsuites>\n";
+}
+
+namespace {
+
+// The frame number of NAME_DIGITS.svg, or -1.
+long svg_frame_number(const std::string& name) {
+    const size_t dot = name.rfind(".svg"), us = name.rfind('_');
+    if (dot == std::string::npos || dot + 4 != name.size() || us == std::string::npos || us + 1 >= dot) return -1;
+    const std::string digits = name.substr(us + 1, dot - us - 1);
+    if (digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stol(digits);
+}
+
+// Per frame: the worst value of a metric over the frame's layers.
+FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& rows, double (*value)(const MetricsRow&),
+                     bool lowest) {
+    FlipbookPlot p;
+    p.name = name;
+    for (const MetricsRow& r : rows) {
+        if (r.key) continue;
+        const double v = value(r);
+        if (!p.points.empty() && p.points.back().first == r.frame) {
+            double& w = p.points.back().second;
+            w = lowest ? std::min(w, v) : std::max(w, v);
+        } else {
+            p.points.emplace_back(r.frame, v);
+        }
+    }
+    return p;
+}
+
+}  // namespace
+
+std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const std::string& made_dir,
+                              const std::vector<long>& key_frames, const std::vector<MetricsRow>& rows,
+                              const MetricsBounds& bounds, const std::string& summary) {
+    struct Entry {
+        std::string name, verdict, detail;
+        bool approved = false, made = false;
+    };
+    std::vector<std::pair<long, Entry>> entries;
+    const auto add = [&](const std::string& name, const std::string& verdict, const std::string& detail, bool approved,
+                         bool made) {
+        const long frame = svg_frame_number(name);
+        if (frame >= 0) entries.push_back({frame, Entry{name, verdict, detail, approved, made}});
+    };
+    for (const FileCheck& f : folders.files)
+        add(f.name, f.verdict == Verdict::Identical ? "identical" : f.verdict == Verdict::WithinTolerance ? "within" : "differs",
+            f.detail, true, true);
+    for (const std::string& n : folders.missing) add(n, "missing", "approved, but the run did not make it", true, false);
+    for (const std::string& n : folders.extra) add(n, "extra", "made by the run, but not approved", false, true);
+    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    Flipbook book;
+    book.title = "inbetween check: " + approved_dir;
+    book.summary = summary;
+    for (const auto& [frame, e] : entries) {
+        FlipbookFrame f;
+        f.frame = frame;
+        f.key = std::find(key_frames.begin(), key_frames.end(), frame) != key_frames.end();
+        if (e.made) f.svg = read_text_file((fs::path(made_dir) / e.name).string());
+        if (e.approved) f.approved_svg = read_text_file((fs::path(approved_dir) / e.name).string());
+        f.verdict = e.verdict;
+        f.detail = e.detail;
+        book.frames.push_back(std::move(f));
+    }
+    FlipbookPlot e_d = plot_of("E_d (max over layers)", rows, [](const MetricsRow& r) { return r.E_d; }, false);
+    e_d.high = bounds.E_d_max;
+    FlipbookPlot e_f = plot_of("E_f (bound: on the mean)", rows, [](const MetricsRow& r) { return r.E_f; }, false);
+    e_f.high = bounds.E_f_mean_max;
+    FlipbookPlot coverage = plot_of("key coverage", rows, [](const MetricsRow& r) { return r.key_coverage; }, true);
+    coverage.low = bounds.key_coverage_min;
+    FlipbookPlot ink = plot_of("ink ratio", rows, [](const MetricsRow& r) { return r.ink_ratio; }, false);
+    if (bounds.ink_ratio_range) {
+        ink.low = bounds.ink_ratio_range->first;
+        ink.high = bounds.ink_ratio_range->second;
+    }
+    for (FlipbookPlot* p : {&e_d, &e_f, &coverage, &ink})
+        if (!p->points.empty()) book.plots.push_back(std::move(*p));
+    return flipbook_html(book);
 }
 
 void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {

@@ -81,6 +81,13 @@ std::string check_summary(const FolderCheck& folders, const std::vector<BoundChe
 // per bound; differences are failures carrying the numbers.
 std::string check_junit_xml(const FolderCheck& folders, const std::vector<BoundCheck>& bounds);
 
+// The check as a flipbook page (app/flipbook.h): every frame SVG of either
+// folder in frame order, approved and new, its verdict, keys marked (their
+// frame numbers in `key_frames`), and the run's metrics with the bounds.
+std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const std::string& made_dir,
+                              const std::vector<long>& key_frames, const std::vector<MetricsRow>& rows,
+                              const MetricsBounds& bounds, const std::string& summary);
+
 // Replaces `dir` with a folder holding exactly `files` (name, content): the
 // new folder is written beside it, then swapped in with one rename
 // (renameat2 RENAME_EXCHANGE), so a failure or a kill leaves the old one.

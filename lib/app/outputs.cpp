@@ -21,6 +21,12 @@ namespace ib {
 
 namespace fs = std::filesystem;
 
+bool shows_key(const FrameInfo& info) {
+    for (const LayerFrameInfo& l : info.layers)
+        if (l.is_key) return true;
+    return false;
+}
+
 std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, const std::string& extension) {
     const int digits = std::max<int>(4, int(std::to_string(max_frame).size()));
     std::string n = std::to_string(frame);
@@ -143,7 +149,11 @@ void FrameFiles::add(const OutputFrame& f) {
     if (f.info.frame < o.first_frame || f.info.frame > o.last_frame) return;
     const fs::path dir = o.directory;
     const long max_frame = scene_.last_frame;
-    if (o.svg) sink_((dir / frame_file_name(o, f.info.frame, max_frame, "svg")).string(), write_drawing_svg(f.drawing, f.info));
+    if (o.svg || o.html) {
+        std::string svg = write_drawing_svg(f.drawing, f.info);
+        if (o.html) book_.frames.push_back({f.info.frame, shows_key(f.info), o.svg ? svg : std::move(svg), "", "", ""});
+        if (o.svg) sink_((dir / frame_file_name(o, f.info.frame, max_frame, "svg")).string(), std::move(svg));
+    }
     if (o.json)
         sink_((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(), write_drawing_json(f.drawing, &f.info));
 #ifdef INBETWEEN_HAVE_GL
@@ -163,10 +173,15 @@ void FrameFiles::add(const OutputFrame& f) {
 }
 
 void FrameFiles::finish() {
+    const OutputOptions& o = scene_.output;
+    if (o.html) {
+        book_.title = o.name + ": " + std::to_string(book_.frames.size()) + " frames";
+        sink_((fs::path(o.directory) / (o.name + ".html")).string(), flipbook_html(book_));
+        book_.frames.clear();
+    }
 #ifdef INBETWEEN_HAVE_GL
     if (!raster_) return;
     Raster& r = *raster_;
-    const OutputOptions& o = scene_.output;
     if (r.gif && output_frame_count(scene_) > 0) sink_(Raster::gif_path(o), r.gif->finish());
     if (r.sheet && !r.sheet->empty()) {
         const std::string path = (fs::path(o.directory) / (o.name + "_sheet.png")).string();

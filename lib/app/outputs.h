@@ -11,11 +11,15 @@
 #include <utility>
 #include <vector>
 
+#include "app/flipbook.h"
 #include "app/scene.h"
 #include "app/sequence.h"
 #include "io/atomic_file.h"
 
 namespace ib {
+
+// True when a frame shows a key in one of its layers.
+bool shows_key(const FrameInfo& info);
 
 // File name (without folder) of a frame: e.g. frame_0007.svg.
 std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, const std::string& extension);
@@ -44,6 +48,7 @@ private:
     const Scene& scene_;
     FileSink sink_;
     std::unique_ptr<Raster> raster_;
+    Flipbook book_;  // --format html: the frames' SVG, written at finish()
 };
 
 // Every output file of a collected sequence as (path, content), in frame order.

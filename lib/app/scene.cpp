@@ -109,7 +109,7 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
         for (size_t i = 0; i < f.array_size(); ++i) {
             const std::string name = f.at(i).string();
             if (!enable_output_format(scene.output, name))
-                f.at(i).fail("unknown output format \"" + name + "\" (expected \"svg\", \"json\" or \"png\")");
+                f.at(i).fail("unknown output format \"" + name + "\" (expected \"svg\", \"json\", \"png\" or \"html\")");
         }
     }
     if (o.has("name")) {
@@ -131,6 +131,7 @@ bool enable_output_format(OutputOptions& output, const std::string& name) {
     if (name == "svg") output.svg = true;
     else if (name == "json") output.json = true;
     else if (name == "png") output.png = true;
+    else if (name == "html") output.html = true;
     else return false;
     return true;
 }

@@ -27,6 +27,7 @@ struct OutputOptions {
     bool svg = true;
     bool json = false;
     bool png = false;
+    bool html = false;               // NAME.html: the shot as a flipbook page (app/flipbook.h)
     double scale = 1.0;              // PNG size = canvas x scale
     bool transparent = false;        // PNG background: white, or transparent
     std::string gl = "auto";         // GL context for PNG: auto | osmesa | egl

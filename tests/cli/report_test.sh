@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The HTML pages in a real headless browser (Debian's chromium-headless-shell
+# or chromium): a run's flipbook (--format html) plays, steps and shows the
+# onion skin; a failed check's report (index.html) marks the differing frame.
+# Screenshots are kept in OUT_DIR. Exit 77 (ctest: skipped) with a message
+# where no browser is installed.
+#   tests/cli/report_test.sh INBETWEEN SOURCE_DIR OUT_DIR
+set -u
+bin=$(realpath "$1")
+src=$(cd "$2" && pwd)
+shots=$3
+browser=$(command -v chromium-headless-shell || command -v chromium || true)
+[ -n "$browser" ] || { echo "report_test: skipped: no chromium-headless-shell or chromium installed"; exit 77; }
+mkdir -p "$shots"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
+}
+# The page's DOM after it ran for a second of virtual time; its <body> tag.
+dom() { timeout 60 "$browser" --headless --no-sandbox --disable-gpu --virtual-time-budget="${2:-1000}" --dump-dom "$1" 2>/dev/null; }
+body() { dom "$@" | grep -o '<body[^>]*>'; }
+shot() { timeout 60 "$browser" --headless --no-sandbox --disable-gpu --window-size=1400,1000 --screenshot="$2" "$1" >/dev/null 2>&1; }
+scene=$src/samples/01_style/scene.json
+
+"$bin" "$scene" --format html -q -o "$work/run" || exit 1
+page="file://$work/run/frame.html"
+b=$(body "$page")
+check "the flipbook opens on the first frame, paused" bash -c "grep -q 'data-frame=\"0\"' <<<'$b' && grep -q 'data-playing=\"no\"' <<<'$b'"
+b=$(body "$page#autoplay" 1500)
+frame=$(sed -n 's/.*data-frame="\([0-9]*\)".*/\1/p' <<<"$b")
+check "play: the shown frame advances (frame $frame after 1.5 s)" test "${frame:-0}" -gt 5
+b=$(body "$page#step=3")
+check "step: three steps show frame 3" grep -q 'data-frame="3"' <<<"$b"
+b=$(body "$page#frame=12&onion")
+check "onion skin: switched on" grep -q 'data-onion="on"' <<<"$b"
+check "onion skin: the neighbouring frames are drawn" test "$(dom "$page#frame=12&onion" | grep -o 'class="onion onion-[a-z]*"><svg' | wc -l)" -eq 2
+check "the keys are marked on the timeline" test "$(dom "$page" | grep -o 'class="tick key' | wc -l)" -eq 2
+shot "$page#frame=12&onion" "$shots/flipbook.png"
+check "flipbook screenshot saved" test -s "$shots/flipbook.png"
+
+# A failed check: frame 12's first stroke moved by 4 px in the approved folder.
+"$bin" check "$scene" --golden "$work/gold" --update -q >/dev/null || exit 1
+python3 - "$work/gold/frame_0012.svg" <<'PY'
+import re, sys
+p = sys.argv[1]
+s = open(p).read()
+g0 = s.index('<g data-id='); g1 = s.index('</g>', g0)
+def shift(m):
+    out, x = [], True
+    for t in m.group(1).split():
+        if t in ("M", "L"): out.append(t); x = True; continue
+        out.append(f"{float(t) + 4:.3f}" if x else t); x = not x
+    return 'd="' + " ".join(out) + '"'
+open(p, "w").write(s[:g0] + re.sub(r'd="([^"]*)"', shift, s[g0:g1]) + s[g1:])
+PY
+"$bin" check "$scene" --golden "$work/gold" --bounds "$src/samples/01_style/bounds.json" --report "$work/report" -q >/dev/null
+check "the failed check exits 1" test $? -eq 1
+report="file://$work/report/index.html"
+d=$(dom "$report")
+check "the report marks exactly one differing frame" test "$(grep -o 'class="tick differs' <<<"$d" | wc -l)" -eq 1
+check "the marked frame is frame 12" grep -q 'title="frame 12: stroke 0 moved 4 px' <<<"$d"
+check "the report plots the metrics with their bounds" test "$(grep -o 'class="bound"' <<<"$d" | wc -l)" -ge 4
+check "the report shows approved, new and their overlay" test "$(dom "$report#frame=12" | grep -o '<h2>[a-z]*' | sort -u | wc -l)" -eq 3
+shot "$report#frame=12" "$shots/check_report.png"
+check "report screenshot saved" test -s "$shots/check_report.png"
+echo "report_test: $passed passed, $failed failed (screenshots in $shots)"
+[ "$failed" -eq 0 ]
