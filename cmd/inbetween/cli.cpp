@@ -66,6 +66,8 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->check(CLI::Range(0.0, 1e6));
     check->add_option("--bounds", o.bounds, "Bounds on the run's metrics (JSON, docs/check.md)");
     check->add_flag("--update", o.update, "Replace the approved files with this run's (all at once)");
+    check->add_flag("--partial", o.partial,
+                    "The approved folder holds a selection of the run's files: compare (and --update) only those");
     check->add_option("--report", o.report, "Write junit.xml into this folder");
     check->fallthrough();
     CLI::App* reg = app.add_subcommand(

@@ -76,6 +76,7 @@ struct Options {
     std::string golden, bounds, report;
     double tolerance = -1;
     bool update = false;
+    bool partial = false;  // --partial: the approved folder holds a selection of the run's files
     // `inbetween evaluate INPUTS --strategies ...`.
     bool evaluate = false;
     std::string strategies = "0,0,0;3,3,0;3,3,0.02;3,3,0.05;3,3,0,sync;crossfade";

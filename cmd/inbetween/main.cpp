@@ -370,14 +370,26 @@ int check_command(const ib::cli::Options& options) {
         std::error_code ec;
         const bool approved_metrics = std::filesystem::is_regular_file(
             std::filesystem::path(options.golden) / "metrics.csv", ec);
-        const bool need_rows = options.update || approved_metrics || !options.bounds.empty();
+        // The report is compared when it is approved; a first --update approves it too.
+        const bool first_approval = !std::filesystem::exists(options.golden, ec) || std::filesystem::is_empty(options.golden, ec);
+        const bool keep_metrics = approved_metrics || (options.update && first_approval);
+        const bool need_rows = keep_metrics || !options.bounds.empty();
         const std::string metrics = need_rows ? (std::filesystem::path(scene.output.directory) / "metrics.csv").string() : "";
         ib::MetricsBounds bounds;
         if (!options.bounds.empty()) bounds = ib::parse_metrics_bounds(ib::read_text_file(options.bounds), options.bounds);
         const RunResult r = run_scene(options, scene, metrics, warnings);
-        if (!approved_metrics && !options.update && !metrics.empty()) std::filesystem::remove(metrics, ec);
+        if (!keep_metrics && !metrics.empty()) std::filesystem::remove(metrics, ec);
         if (options.update) {
-            const auto files = folder_files(scene.output.directory);
+            auto files = folder_files(scene.output.directory);
+            if (options.partial) {  // the same selection, this run's bytes
+                std::error_code ec;
+                files.erase(std::remove_if(files.begin(), files.end(),
+                                           [&](const auto& f) {
+                                               return !std::filesystem::is_regular_file(
+                                                   std::filesystem::path(options.golden) / f.first, ec);
+                                           }),
+                            files.end());
+            }
             ib::replace_folder(options.golden, files);
             write_stdout(options, "check: " + std::to_string(files.size()) + " files approved in " + options.golden + "\n");
             return int(ib::cli::kOk);
@@ -392,7 +404,8 @@ int check_command(const ib::cli::Options& options) {
             return codec->read_image(path);
         };
 #endif
-        const ib::FolderCheck folders = ib::compare_folders(options.golden, scene.output.directory, tolerance, read_png);
+        const ib::FolderCheck folders = ib::compare_folders(options.golden, scene.output.directory, tolerance, read_png,
+                                                               options.partial);
         size_t frame_files = 0;
         for (const std::string& w : r.written) frame_files += w != metrics;
         const std::vector<ib::BoundCheck> bound_checks =

@@ -266,14 +266,15 @@ FileCheck compare_file(const std::string& name, const std::string& approved, con
 }
 
 FolderCheck compare_folders(const std::string& approved_dir, const std::string& made_dir,
-                            const CheckTolerance& tolerance, const PngReader& read_png) {
+                            const CheckTolerance& tolerance, const PngReader& read_png, bool partial) {
     const std::set<std::string> approved = listed_files(approved_dir, true), made = listed_files(made_dir, false);
     FolderCheck out;
     for (const std::string& n : approved)
         if (!made.count(n)) out.missing.push_back(n);
     for (const std::string& n : made) {
         if (!approved.count(n)) {
-            out.extra.push_back(n);
+            if (partial) ++out.not_compared;
+            else out.extra.push_back(n);
             continue;
         }
         out.files.push_back(compare_file(n, (fs::path(approved_dir) / n).string(), (fs::path(made_dir) / n).string(),
@@ -350,12 +351,14 @@ std::vector<BoundCheck> check_bounds(const MetricsBounds& b, const std::vector<M
 
 std::string check_summary(const FolderCheck& f, const std::vector<BoundCheck>& bounds) {
     const size_t broken = size_t(std::count_if(bounds.begin(), bounds.end(), [](const BoundCheck& b) { return !b.ok; }));
-    std::string s = "check: " + std::to_string(f.files.size() + f.missing.size() + f.extra.size()) + " files, " +
+    const size_t files = f.files.size() + f.missing.size() + f.extra.size();
+    std::string s = "check: " + std::to_string(files) + (files == 1 ? " file, " : " files, ") +
                     std::to_string(f.count(Verdict::Identical)) + " identical, " +
                     std::to_string(f.count(Verdict::WithinTolerance)) + " within tolerance, " +
                     std::to_string(f.count(Verdict::Differs)) + " differ";
     if (!f.missing.empty()) s += ", " + std::to_string(f.missing.size()) + " missing";
     if (!f.extra.empty()) s += ", " + std::to_string(f.extra.size()) + " not approved";
+    if (f.not_compared) s += " (" + std::to_string(f.not_compared) + " more not compared)";
     if (!bounds.empty()) s += broken ? "; " + std::to_string(broken) + " bounds broken" : "; bounds ok";
     return s;
 }

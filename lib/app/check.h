@@ -38,6 +38,7 @@ struct FolderCheck {
     std::vector<FileCheck> files;      // in both folders, by name
     std::vector<std::string> missing;  // approved, not made by the run
     std::vector<std::string> extra;    // made by the run, not approved
+    size_t not_compared = 0;           // made by the run, not approved, with `partial`
     size_t count(Verdict v) const;
     bool ok() const;  // nothing differs, missing or extra
 };
@@ -51,10 +52,12 @@ using PngReader = std::function<Image(const std::string& path)>;
 FileCheck compare_file(const std::string& name, const std::string& approved, const std::string& made,
                        const CheckTolerance& tolerance, const PngReader& read_png);
 
-// Every regular, non-hidden file of the two folders. A missing or unreadable
-// approved folder is an Input error.
+// Every regular, non-hidden file of the two folders. With `partial` the
+// approved folder holds a selection of the run's files: the others are not
+// compared (not_compared), instead of being "extra". A missing or
+// unreadable approved folder is an Input error.
 FolderCheck compare_folders(const std::string& approved_dir, const std::string& made_dir,
-                            const CheckTolerance& tolerance, const PngReader& read_png);
+                            const CheckTolerance& tolerance, const PngReader& read_png, bool partial = false);
 
 // Bounds on a run's metrics (a bounds file: docs/check.md); absent members
 // are not checked.

@@ -92,6 +92,16 @@ run 0 check "$scene" --golden "$gold" --update
 run 0 check "$scene" --golden "$gold"
 check "after --update the check passes" test "$out" = "check: 27 files, 27 identical, 0 within tolerance, 0 differ"
 
+# A selection of approved files (--partial): only those are compared.
+mkdir -p "$work/some"
+cp "$work/gold_before/frame_0003.svg" "$work/gold_before/metrics.csv" "$work/some/"
+run 0 check "$scene" --golden "$work/some" --partial
+check "--partial compares the selection only" test "$out" = "check: 2 files, 2 identical, 0 within tolerance, 0 differ (25 more not compared)"
+run 1 check "$scene" --golden "$work/some"
+check "without --partial the rest is not approved" grep -q "frame_0004.svg was made by the run, but is not approved" "$work/stderr"
+run 0 check "$scene" --golden "$work/some" --partial --update
+check "--update --partial keeps the selection" test "$(ls "$work/some" | wc -l)" -eq 2
+
 # An update killed while it runs leaves the approved files as they were.
 "$bin" check "$large" --golden "$work/gold_large" --update -q -j 1 >/dev/null || exit 1
 cp -r "$work/gold_large" "$work/gold_large_before"
