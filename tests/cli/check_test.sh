@@ -14,38 +14,7 @@ bounds=$src/samples/01_style/bounds.json
 large=$src/samples/07_table2_large/scene.json
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
-}
-run() {  # run EXPECTED_CODE ARGS... ; sets $out, $err, $code
-  "$bin" "${@:2}" >"$work/stdout" 2>"$work/stderr"
-  code=$?
-  out=$(cat "$work/stdout")
-  err=$(cat "$work/stderr")
-  check "exit code $1 for: ${*:2} (got $code: $err)" test "$code" -eq "$1"
-}
-# Moves every piece of the first stroke of an SVG frame by DX px in x.
-move_stroke() {
-  python3 - "$1" "$2" <<'PY'
-import re, sys
-p, dx = sys.argv[1], float(sys.argv[2])
-s = open(p).read()
-g0 = s.index('<g data-id=')
-g1 = s.index('</g>', g0)
-def shift(m):
-    out, x = [], True
-    for t in m.group(1).split():
-        if t in ("M", "L"):
-            out.append(t); x = True; continue
-        out.append(f"{float(t) + dx:.3f}" if x else t); x = not x
-    return 'd="' + " ".join(out) + '"'
-open(p, "w").write(s[:g0] + re.sub(r'd="([^"]*)"', shift, s[g0:g1]) + s[g1:])
-PY
-}
+. "$(dirname "$0")/../checks.sh"
 
 gold=$work/gold
 run 0 check "$scene" --golden "$gold" --update

@@ -9,27 +9,7 @@ k1=$src/samples/01_style/key1.json
 k2=$src/samples/01_style/key2.json
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAILED: $name" >&2
-  fi
-}
-
-run() {  # run EXPECTED_CODE ARGS... ; sets $out, $err, $code
-  "$bin" "${@:2}" >"$work/stdout" 2>"$work/stderr"
-  code=$?
-  out=$(cat "$work/stdout")
-  err=$(cat "$work/stderr")
-  check "exit code $1 for: ${*:2} (got $code: $err)" test "$code" -eq "$1"
-}
+. "$(dirname "$0")/../checks.sh"
 
 one_line() { test "$(printf '%s\n' "$err" | wc -l)" -eq 1; }
 no_files() { test -z "$(ls -A "$1" 2>/dev/null)"; }

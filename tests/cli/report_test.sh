@@ -14,13 +14,7 @@ browser=$(command -v chromium-headless-shell || command -v chromium || true)
 mkdir -p "$shots"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
-}
+. "$(dirname "$0")/../checks.sh"
 # The page's DOM after it ran for a second of virtual time; its <body> tag.
 dom() { timeout 60 "$browser" --headless --no-sandbox --disable-gpu --virtual-time-budget="${2:-1000}" --dump-dom "$1" 2>/dev/null; }
 body() { dom "$@" | grep -o '<body[^>]*>'; }
@@ -45,19 +39,7 @@ check "flipbook screenshot saved" test -s "$shots/flipbook.png"
 
 # A failed check: frame 12's first stroke moved by 4 px in the approved folder.
 "$bin" check "$scene" --golden "$work/gold" --update -q >/dev/null || exit 1
-python3 - "$work/gold/frame_0012.svg" <<'PY'
-import re, sys
-p = sys.argv[1]
-s = open(p).read()
-g0 = s.index('<g data-id='); g1 = s.index('</g>', g0)
-def shift(m):
-    out, x = [], True
-    for t in m.group(1).split():
-        if t in ("M", "L"): out.append(t); x = True; continue
-        out.append(f"{float(t) + 4:.3f}" if x else t); x = not x
-    return 'd="' + " ".join(out) + '"'
-open(p, "w").write(s[:g0] + re.sub(r'd="([^"]*)"', shift, s[g0:g1]) + s[g1:])
-PY
+move_stroke "$work/gold/frame_0012.svg" 4
 "$bin" check "$scene" --golden "$work/gold" --bounds "$src/samples/01_style/bounds.json" --report "$work/report" -q >/dev/null
 check "the failed check exits 1" test $? -eq 1
 report="file://$work/report/index.html"

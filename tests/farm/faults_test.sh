@@ -12,13 +12,7 @@ k2=$(realpath "$3")
 large=$(realpath "$4")
 work=$(mktemp -d /tmp/inbetween_faults.XXXXXX)
 trap 'rm -rf "$work"' EXIT
-passed=0
-failed=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
-}
+. "$(dirname "$0")/../checks.sh"
 same_tree() { diff -r "$1" "$2" >/dev/null; }
 no_temporaries() { test -z "$(find "$1" -name '.inbetween-*' 2>/dev/null)"; }
 

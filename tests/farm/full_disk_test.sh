@@ -19,13 +19,7 @@ if ! mount -t tmpfs -o size=512k tmpfs "$work/full" 2>/dev/null; then
   echo "full_disk_test: skipped: cannot mount a tmpfs here (needs root)"
   exit 77
 fi
-passed=0
-failed=0
-check() {  # check NAME CONDITION...
-  local name=$1
-  shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name" >&2; fi
-}
+. "$(dirname "$0")/../checks.sh"
 "$bin" "$k1" "$k2" -n 2 -q -o "$work/full/out" || exit 1
 cp -r "$work/full/out" "$work/before"
 "$bin" "$k1" "$k2" -n 24 --format svg,json -q -o "$work/full/out" 2>"$work/err"
