@@ -6,7 +6,7 @@ add_executable(inbetween_tests
   main.cpp
   geom/test_stroke.cpp geom/test_outline_centre_line.cpp geom/test_ink.cpp
   io/test_json_value.cpp io/test_drawing_json.cpp io/test_svg_path.cpp
-  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp io/test_svg_conformance.cpp
+  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
   density/test_density_map.cpp
   synth/test_candidates.cpp synth/test_selection.cpp synth/test_strategy.cpp
   synth/test_interval.cpp
@@ -18,7 +18,7 @@ target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJE
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 target_link_libraries(inbetween_tests PRIVATE ib_app Catch2::Catch2)
 if(INBETWEEN_WITH_GL)
-  target_sources(inbetween_tests PRIVATE render/test_render.cpp density/test_gl_density.cpp)
+  target_sources(inbetween_tests PRIVATE render/test_render.cpp density/test_gl_density.cpp io/test_svg_conformance.cpp)
 endif()
 catch_discover_tests(inbetween_tests PROPERTIES SKIP_RETURN_CODE 77)
 

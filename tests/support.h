@@ -7,12 +7,25 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include <glm/geometric.hpp>
 
 #include "core/error.h"
 #include "geom/stroke.h"
 
 namespace ib::test {
+
+// A fresh, empty folder for one test, under the system's temporary folder and
+// named after this process too, so two suites running at once (a developer's
+// and CI's) never share one.
+inline std::filesystem::path temp_folder(const std::string& name) {
+    namespace fs = std::filesystem;
+    const fs::path d = fs::temp_directory_path() / ("inbetween-tests-" + std::to_string(::getpid())) / name;
+    fs::remove_all(d);
+    fs::create_directories(d);
+    return d;
+}
 
 inline std::string source_path(const std::string& relative) { return std::string(INBETWEEN_SOURCE_DIR) + "/" + relative; }
 

@@ -399,7 +399,7 @@ int main(int argc, char** argv) {
             scene.output.directory = out.string();
             ib::OutputFolder folder(scene.output.directory, {});
             ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
-            ib::run_sequence(scene, ib::RunOptions{}, [&](ib::OutputFrame&& f) { files.add(f); }, warnings);
+            ib::run_sequence(scene, ib::RunOptions{}, [&](ib::OutputFrame&& f) { files.add(f); });
             files.finish();
             folder.commit();
             whole.push_back(seconds_since(t0));

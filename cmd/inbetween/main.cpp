@@ -130,7 +130,7 @@ int evaluate(const ib::cli::Options& options) {
         const ib::Scene scene = ib::cli::make_scene(options, warnings);
         const auto strategies = ib::parse_strategy_list(options.strategies);
         const ib::RunOptions run_options = run_options_for(options, scene);
-        const auto runs = ib::evaluate_strategies(scene, strategies, run_options, warnings);
+        const auto runs = ib::evaluate_strategies(scene, strategies, run_options);
         std::vector<std::pair<std::string, std::string>> files;
         const std::string plot = options.plot.empty() ? scene.output.directory + "/evaluate.svg" : options.plot;
         files.emplace_back(plot, ib::metrics_plot_svg(runs, "inbetween evaluate: seed " + std::to_string(scene.seed)));
@@ -270,8 +270,7 @@ struct RunResult {
     std::vector<ib::MetricsRow> rows;
     std::vector<std::string> written;
 };
-RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path,
-                    ib::Warnings& warnings) {
+RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path) {
     const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO));
     ib::RunOptions run_options = run_options_for(options, scene);
     if (show_progress) run_options.progress = progress_printer();
@@ -288,8 +287,7 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
         [&](ib::OutputFrame&& frame) {
             files.add(frame);
             if (run_options.metrics) ib::append_metrics_rows(frame, result.rows);
-        },
-        warnings);
+        });
     files.finish();
     std::string report;
     if (run_options.metrics) {
@@ -306,7 +304,7 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
 int run(const ib::cli::Options& options) {
     return guarded(options, [&](ib::Warnings& warnings) {
         const ib::Scene scene = ib::cli::make_scene(options, warnings);
-        const RunResult r = run_scene(options, scene, options.metrics, warnings);
+        const RunResult r = run_scene(options, scene, options.metrics);
         if (options.stats) print_run_stats(options, scene, r.stats, r.written.size());
         return int(ib::cli::kOk);
     });
@@ -377,7 +375,7 @@ int check_command(const ib::cli::Options& options) {
         const std::string metrics = need_rows ? (std::filesystem::path(scene.output.directory) / "metrics.csv").string() : "";
         ib::MetricsBounds bounds;
         if (!options.bounds.empty()) bounds = ib::parse_metrics_bounds(ib::read_text_file(options.bounds), options.bounds);
-        const RunResult r = run_scene(options, scene, metrics, warnings);
+        const RunResult r = run_scene(options, scene, metrics);
         if (!keep_metrics && !metrics.empty()) std::filesystem::remove(metrics, ec);
         if (options.update) {
             auto files = folder_files(scene.output.directory);

@@ -19,6 +19,13 @@ namespace ib {
 struct Scene;
 struct LayerTrack;
 
+// What automatic registration did for one interval (IntervalSpec::registration).
+struct IntervalRegistration {
+    RegistrationFit fit;       // of the fitted lattice
+    RegistrationFit in_place;  // of the keys as they are
+    bool used = false;         // the fitted lattice warps the interval
+};
+
 enum class RegisterMode { Auto, None };
 std::optional<RegisterMode> parse_register_mode(const std::string& name);
 

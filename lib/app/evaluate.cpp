@@ -124,7 +124,7 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene) {
 }
 
 std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vector<EvaluatedStrategy>& strategies,
-                                            const RunOptions& options, Warnings& warnings) {
+                                            const RunOptions& options) {
     std::vector<PlotSeries> runs;
     for (const EvaluatedStrategy& e : strategies) {
         PlotSeries s;
@@ -136,7 +136,7 @@ std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vecto
             copy.params.strategy = e.strategy;
             RunOptions o = options;
             o.metrics = true;
-            for (const MetricsRow& r : metrics_rows(run_sequence(copy, o, warnings)))
+            for (const MetricsRow& r : metrics_rows(run_sequence(copy, o)))
                 (r.key ? s.key_rows : s.rows).push_back(r);
         }
         runs.push_back(std::move(s));

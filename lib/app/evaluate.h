@@ -27,7 +27,7 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene);
 
 // Runs every strategy; same scene, same seed.
 std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vector<EvaluatedStrategy>& strategies,
-                                            const RunOptions& options, Warnings& warnings);
+                                            const RunOptions& options);
 
 // The summary table: mean, median and 95th percentile per metric per strategy.
 // Inbetween and key rows of a run, by frame then layer.

@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "app/auto_register.h"
 #include "core/diagnostics.h"
 #include "core/error.h"
 #include "geom/stroke.h"
 #include "io/drawing_file.h"
 #include "synth/interval.h"
 #include "warp/lattice_warp.h"
-#include "warp/registration.h"
 #include "warp/timing.h"
 
 namespace ib {

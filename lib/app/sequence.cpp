@@ -470,7 +470,7 @@ private:
     // Each layer shows a key, an inbetween, a held key or nothing (mutex_ held).
     OutputFrame assemble_frame(long f) {
         OutputFrame of;
-        of.info.frame = int(f);
+        of.info.frame = f;
         of.drawing.width = scene_.width;
         of.drawing.height = scene_.height;
         bool any_inbetween = false;
@@ -558,17 +558,17 @@ private:
 
 }  // namespace
 
-SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink, Warnings&) {
+SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink) {
     validate_scene(scene);
     check_limits(scene, options.limits);
     return SequenceRun(scene, options, sink).run();
 }
 
-SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings) {
+SequenceResult run_sequence(const Scene& scene, const RunOptions& options) {
     SequenceResult result;
     result.grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     result.stats = run_sequence(
-        scene, options, [&](OutputFrame&& f) { result.frames.push_back(std::move(f)); }, warnings);
+        scene, options, [&](OutputFrame&& f) { result.frames.push_back(std::move(f)); });
     return result;
 }
 

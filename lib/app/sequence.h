@@ -11,7 +11,7 @@
 #include "app/limits.h"
 #include "app/scene.h"
 #include "core/diagnostics.h"
-#include "io/drawing_json.h"
+#include "io/frame_info.h"
 #include "metrics/temporal_metrics.h"
 #include "synth/interval.h"
 
@@ -96,10 +96,10 @@ using FrameSink = std::function<void(OutputFrame&&)>;
 // interval before a key in the range); every frame is the same as in a run
 // over the whole scene. An exception from the sink stops the run and is
 // rethrown.
-SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink, Warnings& warnings);
+SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink);
 
 // The same, with the frames collected.
-SequenceResult run_sequence(const Scene& scene, const RunOptions& options, Warnings& warnings);
+SequenceResult run_sequence(const Scene& scene, const RunOptions& options);
 
 // The metrics view of strokes: prepared key strokes of one side, or a synthesized frame's.
 std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, int side);

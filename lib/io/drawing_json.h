@@ -6,6 +6,7 @@
 #include <string>
 
 #include "geom/stroke.h"
+#include "io/frame_info.h"
 
 namespace ib {
 
@@ -13,17 +14,6 @@ namespace ib {
 Drawing parse_drawing_json(const std::string& text, const std::string& filename);
 Drawing read_drawing_json(const std::string& path);
 
-// Optional frame metadata written beside the drawing: the frame number and,
-// per layer, its interpolation time and whether it shows a key.
-struct LayerFrameInfo {
-    double t = 0;        // interpolation time within the layer's interval
-    bool is_key = false; // the layer shows one of its keys, verbatim
-};
-struct FrameInfo {
-    int frame = 0;
-    std::vector<LayerFrameInfo> layers;  // one per drawing layer (missing: t = 0, not a key)
-    LayerFrameInfo layer(size_t i) const { return i < layers.size() ? layers[i] : LayerFrameInfo{}; }
-};
 
 std::string write_drawing_json(const Drawing& d, const FrameInfo* info = nullptr);
 

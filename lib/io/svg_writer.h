@@ -5,7 +5,7 @@
 #include <string>
 
 #include "geom/stroke.h"
-#include "io/drawing_json.h"
+#include "io/frame_info.h"
 
 namespace ib {
 

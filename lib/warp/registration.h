@@ -52,13 +52,6 @@ struct Registration {
     RegistrationFit identity_fit;  // of the keys as they are (no warp)
 };
 
-// What automatic registration did for one interval (app/auto_register).
-struct IntervalRegistration {
-    RegistrationFit fit;       // of the fitted lattice
-    RegistrationFit in_place;  // of the keys as they are
-    bool used = false;         // the fitted lattice warps the interval
-};
-
 // Fits the registration; key drawings without points give the identity.
 Registration register_keys(const std::vector<Stroke>& key1, const std::vector<Stroke>& key2,
                            const RegistrationParams& params = {});

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "support.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -12,10 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 fs::path fresh_folder(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("inbetween_test_check_" + name);
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
+    return test::temp_folder("check_" + name);
 }
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 std::string drawing_json(double dx, double thickness) {

@@ -44,6 +44,7 @@ Means means(const PlotSeries& s) {
 TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", "[app][evaluate][samples]") {
     const auto strategies = parse_strategy_list("0,0,0;3,3,0;3,3,0,sync;3,3,0.05;3,3,0.2;crossfade");
     double sum_f_none = 0, sum_f_kept = 0;
+    int flickering = 0;
     for (const char* name : {"01_style", "02_style_change", "03_thickness", "04_moving"}) {
         Warnings w;
         const Scene scene = load_scene_file(test::source_path(std::string("samples/") + name + "/scene.json"), w);
@@ -51,7 +52,7 @@ TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", 
         o.threads = 2;
         std::map<std::string, Means> m;
         std::map<std::string, size_t> rows;
-        for (const PlotSeries& s : evaluate_strategies(scene, strategies, o, w)) {
+        for (const PlotSeries& s : evaluate_strategies(scene, strategies, o)) {
             m[s.label] = means(s);
             rows[s.label] = s.rows.size();
         }
@@ -62,7 +63,10 @@ TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", 
         // ... while cross-fading draws both keys: E_d near 1.
         CHECK(m["crossfade"].E_d_max > 0.5);
         // Flickering: {0,0,0} much higher than {3,3,β} wherever it flickers at all.
-        if (m["{0,0,0}"].E_f > 0.01) CHECK(m["{0,0,0}"].E_f > 1.5 * m["{3,3,0.05}"].E_f);
+        if (m["{0,0,0}"].E_f > 0.01) {
+            ++flickering;
+            CHECK(m["{0,0,0}"].E_f > 1.5 * m["{3,3,0.05}"].E_f);
+        }
         sum_f_none += m["{0,0,0}"].E_f;
         sum_f_kept += m["{3,3,0.05}"].E_f;
         // Synchronized lifetimes make popping come in bursts (spread of E_p
@@ -71,7 +75,7 @@ TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", 
         for (uint64_t seed : {1, 2, 3}) {
             Scene s2 = scene;
             s2.seed = seed;
-            const auto pair = evaluate_strategies(s2, parse_strategy_list("3,3,0;3,3,0,sync"), o, w);
+            const auto pair = evaluate_strategies(s2, parse_strategy_list("3,3,0;3,3,0,sync"), o);
             sd_desync += means(pair[0]).E_p_sd;
             sd_sync += means(pair[1]).E_p_sd;
         }
@@ -80,6 +84,7 @@ TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", 
         CHECK(m["{3,3,0.2}"].E_s < m["{3,3,0}"].E_s);
         CHECK(m["{3,3,0.2}"].E_m > m["{3,3,0}"].E_m);
     }
+    CHECK(flickering >= 1);  // the per-scene flicker check above ran somewhere
     CHECK(sum_f_none > 2 * sum_f_kept);
 }
 

@@ -32,7 +32,7 @@ SequenceResult run(const Scene& scene) {
     RunOptions o;
     o.threads = 2;
     o.metrics = true;
-    return run_sequence(scene, o, w);
+    return run_sequence(scene, o);
 }
 
 // The checks every inbetween of a run must pass. Exemptions, measured and

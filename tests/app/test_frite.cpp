@@ -190,7 +190,7 @@ TEST_CASE("Frite documents run end to end", "[app][frite][shared]") {
         scene.params.candidates.per_stroke = 6;  // keep the suite fast
         RunOptions o;
         o.threads = 2;
-        const SequenceResult r = run_sequence(scene, o, w);
+        const SequenceResult r = run_sequence(scene, o);
         CHECK(r.frames.size() == size_t(scene.last_frame - scene.first_frame + 1));
         size_t strokes = 0;
         for (const OutputFrame& fr : r.frames)
@@ -222,15 +222,14 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
     Warnings w;
     Scene direct = scene_from_frite(read_frite(doc.string(), w), doc.string(), w);
     direct.params.candidates.per_stroke = 6;
-    const fs::path folder = fs::temp_directory_path() / "ib_convert_test";
-    fs::remove_all(folder);
+    const fs::path folder = test::temp_folder("convert") / "scene";
     write_outputs(folder.string(), scene_files(direct, folder.string()));
     Scene converted = load_scene_file((folder / "scene.json").string(), w);
     converted.output = direct.output;
     RunOptions o;
     o.threads = 2;
-    const auto a = render_outputs(direct, run_sequence(direct, o, w));
-    const auto b = render_outputs(converted, run_sequence(converted, o, w));
+    const auto a = render_outputs(direct, run_sequence(direct, o));
+    const auto b = render_outputs(converted, run_sequence(converted, o));
     REQUIRE(a.size() == b.size());
     size_t same = 0;
     for (size_t i = 0; i < a.size(); ++i) same += a[i].second == b[i].second;

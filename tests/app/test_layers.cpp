@@ -65,7 +65,7 @@ TEST_CASE("layers move independently, each with its own lattice", "[app][layers]
     scene.layers.push_back(moving_track("up", strokes, {0, -60}, 10));
     RunOptions o;
     o.threads = 2;
-    const SequenceResult r = run_sequence(scene, o, w);
+    const SequenceResult r = run_sequence(scene, o);
     REQUIRE(r.frames.size() == 11);
     for (long f : {3L, 5L, 8L}) {
         const OutputFrame& fr = r.frames[size_t(f)];
@@ -106,15 +106,22 @@ TEST_CASE("a key stroke outside its lattice is an error unless extended", "[app]
     for (const Stroke& s : t.keys[0].strokes) t.intervals[0].stroke_unit[0][s.id] = 0;
     scene.layers.push_back(t);
     try {
-        run_sequence(scene, RunOptions{}, w);
+        run_sequence(scene, RunOptions{});
         FAIL("no error");
     } catch (const Error& e) {
         CHECK(e.kind() == ErrorKind::Input);
         CHECK_THAT(std::string(e.what()), Catch::StartsWith("l-key1: stroke ") &&
                                               Catch::Contains("lies outside every quad of its lattice"));
     }
+    // Extended, the strokes outside follow their nearest quad: every frame is
+    // made, each inbetween holds strokes, and the last is key 2 itself.
     scene.layers[0].intervals[0].allow_outside = true;
-    CHECK_NOTHROW(run_sequence(scene, RunOptions{}, w));
+    const SequenceResult r = run_sequence(scene, RunOptions{});
+    REQUIRE(r.frames.size() == 5);
+    for (const OutputFrame& f : r.frames) CHECK_FALSE(f.drawing.layers[0].strokes.empty());
+    const std::vector<Stroke>& last = r.frames.back().drawing.layers[0].strokes;
+    REQUIRE(last.size() == t.keys[1].strokes.size());
+    CHECK(last[0].points == t.keys[1].strokes[0].points);
 }
 
 TEST_CASE("keys' layers pair by name when every key names them alike, else by position with a warning",

@@ -32,7 +32,7 @@ TEST_CASE("bundled samples meet their bounds on every inbetween", "[app][samples
         CHECK(w.list().empty());  // registered samples: no "no lattice" warning
         RunOptions o;
         o.threads = 2;
-        const SequenceResult r = run_sequence(scene, o, w);
+        const SequenceResult r = run_sequence(scene, o);
         size_t checked = 0;
         double worst = 0;
         for (const OutputFrame& f : r.frames)
@@ -99,7 +99,7 @@ TEST_CASE("SVG round trip on every sample: keys as SVG, and every frame read bac
         const Scene scene = load_scene_file(p.string(), w);
         RunOptions o;
         o.threads = 2;
-        const SequenceResult r = run_sequence(scene, o, w);
+        const SequenceResult r = run_sequence(scene, o);
         size_t strokes = 0;
         for (const OutputFrame& f : r.frames) {
             INFO("frame " << f.info.frame);

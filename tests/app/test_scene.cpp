@@ -18,8 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 std::string write_temp(const std::string& name, const std::string& text) {
-    const fs::path dir = fs::temp_directory_path() / "ib_scene_test";
-    fs::create_directories(dir);
+    static const fs::path dir = test::temp_folder("scene");
     const fs::path p = dir / name;
     std::ofstream(p) << text;
     return p.string();

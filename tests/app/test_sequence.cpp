@@ -29,7 +29,7 @@ std::vector<std::pair<std::string, std::string>> outputs(const Scene& s, int thr
     Warnings w;
     RunOptions o;
     o.threads = threads;
-    return render_outputs(s, run_sequence(s, o, w));
+    return render_outputs(s, run_sequence(s, o));
 }
 }  // namespace
 
@@ -37,7 +37,7 @@ TEST_CASE("frames are numbered and key frames written verbatim", "[app][sequence
     const SceneSpec spec = sample_spec(4, 3);
     Warnings w;
     const Scene s = assemble_scene(spec, w);
-    const SequenceResult r = run_sequence(s, RunOptions{}, w);
+    const SequenceResult r = run_sequence(s, RunOptions{});
     REQUIRE(r.frames.size() == 11);
     for (size_t i = 0; i < r.frames.size(); ++i) CHECK(r.frames[i].info.frame == int(i));
     for (size_t k : {size_t(0), size_t(5), size_t(10)}) {
@@ -85,7 +85,7 @@ TEST_CASE("a frame range writes exactly those frames, unchanged", "[app][sequenc
 TEST_CASE("a synthesized frame round-trips through its JSON", "[app][sequence]") {
     const Scene s = sample_scene(2);
     Warnings w;
-    const SequenceResult r = run_sequence(s, RunOptions{}, w);
+    const SequenceResult r = run_sequence(s, RunOptions{});
     const OutputFrame& f = r.frames[1];
     const std::string text = write_drawing_json(f.drawing, &f.info);
     const Drawing back = parse_drawing_json(text, "frame.json");
@@ -127,7 +127,7 @@ TEST_CASE("a failing job's error is the first one by job order, whatever the thr
         RunOptions o;
         o.threads = threads;
         try {
-            run_sequence(scene, o, w);
+            run_sequence(scene, o);
             FAIL("no error");
         } catch (const Error& e) {
             CHECK(e.kind() == ErrorKind::Input);
@@ -154,8 +154,7 @@ TEST_CASE("frames stream to the sink in order as they are made, whatever the thr
                 CHECK(f.info.frame == last + 1);
                 last = f.info.frame;
                 frames.push_back(write_drawing_json(f.drawing, &f.info));
-            },
-            w);
+            });
         CHECK(last == s.last_frame);
         if (threads == 1) {
             CHECK(stats.peak_held_frames == 1);
@@ -186,8 +185,7 @@ TEST_CASE("a sink's error stops the run and is the one reported", "[app][sequenc
                 [&](OutputFrame&& f) {
                     ++seen;
                     if (f.info.frame == 3) throw Error(ErrorKind::Output, FileLoc{"frame_0003.svg"}, "disk full");
-                },
-                w);
+                });
             FAIL("no error");
         } catch (const Error& e) {
             CHECK(e.kind() == ErrorKind::Output);

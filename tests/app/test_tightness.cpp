@@ -136,7 +136,7 @@ Measured measure(const TrueScene& ts, Scene scene, double ink_offset, double con
     RunOptions o;
     o.metrics = true;
     o.threads = 2;
-    const SequenceResult r = run_sequence(scene, o, w);
+    const SequenceResult r = run_sequence(scene, o);
     const double key_distance[2] = {distance_to(r.frames.front().drawing.layers[0].strokes, truth),
                                     distance_to(r.frames.back().drawing.layers[0].strokes, truth)};
     Measured m;
@@ -216,9 +216,9 @@ TEST_CASE("the ink budget brings every inbetween's ink to its keys', moving no s
         RunOptions o;
         o.metrics = true;
         scene.params.rule.budget = LengthBudget::Balanced;
-        const SequenceResult balanced = run_sequence(scene, o, w);
+        const SequenceResult balanced = run_sequence(scene, o);
         scene.params.rule.budget = LengthBudget::Ink;
-        const SequenceResult ink = run_sequence(scene, o, w);
+        const SequenceResult ink = run_sequence(scene, o);
         INFO(ts.name);
         REQUIRE(ink.frames.size() == balanced.frames.size());
         double worst_balanced = 0, worst_ink = 0;

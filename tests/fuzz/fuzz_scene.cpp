@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "app/scene.h"
 #include "fuzz_check.h"
 
@@ -11,7 +13,7 @@ namespace {
 
 std::string scene_folder() {
     namespace fs = std::filesystem;
-    const fs::path dir = fs::temp_directory_path() / "inbetween_fuzz_scene";
+    const fs::path dir = fs::temp_directory_path() / ("inbetween_fuzz_scene-" + std::to_string(::getpid()));
     fs::create_directories(dir);
     const char* key = R"({"format":"inbetween-drawing","version":1,"canvas":{"width":64,"height":64},
 "layers":[{"name":"a","strokes":[{"id":1,"thickness":2,"points":[[8,8],[30,20],[50,50]]}]}]})";

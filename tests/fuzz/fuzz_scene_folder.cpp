@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "app/auto_register.h"
 #include "app/limits.h"
 #include "app/scene.h"
@@ -19,7 +21,8 @@ namespace {
 const char* const kFiles[] = {"scene.json", "key1.json", "key2.json", "lattice.json"};
 
 std::filesystem::path folder() {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "inbetween_fuzz_scene_folder";
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("inbetween_fuzz_scene_folder-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
     return dir;
 }

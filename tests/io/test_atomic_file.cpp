@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "support.h"
+
 #include <filesystem>
 #include <fstream>
 
@@ -10,8 +12,7 @@ using namespace ib;
 namespace fs = std::filesystem;
 
 TEST_CASE("atomic writes leave no temporary files", "[io]") {
-    const fs::path dir = fs::temp_directory_path() / "ib_atomic_test";
-    fs::remove_all(dir);
+    const fs::path dir = test::temp_folder("atomic") / "out";
     make_directories(dir.string());
     write_file_atomic((dir / "a.txt").string(), "hello");
     std::ifstream in(dir / "a.txt");
@@ -28,8 +29,7 @@ TEST_CASE("atomic writes leave no temporary files", "[io]") {
 }
 
 TEST_CASE("an output set removes its files unless committed", "[io]") {
-    const fs::path dir = fs::temp_directory_path() / "ib_outset_test";
-    fs::remove_all(dir);
+    const fs::path dir = test::temp_folder("outset") / "out";
     make_directories(dir.string());
     {
         OutputSet out;
@@ -56,8 +56,7 @@ std::string slurp(const fs::path& p) {
 }  // namespace
 
 TEST_CASE("a failed run leaves the previous run's files as they were", "[io]") {
-    const fs::path dir = fs::temp_directory_path() / "ib_outset_rerun";
-    fs::remove_all(dir);
+    const fs::path dir = test::temp_folder("outset_rerun") / "out";
     make_directories(dir.string());
     {
         OutputSet first;
@@ -79,8 +78,7 @@ TEST_CASE("a failed run leaves the previous run's files as they were", "[io]") {
 }
 
 TEST_CASE("devices and FIFOs are written in place, symlinks keep pointing where they did", "[io]") {
-    const fs::path dir = fs::temp_directory_path() / "ib_outset_special";
-    fs::remove_all(dir);
+    const fs::path dir = test::temp_folder("outset_special") / "out";
     make_directories(dir.string());
     // /dev/null stays a device.
     write_file_atomic("/dev/null", "report");

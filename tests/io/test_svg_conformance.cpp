@@ -193,8 +193,7 @@ TEST_CASE("SVG conformance: resvg's shape, path and transform files read as libr
         test::skip("../shared/data/resvg-tests or rsvg-convert is absent");
         return;
     }
-    const fs::path dir = fs::temp_directory_path() / "ib_svg_conformance";
-    fs::create_directories(dir);
+    const fs::path dir = test::temp_folder("svg_conformance");
     std::ofstream(dir / "centre_lines.css") << kCentreLines;
     const ImageCodec codec;
     const auto exceptions_ = exceptions();

@@ -87,7 +87,7 @@ TEST_CASE("PNG encoding round-trips and is deterministic", "[render][gl]") {
     const std::string a = codec.encode_png(img, "a.png"), b = codec.encode_png(img, "b.png");
     CHECK(a == b);
     CHECK(a.substr(1, 3) == "PNG");
-    const fs::path file = fs::temp_directory_path() / "ib_png_roundtrip.png";
+    const fs::path file = test::temp_folder("png_roundtrip") / "a.png";
     std::ofstream(file, std::ios::binary) << a;
     const Image back = codec.read_image(file.string());
     fs::remove(file);
@@ -103,8 +103,7 @@ TEST_CASE("a frame's PNG and its SVG agree (inked IoU >= 0.9 against rsvg-conver
     auto ctx = gl::create_context(gl::ContextKind::Auto);
     StrokeRenderer r(*ctx);
     const ImageCodec codec;
-    const fs::path tmp = fs::temp_directory_path() / "ib_iou_test";
-    fs::create_directories(tmp);
+    const fs::path tmp = test::temp_folder("iou");
     double worst = 1;
     size_t frames = 0;
     for (const char* name : {"01_style", "03_thickness", "04_moving", "05_multi_layer", "06_table2"}) {
@@ -112,7 +111,7 @@ TEST_CASE("a frame's PNG and its SVG agree (inked IoU >= 0.9 against rsvg-conver
         const Scene scene = load_scene_file(test::source_path(std::string("samples/") + name + "/scene.json"), w);
         RunOptions o;
         o.threads = 2;
-        const SequenceResult res = run_sequence(scene, o, w);
+        const SequenceResult res = run_sequence(scene, o);
         for (const OutputFrame& f : res.frames) {
             const Image ours = r.render(f.drawing, RenderOptions{});
             const fs::path svg = tmp / "f.svg", png = tmp / "f.png";

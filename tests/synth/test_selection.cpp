@@ -202,6 +202,14 @@ TEST_CASE("I[D_S] of a polyline matches its map", "[synth][selection]") {
     const GridSpec g = GridSpec::for_canvas(300, 300, dp);
     const Stroke s = test::arc_stroke(0, {150, 150}, 50, 0, 3, 30);
     CHECK(integrated_density(s.points, g, dp) == Approx(polyline_density(s.points, g, dp).integral()));
+    // Independent of the map: I[D_S] grows with arc length alone (a
+    // normalized kernel per unit length), whatever the stroke's shape.
+    const Stroke line = test::line_stroke(1, {50, 100}, {250, 100}, 40);
+    const Stroke half = test::line_stroke(2, {50, 100}, {150, 100}, 20);
+    const double per_px_arc = integrated_density(s.points, g, dp) / arc_length(s);
+    const double per_px_line = integrated_density(line.points, g, dp) / arc_length(line);
+    CHECK(per_px_arc == Approx(per_px_line).epsilon(0.02));
+    CHECK(integrated_density(half.points, g, dp) == Approx(0.5 * integrated_density(line.points, g, dp)).epsilon(0.02));
 }
 
 TEST_CASE("Algorithm 2: omega -> 0 is Algorithm 1, gamma = 0 admits nothing, omega = 1 stops at L*", "[synth][selection]") {

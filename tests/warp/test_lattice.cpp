@@ -70,7 +70,11 @@ TEST_CASE("a covering lattice holds every point", "[warp][lattice]") {
     const std::vector<Vec2> pts = {{3, 4}, {100, 40}, {-20, 75}};
     const Lattice l = covering_lattice(pts, 32, 1);
     QuadLocator loc(l, l.first);
-    for (const Vec2& p : pts) CHECK(loc.locate(p).quad >= 0);
+    for (const Vec2& p : pts) {
+        const LatticeCoords c = loc.locate(p);
+        REQUIRE(c.quad >= 0);
+        CHECK(glm::distance(bilinear(l.first, l.quads[size_t(c.quad)], c.u, c.v), p) < 1e-9);
+    }
     CHECK(l.first == l.second);
 }
 
@@ -90,8 +94,11 @@ TEST_CASE("point location does not depend on the lattice's informative cell size
         l.cell = cell;
         const QuadLocator locate(l, l.first);
         INFO("cell " << cell);
-        CHECK(locate.locate({100, 100}).quad >= 0);
-        CHECK(locate.locate({160, 130}).quad >= 0);
+        for (const Vec2 p : {Vec2(100, 100), Vec2(160, 130)}) {
+            const LatticeCoords c = locate.locate(p);  // found, and its coordinates give p back
+            REQUIRE(c.quad >= 0);
+            CHECK(glm::distance(bilinear(l.first, l.quads[size_t(c.quad)], c.u, c.v), p) < 1e-9);
+        }
         CHECK(locate.locate({1000, 1000}).quad < 0);
     }
     // Far-away coordinates neither overflow nor hang.
