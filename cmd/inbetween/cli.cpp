@@ -317,7 +317,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
         return scene;
     }
     // `plan` needs the keys' frames, not their strokes: it reads no drawing.
-    const DrawingReader read_key = o.plan ? key_placeholder : read_drawing_file;
+    const DrawingReader read_key = o.plan ? key_without_strokes : read_drawing_file;
     Scene scene;
     if (o.inputs.size() == 1) {
         if (!is_scene_file(o.inputs[0])) {

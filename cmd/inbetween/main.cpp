@@ -412,14 +412,10 @@ int check_command(const ib::cli::Options& options) {
         const std::string summary = ib::check_summary(folders, bound_checks);
         if (!options.report.empty()) {
             const std::filesystem::path report = options.report;
-            std::vector<long> key_frames;
-            for (const ib::LayerTrack& t : scene.layers)
-                for (const ib::LayerKey& k : t.keys) key_frames.push_back(k.frame);
             ib::write_outputs(options.report,
                               {{(report / "junit.xml").string(), ib::check_junit_xml(folders, bound_checks)},
                                {(report / "index.html").string(),
-                                ib::check_report_html(folders, options.golden, scene.output.directory, key_frames, r.rows,
-                                                      bounds, summary)}});
+                                ib::check_report_html(folders, options.golden, scene, r.rows, bounds, summary)}});
         }
         write_stdout(options, summary + "\n");
         const bool bounds_ok = std::all_of(bound_checks.begin(), bound_checks.end(), [](const ib::BoundCheck& b) { return b.ok; });

@@ -1,6 +1,8 @@
 #include "app/check.h"
 
 #include "app/flipbook.h"
+#include "app/outputs.h"
+#include "app/scene.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -16,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/number_format.h"
+#include "core/text.h"
 #include "io/atomic_file.h"
 #include "io/drawing_file.h"
 #include "io/json_value.h"
@@ -232,20 +235,6 @@ std::set<std::string> listed_files(const std::string& dir, bool approved) {
     return names;
 }
 
-std::string xml_escape(const std::string& s) {
-    std::string out;
-    for (char ch : s) {
-        switch (ch) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default:
-                if ((unsigned char)ch >= 0x20 || ch == '\n' || ch == '\t') out += ch;
-        }
-    }
-    return out;
-}
 
 }  // namespace
 
@@ -255,7 +244,7 @@ FileCheck compare_file(const std::string& name, const std::string& approved, con
     c.name = name;
     const std::string want = read_text_file(approved), got = read_text_file(made);
     if (want == got) return c;
-    const std::string ext = fs::path(name).extension().string();
+    const std::string ext = lower_extension(name);
     if (ext == ".svg" || ext == ".json")
         return compare_drawings(c, read_frame(approved, true), read_frame(made, false), tolerance);
     if (ext == ".csv") return compare_csv(c, want, got, tolerance);
@@ -379,12 +368,12 @@ std::string check_junit_xml(const FolderCheck& f, const std::vector<BoundCheck>&
         std::string s = "  <testsuite name=\"" + name + "\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
                         std::to_string(failures) + "\" errors=\"0\" skipped=\"0\">\n";
         for (const Case& c : cases) {
-            s += "    <testcase classname=\"inbetween.check." + name + "\" name=\"" + xml_escape(c.name) + "\"";
+            s += "    <testcase classname=\"inbetween.check." + name + "\" name=\"" + xml_escaped(c.name) + "\"";
             if (c.failure.empty()) {
                 s += "/>\n";
             } else {
-                s += ">\n      <failure message=\"" + xml_escape(c.failure) + "\" type=\"" +
-                     (name == "bounds" ? "bound" : "difference") + "\">" + xml_escape(c.failure) + "</failure>\n    </testcase>\n";
+                s += ">\n      <failure message=\"" + xml_escaped(c.failure) + "\" type=\"" +
+                     (name == "bounds" ? "bound" : "difference") + "\">" + xml_escaped(c.failure) + "</failure>\n    </testcase>\n";
             }
         }
         return s + "  </testsuite>\n";
@@ -399,14 +388,6 @@ std::string check_junit_xml(const FolderCheck& f, const std::vector<BoundCheck>&
 
 namespace {
 
-// The frame number of NAME_DIGITS.svg, or -1.
-long svg_frame_number(const std::string& name) {
-    const size_t dot = name.rfind(".svg"), us = name.rfind('_');
-    if (dot == std::string::npos || dot + 4 != name.size() || us == std::string::npos || us + 1 >= dot) return -1;
-    const std::string digits = name.substr(us + 1, dot - us - 1);
-    if (digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos) return -1;
-    return std::stol(digits);
-}
 
 // Per frame: the worst value of a metric over the frame's layers.
 FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& rows, double (*value)(const MetricsRow&),
@@ -428,9 +409,13 @@ FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& row
 
 }  // namespace
 
-std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const std::string& made_dir,
-                              const std::vector<long>& key_frames, const std::vector<MetricsRow>& rows,
-                              const MetricsBounds& bounds, const std::string& summary) {
+std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
+                              const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
+                              const std::string& summary) {
+    const std::string& made_dir = scene.output.directory;
+    std::vector<long> key_frames;
+    for (const LayerTrack& t : scene.layers)
+        for (const LayerKey& k : t.keys) key_frames.push_back(k.frame);
     struct Entry {
         std::string name, verdict, detail;
         bool approved = false, made = false;
@@ -438,8 +423,8 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
     std::vector<std::pair<long, Entry>> entries;
     const auto add = [&](const std::string& name, const std::string& verdict, const std::string& detail, bool approved,
                          bool made) {
-        const long frame = svg_frame_number(name);
-        if (frame >= 0) entries.push_back({frame, Entry{name, verdict, detail, approved, made}});
+        const std::optional<long> frame = frame_number_of_file(name, scene.output.name);
+        if (frame && lower_extension(name) == ".svg") entries.push_back({*frame, Entry{name, verdict, detail, approved, made}});
     };
     for (const FileCheck& f : folders.files)
         add(f.name, f.verdict == Verdict::Identical ? "identical" : f.verdict == Verdict::WithinTolerance ? "within" : "differs",

@@ -18,6 +18,8 @@
 
 namespace ib {
 
+struct Scene;
+
 struct CheckTolerance {
     double geometry = 0.5;       // px a stroke's points may move
     double width = 0.01;         // relative change of a stroke's width
@@ -85,11 +87,11 @@ std::string check_summary(const FolderCheck& folders, const std::vector<BoundChe
 std::string check_junit_xml(const FolderCheck& folders, const std::vector<BoundCheck>& bounds);
 
 // The check as a flipbook page (app/flipbook.h): every frame SVG of either
-// folder in frame order, approved and new, its verdict, keys marked (their
-// frame numbers in `key_frames`), and the run's metrics with the bounds.
-std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const std::string& made_dir,
-                              const std::vector<long>& key_frames, const std::vector<MetricsRow>& rows,
-                              const MetricsBounds& bounds, const std::string& summary);
+// folder in frame order (the run's in scene.output.directory), approved and
+// new, its verdict, the scene's keys marked, and the run's metrics with the bounds.
+std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
+                              const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
+                              const std::string& summary);
 
 // Replaces `dir` with a folder holding exactly `files` (name, content): the
 // new folder is written beside it, then swapped in with one rename

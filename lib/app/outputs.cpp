@@ -21,6 +21,17 @@ namespace ib {
 
 namespace fs = std::filesystem;
 
+std::optional<long> frame_number_of_file(const std::string& file, const std::string& name) {
+    if (file.size() <= name.size() + 1 || file.compare(0, name.size(), name) != 0 || file[name.size()] != '_')
+        return std::nullopt;
+    const size_t dot = file.rfind('.');
+    if (dot == std::string::npos || dot <= name.size() + 1) return std::nullopt;
+    const std::string ext = file.substr(dot + 1), digits = file.substr(name.size() + 1, dot - name.size() - 1);
+    if (ext != "svg" && ext != "json" && ext != "png") return std::nullopt;
+    if (digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+    return std::stol(digits);
+}
+
 bool shows_key(const FrameInfo& info) {
     for (const LayerFrameInfo& l : info.layers)
         if (l.is_key) return true;
@@ -236,21 +247,6 @@ std::vector<std::string> OutputFolder::commit() {
     return staged_.written();
 }
 
-namespace {
-
-// The frame number of "NAME_DIGITS.svg|json|png", or nullopt.
-std::optional<long> frame_of_file(const std::string& file, const std::string& name) {
-    if (file.size() <= name.size() + 1 || file.compare(0, name.size(), name) != 0 || file[name.size()] != '_')
-        return std::nullopt;
-    const size_t dot = file.rfind('.');
-    if (dot == std::string::npos || dot <= name.size() + 1) return std::nullopt;
-    const std::string ext = file.substr(dot + 1), digits = file.substr(name.size() + 1, dot - name.size() - 1);
-    if (ext != "svg" && ext != "json" && ext != "png") return std::nullopt;
-    if (digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-    return std::stol(digits);
-}
-
-}  // namespace
 
 void OutputFolder::remove_stale_frames() const {
     if (!owned_) return;
@@ -260,7 +256,7 @@ void OutputFolder::remove_stale_frames() const {
     fs::directory_iterator it(directory_, ec);
     for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
         const std::string file = it->path().filename().string();
-        const std::optional<long> frame = frame_of_file(file, owned_->name);
+        const std::optional<long> frame = frame_number_of_file(file, owned_->name);
         if (!frame || *frame < owned_->first || *frame > owned_->last || written.count(file)) continue;
         if (!it->is_regular_file(ec) || fs::is_symlink(it->symlink_status(ec))) continue;
         std::error_code rm;

@@ -21,6 +21,10 @@ namespace ib {
 // True when a frame shows a key in one of its layers.
 bool shows_key(const FrameInfo& info);
 
+// The frame number of a frame file NAME_DIGITS.svg/.json/.png (any digit
+// count), or nullopt for another name.
+std::optional<long> frame_number_of_file(const std::string& file, const std::string& name);
+
 // File name (without folder) of a frame: e.g. frame_0007.svg.
 std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, const std::string& extension);
 

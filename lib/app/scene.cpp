@@ -152,7 +152,7 @@ static std::string relative_to(const fs::path& base, const std::string& p) {
 
 static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings, DrawingReader read_key);
 
-Drawing key_placeholder(const std::string& path, Warnings&) {
+Drawing key_without_strokes(const std::string& path, Warnings&) {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
     if (!fs::exists(st)) throw Error(ErrorKind::Input, FileLoc{path}, "cannot open: No such file or directory");

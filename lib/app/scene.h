@@ -112,12 +112,13 @@ struct SceneSpec {
 };
 
 // How a scene's key drawings are read: read_drawing_file, or
-// key_placeholder where only the scene's frames are needed (`plan`).
+// key_without_strokes where only the scene's frames are needed (`plan`).
 using DrawingReader = Drawing (*)(const std::string& path, Warnings& warnings);
 
-// A key drawing that is not read: the file must exist and be a file; it has
-// one empty layer (so the scene keeps one track) and a 1 x 1 canvas.
-Drawing key_placeholder(const std::string& path, Warnings& warnings);
+// A key drawing whose file is checked but not parsed: it must exist and be a
+// regular file; the drawing has one layer without strokes (so the scene
+// keeps one track) and a 1 x 1 canvas. `plan` needs no more.
+Drawing key_without_strokes(const std::string& path, Warnings& warnings);
 
 // Reads a scene file, in either form (keys shared by all layers, or a list
 // of layers each with its own keys and intervals); paths inside it are

@@ -1,7 +1,6 @@
 #include "io/frite_reader.h"
 
 #include <algorithm>
-#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -12,6 +11,7 @@
 #include <tinyxml2.h>
 
 #include "core/error.h"
+#include "core/text.h"
 #include "io/text_file.h"
 #include "io/xml_error.h"
 
@@ -92,14 +92,12 @@ private:
     // An integer attribute, absent -> nullopt; one that is not an integer
     // or out of range is an error (tinyxml2 saturates 1e20 to 2^63 - 1).
     std::optional<long> optional_integer(const XMLElement* e, const char* name) {
-        const char* text = e->Attribute(name);
-        if (!text) return std::nullopt;
-        const char* end = text + std::strlen(text);
-        while (text < end && std::isspace((unsigned char)*text)) ++text;
-        while (end > text && std::isspace((unsigned char)end[-1])) --end;
+        const char* attribute = e->Attribute(name);
+        if (!attribute) return std::nullopt;
+        const std::string_view text = trim_blanks(attribute);
         long v = 0;
-        const auto r = std::from_chars(text, end, v);
-        if (text == end || r.ec != std::errc() || r.ptr != end)
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
             throw input_error(at(e), std::string("<") + e->Name() + "> attribute " + name + " \"" + e->Attribute(name) +
                                          "\" is not an integer in range");
         return v;

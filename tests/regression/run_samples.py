@@ -23,10 +23,15 @@ update = os.environ.get("INBETWEEN_UPDATE_GOLDENS") == "1"
 passed = failed = 0
 
 
-def check(name, args):
-    """One `inbetween check`; its summary and what differs are printed on failure."""
+def check(name, args, may_lack_gl=False):
+    """One `inbetween check`; its summary and what differs are printed on
+    failure. With may_lack_gl, a build or machine without a GL driver (a
+    usage error, exit 2, naming GL) skips it."""
     global passed, failed
     run = subprocess.run([binary, "check"] + args + (["--update"] if update else []), capture_output=True, text=True)
+    if may_lack_gl and run.returncode == 2 and "GL" in run.stderr:
+        print(f"{name}: skipped: {run.stderr.strip()}")
+        return
     if run.returncode == 0:
         passed += 1
         print(f"{name}: {run.stdout.strip()}")
@@ -47,13 +52,8 @@ for sample in sorted(p for p in (source / "samples").iterdir() if (p / "scene.js
     if not pngs:
         continue
     frame = str(int(pngs[0].stem.split("_")[1]))
-    probe = subprocess.run([binary, scene, "--format", "png", "--frames", frame, "-o", str(out / "png_probe"), "-q"],
-                           capture_output=True, text=True)
-    if probe.returncode != 0:  # no GL driver in this build or on this machine
-        print(f"{sample.name}: no PNG ({probe.stderr.strip()}): PNG golden skipped")
-        continue
     check(f"{sample.name} PNG", [scene, "--golden", str(sample / "golden_png"), "--format", "png", "--scale", "0.5",
-                                 "--frames", frame, "--report", str(out / "png")])
+                                 "--frames", frame, "--report", str(out / "png")], may_lack_gl=True)
 
 print(f"{passed} passed, {failed} failed")
 sys.exit(1 if failed else 0)
