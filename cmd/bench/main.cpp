@@ -103,6 +103,7 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
     if (paper || selection == ib::Selection::Naive) {
         params.rule = ib::PaperRules::rule();
         params.key_fade = ib::PaperRules::key_fade;
+        params.density.resample_step = ib::PaperRules::resample_step;
     }
     ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
     ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};
@@ -217,11 +218,14 @@ int main(int argc, char** argv) {
         }
         const Row rows[] = {
             {"S_k(t): warping & resampling", &ib::SynthesisProfile::warping},
+            {"I*: the keys' rendered ink at t", &ib::SynthesisProfile::key_ink},
             {"D*(t): target density interpolation", &ib::SynthesisProfile::target_density},
             {"D(S): stroke (covered) densities", &ib::SynthesisProfile::stroke_densities},
             {"S^: stroke selection", &ib::SynthesisProfile::selection},
             {"D*: density map update", &ib::SynthesisProfile::density_update},
             {"ink budget", &ib::SynthesisProfile::ink_budget},
+            {"output strokes, flow, histories", &ib::SynthesisProfile::assembly},
+            {"key coverage diagnostics", &ib::SynthesisProfile::diagnostics},
             {"other", &ib::SynthesisProfile::other},
         };
         std::printf("inbetween_bench: %d repetitions, medians, one thread, CPU backend\n\n", reps);

@@ -120,11 +120,14 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--limit", o.limits,
                    "Raise or lower a resource limit: NAME=N (points-per-stroke, strokes-per-key, frames, "
                    "candidate-points-per-key, lattice-quads; docs/cli.md)");
-    app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off");
+    app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off --stamp-step 2.5");
     app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
         ->check(CLI::Range(0, 10000));
     app.add_option("--cell", o.cell, "Lattice cell size l in px; sets the density kernel sigma = 3/4 l (default 32)")
         ->check(kFinite)->check(CLI::Range(1.0, 4096.0));
+    app.add_option("--stamp-step", o.stamp_step,
+                   "Arc-length step of the density stamps in px (default sigma/4, 6 px at l = 32; 2.5: the paper's)")
+        ->check(kFinite)->check(CLI::Range(0.1, 100.0));
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     o.threads = int(hw);
     app.add_option("-j,--threads", o.threads, "Worker threads (default: all cores); output does not depend on it")
@@ -250,6 +253,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         params.key_fade = PaperRules::key_fade;
         params.candidates.filter_level = PaperRules::filter_level;
         params.candidates.max_ink_offset = PaperRules::max_ink_offset;
+        params.density.resample_step = PaperRules::resample_step;
     }
     if (!o.coverage.empty()) {
         const auto c = parse_coverage_criterion(o.coverage);
@@ -262,6 +266,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         params.rule.budget = *b;
     }
     if (o.key_fade >= 0) params.key_fade = o.key_fade;
+    if (o.stamp_step > 0) params.density.resample_step = o.stamp_step;
     if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
     if (o.consensus >= 0) params.rule.consensus = o.consensus;
     if (o.ink_offset_given) {

@@ -48,6 +48,7 @@ struct Options {
     long long seed = -1;
     int candidates = -1;
     double cell = -1;
+    double stamp_step = -1;  // px; -1: the scene's (default sigma / 4)
     std::vector<std::string> lattices;
     std::string timing;
     bool extend_lattice = false;

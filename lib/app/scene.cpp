@@ -458,7 +458,7 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
 
 void validate_scene(const Scene& scene) {
     const DensityParams& d = scene.params.density;
-    if (!(d.lattice_cell > 0) || !(d.resample_step > 0))
+    if (!(d.lattice_cell > 0) || !(d.stamp_step() > 0))
         throw Error(ErrorKind::Usage, "lattice cell and resample step must be positive");
     if (!(scene.width > 0 && scene.height > 0)) throw Error(ErrorKind::Input, "the scene has no canvas size");
     for (const LayerTrack& t : scene.layers) {

@@ -25,7 +25,7 @@ std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene,
     o += "  \"strategy\": " + quoted(format_strategy(scene.params.strategy)) + ",\n";
     const SynthesisParams& p = scene.params;
     o += "  \"parameters\": {\"lattice_cell\": " + format_shortest(p.density.lattice_cell) +
-         ", \"resample_step\": " + format_shortest(p.density.resample_step) +
+         (p.density.resample_step > 0 ? ", \"resample_step\": " + format_shortest(p.density.resample_step) : "") +
          ", \"candidates_per_stroke\": " + std::to_string(p.candidates.per_stroke) +
          ", \"perturbation\": " + format_shortest(p.candidates.linear_range) +
          ", \"slide_fraction\": " + format_shortest(p.candidates.slide_fraction) +

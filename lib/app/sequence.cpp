@@ -146,6 +146,7 @@ public:
         grid_ = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
         synthesis_params_ = scene.params;
         synthesis_params_.ink_diagnostics = options.metrics;
+        synthesis_params_.diagnostics = options.metrics;
         synthesis_params_.candidates.max_ink_offset = ink_offset_for(scene.params);
         prepared_.resize(nlayers_);
         candidates_.resize(nlayers_);

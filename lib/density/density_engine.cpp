@@ -71,7 +71,7 @@ public:
 
     void subtract(const std::vector<Vec2>& stroke, double scale) override {
         s_.samples.clear();
-        resample_weighted(stroke, params_.resample_step, s_.samples);
+        resample_weighted(stroke, params_.stamp_step(), s_.samples);
         s_.touched.clear();
         std::vector<double>& delta = s_.delta;
         accumulate_stamps(s_.samples, target_.grid, params_, scale, delta, s_.touched);

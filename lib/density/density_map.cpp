@@ -52,14 +52,14 @@ void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params
                     DensityMap& density, DensityMap* attribute, double attribute_value,
                     std::vector<WeightedPoint>& samples) {
     samples.clear();
-    resample_weighted(points, params.resample_step, samples);
+    resample_weighted(points, params.stamp_step(), samples);
     stamp_samples(samples, params, scale, density, attribute, attribute_value);
 }
 
 void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams& params, double scale,
                            DensityMap& density) {
     std::vector<WeightedPoint> samples;
-    resample_weighted(points, params.resample_step, samples);
+    resample_weighted(points, params.stamp_step(), samples);
     const GridSpec& g = density.grid;
     const double sigma = params.sigma(), r = params.support();
     for (const WeightedPoint& s : samples) {
@@ -84,7 +84,7 @@ DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& gri
 
 double integrated_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params) {
     std::vector<WeightedPoint> samples;
-    resample_weighted(points, params.resample_step, samples);
+    resample_weighted(points, params.stamp_step(), samples);
     double sum = 0;
     for (const WeightedPoint& wp : samples)
         for_each_stamp_row(grid, params, wp.p, wp.weight, [&](size_t, int n, double gy, const double* gx) {

@@ -39,7 +39,7 @@ struct DensityMap {
 template <class F>
 void for_each_stamp_row(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
 
-// Stamps a polyline resampled every params.resample_step px: adds
+// Stamps a polyline resampled every params.stamp_step() px: adds
 // scale * w * G into `density` for every sample of weight w and, when
 // `attribute` is not null, scale * w * attribute_value * G into `attribute`
 // (scale -1 subtracts a stroke; 1 - t and t blend two keys).

@@ -12,7 +12,13 @@ namespace ib {
 // size l (the paper's default is 32 px).
 struct DensityParams {
     double lattice_cell = 32.0;   // l in px
-    double resample_step = 2.5;   // arc-length step of stamped points, px (Sec. 3.2)
+    // Arc-length step of stamped points, px; 0: stamp_step() ties it to the
+    // kernel, sigma / kSamplesPerSigma. The paper stamps every 2.5 px
+    // (Sec. 3.2, PaperRules::resample_step); a sum of Gaussians spaced
+    // sigma / 4 apart differs from their line integral by about e^-316, so
+    // sigma / 4 draws the same map with 1/2.4 of the stamps at l = 32
+    // (docs/performance.md, "Stamp spacing").
+    double resample_step = 0;
     double sigma_per_cell = 0.75; // sigma = 3/4 l (Sec. 3.2)
     double cells_per_lattice_cell = 4.0;  // map pixel size h = l / 4
     double support_sigmas = 3.0;  // stamp support: |dx|, |dy| <= 3 sigma
@@ -20,6 +26,8 @@ struct DensityParams {
     double sigma() const { return sigma_per_cell * lattice_cell; }
     double cell() const { return lattice_cell / cells_per_lattice_cell; }
     double support() const { return support_sigmas * sigma(); }
+    static constexpr double kSamplesPerSigma = 4;
+    double stamp_step() const { return resample_step > 0 ? resample_step : sigma() / kSamplesPerSigma; }
 };
 
 // A regular grid of nx * ny square cells of size h whose cell (0, 0) starts at

@@ -117,7 +117,9 @@ std::vector<Part> make_parts(const SideData sides[2]) {
 struct PreparedFrame {
     double t = 0;
     std::vector<FrameCandidate> cands;              // with the key fade
-    std::vector<std::vector<Vec2>> warped;          // candidates as the warp alone places them
+    // The warp at t: where it alone places the candidates (the reference
+    // flow of the strokes emitted, Sec. 4.2).
+    std::shared_ptr<const FrameWarp> warp;
     std::vector<std::vector<Vec2>> warped_keys[2];
     std::vector<double> warped_key_length[2];       // L of each warped key stroke
     struct PartTarget {
@@ -147,11 +149,8 @@ public:
         history_.resize(n);
         for (int k = 0; k < 2; ++k) key_history_[k].resize(sides_[k].key->strokes->size());
         consensus_weights();
-        // Candidate positions at the previous frame, for the reference flow.
-        PreparedFrame start;
-        prepare(0.0, start, nullptr);
-        previous_ = std::move(start.warped);
-        // After `start`, which needs no key ink.
+        // The warp at the previous frame, for the reference flow.
+        previous_warp_ = warp_.at(0.0);
         if (params.rule.budget == LengthBudget::Ink) choose_ink_scales();
     }
 
@@ -205,9 +204,9 @@ private:
     std::vector<History> key_history_[2];
     // The frame being synthesized (frame() only).
     const PreparedFrame* now_ = nullptr;
-    // Candidates as the warp alone placed them at the previous frame: the
-    // reference flow is the contour's motion (no key fade).
-    std::vector<std::vector<Vec2>> previous_;
+    // The warp at the previous frame: the reference flow is the contour's
+    // motion (no key fade).
+    std::shared_ptr<const FrameWarp> previous_warp_;
     std::vector<std::vector<size_t>> candidates_of_key_stroke_[2];
     bool ink_budget_ = false;  // LengthBudget::Ink, once the parts' ink scales are chosen  // per side and key stroke: candidate ids
     // Per side and key stroke: its candidates' weight in the share score,
@@ -258,8 +257,10 @@ double IntervalSynthesis::fade(int side, double t) const {
 // Stage 3: key strokes and candidates warped to t (S_k(t), Sec. 3.2); near a
 // key, its candidates approach their key stroke (SynthesisParams::key_fade).
 void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper) const {
+    PhaseTimer timer(profile_);
     pf.t = t;
-    const std::unique_ptr<FrameWarp> frame_warp = warp_.at(t);
+    pf.warp = warp_.at(t);
+    const FrameWarp* frame_warp = pf.warp.get();
     for (int k = 0; k < 2; ++k) {
         warp_embedded(*frame_warp, sides_[k].stroke_embeddings, pf.warped_keys[k]);
         pf.warped_key_length[k].resize(pf.warped_keys[k].size());
@@ -268,14 +269,12 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
     }
     const size_t n = history_.size();
     pf.cands.resize(n);
-    pf.warped.resize(n);
     for (size_t g = 0; g < n; ++g) {
         const int side = side_of(g);
         FrameCandidate& fc = pf.cands[g];
         fc.side = KeySide(side);
         fc.key_stroke = candidate_of(g).key_stroke_index;
         frame_warp->apply(sides_[side].candidate_embeddings[side == 0 ? g : g - n0_], fc.points);
-        pf.warped[g] = fc.points;
         const double a = fade(side, t);
         if (a < 1) {
             const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
@@ -285,7 +284,9 @@ void IntervalSynthesis::prepare(double t, PreparedFrame& pf, CpuDensityEngine* s
         fc.length = arc_length(fc.points);
         fc.weight = consensus_weight_[side][size_t(fc.key_stroke)];
     }
+    timer.charge(&SynthesisProfile::warping);
     if (ink_budget_) measure_key_ink(pf);
+    timer.charge(&SynthesisProfile::key_ink);
     pf.parts.clear();
     if (!stamper) return;
     pf.parts.resize(parts_.size());
@@ -485,8 +486,11 @@ void IntervalSynthesis::emit(size_t g, const std::vector<Vec2>& pts, bool kept, 
     s.thickness = max_width > 0 ? max_width : key.thickness;
     s.pressure.resize(pts.size());
     for (size_t i = 0; i < pts.size(); ++i) s.pressure[i] = max_width > 0 ? width[i] / max_width : key.pressure[i];
-    std::vector<Vec2> v(pts.size());
-    for (size_t i = 0; i < pts.size(); ++i) v[i] = now_->warped[g][i] - previous_[g][i];
+    const Embedding& embedding = sides_[side_of(g)].candidate_embeddings[g < n0_ ? g : g - n0_];
+    std::vector<Vec2> v, before;
+    now_->warp->apply(embedding, v);
+    previous_warp_->apply(embedding, before);
+    for (size_t i = 0; i < v.size(); ++i) v[i] -= before[i];
     out.flow.push_back(std::move(v));
     out.strokes.push_back(std::move(s));
     out.refs.push_back(g < n0_ ? CandidateRef{KeySide::First, int(g), cand.key_stroke_index}
@@ -521,12 +525,13 @@ void IntervalSynthesis::update_histories(int fi, const std::vector<char>& now) {
         kh.present = true;
         kh.last_present = fi;
     }
-    for (size_t g = 0; g < previous_.size(); ++g) previous_[g] = now_->warped[g];
+    previous_warp_ = now_->warp;
 }
 
 // Stage 9: diagnostics. Key coverage (weighted by 1 - t and t) overall and
 // per part, and the frame's median stroke length against the keys'.
 void IntervalSynthesis::measure_diagnostics(const PreparedFrame& pf, FrameSynthesis& out) const {
+    if (!params_.diagnostics) return;
     const double t = pf.t;
     std::vector<const std::vector<Vec2>*> lines;
     std::vector<double> lengths;
@@ -628,8 +633,8 @@ FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
         const size_t first = out.strokes.size();
         for (size_t k = 0; k < kept_ids_.size(); ++k) emit(kept_ids_[k], kept_points_[k], true, out);
         for (int pick : picks) emit(size_t(pick), pf.cands[size_t(pick)].points, false, out);
+        timer.charge(&SynthesisProfile::assembly);
         if (params_.rule.budget == LengthBudget::Ink) {
-            timer.charge(&SynthesisProfile::other);
             match_ink(p, first, out);
             timer = PhaseTimer(profile_);
         }
@@ -639,8 +644,9 @@ FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
         out.selected_length[0] += selected[0];
         out.selected_length[1] += selected[1];
     }
-    update_histories(fi, now);
     timer.charge(&SynthesisProfile::other);
+    update_histories(fi, now);
+    timer.charge(&SynthesisProfile::assembly);
     now_ = nullptr;
     return out;
 }
@@ -694,13 +700,11 @@ void synthesize_interval(const KeyLayerInput& first, const KeyLayerInput& second
     PreparedFrame pf;
     for (size_t f = 0; f < times.size(); ++f) {
         const auto started = std::chrono::steady_clock::now();
-        PhaseTimer timer(profile);
         synthesis.prepare(times[f], pf, nullptr);
-        timer.charge(&SynthesisProfile::warping);
         FrameSynthesis frame = synthesis.frame(int(f), pf);
-        timer = PhaseTimer(profile);
+        PhaseTimer timer(profile);
         synthesis.measure_diagnostics(pf, frame);
-        timer.charge(&SynthesisProfile::other);
+        timer.charge(&SynthesisProfile::diagnostics);
         frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         consume(f, std::move(frame));
     }

@@ -12,12 +12,15 @@ namespace ib {
 // seconds, accumulated over frames. Filled only when a profile is passed.
 struct SynthesisProfile {
     double warping = 0;           // S_k(t): warping & resampling of key strokes and candidates
+    double key_ink = 0;           // I*: the keys' rendered ink at t (LengthBudget::Ink)
     double target_density = 0;    // D*(t): stamping D_1, D_2, thickness maps, blending
     double stroke_densities = 0;  // C(S') of every candidate: point index and initial sums
     double selection = 0;         // arg-max picks (and the strategy's bookkeeping)
     double density_update = 0;    // D* -= D_Ŝ and the C(S') it changes
     double ink_budget = 0;        // the ink budget's rendered ink (LengthBudget::Ink)
-    double other = 0;             // output strokes, thickness lookups, histories
+    double assembly = 0;          // output strokes, thickness lookups, reference flow, histories
+    double diagnostics = 0;       // key coverage (overall, per part) and median lengths
+    double other = 0;             // the rest: frame bookkeeping between the stages
     size_t frames = 0, picks = 0;
 };
 

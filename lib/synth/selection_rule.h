@@ -39,13 +39,14 @@ struct SelectionRule {
 };
 
 // Parameters that make the whole method the paper's literal one: its
-// criterion and budget, fixed candidates (no key fade), and the density
-// filter's "non-zero" (level 0).
+// criterion and budget, fixed candidates (no key fade), the density
+// filter's "non-zero" (level 0) and stamps every 2.5 px.
 struct PaperRules {
     static SelectionRule rule() { return {CoverageCriterion::Paper, LengthBudget::Paper}; }
     static constexpr double key_fade = 0.0;
     static constexpr double filter_level = 0.0;
     static constexpr double max_ink_offset = std::numeric_limits<double>::infinity();  // no ink filter
+    static constexpr double resample_step = 2.5;  // stamps every 2.5 px (Sec. 3.2)
 };
 
 // The ink filter's distance (CandidateParams::max_ink_offset): px in

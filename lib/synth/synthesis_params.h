@@ -36,6 +36,10 @@ struct SynthesisParams {
     // Also measure the ink diagnostics of every frame (FrameSynthesis::ink_ratio,
     // looseness): read-only, for metrics runs; frames are the same without.
     bool ink_diagnostics = false;
+    // Measure the coverage diagnostics (FrameSynthesis::key_coverage,
+    // part_coverage, median lengths; stage 9). Only the metrics report reads
+    // them, so a run without one skips them; frames are the same without.
+    bool diagnostics = true;
 };
 
 // The ink filter's distance as synthesis applies it (candidates and β's

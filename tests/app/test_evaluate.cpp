@@ -47,7 +47,13 @@ TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", 
     int flickering = 0;
     for (const char* name : {"01_style", "02_style_change", "03_thickness", "04_moving"}) {
         Warnings w;
-        const Scene scene = load_scene_file(test::source_path(std::string("samples/") + name + "/scene.json"), w);
+        Scene scene = load_scene_file(test::source_path(std::string("samples/") + name + "/scene.json"), w);
+        // The paper's findings, on the paper's method (--paper).
+        scene.params.rule = PaperRules::rule();
+        scene.params.key_fade = PaperRules::key_fade;
+        scene.params.candidates.filter_level = PaperRules::filter_level;
+        scene.params.candidates.max_ink_offset = PaperRules::max_ink_offset;
+        scene.params.density.resample_step = PaperRules::resample_step;
         RunOptions o;
         o.threads = 2;
         std::map<std::string, Means> m;

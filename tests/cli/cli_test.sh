@@ -301,7 +301,7 @@ done
 run 0 "$k1" "$k2" -n 3 -o "$work/ink_off" --ink-offset off --format json
 run 0 "$k1" "$k2" -n 3 -o "$work/ink_paper" --paper --format json
 check "--ink-offset off with --paper's other rules is --paper" \
-  bash -c "cmp -s <('$bin' '$k1' '$k2' -n 3 -o '$work/ink_p2' --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off --format json -q && cat '$work'/ink_p2/*.json) <(cat '$work'/ink_paper/*.json)"
+  bash -c "cmp -s <('$bin' '$k1' '$k2' -n 3 -o '$work/ink_p2' --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off --stamp-step 2.5 --format json -q && cat '$work'/ink_p2/*.json) <(cat '$work'/ink_paper/*.json)"
 run 0 "$k1" "$k2" -n 3 -o "$work/ink_wide" --ink-offset 1000 --format json
 check "--ink-offset 1000 keeps the paper's candidates" bash -c "cmp -s <(cat '$work'/ink_wide/*.json) <(cat '$work'/ink_off/*.json)"
 printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "%s", "frame": 0}, {"drawing": "%s", "frame": 3}], "parameters": {"ink_offset": "loose"}}' "$k1" "$k2" >"$work/ink_scene.json"

@@ -106,7 +106,7 @@ void GlDensityEngine::clear() {
 
 void GlDensityEngine::stamp(const std::vector<Vec2>& polyline, double scale, double attribute) {
     std::vector<WeightedPoint> samples;
-    resample_weighted(polyline, params_.resample_step, samples);
+    resample_weighted(polyline, params_.stamp_step(), samples);
     for (const WeightedPoint& s : samples)
         pending_.insert(pending_.end(), {float(s.p.x), float(s.p.y), float(s.weight * scale), float(attribute)});
 }
