@@ -17,6 +17,8 @@
 #include <sys/resource.h>
 
 #include "process_bench.h"
+#include "scaling_bench.h"
+#include "workload.h"
 #include "app/auto_register.h"
 #include "app/outputs.h"
 #include "app/scene.h"
@@ -31,84 +33,17 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const size_t n = v.size();
-    return n == 0 ? 0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
-}
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using bench::Clock;
+using bench::median;
+using bench::seconds_since;
+using bench::synthesize;
+using bench::Workload;
 
 long peak_rss_kb() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     return u.ru_maxrss;
-}
-
-struct Workload {
-    std::string name;
-    ib::Scene scene;
-    std::vector<ib::Stroke> strokes[2];
-    std::vector<ib::Candidate> candidates[2];
-    std::vector<double> times;
-    std::unique_ptr<ib::IdentityWarp> identity;
-    ib::GridSpec grid;
-};
-
-void make_candidates(Workload& w) {
-    for (int k = 0; k < 2; ++k) {
-        w.candidates[k].clear();
-        for (size_t i = 0; i < w.strokes[k].size(); ++i) {
-            const ib::Stroke& s = w.strokes[k][i];
-            auto c = ib::generate_candidates(s, int(i), w.grid, w.scene.params.density, w.scene.params.candidates,
-                                             ib::hash_key({w.scene.seed, 0x63616e64u, 0, uint64_t(k), uint64_t(s.id)}));
-            w.candidates[k].insert(w.candidates[k].end(), c.begin(), c.end());
-        }
-    }
-}
-
-Workload load(const std::string& name, const std::string& scene_path, int per_stroke) {
-    ib::Warnings warnings;
-    Workload w;
-    w.name = name;
-    w.scene = ib::load_scene_file(scene_path, warnings);
-    if (per_stroke >= 0) w.scene.params.candidates.per_stroke = per_stroke;
-    // The paper's Table 2 workloads are its candidate counts (1,048 and 4,330
-    // on its two scenes): the ink filter, which keeps about one candidate per
-    // key stroke, is off here (docs/performance.md).
-    w.scene.params.candidates.max_ink_offset = ib::PaperRules::max_ink_offset;
-    const ib::LayerTrack& t = w.scene.layers.at(0);
-    for (int k = 0; k < 2; ++k) w.strokes[k] = ib::prepare_key_strokes(t.keys[size_t(k)].strokes, w.scene.max_segment);
-    w.grid = ib::GridSpec::for_canvas(w.scene.width, w.scene.height, w.scene.params.density);
-    const long f0 = t.keys[0].frame, f1 = t.keys[1].frame;
-    for (long f = f0 + 1; f < f1; ++f) w.times.push_back(t.intervals[0].spacing(double(f - f0) / double(f1 - f0)));
-    w.identity = std::make_unique<ib::IdentityWarp>();
-    return w;
-}
-
-// `paper`: the paper's selection rule and fixed candidates (what the naive
-// reference implements), else the scene's (the defaults).
-std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection selection, ib::SynthesisProfile* profile,
-                                           size_t max_frames = SIZE_MAX, ib::DensityEngine* engine = nullptr,
-                                           bool paper = false, int threads = 1) {
-    const ib::LayerTrack& t = w.scene.layers.at(0);
-    const ib::IntervalSpec& spec = t.intervals[0];
-    ib::IntervalWarp reg = ib::interval_warp(spec, *w.identity);
-    reg.allow_outside = true;
-    ib::SynthesisParams params = w.scene.params;
-    params.selection = selection;
-    if (paper || selection == ib::Selection::Naive) {
-        params.rule = ib::PaperRules::rule();
-        params.key_fade = ib::PaperRules::key_fade;
-        params.density.resample_step = ib::PaperRules::resample_step;
-    }
-    ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
-    ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};
-    std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
-    return ib::synthesize_interval(a, b, reg, w.grid, times, params, 7, profile, engine, threads);
 }
 
 // One interval on one and on two threads (frames prepared ahead: lib/synth/
@@ -146,10 +81,6 @@ void print_thread_rows(const std::vector<Workload>& workloads, int reps) {
     std::printf("\n");
 }
 
-struct Row {
-    const char* label;
-    double ib::SynthesisProfile::*field;
-};
 
 }  // namespace
 
@@ -202,32 +133,24 @@ int main(int argc, char** argv) {
     app.add_option("--process", process,
                    "Measure this inbetween executable as whole processes instead (startup, memory, threads)");
     app.add_option("--baseline", baseline, "With --process: another executable measured in the same run");
+    bool scaling = false;
+    app.add_flag("--scaling", scaling, "Only the cost per frame against canvas size and key-stroke count");
     CLI11_PARSE(app, argc, argv);
     if (!process.empty()) return bench::run_process_bench(process, baseline, samples, reps);
+    if (scaling) return bench::run_scaling_bench(samples, reps);
 
     try {
         std::vector<Workload> workloads;
-        workloads.push_back(load("table2", samples + "/06_table2/scene.json", -1));
-        workloads.push_back(load("table2_large", samples + "/07_table2_large/scene.json", -1));
-        workloads.push_back(load("x16k", samples + "/07_table2_large/scene.json", 36));
+        workloads.push_back(bench::load("table2", samples + "/06_table2/scene.json", -1));
+        workloads.push_back(bench::load("table2_large", samples + "/07_table2_large/scene.json", -1));
+        workloads.push_back(bench::load("x16k", samples + "/07_table2_large/scene.json", 36));
 
         if (threads_only) {
-            for (Workload& w : workloads) make_candidates(w);
+            for (Workload& w : workloads) bench::make_candidates(w);
             print_thread_rows(workloads, reps);
             return 0;
         }
-        const Row rows[] = {
-            {"S_k(t): warping & resampling", &ib::SynthesisProfile::warping},
-            {"I*: the keys' rendered ink at t", &ib::SynthesisProfile::key_ink},
-            {"D*(t): target density interpolation", &ib::SynthesisProfile::target_density},
-            {"D(S): stroke (covered) densities", &ib::SynthesisProfile::stroke_densities},
-            {"S^: stroke selection", &ib::SynthesisProfile::selection},
-            {"D*: density map update", &ib::SynthesisProfile::density_update},
-            {"ink budget", &ib::SynthesisProfile::ink_budget},
-            {"output strokes, flow, histories", &ib::SynthesisProfile::assembly},
-            {"key coverage diagnostics", &ib::SynthesisProfile::diagnostics},
-            {"other", &ib::SynthesisProfile::other},
-        };
+        const std::vector<bench::Row>& rows = bench::stage_rows();
         std::printf("inbetween_bench: %d repetitions, medians, one thread, CPU backend\n\n", reps);
         std::vector<double> totals, batched_totals;
         std::vector<std::vector<double>> table, batched_table;  // per workload, per row (ms per frame)
@@ -238,7 +161,7 @@ int main(int argc, char** argv) {
             std::vector<double> cand_times;
             for (int r = 0; r < reps; ++r) {
                 const auto t0 = Clock::now();
-                make_candidates(w);
+                bench::make_candidates(w);
                 cand_times.push_back(seconds_since(t0));
             }
             pre.push_back(median(cand_times));
