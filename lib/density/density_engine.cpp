@@ -91,6 +91,54 @@ private:
     CoverageScratch& s_;
 };
 
+// Covered densities summed from D* when asked: each candidate's point cells
+// are listed once; subtracting a stroke stamps D* only. Costs a candidate's
+// points per refresh instead of every candidate point in the stamp's
+// footprint per subtraction (which grows with the square of the strokes
+// drawn over one area: docs/performance.md, "Scaling").
+class CpuLazyCoverage final : public Coverage {
+public:
+    CpuLazyCoverage(const std::vector<const std::vector<Vec2>*>& candidates, const std::vector<char>& eligible,
+                    const DensityParams& params, DensityMap& target, CoverageScratch& scratch)
+        : params_(params), target_(target), s_(scratch) {
+        const GridSpec& grid = target.grid;
+        s_.cells.clear();
+        s_.offsets.assign(candidates.size() + 1, 0);
+        for (size_t i = 0; i < candidates.size(); ++i) {
+            s_.offsets[i] = s_.cells.size();
+            if (eligible[i])
+                for (const Vec2& p : *candidates[i]) s_.cells.push_back(grid.cell_of(p));
+        }
+        s_.offsets[candidates.size()] = s_.cells.size();
+        s_.covered.assign(candidates.size(), 0.0);
+        for (size_t i = 0; i < candidates.size(); ++i) s_.covered[i] = refresh(i);
+    }
+
+    const std::vector<double>& covered() override {
+        for (size_t i = 0; i < s_.covered.size(); ++i) s_.covered[i] = refresh(i);
+        return s_.covered;
+    }
+
+    double refresh(size_t i) override {
+        const std::vector<double>& D = target_.value;
+        double sum = 0;
+        for (size_t k = s_.offsets[i]; k < s_.offsets[i + 1]; ++k) {
+            const long c = s_.cells[k];
+            if (c >= 0) sum += D[size_t(c)];
+        }
+        return sum;
+    }
+
+    void subtract(const std::vector<Vec2>& stroke, double scale) override {
+        stamp_polyline(stroke, params_, -scale, target_, nullptr, 0.0, s_.samples);
+    }
+
+private:
+    const DensityParams& params_;
+    DensityMap& target_;
+    CoverageScratch& s_;
+};
+
 }  // namespace
 
 CpuDensityEngine::CpuDensityEngine(const GridSpec& grid, const DensityParams& params)
@@ -121,6 +169,11 @@ void CpuDensityEngine::load(const DensityMap& density, const DensityMap& attribu
 std::unique_ptr<Coverage> CpuDensityEngine::coverage(const std::vector<const std::vector<Vec2>*>& candidates,
                                                      const std::vector<char>& eligible) {
     return std::make_unique<CpuCoverage>(candidates, eligible, params_, density_, scratch_);
+}
+
+std::unique_ptr<Coverage> CpuDensityEngine::lazy_coverage(const std::vector<const std::vector<Vec2>*>& candidates,
+                                                          const std::vector<char>& eligible) {
+    return std::make_unique<CpuLazyCoverage>(candidates, eligible, params_, density_, scratch_);
 }
 
 }  // namespace ib

@@ -21,6 +21,9 @@ public:
     virtual const std::vector<double>& covered() = 0;
     // D* <- D* - scale D_S (scale -1 puts a stroke back).
     virtual void subtract(const std::vector<Vec2>& stroke, double scale = 1.0) = 0;
+    // C of candidate i after all subtractions so far. A lazy coverage
+    // (DensityEngine::lazy_coverage) computes it here from D*; others read covered().
+    virtual double refresh(size_t i) { return covered()[i]; }
 };
 
 class DensityEngine {
@@ -38,6 +41,14 @@ public:
     // an engine at a time (they share its buffers).
     virtual std::unique_ptr<Coverage> coverage(const std::vector<const std::vector<Vec2>*>& candidates,
                                                const std::vector<char>& eligible) = 0;
+    // The same for a caller that reads C one candidate at a time (refresh)
+    // and seldom reads them all: subtracting then changes only D*, and C is
+    // summed from D* when asked (Algorithm 1's lazy arg-max). Engines without
+    // such a coverage give coverage()'s.
+    virtual std::unique_ptr<Coverage> lazy_coverage(const std::vector<const std::vector<Vec2>*>& candidates,
+                                                    const std::vector<char>& eligible) {
+        return coverage(candidates, eligible);
+    }
 };
 
 // The CPU coverage's buffers (cell -> candidate index, covered densities,
@@ -48,6 +59,7 @@ struct CoverageScratch {
     std::vector<uint32_t> start, fill, entry, touched;
     std::vector<double> covered, delta;     // delta: all zero between subtractions
     std::vector<WeightedPoint> samples;
+    std::vector<size_t> offsets;            // lazy coverage: candidate i's cells start here
 };
 
 class CpuDensityEngine final : public DensityEngine {
@@ -61,6 +73,8 @@ public:
     void load(const DensityMap& density, const DensityMap& attribute);
     std::unique_ptr<Coverage> coverage(const std::vector<const std::vector<Vec2>*>& candidates,
                                        const std::vector<char>& eligible) override;
+    std::unique_ptr<Coverage> lazy_coverage(const std::vector<const std::vector<Vec2>*>& candidates,
+                                            const std::vector<char>& eligible) override;
 
 private:
     DensityParams params_;

@@ -46,31 +46,102 @@ struct SelectionStart {
 };
 
 // The arg-max of Algorithm 1 line 9 under a SelectionRule: the score is C or
-// C / C_0; under the balanced budget a candidate longer than twice the
-// remaining length L* - L(Ŝ) would leave L(Ŝ) further from L* and is passed
-// over. Ties go to the larger C, then the lowest index. -1 if none is left.
-int arg_max_under_rule(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
-                       const std::vector<double>& covered, const std::vector<double>& initial, KeySide side,
-                       const SelectionRule& rule, double remaining) {
-    int best = -1;
-    double best_score = 0, best_c = 0;
-    for (size_t i = 0; i < candidates.size(); ++i) {
-        if (!available[i] || candidates[i].side != side) continue;
-        const double c = covered[i];
-        // Share: any candidate on the target (C_0 > 0) may fill the budget,
-        // ranked by what is left along it; Paper: C > 0 (line 10).
-        const bool share = rule.criterion == CoverageCriterion::Share;
-        if (share ? !(initial[i] > 0) : !(c > 0)) continue;
-        if (balanced(rule.budget) && candidates[i].length > 2 * remaining) continue;
-        const double score = share ? candidates[i].weight * c / initial[i] : c;
-        if (best < 0 || score > best_score || (score == best_score && c > best_c)) {
-            best = int(i);
-            best_score = score;
-            best_c = c;
-        }
+// C / C_0 (times the candidate's weight); under the balanced budget a
+// candidate longer than twice the remaining length L* - L(Ŝ) would leave
+// L(Ŝ) further from L* and is passed over. Ties go to the larger C, then the
+// lowest index.
+//
+// Kept lazily, per side, in a heap of scores as last computed: picks only
+// subtract from D*, so a candidate's C never grows within the loop and its
+// last score bounds its score now. The top is recomputed (Coverage::refresh)
+// until one is still at least the next one's bound: that one is the arg-max,
+// and most candidates are never looked at again.
+class LazyArgMax {
+public:
+    // Which length a pass holds a pick to: its side's share of L* left (or
+    // L*'s, if less), or L*'s left. Both only fall within a frame, so a
+    // candidate once too long for a pass stays too long for it.
+    enum Pass { SideShare = 0, Total = 1 };
+
+    LazyArgMax(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
+               const std::vector<double>& initial, const SelectionRule& rule, bool paper)
+        : candidates_(candidates), available_(available), initial_(initial), rule_(rule), paper_(paper),
+          covered_(initial), covered_at_(initial.size(), 0) {
+        for (size_t i = 0; i < candidates.size(); ++i)
+            if (available[i] && usable(i, initial[i]))
+                for (auto& pass : heap_) pass[int(candidates[i].side)].push_back(entry(i, initial[i]));
+        for (auto& pass : heap_)
+            for (auto& h : pass) std::make_heap(h.begin(), h.end(), below);
     }
-    return best;
-}
+
+    // After each subtraction from D*: every C may have fallen.
+    void subtracted() { ++version_; }
+
+    // The best available candidate of `side` no longer than 2 * remaining
+    // (when the budget is balanced), -1 if none; its C now in `covered`.
+    int best(KeySide side, Pass pass, double remaining, Coverage& coverage, double& covered) {
+        std::vector<Entry>& h = heap_[paper_ ? 0 : pass][int(side)];
+        while (!h.empty()) {
+            std::pop_heap(h.begin(), h.end(), below);
+            const Entry e = h.back();
+            h.pop_back();
+            const size_t i = size_t(e.index);
+            if (!available_[i]) continue;
+            if (!paper_ && balanced(rule_.budget) && candidates_[i].length > 2 * remaining) continue;
+            const double c = covered_now(i, coverage);
+            if (!usable(i, c)) continue;  // C only falls: never usable again
+            h.push_back(entry(i, c));
+            std::push_heap(h.begin(), h.end(), below);
+            if (h.front().index == e.index) {  // at least every other bound
+                covered = c;
+                return e.index;
+            }
+        }
+        return -1;
+    }
+
+private:
+    struct Entry {
+        double score, covered;
+        int index;
+    };
+    // Heap order: a below b when b ranks first (higher score, then higher C,
+    // then lower index).
+    static bool below(const Entry& a, const Entry& b) {
+        if (a.score != b.score) return a.score < b.score;
+        if (a.covered != b.covered) return a.covered < b.covered;
+        return a.index > b.index;
+    }
+    Entry entry(size_t i, double c) const {
+        const bool share = !paper_ && rule_.criterion == CoverageCriterion::Share;
+        return {share ? candidates_[i].weight * c / initial_[i] : c, c, int(i)};
+    }
+    // Share: any candidate on the target (C_0 > 0) may fill the budget,
+    // ranked by what is left along it; Paper criterion: C > 0 (line 10),
+    // which the paper's own loop checks on its arg-max instead.
+    bool usable(size_t i, double c) const {
+        if (paper_) return true;
+        return rule_.criterion == CoverageCriterion::Share ? initial_[i] > 0 : c > 0;
+    }
+    // C of i against D* as it is now, summed once per subtraction at most.
+    double covered_now(size_t i, Coverage& coverage) {
+        if (covered_at_[i] != version_) {
+            covered_[i] = coverage.refresh(i);
+            covered_at_[i] = version_;
+        }
+        return covered_[i];
+    }
+
+    const std::vector<FrameCandidate>& candidates_;
+    const std::vector<char>& available_;
+    const std::vector<double>& initial_;
+    const SelectionRule& rule_;
+    bool paper_;
+    std::vector<Entry> heap_[2][2];  // per Pass and side
+    std::vector<double> covered_;
+    std::vector<uint64_t> covered_at_;
+    uint64_t version_ = 0;
+};
 
 // The eligible candidates of each key stroke (siblings), built once per call
 // so that the one-per-key-stroke rule and the length pass touch only them.
@@ -143,21 +214,21 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     if (selected_length[0] + selected_length[1] >= L_star) return {};
-    SelectionStart start(candidates, eligible, engine);
-    auto& [available, coverage] = start;
+    std::vector<char> available = eligible;
+    const std::unique_ptr<Coverage> coverage = engine.lazy_coverage(point_sets(candidates), eligible);
     const std::vector<double> initial = coverage->covered();  // C_0
     std::vector<int> picks;
     const bool paper = rule.criterion == CoverageCriterion::Paper && rule.budget == LengthBudget::Paper;
     const bool one_per_key_stroke = rule.criterion == CoverageCriterion::Share;
     const Siblings siblings = one_per_key_stroke ? Siblings(candidates, eligible) : Siblings({}, {});
+    LazyArgMax arg_max(candidates, available, initial, rule, paper);
     timer.charge(&SynthesisProfile::stroke_densities);
     while (selected_length[0] + selected_length[1] < L_star) {
         KeySide side = targets.side_for(rule.budget, selected_length);
-        const std::vector<double>& covered = coverage->covered();
-        timer.charge(&SynthesisProfile::stroke_densities);
         int best = -1;
+        double best_c = 0;
         if (paper) {
-            best = arg_max_coverage(candidates, available, covered, side);
+            best = arg_max.best(side, LazyArgMax::SideShare, 0, *coverage, best_c);
         } else {
             // The balanced budget: a pick must bring its side closer to its
             // share of L*, else (both sides) L(Ŝ) closer to L*; the side
@@ -168,13 +239,13 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
                 const KeySide k = order[pass % 2];
                 const double left = pass < 2 ? std::min(total_left, targets.side_target(int(k)) - selected_length[int(k)])
                                              : total_left;
-                best = arg_max_under_rule(candidates, available, covered, initial, k, rule, left);
+                best = arg_max.best(k, pass < 2 ? LazyArgMax::SideShare : LazyArgMax::Total, left, *coverage, best_c);
                 side = k;
             }
         }
         timer.charge(&SynthesisProfile::selection);
         if (best < 0) break;  // fail-safe, Algorithm 1 line 7
-        if (rule.criterion == CoverageCriterion::Paper && !(covered[size_t(best)] > 0)) break;  // line 10
+        if (rule.criterion == CoverageCriterion::Paper && !(best_c > 0)) break;  // line 10
         if (profile) ++profile->picks;
         const FrameCandidate& s = candidates[size_t(best)];
         picks.push_back(best);
@@ -183,6 +254,7 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
             for (int i : siblings.of(size_t(best))) available[size_t(i)] = 0;
         selected_length[int(side)] += s.length;
         coverage->subtract(s.points);  // D* <- D* - D_Ŝ (line 13)
+        arg_max.subtracted();
         timer.charge(&SynthesisProfile::density_update);
     }
     if (balanced(rule.budget) && rule.criterion == CoverageCriterion::Share)
