@@ -18,7 +18,8 @@ target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJE
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 target_link_libraries(inbetween_tests PRIVATE ib_app Catch2::Catch2)
 if(INBETWEEN_WITH_GL)
-  target_sources(inbetween_tests PRIVATE render/test_render.cpp density/test_gl_density.cpp io/test_svg_conformance.cpp)
+  target_sources(inbetween_tests PRIVATE render/test_render.cpp density/test_gl_density.cpp io/test_svg_conformance.cpp
+                                         gl/test_context.cpp)
 endif()
 catch_discover_tests(inbetween_tests PROPERTIES SKIP_RETURN_CODE 77)
 

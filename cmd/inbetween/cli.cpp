@@ -98,7 +98,9 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--beta", o.beta, "β: perturbation of kept strokes")->check(kFinite)->check(CLI::Range(0.0, 1.0));
     app.add_flag("--sync", o.sync, "Synchronized initial lifetimes (the paper's sync variant)");
     app.add_option("--seed", o.seed, "Random seed (default 1)")->check(CLI::Range(0LL, (1LL << 53)));
-    app.add_option("--backend", o.backend, "Density maps and covered densities on the cpu (default) or with OpenGL (gl)");
+    app.add_option("--backend", o.backend,
+                   "Density maps and covered densities on the cpu (default), with OpenGL (gl), or auto: gl where EGL "
+                   "reaches a hardware GPU, else cpu");
     app.add_option("--selection", o.selection, "Algorithm 1 (exact, default) or its batched variant Algorithm 2 (batched)");
     app.add_option("--coverage", o.coverage,
                    "Algorithm 1's criterion: share (default: C/C0, one candidate per key stroke) or paper (C)");
@@ -241,7 +243,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.sync) st.sync = true;
     if (o.seed >= 0) seed = uint64_t(o.seed);
     if (o.candidates >= 0) params.candidates.per_stroke = o.candidates;
-    if (!o.backend.empty() && !parse_backend(o.backend)) throw Error(ErrorKind::Usage, "--backend: expected cpu or gl");
+    if (!o.backend.empty() && !parse_backend(o.backend)) throw Error(ErrorKind::Usage, "--backend: expected cpu, gl or auto");
     if (!o.selection.empty()) {
         const auto sel = parse_selection(o.selection);
         if (!sel) throw Error(ErrorKind::Usage, "--selection: expected exact or batched");

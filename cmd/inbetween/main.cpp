@@ -89,7 +89,8 @@ ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene&
     run_options.threads = options.threads;
     for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
     run_options.gl = scene.output.gl;
-    if (!options.backend.empty()) run_options.backend = *ib::parse_backend(options.backend);  // checked by make_scene
+    if (!options.backend.empty())
+        run_options.backend = ib::resolve_backend(*ib::parse_backend(options.backend));  // checked by make_scene
     return run_options;
 }
 
@@ -255,10 +256,10 @@ std::function<void(size_t, size_t)> progress_printer() {
 void print_run_stats(const ib::cli::Options& options, const ib::Scene& scene, const ib::SequenceStats& stats,
                      size_t files) {
     std::fprintf(stderr, "inbetween: %zu key strokes, %zu candidates, %zu inbetweens, candidates %.1f ms, "
-                         "synthesis %.2f ms/frame (%d threads), %zu files\n",
+                         "synthesis %.2f ms/frame (%d threads, %s backend), %zu files\n",
                  stats.key_strokes, stats.candidates, stats.inbetween_frames, stats.candidate_seconds * 1e3,
                  stats.inbetween_frames ? stats.synthesis_seconds * 1e3 / double(stats.inbetween_frames) : 0.0,
-                 options.threads, files);
+                 options.threads, stats.gl_backend ? "gl" : "cpu", files);
     print_registration_stats(scene);
 }
 

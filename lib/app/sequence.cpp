@@ -85,7 +85,21 @@ std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
 std::optional<Backend> parse_backend(const std::string& name) {
     if (name == "cpu") return Backend::Cpu;
     if (name == "gl") return Backend::Gl;
+    if (name == "auto") return Backend::Auto;
     return std::nullopt;
+}
+
+Backend resolve_backend(Backend requested) {
+    if (requested != Backend::Auto) return requested;
+#ifdef INBETWEEN_HAVE_GL
+    try {
+        const std::unique_ptr<gl::Context> context = gl::create_context(gl::ContextKind::EGL);
+        if (context->make_current() && !gl::is_software_renderer(context->renderer())) return Backend::Gl;
+    } catch (const Error&) {
+        // No EGL here: the CPU.
+    }
+#endif
+    return Backend::Cpu;
 }
 
 IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {
@@ -211,6 +225,7 @@ private:
         const auto t0 = Clock::now();
         run_jobs(key_jobs_.size(), options_.threads, [&](size_t job) { make_key_candidates(key_jobs_[job]); }, nullptr);
         stats_.candidate_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+        stats_.gl_backend = options_.backend == Backend::Gl;
         for (const Job& w : key_jobs_) {
             stats_.candidates += candidates_[w.layer][w.index].size();
             stats_.key_strokes += prepared_[w.layer][w.index].size();

@@ -52,6 +52,7 @@ struct SequenceStats {
     // Most layer parts of frames made but not yet handed to the sink at once
     // (1 for a one-layer run without metrics: frames stream).
     size_t peak_held_frames = 0;
+    bool gl_backend = false;         // the GL backend ran (else the CPU)
 };
 
 struct SequenceResult {
@@ -62,10 +63,19 @@ struct SequenceResult {
 
 // Where density maps and covered densities are computed: the CPU engine
 // (reference) or the GL one (lib/density/gl), which the run builds per job.
-enum class Backend { Cpu, Gl };
+// Auto is resolved once per run (resolve_backend); a run given Auto runs on
+// the CPU.
+enum class Backend { Cpu, Gl, Auto };
 
-// "cpu" | "gl".
+// "cpu" | "gl" | "auto".
 std::optional<Backend> parse_backend(const std::string& name);
+
+// Auto on this machine: Gl when an EGL context reaches a hardware renderer
+// (not llvmpipe or another software rasterizer), Cpu otherwise (also when
+// GL was not built or no context opens). Cpu and Gl are returned as given.
+// The same machine kind always resolves the same way, so its output is
+// reproducible (docs/performance.md, "Defaults, and why").
+Backend resolve_backend(Backend requested);
 
 struct RunOptions {
     int threads = 1;

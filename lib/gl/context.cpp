@@ -1,5 +1,7 @@
 #include "gl/context.h"
 
+#include <cctype>
+
 #include <vector>
 
 #include "core/error.h"
@@ -139,6 +141,13 @@ std::string Context::renderer() const {
     return r ? reinterpret_cast<const char*>(r) : "unknown";
 }
 
+bool is_software_renderer(const std::string& renderer) {
+    std::string r = renderer;
+    for (char& c : r) c = char(std::tolower(static_cast<unsigned char>(c)));
+    for (const char* name : {"llvmpipe", "softpipe", "swrast", "lavapipe", "software"})
+        if (r.find(name) != std::string::npos) return true;
+    return false;
+}
 
 bool parse_context_kind(const std::string& s, ContextKind& kind) {
     if (s == "auto") kind = ContextKind::Auto;

@@ -35,4 +35,8 @@ std::unique_ptr<Context> create_context(ContextKind kind);
 // "auto" | "osmesa" | "egl".
 bool parse_context_kind(const std::string& s, ContextKind& kind);
 
+// Whether a GL renderer string names a software rasterizer (Mesa's
+// llvmpipe, softpipe, swrast, lavapipe, or one calling itself "software").
+bool is_software_renderer(const std::string& renderer);
+
 }  // namespace ib::gl

@@ -302,6 +302,17 @@ run 0 "$k1" "$k2" -n 3 -o "$work/ink_off" --ink-offset off --format json
 run 0 "$k1" "$k2" -n 3 -o "$work/ink_paper" --paper --format json
 check "--ink-offset off with --paper's other rules is --paper" \
   bash -c "cmp -s <('$bin' '$k1' '$k2' -n 3 -o '$work/ink_p2' --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off --stamp-step 2.5 --format json -q && cat '$work'/ink_p2/*.json) <(cat '$work'/ink_paper/*.json)"
+# --backend auto: the GL backend only where EGL reaches a hardware GPU.
+run 0 "$k1" "$k2" -n 3 -o "$work/auto" --backend auto --format json --stats
+if grep -q "gl backend" "$work/stderr"; then
+  check "--backend auto chose GL (a hardware renderer): its frames are written" bash -c "ls '$work'/auto/*.json >/dev/null"
+else
+  check "--backend auto on a software renderer or none: the CPU backend" grep -q "cpu backend" "$work/stderr"
+  run 0 "$k1" "$k2" -n 3 -o "$work/auto_cpu" --backend cpu --format json
+  check "--backend auto is then the CPU backend's frames" bash -c "cmp -s <(cat '$work'/auto/*.json) <(cat '$work'/auto_cpu/*.json)"
+fi
+run 2 "$k1" "$k2" -n 1 -o "$work/auto_bad" --backend fast
+check "--backend fast: names the choices" grep -q "expected cpu, gl or auto" "$work/stderr"
 run 0 "$k1" "$k2" -n 3 -o "$work/ink_wide" --ink-offset 1000 --format json
 check "--ink-offset 1000 keeps the paper's candidates" bash -c "cmp -s <(cat '$work'/ink_wide/*.json) <(cat '$work'/ink_off/*.json)"
 printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "%s", "frame": 0}, {"drawing": "%s", "frame": 3}], "parameters": {"ink_offset": "loose"}}' "$k1" "$k2" >"$work/ink_scene.json"
