@@ -10,6 +10,11 @@
 #include <unistd.h>
 #include <vector>
 
+#include "core/diagnostics.h"
+#include "io/atomic_file.h"
+#include "io/drawing_file.h"
+#include "io/drawing_json.h"
+
 namespace bench {
 
 namespace {
@@ -81,13 +86,34 @@ struct Case {
     std::vector<std::string> args;  // after the executable
 };
 
+// Sample 06's two keys (70 and 48 rough strokes) scaled onto a canvas 1024
+// px wide, written as key1.json and key2.json into `folder`: a two-key
+// pair with no lattice, registered by the run itself.
+void write_pair_1024(const std::string& samples, const fs::path& folder) {
+    fs::create_directories(folder);
+    for (const char* name : {"key1.json", "key2.json"}) {
+        ib::Warnings warnings;
+        ib::Drawing d = ib::read_drawing_file(samples + "/06_table2/" + name, warnings);
+        const double s = 1024.0 / d.width;
+        d.width *= s;
+        d.height *= s;
+        for (ib::Layer& layer : d.layers)
+            for (ib::Stroke& st : layer.strokes)
+                for (ib::Vec2& p : st.points) p *= s;
+        ib::write_file_atomic((folder / name).string(), ib::write_drawing_json(d));
+    }
+}
+
 }  // namespace
 
 int run_process_bench(const std::string& inbetween, const std::string& baseline, const std::string& samples, int reps) {
     const fs::path out = fs::temp_directory_path() / "inbetween_bench_process";
     const std::string k1 = samples + "/01_style/key1.json", k2 = samples + "/01_style/key2.json";
     const std::string s06 = samples + "/06_table2/scene.json";
-    const std::vector<Case> cases = {
+    const fs::path pair = fs::temp_directory_path() / "inbetween_bench_pair_1024";
+    write_pair_1024(samples, pair);
+    const std::string p1 = (pair / "key1.json").string(), p2 = (pair / "key2.json").string();
+    std::vector<Case> cases = {
         {"--version", {"--version"}},
         {"06_table2 SVG (46 inbetweens), -j 1", {s06, "-o", out.string(), "-q", "-j", "1"}},
         {"06_table2 SVG, -j 2", {s06, "-o", out.string(), "-q", "-j", "2"}},
@@ -96,7 +122,12 @@ int run_process_bench(const std::string& inbetween, const std::string& baseline,
         {"06_table2 SVG + PNG, -j 1", {s06, "-o", out.string(), "-q", "-j", "1", "--format", "svg,png"}},
         {"01_style -n 50, -j 1", {k1, k2, "-n", "50", "-o", out.string(), "-q", "-j", "1"}},
         {"01_style -n 1000, -j 1", {k1, k2, "-n", "1000", "-o", out.string(), "-q", "-j", "1"}},
+        {"1024-px 70/48 pair -n 46, -j 1", {p1, p2, "-n", "46", "-o", out.string(), "-q", "-j", "1"}},
     };
+    // The Frite walk (1,081 key strokes), where ../shared/data is beside the samples.
+    const fs::path walk = fs::path(samples) / ".." / ".." / "shared" / "data" / "frite" /
+                          "richards-williams-front-walk" / "animated.xml";
+    if (fs::is_regular_file(walk)) cases.push_back({"Frite walk, -j 2", {walk.string(), "-o", out.string(), "-q", "-j", "2"}});
     std::vector<std::string> bins = {inbetween};
     if (!baseline.empty()) bins.push_back(baseline);
     std::printf("inbetween_bench --process: medians of %d runs, one process each\n", reps);
