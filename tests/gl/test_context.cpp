@@ -17,7 +17,7 @@ TEST_CASE("software renderers are told from hardware ones", "[gl][context]") {
         CHECK_FALSE(gl::is_software_renderer(hardware));
 }
 
-TEST_CASE("--backend auto resolves to the GL backend only on a hardware renderer", "[gl][context][app]") {
+TEST_CASE("backend auto resolves to the GL backend only on a hardware renderer", "[gl][context][app]") {
     CHECK(resolve_backend(Backend::Cpu) == Backend::Cpu);
     CHECK(resolve_backend(Backend::Gl) == Backend::Gl);
     bool hardware = false;
