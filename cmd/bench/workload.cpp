@@ -62,9 +62,9 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
     ib::SynthesisParams params = w.scene.params;
     params.selection = selection;
     if (paper || selection == ib::Selection::Naive) {
-        params.rule = ib::PaperRules::rule();
-        params.key_fade = ib::PaperRules::key_fade;
-        params.density.resample_step = ib::PaperRules::resample_step;
+        // Candidates are made before (make_candidates): the paper's filter
+        // level set here changes none of them.
+        ib::use_paper_rules(params);
     }
     ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
     ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};

@@ -251,11 +251,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     }
     if (o.cell > 0) params.density.lattice_cell = o.cell;
     if (o.paper) {
-        params.rule = PaperRules::rule();
-        params.key_fade = PaperRules::key_fade;
-        params.candidates.filter_level = PaperRules::filter_level;
-        params.candidates.max_ink_offset = PaperRules::max_ink_offset;
-        params.density.resample_step = PaperRules::resample_step;
+        use_paper_rules(params);
     }
     if (!o.coverage.empty()) {
         const auto c = parse_coverage_criterion(o.coverage);

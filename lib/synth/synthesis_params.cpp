@@ -8,4 +8,12 @@ std::optional<Selection> parse_selection(const std::string& name) {
     return std::nullopt;
 }
 
+void use_paper_rules(SynthesisParams& p) {
+    p.rule = PaperRules::rule();
+    p.key_fade = PaperRules::key_fade;
+    p.candidates.filter_level = PaperRules::filter_level;
+    p.candidates.max_ink_offset = PaperRules::max_ink_offset;
+    p.density.resample_step = PaperRules::resample_step;
+}
+
 }  // namespace ib

@@ -42,6 +42,11 @@ struct SynthesisParams {
     bool diagnostics = true;
 };
 
+// The paper's literal method (`--paper`, PaperRules): its criterion and
+// budget, fixed candidates, the density filter's level 0, no ink filter, and
+// stamps every 2.5 px.
+void use_paper_rules(SynthesisParams& p);
+
 // The ink filter's distance as synthesis applies it (candidates and β's
 // bound): Algorithm 2's overlap count relies on the paper's spread
 // candidates, so batched selection keeps them (docs/method.md).

@@ -49,11 +49,7 @@ TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", 
         Warnings w;
         Scene scene = load_scene_file(test::source_path(std::string("samples/") + name + "/scene.json"), w);
         // The paper's findings, on the paper's method (--paper).
-        scene.params.rule = PaperRules::rule();
-        scene.params.key_fade = PaperRules::key_fade;
-        scene.params.candidates.filter_level = PaperRules::filter_level;
-        scene.params.candidates.max_ink_offset = PaperRules::max_ink_offset;
-        scene.params.density.resample_step = PaperRules::resample_step;
+        use_paper_rules(scene.params);
         RunOptions o;
         o.threads = 2;
         std::map<std::string, Means> m;
