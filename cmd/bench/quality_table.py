@@ -127,15 +127,15 @@ def main():
     p.add_argument("extra", nargs="*")
     a = p.parse_args()
     seeds = list(range(1, a.seeds + 1))
-    todo = inputs(a.samples, a.frite)
+    selected = inputs(a.samples, a.frite)
     if a.only:
-        todo = [t for t in todo if t[0] in a.only.split(",")]
+        selected = [t for t in selected if t[0] in a.only.split(",")]
     out = csv.writer(open(a.csv, "w", newline="")) if a.csv else None
     if out:
         out.writerow(["input", "measure", "before_min", "before_max", "after_min", "after_max", "flag"])
     flagged = 0
     print(f"{'input':16} {'measure':24} {'before (seeds)':>21} {'after (seeds)':>21}")
-    for name, args in todo:
+    for name, args in selected:
         after = measure(a.after, args, seeds, a.extra)
         before = measure(a.before, args, seeds, a.extra) if a.before else None
         for label, _, _, direction in MEASURES:

@@ -66,12 +66,12 @@ public:
     LazyArgMax(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
                const std::vector<double>& initial, const SelectionRule& rule, bool paper)
         : candidates_(candidates), available_(available), initial_(initial), rule_(rule), paper_(paper),
-          covered_(initial), covered_at_(initial.size(), 0) {
+          passes_(!paper && balanced(rule.budget) ? 2 : 1), covered_(initial), covered_at_(initial.size(), 0) {
         for (size_t i = 0; i < candidates.size(); ++i)
             if (available[i] && usable(i, initial[i]))
-                for (auto& pass : heap_) pass[int(candidates[i].side)].push_back(entry(i, initial[i]));
-        for (auto& pass : heap_)
-            for (auto& h : pass) std::make_heap(h.begin(), h.end(), below);
+                for (int p = 0; p < passes_; ++p) heap_[p][int(candidates[i].side)].push_back(entry(i, initial[i]));
+        for (int p = 0; p < passes_; ++p)
+            for (auto& h : heap_[p]) std::make_heap(h.begin(), h.end(), below);
     }
 
     // After each subtraction from D*: every C may have fallen.
@@ -80,14 +80,15 @@ public:
     // The best available candidate of `side` no longer than 2 * remaining
     // (when the budget is balanced), -1 if none; its C now in `covered`.
     int best(KeySide side, Pass pass, double remaining, Coverage& coverage, double& covered) {
-        std::vector<Entry>& h = heap_[paper_ ? 0 : pass][int(side)];
+        // Without a length test the passes differ in nothing: one heap serves.
+        std::vector<Entry>& h = heap_[passes_ == 2 ? pass : 0][int(side)];
         while (!h.empty()) {
             std::pop_heap(h.begin(), h.end(), below);
             const Entry e = h.back();
             h.pop_back();
             const size_t i = size_t(e.index);
             if (!available_[i]) continue;
-            if (!paper_ && balanced(rule_.budget) && candidates_[i].length > 2 * remaining) continue;
+            if (passes_ == 2 && candidates_[i].length > 2 * remaining) continue;
             const double c = covered_now(i, coverage);
             if (!usable(i, c)) continue;  // C only falls: never usable again
             h.push_back(entry(i, c));
@@ -137,6 +138,7 @@ private:
     const std::vector<double>& initial_;
     const SelectionRule& rule_;
     bool paper_;
+    int passes_;                     // heaps per side: 2 under the balanced budget's length test
     std::vector<Entry> heap_[2][2];  // per Pass and side
     std::vector<double> covered_;
     std::vector<uint64_t> covered_at_;
