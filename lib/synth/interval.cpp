@@ -163,6 +163,8 @@ public:
     // Stage 9 on a synthesized frame (reads only `pf` and the constructor's
     // state, so it may run on another thread).
     void measure_diagnostics(const PreparedFrame& pf, FrameSynthesis& out) const;
+    // Stage 9's coverage diagnostics (SynthesisParams::diagnostics).
+    void measure_coverage(const PreparedFrame& pf, FrameSynthesis& out) const;
     // Stage 9's ink diagnostics (SynthesisParams::ink_diagnostics).
     void measure_ink(const PreparedFrame& pf, FrameSynthesis& out) const;
 
@@ -528,10 +530,16 @@ void IntervalSynthesis::update_histories(int fi, const std::vector<char>& now) {
     previous_warp_ = now_->warp;
 }
 
-// Stage 9: diagnostics. Key coverage (weighted by 1 - t and t) overall and
-// per part, and the frame's median stroke length against the keys'.
+// Stage 9: the diagnostics asked for (only the metrics report reads them).
 void IntervalSynthesis::measure_diagnostics(const PreparedFrame& pf, FrameSynthesis& out) const {
-    if (!params_.diagnostics) return;
+    if (params_.diagnostics) measure_coverage(pf, out);
+    if (params_.ink_diagnostics) measure_ink(pf, out);
+}
+
+// Stage 9's coverage diagnostics (SynthesisParams::diagnostics): key
+// coverage (weighted by 1 - t and t) overall and per part, and the frame's
+// median stroke length against the keys'.
+void IntervalSynthesis::measure_coverage(const PreparedFrame& pf, FrameSynthesis& out) const {
     const double t = pf.t;
     std::vector<const std::vector<Vec2>*> lines;
     std::vector<double> lengths;
@@ -558,7 +566,6 @@ void IntervalSynthesis::measure_diagnostics(const PreparedFrame& pf, FrameSynthe
     out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
     out.median_length = median_of(lengths);
     out.key_median_length = (1 - t) * median_of(pf.warped_key_length[0]) + t * median_of(pf.warped_key_length[1]);
-    if (params_.ink_diagnostics) measure_ink(pf, out);
 }
 
 // The frame's rendered ink against its keys' (each warped to t, interpolated
