@@ -18,7 +18,9 @@ ib_module(io SOURCES
   DEPS ib_warp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
 ib_module(density SOURCES density/grid.cpp density/density_map.cpp density/density_engine.cpp DEPS ib_geom)
 ib_module(synth SOURCES
-  synth/candidates.cpp synth/synthesis_params.cpp synth/selection_rule.cpp synth/selection.cpp synth/strategy.cpp synth/key_embedding.cpp synth/interval.cpp
+  synth/candidates.cpp synth/synthesis_params.cpp synth/selection_rule.cpp synth/selection.cpp synth/naive_selection.cpp synth/part_selection.cpp synth/strategy.cpp synth/key_embedding.cpp
+  synth/interval_layout.cpp synth/consensus.cpp synth/ink_budget.cpp synth/frame_preparation.cpp synth/frame_assembler.cpp
+  synth/frame_diagnostics.cpp synth/interval.cpp
   DEPS ib_density ib_warp)
 ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
   metrics/report.cpp metrics/plot.cpp DEPS ib_synth)

@@ -66,10 +66,10 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
         // level set here changes none of them.
         ib::use_paper_rules(params);
     }
-    ib::KeyLayerInput a{0, "key1", &w.strokes[0], &w.candidates[0]};
-    ib::KeyLayerInput b{1, "key2", &w.strokes[1], &w.candidates[1]};
+    const ib::IntervalInput interval{{0, "key1", &w.strokes[0], &w.candidates[0]},
+                                     {1, "key2", &w.strokes[1], &w.candidates[1]}, reg, w.grid};
     std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
-    return ib::synthesize_interval(a, b, reg, w.grid, times, params, 7, profile, engine, threads);
+    return ib::synthesize_interval(interval, times, params, 7, {engine, threads, profile});
 }
 
 const std::vector<Row>& stage_rows() {

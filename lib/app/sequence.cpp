@@ -332,18 +332,19 @@ private:
             hold_key(j, reg, times);
             return;
         }
-        KeyLayerInput a{int(i), track.keys[i].source, &prepared_[l][i], &candidates_[l][i]};
-        KeyLayerInput b{int(i + 1), track.keys[i + 1].source, &prepared_[l][i + 1], &candidates_[l][i + 1]};
+        const IntervalInput interval{
+            {int(i), track.keys[i].source, &prepared_[l][i], &candidates_[l][i]},
+            {int(i + 1), track.keys[i + 1].source, &prepared_[l][i + 1], &candidates_[l][i + 1]}, reg, grid_};
         const uint64_t seed = hash_key({scene_.seed, 0x696e7476u /* "intv" */, l, i});
         if (!options_.metrics) {
-            synthesize(a, b, reg, times, seed, [&](size_t index, FrameSynthesis&& f) {
+            synthesize(interval, times, seed, [&](size_t index, FrameSynthesis&& f) {
                 deliver(j, f0 + 1 + long(index), inbetween_frame(i, std::move(f)));
             });
             return;
         }
         // The temporal metrics need the whole interval: its frames wait for them.
         std::vector<FrameSynthesis> frames;
-        synthesize(a, b, reg, times, seed, [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); });
+        synthesize(interval, times, seed, [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); });
         std::vector<FrameMetrics> metrics;
         std::vector<double> density_errors;
         measure_interval(prepared_[l][i], prepared_[l][i + 1], frames, grid_, scene_.params, metrics, density_errors);
@@ -386,12 +387,12 @@ private:
         }
     }
 
-    void synthesize(const KeyLayerInput& a, const KeyLayerInput& b, const IntervalWarp& reg,
-                    const std::vector<double>& times, uint64_t seed, const FrameConsumer& consume) const {
+    void synthesize(const IntervalInput& interval, const std::vector<double>& times, uint64_t seed,
+                    const FrameConsumer& consume) const {
         if (options_.backend != Backend::Gl) {
             // Threads the jobs leave idle prepare frames ahead within a job.
             const int per_job = options_.threads >= 2 * int(interval_jobs_.size()) ? 2 : 1;
-            synthesize_interval(a, b, reg, grid_, times, synthesis_params_, seed, consume, nullptr, nullptr, per_job);
+            synthesize_interval(interval, times, synthesis_params_, seed, consume, {nullptr, per_job, nullptr});
             return;
         }
 #ifdef INBETWEEN_HAVE_GL
@@ -405,7 +406,7 @@ private:
             consume(index, std::move(f));
             if (!context->make_current()) throw Error(ErrorKind::Internal, "cannot make the GL context current again");
         };
-        synthesize_interval(a, b, reg, grid_, times, synthesis_params_, seed, consume_here, nullptr, &engine);
+        synthesize_interval(interval, times, synthesis_params_, seed, consume_here, {&engine, 1, nullptr});
 #else
         throw Error(ErrorKind::Usage, "--backend gl: this build has no GL backend");
 #endif

@@ -56,26 +56,6 @@ void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params
     stamp_samples(samples, params, scale, density, attribute, attribute_value);
 }
 
-void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams& params, double scale,
-                           DensityMap& density) {
-    std::vector<WeightedPoint> samples;
-    resample_weighted(points, params.stamp_step(), samples);
-    const GridSpec& g = density.grid;
-    const double sigma = params.sigma(), r = params.support();
-    for (const WeightedPoint& s : samples) {
-        const int ix0 = std::max(0, int(std::ceil((s.p.x - r - g.origin.x) / g.h - 0.5)));
-        const int ix1 = std::min(g.nx - 1, int(std::floor((s.p.x + r - g.origin.x) / g.h - 0.5)));
-        const int iy0 = std::max(0, int(std::ceil((s.p.y - r - g.origin.y) / g.h - 0.5)));
-        const int iy1 = std::min(g.ny - 1, int(std::floor((s.p.y + r - g.origin.y) / g.h - 0.5)));
-        for (int iy = iy0; iy <= iy1; ++iy)
-            for (int ix = ix0; ix <= ix1; ++ix) {
-                const Vec2 d = g.center(ix, iy) - s.p;
-                density.value[size_t(iy) * size_t(g.nx) + size_t(ix)] +=
-                    scale * s.weight * std::exp(-glm::dot(d, d) / (2 * sigma * sigma)) / (2 * M_PI * sigma * sigma);
-            }
-    }
-}
-
 DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params) {
     DensityMap m(grid);
     stamp_polyline(points, params, 1.0, m);

@@ -50,12 +50,6 @@ void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params
                     DensityMap& density, DensityMap* attribute, double attribute_value,
                     std::vector<WeightedPoint>& samples);
 
-// The same stamp evaluated the straightforward way, one 2-D Gaussian per
-// cell (no separable recurrence): what a naive implementation computes, for
-// the naive reference of Algorithm 1 only.
-void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams& params, double scale,
-                           DensityMap& density);
-
 // The density D_S of one polyline alone.
 DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "synth/interval.h"
+#include "warp/stroke_binding.h"
 
 namespace ib {
 

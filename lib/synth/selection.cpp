@@ -8,9 +8,6 @@
 
 namespace ib {
 
-namespace {
-
-// Arg-max of C over eligible, unpicked candidates of one side; -1 if none.
 int arg_max_coverage(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
                      const std::vector<double>& covered, KeySide side) {
     int best = -1;
@@ -24,8 +21,6 @@ int arg_max_coverage(const std::vector<FrameCandidate>& candidates, const std::v
     }
     return best;
 }
-
-}  // namespace
 
 static std::vector<const std::vector<Vec2>*> point_sets(const std::vector<FrameCandidate>& candidates) {
     std::vector<const std::vector<Vec2>*> p;
@@ -349,45 +344,6 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
         }
         timer.charge(&SynthesisProfile::density_update);
     }
-    return picks;
-}
-
-std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                      const SelectionTargets& targets, const DensityParams& params,
-                                      DensityMap& target_density, double selected_length[2], SynthesisProfile* profile,
-                                      const std::function<void(DensityMap&)>& rebuild_target) {
-    PhaseTimer timer(profile);
-    const DensityMap initial = target_density;
-    const double L_star = targets.L_star();
-    std::vector<char> available(eligible);
-    std::vector<double> covered(candidates.size(), 0.0);
-    std::vector<int> picks;
-    while (selected_length[0] + selected_length[1] < L_star) {
-        // Full recomputation of D* = D*_0 - sum of picked D_Ŝ ...
-        if (rebuild_target) rebuild_target(target_density);
-        else target_density = initial;
-        for (int p : picks) stamp_polyline_direct(candidates[size_t(p)].points, params, -1.0, target_density);
-        timer.charge(&SynthesisProfile::density_update);
-        // ... and of every C(S').
-        for (size_t i = 0; i < candidates.size(); ++i) {
-            if (!available[i]) continue;
-            double sum = 0;
-            for (const Vec2& x : candidates[i].points) sum += target_density.at(x);
-            covered[i] = sum;
-        }
-        timer.charge(&SynthesisProfile::stroke_densities);
-        const KeySide side = targets.side_to_pick(selected_length);
-        const int best = arg_max_coverage(candidates, available, covered, side);
-        timer.charge(&SynthesisProfile::selection);
-        if (best < 0 || !(covered[size_t(best)] > 0)) break;
-        if (profile) ++profile->picks;
-        picks.push_back(best);
-        available[size_t(best)] = 0;
-        selected_length[int(side)] += candidates[size_t(best)].length;
-    }
-    if (rebuild_target) rebuild_target(target_density);
-    else target_density = initial;
-    for (int p : picks) stamp_polyline_direct(candidates[size_t(p)].points, params, -1.0, target_density);
     return picks;
 }
 

@@ -1,7 +1,6 @@
 // Greedy stroke distribution synthesis (paper Sec. 3.3, Algorithm 1).
 #pragma once
 
-#include <functional>
 #include <vector>
 
 #include "density/density_engine.h"
@@ -73,6 +72,11 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
                                 const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
                                 SynthesisProfile* profile = nullptr, const SelectionRule& rule = {});
 
+// Algorithm 1 line 7: the arg-max of C(S') over candidates of `side` with
+// available[i] != 0 (the first on ties); -1 if there is none.
+int arg_max_coverage(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
+                     const std::vector<double>& covered, KeySide side);
+
 // Algorithm 2 (Appendix A): picks in batches without updating D* and C
 // inside a batch. A candidate joins the batch when the number of strokes
 // already in the batch (same side) whose axis-aligned bounding boxes overlap
@@ -89,17 +93,5 @@ std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candi
                                         const SelectionTargets& targets, const DensityParams& params,
                                         const BatchParams& batch, DensityEngine& engine, double selected_length[2],
                                         SynthesisProfile* profile = nullptr);
-
-// The straightforward reference: after every pick, D* is recomputed in full
-// (by `rebuild_target`, which stamps the key strokes and the strokes already
-// in Ŝ; when empty, from a copy of the initial D*) minus all picks so far,
-// and every C(S') from scratch. Same contract and (up to floating-point ties)
-// the same picks; for tests and the benchmark only.
-std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                      const SelectionTargets& targets, const DensityParams& params,
-                                      DensityMap& target_density, double selected_length[2],
-                                      SynthesisProfile* profile = nullptr,
-                                      const std::function<void(DensityMap&)>& rebuild_target = {});
-
 
 }  // namespace ib

@@ -2,9 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/number_format.h"
+#include "core/rng.h"
+#include "synth/candidates.h"
 
 namespace ib {
 
@@ -53,6 +56,61 @@ std::optional<Strategy> parse_strategy(const std::string& text, std::string& err
 std::string format_strategy(const Strategy& s) {
     return std::to_string(s.delta_d) + "," + std::to_string(s.delta_a) + "," + format_shortest(s.beta) +
            (s.sync ? ",sync" : "");
+}
+
+StrategyState::StrategyState(const Strategy& strategy, uint64_t seed, std::vector<size_t> key_stroke_slot,
+                             size_t key_stroke_slots)
+    : strategy_(strategy),
+      seed_(seed),
+      slot_(std::move(key_stroke_slot)),
+      history_(slot_.size()),
+      key_history_(key_stroke_slots) {}
+
+std::vector<Vec2> StrategyState::perturbed(size_t g, int fi, const std::vector<Vec2>& points,
+                                           double max_mean) const {
+    if (!(strategy_.beta > 0)) return points;
+    Rng rng(hash_key({seed_, 0x6265u /* "be" */, uint64_t(fi), g}));
+    const double b = strategy_.beta;
+    double L[4] = {rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b), rng.uniform(-b, b)};
+    // The mean displacement about the middle point, bounded by max_mean.
+    if (max_mean < std::numeric_limits<double>::infinity() && !points.empty()) {
+        const Vec2 xm = points[points.size() / 2];
+        double moved = 0;
+        for (const Vec2& x : points) {
+            const Vec2 d = x - xm;
+            moved += glm::length(Vec2(L[0] * d.x + L[1] * d.y, L[2] * d.x + L[3] * d.y));
+        }
+        moved /= double(points.size());
+        if (moved > max_mean)
+            for (double& l : L) l *= max_mean / moved;
+    }
+    return linear_perturbation(points, L);
+}
+
+void StrategyState::update(int fi, const std::vector<char>& shown) {
+    for (size_t g = 0; g < history_.size(); ++g) {
+        History& h = history_[g];
+        if (shown[g]) {
+            if (!h.present) {
+                int lifetime = strategy_.delta_a - 1;  // further frames it must stay
+                if (fi == 0 && !strategy_.sync && strategy_.delta_a > 0) {
+                    // Desynchronized start: initial lifetimes in [0, Δa).
+                    Rng rng(hash_key({seed_, 0x6c69u /* "li" */, g}));
+                    lifetime = int(rng.below(uint64_t(strategy_.delta_a)));
+                }
+                h.forced_until = fi + lifetime;
+            }
+            h.last_present = fi;
+        }
+        h.present = shown[g] != 0;
+    }
+    for (History& kh : key_history_) kh.present = false;
+    for (size_t g = 0; g < history_.size(); ++g) {
+        if (!shown[g]) continue;
+        History& kh = key_history_[slot_[g]];
+        kh.present = true;
+        kh.last_present = fi;
+    }
 }
 
 }  // namespace ib

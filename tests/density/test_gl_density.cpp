@@ -93,12 +93,9 @@ TEST_CASE("GL and CPU backends pick the same strokes (>= 99%)", "[density][gl][s
             const auto cpu = sample.run(24);
             GlDensityEngine engine(*ctx, sample.grid, sample.params.density);
             const IdentityWarp identity;
-            IntervalWarp reg;
-            reg.warp = &identity;
             std::vector<double> times;
             for (int f = 1; f <= 24; ++f) times.push_back(f / 25.0);
-            const auto gpu = synthesize_interval(sample.key(0), sample.key(1), reg, sample.grid, times, sample.params, 5,
-                                                 nullptr, &engine);
+            const auto gpu = synthesize_interval(sample.interval(identity), times, sample.params, 5, {&engine, 1, nullptr});
             for (size_t f = 0; f < cpu.size(); ++f) {
                 // The same strokes: the picks of one backend found among the other's.
                 std::vector<std::pair<int, int>> a, b;

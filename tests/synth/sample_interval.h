@@ -21,9 +21,14 @@ struct SampleInterval {
         std::vector<double> times;
         for (int f = 1; f <= inbetweens; ++f) times.push_back(double(f) / (inbetweens + 1));
         const IdentityWarp identity;
-        IntervalWarp reg;
-        reg.warp = &identity;
-        return synthesize_interval(key(0), key(1), reg, grid, times, params, seed, nullptr, nullptr, threads);
+        return synthesize_interval(interval(identity), times, params, seed, {nullptr, threads, nullptr});
+    }
+
+    // The interval of the two keys, registered by `warp`.
+    IntervalInput interval(const Warp& warp) const {
+        IntervalInput in{key(0), key(1), {}, grid};
+        in.registration.warp = &warp;
+        return in;
     }
 };
 

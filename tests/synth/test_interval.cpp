@@ -166,9 +166,7 @@ TEST_CASE("{0,0,0} synthesizes every frame independently", "[synth][interval][sa
     for (size_t f : {size_t(0), size_t(4), size_t(8)}) {
         const double t = frames[f].t;
         const IdentityWarp identity;
-        IntervalWarp reg;
-        reg.warp = &identity;
-        const auto alone = synthesize_interval(sample.key(0), sample.key(1), reg, sample.grid, {t}, sample.params, 5);
+        const auto alone = synthesize_interval(sample.interval(identity), {t}, sample.params, 5);
         REQUIRE(alone.size() == 1);
         CHECK(alone[0].refs == frames[f].refs);
     }

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "synth/naive_selection.h"
 #include "synth/selection.h"
 #include "support.h"
 

@@ -1,0 +1,84 @@
+#include "synth/frame_diagnostics.h"
+
+#include <algorithm>
+
+#include "geom/ink.h"
+#include "geom/proximity.h"
+
+namespace ib {
+
+void measure_diagnostics(const IntervalLayout& layout, const SynthesisParams& params, const PreparedFrame& pf,
+                         FrameSynthesis& out) {
+    if (params.diagnostics) measure_coverage(layout, pf, out);
+    if (params.ink_diagnostics) measure_ink(layout, pf, out);
+}
+
+void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
+    const double t = pf.t;
+    std::vector<const std::vector<Vec2>*> lines;
+    std::vector<double> lengths;
+    for (const Stroke& s : out.strokes) {
+        lines.push_back(&s.points);
+        lengths.push_back(arc_length(s));
+    }
+    const SegmentIndex index(lines, kCoverageRadius);
+    double all_near = 0, all_total = 0;
+    for (const Part& part : layout.parts()) {
+        double near = 0, total = 0;
+        for (int k = 0; k < 2; ++k) {
+            const double w = k == 0 ? 1 - t : t;
+            for (size_t i : part.strokes[k])
+                for (const Vec2& p : pf.warped_keys[k][i]) {
+                    total += w;
+                    if (index.near(p)) near += w;
+                }
+        }
+        out.part_coverage.push_back(total > 0 ? near / total : 1.0);
+        all_near += near;
+        all_total += total;
+    }
+    out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
+    out.median_length = median_of(lengths);
+    out.key_median_length = (1 - t) * median_of(pf.warped_key_length[0]) + t * median_of(pf.warped_key_length[1]);
+}
+
+void measure_ink(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
+    std::vector<Stroke> keys[2];
+    std::vector<const Stroke*> drawn[3];
+    std::vector<const std::vector<Vec2>*> lines[3];
+    for (int k = 0; k < 2; ++k) {
+        const std::vector<Stroke>& key = layout.key_strokes(k);
+        for (size_t i = 0; i < key.size(); ++i) {
+            Stroke s = key[i];
+            s.points = pf.warped_keys[k][i];
+            keys[k].push_back(std::move(s));
+        }
+        for (const Stroke& s : keys[k]) {
+            drawn[k].push_back(&s);
+            lines[k].push_back(&s.points);
+        }
+    }
+    for (const Stroke& s : out.strokes) {
+        drawn[2].push_back(&s);
+        lines[2].push_back(&s.points);
+    }
+    // One scale for the three, so their ink compares (1 unless widths are hostile).
+    std::vector<const Stroke*> all = drawn[0];
+    all.insert(all.end(), drawn[1].begin(), drawn[1].end());
+    all.insert(all.end(), drawn[2].begin(), drawn[2].end());
+    const double scale = ink_scale_for(all, 2e7);
+    const double t = pf.t;
+    const double key_ink = (1 - t) * rendered_ink(drawn[0], scale) + t * rendered_ink(drawn[1], scale);
+    out.ink_ratio = key_ink > 0 ? rendered_ink(drawn[2], scale) / key_ink : 1.0;
+
+    std::vector<const std::vector<Vec2>*> both = lines[0];
+    both.insert(both.end(), lines[1].begin(), lines[1].end());
+    constexpr double kCell = 4;
+    const SegmentIndex key_ink_index(both, kInkDistanceCap, kCell);
+    const SegmentIndex first(lines[0], kInkDistanceCap, kCell), second(lines[1], kInkDistanceCap, kCell);
+    out.ink_distance = mean_ink_distance(lines[2], key_ink_index);
+    const double between = 0.5 * (mean_ink_distance(lines[0], second) + mean_ink_distance(lines[1], first));
+    out.looseness = out.ink_distance / std::max(kMinKeyInkDistance, between);
+}
+
+}  // namespace ib

@@ -1,0 +1,83 @@
+#include "synth/frame_preparation.h"
+
+#include <algorithm>
+
+#include "synth/consensus.h"
+#include "synth/key_embedding.h"
+
+namespace ib {
+
+FramePreparation::FramePreparation(const IntervalLayout& layout, const SynthesisParams& params,
+                                   SynthesisProfile* profile)
+    : layout_(layout), params_(params), profile_(profile), consensus_weight_(consensus_weights(layout, params.rule)) {
+    if (params.rule.budget == LengthBudget::Ink) ink_budget_ = std::make_unique<InkBudget>(layout);
+}
+
+// The key fade: near a key, its candidates approach their key stroke
+// (SynthesisParams::key_fade).
+double FramePreparation::fade(int side, double t) const {
+    if (!(params_.key_fade > 0)) return 1.0;
+    const double d = side == 0 ? t : 1 - t;
+    return std::min(1.0, d / params_.key_fade);
+}
+
+void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper) const {
+    PhaseTimer timer(profile_);
+    pf.t = t;
+    pf.warp = layout_.warp().at(t);
+    for (int k = 0; k < 2; ++k) {
+        warp_embedded(*pf.warp, layout_.key(k).stroke_embeddings, pf.warped_keys[k]);
+        pf.warped_key_length[k].resize(pf.warped_keys[k].size());
+        for (size_t i = 0; i < pf.warped_keys[k].size(); ++i)
+            pf.warped_key_length[k][i] = arc_length(pf.warped_keys[k][i]);
+    }
+    warp_candidates(pf);
+    timer.charge(&SynthesisProfile::warping);
+    pf.key_ink.clear();
+    if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys);
+    timer.charge(&SynthesisProfile::key_ink);
+    pf.parts.clear();
+    if (!stamper) return;
+    pf.parts.resize(layout_.parts().size());
+    for (size_t p = 0; p < pf.parts.size(); ++p) {
+        stamp_part(p, pf, *stamper, pf.parts[p].targets);
+        stamper->read(pf.parts[p].target, pf.parts[p].attribute);
+    }
+}
+
+// Stage 3: the candidates warped to t (S_k(t), Sec. 3.2), faded towards
+// their warped key stroke near their key, with their consensus weight.
+void FramePreparation::warp_candidates(PreparedFrame& pf) const {
+    pf.cands.resize(layout_.candidate_count());
+    for (size_t g = 0; g < pf.cands.size(); ++g) {
+        const int side = layout_.side_of(g);
+        FrameCandidate& fc = pf.cands[g];
+        fc.side = KeySide(side);
+        fc.key_stroke = layout_.candidate(g).key_stroke_index;
+        pf.warp->apply(layout_.embedding_of(g), fc.points);
+        const double a = fade(side, pf.t);
+        if (a < 1) {
+            const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
+            for (size_t i = 0; i < fc.points.size() && i < key.size(); ++i)
+                fc.points[i] = key[i] + a * (fc.points[i] - key[i]);
+        }
+        fc.length = arc_length(fc.points);
+        fc.weight = consensus_weight_[size_t(side)][size_t(fc.key_stroke)];
+    }
+}
+
+void FramePreparation::stamp_part(size_t p, const PreparedFrame& pf, DensityEngine& engine,
+                                  SelectionTargets& targets) const {
+    const Part& part = layout_.parts()[p];
+    engine.clear();
+    targets.t = pf.t;
+    for (int k = 0; k < 2; ++k) {
+        const double weight = k == 0 ? 1 - pf.t : pf.t;
+        for (size_t i : part.strokes[k]) {
+            targets.key_length[k] += pf.warped_key_length[k][i];
+            if (weight > 0) engine.stamp(pf.warped_keys[k][i], weight, layout_.key_strokes(k)[i].thickness);
+        }
+    }
+}
+
+}  // namespace ib

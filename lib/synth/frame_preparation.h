@@ -1,0 +1,67 @@
+// What frame t needs that does not depend on the frames before it (stages 3
+// and 4): key strokes and candidates warped to t, the keys' ink I*, and each
+// part's D*, A* and length targets. History-free, so frames may be prepared
+// ahead on another thread while the one before is synthesized.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "density/density_engine.h"
+#include "synth/ink_budget.h"
+#include "synth/interval_layout.h"
+#include "synth/profile_timer.h"
+#include "synth/selection.h"
+#include "synth/synthesis_params.h"
+
+namespace ib {
+
+struct PreparedFrame {
+    double t = 0;
+    std::vector<FrameCandidate> cands;  // with the key fade, by global id
+    // The warp at t: where it alone places the candidates (the reference
+    // flow of the strokes emitted, Sec. 4.2).
+    std::shared_ptr<const FrameWarp> warp;
+    std::vector<std::vector<Vec2>> warped_keys[2];
+    std::vector<double> warped_key_length[2];  // L of each warped key stroke
+    struct PartTarget {
+        DensityMap target, attribute;
+        SelectionTargets targets;
+    };
+    std::vector<PartTarget> parts;  // empty: stamped on the frame's engine in stage 4
+    std::vector<double> key_ink;    // per part: I* (the ink budget; empty without)
+};
+
+class FramePreparation {
+public:
+    // With the ink budget (LengthBudget::Ink) it measures I* too. `profile`
+    // may be null; `layout`, `params` and `profile` must outlive this.
+    FramePreparation(const IntervalLayout& layout, const SynthesisParams& params, SynthesisProfile* profile);
+
+    const IntervalLayout& layout() const { return layout_; }
+    // Null unless the length budget is LengthBudget::Ink.
+    const InkBudget* ink_budget() const { return ink_budget_.get(); }
+
+    // Stage 3 and, with `stamper`, stage 4 for every part: frame t into `pf`.
+    // Reads only what the constructor set, so it may run on another thread.
+    void prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper) const;
+
+    // Stage 4: a part's D* = (1 - t) D1(t) + t D2(t) from its warped key
+    // strokes (Sec. 3.2), stamped on `engine` with weights 1 - t and t (the
+    // maps are linear in the stamps), the thickness map A* likewise; L(S1),
+    // L(S2) of the part give L* and L*_{1/2}.
+    void stamp_part(size_t part, const PreparedFrame& pf, DensityEngine& engine, SelectionTargets& targets) const;
+
+private:
+    double fade(int side, double t) const;
+    void warp_candidates(PreparedFrame& pf) const;
+
+    const IntervalLayout& layout_;
+    const SynthesisParams& params_;
+    std::unique_ptr<InkBudget> ink_budget_;
+    SynthesisProfile* profile_;
+    std::array<std::vector<double>, 2> consensus_weight_;  // per side and key stroke
+};
+
+}  // namespace ib

@@ -1,0 +1,67 @@
+#include "synth/ink_budget.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "geom/ink.h"
+
+namespace ib {
+
+namespace {
+
+// A part's rendered ink may differ from I* by this share before its widths
+// are scaled; at most kInkRounds corrections, the factor within
+// [1 / kInkGrowth, kInkGrowth].
+constexpr double kInkSlack = 0.03;
+constexpr int kInkRounds = 2;
+constexpr double kInkGrowth = 1.1;
+// Ink is rendered on pixels of 2 px: a quarter of the work, and the keys'
+// ink and the frame's are measured alike ...
+constexpr double kInkBudgetScale = 0.5;
+// ... on strokes whose points within 0.1 of those pixels of the line through
+// their neighbours are dropped (fewer segments to rasterize).
+constexpr double kInkTolerance = 0.1;
+
+}  // namespace
+
+InkBudget::InkBudget(const IntervalLayout& layout) : layout_(layout) {
+    for (const Part& part : layout.parts()) {
+        std::vector<const Stroke*> strokes;
+        for (int k = 0; k < 2; ++k)
+            for (size_t i : part.strokes[k]) strokes.push_back(&layout.key_strokes(k)[i]);
+        scale_.push_back(kInkBudgetScale * ink_scale_for(strokes, 2e7));
+    }
+}
+
+std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2]) const {
+    const std::vector<Part>& parts = layout_.parts();
+    std::vector<double> ink(parts.size(), 0.0);
+    for (size_t p = 0; p < parts.size(); ++p)
+        for (int k = 0; k < 2; ++k) {
+            const double weight = k == 0 ? 1 - t : t;
+            if (!(weight > 0)) continue;
+            InkCanvas canvas(scale_[p], kInkTolerance);
+            for (size_t i : parts[p].strokes[k]) canvas.add(layout_.key_strokes(k)[i], warped_keys[k][i]);
+            ink[p] += weight * canvas.ink();
+        }
+    return ink;
+}
+
+void InkBudget::match(size_t part, double target, std::vector<Stroke>& strokes, size_t first) const {
+    if (!(target > 0) || first == strokes.size()) return;
+    auto ink_at = [&](double factor) {
+        InkCanvas canvas(scale_[part], kInkTolerance);
+        for (size_t i = first; i < strokes.size(); ++i) canvas.add(strokes[i], factor);
+        return canvas.ink();
+    };
+    double factor = 1, ink = ink_at(1);
+    for (int round = 1; ink > 0 && std::fabs(ink / target - 1) > kInkSlack; ++round) {
+        factor = std::clamp(factor * target / ink, 1 / kInkGrowth, kInkGrowth);
+        if (round == kInkRounds) break;  // the last correction is not measured
+        ink = ink_at(factor);
+    }
+    if (factor != 1)
+        for (size_t i = first; i < strokes.size(); ++i) strokes[i].thickness *= factor;
+}
+
+}  // namespace ib

@@ -1,0 +1,39 @@
+// The ink budget (LengthBudget::Ink; docs/method.md, "The ink budget"):
+// strokes that add up to L* may still render more or less ink than the keys,
+// because they overlap each other less or more than each key's own strokes
+// do, or their thickness (read from A*) is not what the keys' pressure gave
+// them. Each part's strokes get one width factor that brings their rendered
+// ink to the keys' interpolated ink I*. Geometry, and so every density
+// measure, is left as Algorithm 1 picked it.
+#pragma once
+
+#include <vector>
+
+#include "synth/interval_layout.h"
+
+namespace ib {
+
+class InkBudget {
+public:
+    // Stage 2 (once per interval): the pixel size each part is rendered at,
+    // 2 px unless hostile widths need larger.
+    explicit InkBudget(const IntervalLayout& layout);
+
+    // Stage 3: each part's I* = (1 - t) I1(t) + t I2(t), the rendered ink of
+    // its key strokes warped to t (`warped_keys`, per side and key stroke).
+    // Measured at every frame: a key warped far from its own pose can overlap
+    // itself more or less than either end of the interval suggests (the flour
+    // sack's key 15 warped to t = 0 renders 41% more ink than at t = 1/4).
+    std::vector<double> key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2]) const;
+
+    // Stage 7b: the widths of strokes[first..] scaled by one factor so that
+    // their rendered ink comes within 3% of `target` (at most two
+    // corrections, the factor within [1/1.1, 1.1]).
+    void match(size_t part, double target, std::vector<Stroke>& strokes, size_t first) const;
+
+private:
+    const IntervalLayout& layout_;
+    std::vector<double> scale_;  // per part
+};
+
+}  // namespace ib
