@@ -12,7 +12,7 @@ void FrameAssembler::emit(const PartMaps& maps, size_t g, const std::vector<Vec2
     s.id = int(out.strokes.size());
     s.points = points;
     s.color = key.color;
-    s.from = {layout_.key(layout_.side_of(g)).key->key_index, cand.key_stroke_id, cand.index};
+    s.from = {layout_.key(layout_.side_of(g)).key.key_index, cand.key_stroke_id, cand.index};
     std::vector<double> width(points.size());
     double max_width = 0;
     for (size_t i = 0; i < points.size(); ++i) {

@@ -12,7 +12,7 @@ namespace {
 // in their key stroke's unit.
 EmbeddedKey embed_key(const KeyLayerInput& key, KeySide side, const IntervalWarp& registration) {
     EmbeddedKey embedded;
-    embedded.key = &key;
+    embedded.key = key;
     embedded.stroke_embeddings = embed_key_strokes(registration, side, *key.strokes, key.source);
     for (const Candidate& c : *key.candidates)
         embedded.candidate_embeddings.push_back(registration.warp->embed(
@@ -35,7 +35,7 @@ std::vector<Part> make_parts(const EmbeddedKey keys[2]) {
             part_of(keys[k].stroke_embeddings[i].unit).strokes[k].push_back(i);
     size_t g = 0;
     for (int k = 0; k < 2; ++k)
-        for (const Candidate& c : *keys[k].key->candidates)
+        for (const Candidate& c : *keys[k].key.candidates)
             part_of(keys[k].stroke_embeddings[size_t(c.key_stroke_index)].unit).candidates.push_back(g++);
     return parts;
 }
@@ -51,7 +51,7 @@ IntervalLayout::IntervalLayout(const KeyLayerInput& first, const KeyLayerInput& 
     size_t g = 0;
     for (int k = 0; k < 2; ++k) {
         siblings_[k].resize(key_strokes(k).size());
-        for (const Candidate& c : *keys_[k].key->candidates) siblings_[k][size_t(c.key_stroke_index)].push_back(g++);
+        for (const Candidate& c : *keys_[k].key.candidates) siblings_[k][size_t(c.key_stroke_index)].push_back(g++);
     }
 }
 

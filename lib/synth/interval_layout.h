@@ -26,7 +26,7 @@ struct KeyLayerInput {
 
 // One key of the interval, embedded in the warp once.
 struct EmbeddedKey {
-    const KeyLayerInput* key = nullptr;
+    KeyLayerInput key;
     std::vector<Embedding> stroke_embeddings;
     std::vector<Embedding> candidate_embeddings;
 };
@@ -44,17 +44,18 @@ public:
     // Embeds both keys (an Input error when a stroke lies outside the
     // lattice the binding requires) and groups their strokes into parts, in
     // increasing unit order. Key strokes in no unit follow the nearest one.
+    // The keys' strokes and candidates must outlive the layout.
     IntervalLayout(const KeyLayerInput& first, const KeyLayerInput& second, const IntervalWarp& registration);
 
     const Warp& warp() const { return warp_; }
     const EmbeddedKey& key(int side) const { return keys_[side]; }
-    const std::vector<Stroke>& key_strokes(int side) const { return *keys_[side].key->strokes; }
+    const std::vector<Stroke>& key_strokes(int side) const { return *keys_[side].key.strokes; }
     const std::vector<Part>& parts() const { return parts_; }
 
-    size_t candidate_count() const { return n0_ + keys_[1].key->candidates->size(); }
+    size_t candidate_count() const { return n0_ + keys_[1].key.candidates->size(); }
     int side_of(size_t g) const { return g < n0_ ? 0 : 1; }
     const Candidate& candidate(size_t g) const {
-        return g < n0_ ? (*keys_[0].key->candidates)[g] : (*keys_[1].key->candidates)[g - n0_];
+        return g < n0_ ? (*keys_[0].key.candidates)[g] : (*keys_[1].key.candidates)[g - n0_];
     }
     const Stroke& key_stroke_of(size_t g) const {
         return key_strokes(side_of(g))[size_t(candidate(g).key_stroke_index)];

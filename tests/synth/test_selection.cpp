@@ -2,60 +2,16 @@
 
 #include <set>
 
-#include "synth/naive_selection.h"
 #include "synth/selection.h"
-#include "support.h"
+#include "synth/selection_fixture.h"
 
 using namespace ib;
+using test::SelectionFixture;
 
-namespace {
-
-// Two sets of parallel strokes around y = 200: side 1 long, side 2 short.
-struct Fixture {
-    DensityParams dp;
-    GridSpec grid = GridSpec::for_canvas(400, 400, dp);
-    std::vector<FrameCandidate> cands;
-    DensityMap target{grid};           // for the naive reference
-    CpuDensityEngine engine{grid, dp};  // the same D*, for the exact selection
-
-    explicit Fixture(double t) {
-        for (int i = 0; i < 12; ++i) {
-            const double y = 190 + 2.0 * i;
-            add(KeySide::First, {100, y}, {300, y + (i % 3)});
-        }
-        for (int i = 0; i < 30; ++i) {
-            const double x = 100 + 7.0 * i, y = 195 + (i % 5) * 2.0;
-            add(KeySide::Second, {x, y}, {x + 40, y + 1});
-        }
-        // D* from the first 4 of each side, blended at t.
-        for (size_t i = 0; i < cands.size(); ++i) {
-            const bool first = cands[i].side == KeySide::First;
-            const int local = first ? int(i) : int(i) - 12;
-            if (local < 4) {
-                stamp_polyline(cands[i].points, dp, first ? 1 - t : t, target);
-                engine.stamp(cands[i].points, first ? 1 - t : t, 0.0);
-            }
-        }
-        targets.t = t;
-        targets.key_length[0] = 4 * 200;
-        targets.key_length[1] = 4 * 40;
-    }
-    void add(KeySide side, Vec2 a, Vec2 b, int key_stroke = -1) {
-        FrameCandidate c;
-        c.side = side;
-        c.key_stroke = key_stroke >= 0 ? key_stroke : int(cands.size());
-        for (int k = 0; k <= 20; ++k) c.points.push_back(a + (b - a) * (k / 20.0));
-        c.length = arc_length(c.points);
-        cands.push_back(c);
-    }
-    SelectionTargets targets;
-};
-
-}  // namespace
 
 TEST_CASE("Algorithm 1 (paper rules) stops within one stroke above L*", "[synth][selection]") {
     for (double t : {0.2, 0.5, 0.8}) {
-        Fixture fx(t);
+        SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
         const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
@@ -73,7 +29,7 @@ TEST_CASE("Algorithm 1 (paper rules) stops within one stroke above L*", "[synth]
 
 TEST_CASE("the length ratio decides the side, without dividing by zero near t = 0 and 1", "[synth][selection]") {
     for (double t : {0.0, 1e-9, 1.0 - 1e-9, 1.0}) {
-        Fixture fx(t);
+        SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
         const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
@@ -89,27 +45,8 @@ TEST_CASE("the length ratio decides the side, without dividing by zero near t = 
     }
 }
 
-TEST_CASE("the incremental selection picks what the naive reference picks", "[synth][selection]") {
-    for (double t : {0.1, 0.37, 0.5, 0.9}) {
-        Fixture a(t), b(t);
-        std::vector<char> eligible(a.cands.size(), 1);
-        eligible[3] = 0;  // an excluded candidate stays excluded
-        double sa[2] = {0, 0}, sb[2] = {0, 0};
-        const auto fast = select_strokes(a.cands, eligible, a.targets, a.engine, sa, nullptr, PaperRules::rule());
-        const auto naive = select_strokes_naive(b.cands, eligible, b.targets, b.dp, b.target, sb);
-        CHECK(fast == naive);
-        CHECK(std::find(fast.begin(), fast.end(), 3) == fast.end());
-        // Both leave the same D* behind.
-        DensityMap left(a.grid), attr(a.grid);
-        a.engine.read(left, attr);
-        double max_diff = 0;
-        for (size_t c = 0; c < left.value.size(); ++c) max_diff = std::max(max_diff, std::fabs(left.value[c] - b.target.value[c]));
-        CHECK(max_diff < 1e-12);
-    }
-}
-
 TEST_CASE("nothing is picked where no candidate covers positive density", "[synth][selection]") {
-    Fixture fx(0.5);
+    SelectionFixture fx(0.5);
     CpuDensityEngine empty(fx.grid, fx.dp);
     std::vector<char> eligible(fx.cands.size(), 1);
     double sel[2] = {0, 0};
@@ -121,7 +58,7 @@ TEST_CASE("nothing is picked where no candidate covers positive density", "[synt
 
 TEST_CASE("the balanced budget never moves L away from L*", "[synth][selection]") {
     for (double t : {0.2, 0.5, 0.8}) {
-        Fixture fx(t);
+        SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
         const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
@@ -138,20 +75,20 @@ TEST_CASE("the balanced budget never moves L away from L*", "[synth][selection]"
     }
     // L* under half of every candidate: no pick at all (the paper's rule
     // would overshoot by a whole stroke).
-    Fixture fx(0.5);
+    SelectionFixture fx(0.5);
     fx.targets.key_length[0] = fx.targets.key_length[1] = 15;  // L* = 15; candidates are 40 and 200 long
     std::vector<char> eligible(fx.cands.size(), 1);
     double sel[2] = {0, 0};
     CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel).empty());
     double paper_sel[2] = {0, 0};
-    Fixture fp(0.5);
+    SelectionFixture fp(0.5);
     fp.targets = fx.targets;
     CHECK(select_strokes(fp.cands, eligible, fp.targets, fp.engine, paper_sel, nullptr, PaperRules::rule()).size() == 1);
 }
 
 TEST_CASE("the balanced budget takes nothing from a key whose share is zero", "[synth][selection]") {
     for (double t : {1e-9, 1.0 - 1e-9}) {
-        Fixture fx(t);
+        SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
         const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
@@ -167,7 +104,7 @@ TEST_CASE("the share criterion picks one candidate per key stroke and reaches sp
     // 1 alone (t = 0); L* is half of key 1's length.
     DensityParams dp;
     const GridSpec grid = GridSpec::for_canvas(400, 400, dp);
-    Fixture fx(0.0);
+    SelectionFixture fx(0.0);
     fx.cands.clear();
     CpuDensityEngine engine(grid, dp);
     for (int k = 0; k < 10; ++k)
@@ -217,14 +154,14 @@ TEST_CASE("Algorithm 2: omega -> 0 is Algorithm 1, gamma = 0 admits nothing, ome
     const double t = 0.5;
     std::vector<int> exact;
     {
-        Fixture fx(t);
+        SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
         exact = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
     }
     REQUIRE(!exact.empty());
     auto batched = [&](double gamma, double omega) {
-        Fixture fx(t);
+        SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
         return select_strokes_batched(fx.cands, eligible, fx.targets, fx.dp, BatchParams{gamma, omega}, fx.engine, sel);
@@ -234,7 +171,7 @@ TEST_CASE("Algorithm 2: omega -> 0 is Algorithm 1, gamma = 0 admits nothing, ome
     // OverlapCount < γ C̄ with γ = 0 admits no stroke.
     CHECK(batched(0, 0.25).empty());
     // ω = 1: one batch may run to L*, and stops within one stroke above it.
-    Fixture fx(t);
+    SelectionFixture fx(t);
     std::vector<char> eligible(fx.cands.size(), 1);
     double sel[2] = {0, 0};
     const auto wide = select_strokes_batched(fx.cands, eligible, fx.targets, fx.dp, BatchParams{1e9, 1.0}, fx.engine, sel);
