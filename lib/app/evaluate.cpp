@@ -9,7 +9,7 @@
 
 #include "app/metrics_rows.h"
 #include "core/error.h"
-#include "metrics/density_error.h"
+#include "metrics/interval_metrics.h"
 #include "synth/selection.h"
 
 namespace ib {
@@ -43,6 +43,42 @@ std::vector<EvaluatedStrategy> parse_strategy_list(const std::string& text) {
     return out;
 }
 
+namespace {
+
+// The cross-fade baseline's frame at t: both keys' strokes warped to t, whole
+// (their flow: the warp's motion since `previous`, updated), against the
+// target D* = (1 - t) D1(t) + t D2(t).
+FrameSynthesis crossfade_frame(const IntervalWarp& reg, const std::vector<Embedding> embedded[2],
+                               const std::vector<Stroke> keys[2], double t, const GridSpec& grid,
+                               const DensityParams& dp, std::vector<std::vector<Vec2>> previous[2]) {
+    FrameSynthesis f;
+    f.t = t;
+    DensityMap target(grid);
+    const std::unique_ptr<FrameWarp> at = reg.warp->at(t);
+    for (int s = 0; s < 2; ++s) {
+        std::vector<std::vector<Vec2>> now;
+        warp_embedded(*at, embedded[s], now);
+        DensityMap side(grid);
+        for (size_t k = 0; k < now.size(); ++k) {
+            stamp_polyline(now[k], dp, 1.0, side);
+            Stroke stroke = keys[s][k];
+            stroke.points = now[k];
+            std::vector<Vec2> flow(now[k].size());
+            for (size_t p = 0; p < flow.size(); ++p) flow[p] = now[k][p] - previous[s][k][p];
+            f.strokes.push_back(std::move(stroke));
+            f.refs.push_back({KeySide(s), int(k), int(k)});
+            f.flow.push_back(std::move(flow));
+        }
+        const double w = s == 0 ? 1 - t : t;
+        for (size_t c = 0; c < grid.size(); ++c) target.value[c] += w * side.value[c];
+        previous[s] = std::move(now);
+    }
+    f.target_integral = target.integral();
+    return f;
+}
+
+}  // namespace
+
 std::vector<MetricsRow> crossfade_rows(const Scene& scene) {
     const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     const DensityParams& dp = scene.params.density;
@@ -56,63 +92,33 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene) {
             const IntervalWarp reg = interval_warp(spec, identity);
             const std::vector<Stroke> key[2] = {prepare_key_strokes(track.keys[i].strokes, scene.max_segment),
                                                 prepare_key_strokes(track.keys[i + 1].strokes, scene.max_segment)};
-            const std::vector<Embedding> emb[2] = {
+            const std::vector<Embedding> embedded[2] = {
                 embed_key_strokes(reg, KeySide::First, key[0], track.keys[i].source),
                 embed_key_strokes(reg, KeySide::Second, key[1], track.keys[i + 1].source)};
+            std::vector<std::vector<Vec2>> previous[2];
+            const std::unique_ptr<FrameWarp> start = reg.warp->at(0.0);
+            for (int s = 0; s < 2; ++s) warp_embedded(*start, embedded[s], previous[s]);
             const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
-            std::vector<MetricsFrame> seq;
-            std::vector<double> times, targets, errors;
-            auto positions = [&](double t, int s) {
-                std::vector<std::vector<Vec2>> out;
-                warp_embedded(*reg.warp->at(t), emb[s], out);
-                return out;
-            };
-            seq.push_back({tracked_key_strokes(key[0], 0), false});
-            std::vector<std::vector<Vec2>> previous[2] = {positions(0.0, 0), positions(0.0, 1)};
-            for (long f = f0 + 1; f < f1; ++f) {
-                const double t = spec.spacing(double(f - f0) / double(f1 - f0));
-                MetricsFrame mf;
-                mf.measured = true;
-                DensityMap target(grid);
-                double drawn = 0;
-                for (int s = 0; s < 2; ++s) {
-                    const auto now = positions(t, s);
-                    DensityMap d(grid);
-                    for (size_t k = 0; k < now.size(); ++k) {
-                        stamp_polyline(now[k], dp, 1.0, d);
-                        drawn += integrated_density(now[k], grid, dp);
-                        std::vector<Vec2> flow(now[k].size());
-                        for (size_t p = 0; p < flow.size(); ++p) flow[p] = now[k][p] - previous[s][k][p];
-                        mf.strokes.push_back({s, int(k), now[k], flow, arc_length(now[k])});
-                    }
-                    const double w = s == 0 ? 1 - t : t;
-                    for (size_t c = 0; c < grid.size(); ++c) target.value[c] += w * d.value[c];
-                    previous[s] = now;
-                }
-                const double I = target.integral();
-                errors.push_back(I > 0 ? std::fabs(I - drawn) / I : 0.0);
-                times.push_back(t);
-                seq.push_back(std::move(mf));
-            }
-            seq.push_back({tracked_key_strokes(key[1], 1), false});
-            MetricsParams mp;
-            mp.neighbourhood = dp.lattice_cell;
-            const std::vector<FrameMetrics> m = temporal_metrics(seq, mp);
-            for (size_t k = 0; k < m.size(); ++k) {
+            std::vector<FrameSynthesis> frames;
+            for (long f = f0 + 1; f < f1; ++f)
+                frames.push_back(crossfade_frame(reg, embedded, key,
+                                                 spec.spacing(double(f - f0) / double(f1 - f0)), grid, dp, previous));
+            const IntervalMetrics m = measure_interval(key[0], key[1], frames, grid, dp);
+            for (size_t k = 0; k < frames.size(); ++k) {
                 MetricsRow r;
                 r.frame = f0 + long(k) + 1;
                 r.layer = int(l);
                 r.layer_name = track.name;
                 r.interval = int(i);
-                r.t = times[k];
-                r.strokes = m[k].strokes;
-                r.length = m[k].length;
-                r.L_star = (1 - times[k]) * total_length(key[0]) + times[k] * total_length(key[1]);
-                r.E_f = m[k].E_f;
-                r.E_p = m[k].E_p;
-                r.E_s = m[k].E_s;
-                r.E_m = m[k].E_m;
-                r.E_d = errors[k];
+                r.t = frames[k].t;
+                r.strokes = m.frames[k].strokes;
+                r.length = m.frames[k].length;
+                r.L_star = (1 - r.t) * total_length(key[0]) + r.t * total_length(key[1]);
+                r.E_f = m.frames[k].E_f;
+                r.E_p = m.frames[k].E_p;
+                r.E_s = m.frames[k].E_s;
+                r.E_m = m.frames[k].E_m;
+                r.E_d = m.density_errors[k];
                 rows.push_back(r);
             }
         }

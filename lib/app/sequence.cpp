@@ -14,7 +14,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "geom/resample.h"
-#include "metrics/density_error.h"
+#include "metrics/interval_metrics.h"
 #ifdef INBETWEEN_HAVE_GL
 #include "density/gl/gl_density.h"
 #include "gl/context.h"
@@ -68,20 +68,6 @@ void run_jobs(size_t n, int threads, const std::function<void(size_t)>& job,
 
 }  // namespace
 
-std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, int side) {
-    std::vector<TrackedStroke> out;
-    for (size_t i = 0; i < prepared.size(); ++i)
-        out.push_back({side, int(i), prepared[i].points, {}, arc_length(prepared[i])});
-    return out;
-}
-
-std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
-    std::vector<TrackedStroke> out;
-    for (size_t i = 0; i < f.strokes.size(); ++i)
-        out.push_back({int(f.refs[i].side), f.refs[i].key_stroke, f.strokes[i].points, f.flow[i], arc_length(f.strokes[i])});
-    return out;
-}
-
 std::optional<Backend> parse_backend(const std::string& name) {
     if (name == "cpu") return Backend::Cpu;
     if (name == "gl") return Backend::Gl;
@@ -107,21 +93,6 @@ IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {
     static_cast<StrokeBinding&>(reg) = spec;
     reg.warp = spec.lattice ? static_cast<const Warp*>(spec.lattice.get()) : &identity;
     return reg;
-}
-
-void measure_interval(const std::vector<Stroke>& first_key, const std::vector<Stroke>& second_key,
-                      const std::vector<FrameSynthesis>& frames, const GridSpec& grid, const SynthesisParams& params,
-                      std::vector<FrameMetrics>& metrics, std::vector<double>& density_errors) {
-    std::vector<MetricsFrame> seq;
-    seq.push_back({tracked_key_strokes(first_key, 0), false});
-    for (const FrameSynthesis& f : frames) seq.push_back({tracked_strokes(f), true});
-    seq.push_back({tracked_key_strokes(second_key, 1), true});
-    MetricsParams mp;
-    mp.neighbourhood = params.density.lattice_cell;
-    metrics = temporal_metrics(seq, mp);
-    density_errors.clear();
-    for (const FrameSynthesis& f : frames)
-        density_errors.push_back(density_error(f.target_integral, f.strokes, grid, params.density));
 }
 
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment) {
@@ -345,18 +316,17 @@ private:
         // The temporal metrics need the whole interval: its frames wait for them.
         std::vector<FrameSynthesis> frames;
         synthesize(interval, times, seed, [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); });
-        std::vector<FrameMetrics> metrics;
-        std::vector<double> density_errors;
-        measure_interval(prepared_[l][i], prepared_[l][i + 1], frames, grid_, scene_.params, metrics, density_errors);
+        const IntervalMetrics measured =
+            measure_interval(prepared_[l][i], prepared_[l][i + 1], frames, grid_, scene_.params.density);
         {
             std::lock_guard<std::mutex> lock(mutex_);
-            measured_[l][i].into_key = metrics.back();
+            measured_[l][i].into_key = measured.into_second_key;
         }
         for (size_t k = 0; k < frames.size(); ++k) {
             LayerFrame lf = inbetween_frame(i, std::move(frames[k]));
             lf.has_metrics = true;
-            lf.metrics = metrics[k];
-            lf.E_d = density_errors[k];
+            lf.metrics = measured.frames[k];
+            lf.E_d = measured.density_errors[k];
             deliver(j, f0 + 1 + long(k), std::move(lf));
         }
     }

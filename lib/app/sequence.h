@@ -12,7 +12,7 @@
 #include "app/scene.h"
 #include "core/diagnostics.h"
 #include "io/frame_info.h"
-#include "metrics/temporal_metrics.h"
+#include "metrics/interval_metrics.h"
 #include "synth/interval.h"
 
 namespace ib {
@@ -110,16 +110,5 @@ SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const 
 
 // The same, with the frames collected.
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options);
-
-// The metrics view of strokes: prepared key strokes of one side, or a synthesized frame's.
-std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, int side);
-std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& frame);
-
-// E_f, E_p, E_s, E_m and E_d of an interval's inbetweens; its keys take part
-// as the first and last frames, and `metrics` ends with one more entry: the
-// second key's, which measures the pop from the last inbetween into it.
-void measure_interval(const std::vector<Stroke>& first_key, const std::vector<Stroke>& second_key,
-                      const std::vector<FrameSynthesis>& frames, const GridSpec& grid, const SynthesisParams& params,
-                      std::vector<FrameMetrics>& metrics, std::vector<double>& density_errors);
 
 }  // namespace ib
