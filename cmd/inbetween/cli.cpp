@@ -263,6 +263,15 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         if (!b) throw Error(ErrorKind::Usage, "--budget: expected ink, balanced or paper");
         params.rule.budget = *b;
     }
+    if (params.selection == Selection::Batched) {
+        // Algorithm 2 has its own rule: another is a contradiction, not a choice.
+        const bool other_coverage = !o.coverage.empty() && params.rule.criterion != CoverageCriterion::Paper;
+        const bool other_budget = !o.budget.empty() && params.rule.budget != LengthBudget::Paper;
+        if (other_coverage || other_budget)
+            throw Error(ErrorKind::Usage, std::string(other_coverage ? "--coverage " + o.coverage : "--budget " + o.budget) +
+                                              ": applies to --selection exact only; batched selection (Algorithm 2) "
+                                              "ranks by C and stops at L >= L*, the paper's rule");
+    }
     if (o.key_fade >= 0) params.key_fade = o.key_fade;
     if (o.stamp_step > 0) params.density.resample_step = o.stamp_step;
     if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;

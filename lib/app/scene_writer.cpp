@@ -33,12 +33,12 @@ std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene,
          ", \"filter_level\": " + format_shortest(p.candidates.filter_level) +
          ", \"ink_offset\": " + (std::isfinite(p.candidates.max_ink_offset) ? format_shortest(p.candidates.max_ink_offset)
                                                                               : std::string("\"off\"")) +
-         ", \"coverage\": \"" + coverage_criterion_name(p.rule.criterion) + "\"" +
-         ", \"budget\": \"" + length_budget_name(p.rule.budget) + "\"" +
+         ", \"coverage\": \"" + coverage_criterion_name(effective_rule(p).criterion) + "\"" +
+         ", \"budget\": \"" + length_budget_name(effective_rule(p).budget) + "\"" +
          ", \"key_fade\": " + format_shortest(p.key_fade) +
-         ", \"consensus\": " + format_shortest(p.rule.consensus) +
+         ", \"consensus\": " + format_shortest(effective_rule(p).consensus) +
          ", \"max_segment\": " + format_shortest(scene.max_segment) +
-         ", \"selection\": \"" + (p.selection == Selection::Batched ? "batched" : "exact") + "\"" +
+         ", \"selection\": \"" + selection_name(p.selection) + "\"" +
          ", \"batch_gamma\": " + format_shortest(p.batch.gamma) + ", \"batch_omega\": " + format_shortest(p.batch.omega) + "},\n";
     o += "  \"layers\": [";
     for (size_t l = 0; l < scene.layers.size(); ++l) {

@@ -244,8 +244,11 @@ void synthesize_ahead(const IntervalLayout& layout, const FramePreparation& prep
 
 }  // namespace
 
-void synthesize_interval(const IntervalInput& interval, const std::vector<double>& times, const SynthesisParams& params,
-                         uint64_t seed, const FrameConsumer& consume, const SynthesisResources& resources) {
+void synthesize_interval(const IntervalInput& interval, const std::vector<double>& times,
+                         const SynthesisParams& requested, uint64_t seed, const FrameConsumer& consume,
+                         const SynthesisResources& resources) {
+    SynthesisParams params = requested;
+    params.rule = effective_rule(requested);
     // The CPU reference unless the caller brings another engine (GL).
     std::unique_ptr<CpuDensityEngine> own_engine;
     if (!resources.engine) own_engine = std::make_unique<CpuDensityEngine>(interval.grid, params.density);

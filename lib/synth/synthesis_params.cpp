@@ -8,6 +8,15 @@ std::optional<Selection> parse_selection(const std::string& name) {
     return std::nullopt;
 }
 
+const char* selection_name(Selection s) {
+    switch (s) {
+        case Selection::Exact: return "exact";
+        case Selection::Batched: return "batched";
+        case Selection::Naive: break;
+    }
+    return "naive";
+}
+
 void use_paper_rules(SynthesisParams& p) {
     p.rule = PaperRules::rule();
     p.key_fade = PaperRules::key_fade;

@@ -20,6 +20,8 @@ enum class Selection { Exact, Batched, Naive };
 
 // "exact" | "batched" (the naive reference is for the benchmark only).
 std::optional<Selection> parse_selection(const std::string& name);
+// "exact" | "batched" | "naive".
+const char* selection_name(Selection s);
 
 struct SynthesisParams {
     DensityParams density;
@@ -46,6 +48,14 @@ struct SynthesisParams {
 // budget, fixed candidates, the density filter's level 0, no ink filter, and
 // stamps every 2.5 px.
 void use_paper_rules(SynthesisParams& p);
+
+// The rule selection runs under: the parameters' own for exact selection;
+// the paper's for Algorithm 2 and the naive reference, which rank by C and
+// stop at L >= L* (docs/method.md, "Batched synthesis"): `rule` chooses
+// among Algorithm 1's rules only.
+inline SelectionRule effective_rule(const SynthesisParams& p) {
+    return p.selection == Selection::Exact ? p.rule : PaperRules::rule();
+}
 
 // The ink filter's distance as synthesis applies it (candidates and β's
 // bound): Algorithm 2's overlap count relies on the paper's spread

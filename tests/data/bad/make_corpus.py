@@ -98,6 +98,8 @@ case("scene_negative_frame.json", scene(keys=[{"drawing": "good.json", "frame": 
      partner=False)
 case("scene_name_escape.json", scene(output={"name": "../escaped"}), 3, "/output/name", partner=False)
 case("scene_name_nul.json", scene(output={"name": "a\u0000b"}), 3, "/output/name", partner=False)
+case("scene_batched_share.json", scene(parameters={"selection": "batched", "coverage": "share"}), 3,
+     "/parameters/coverage", partner=False)
 case("scene_bad_strategy.json", scene(strategy="3,3"), 3, "/strategy", partner=False)
 case("scene_cell_zero.json", scene(parameters={"lattice_cell": 0}), 3, "/parameters/lattice_cell", partner=False)
 case("scene_candidates_huge.json", scene(parameters={"candidates_per_stroke": 1000000}), 3,
@@ -164,6 +166,7 @@ for name, args, code, fragment in [
     ("cli_bad_name", "--name a/b", 2, "--name"),
     ("cli_bad_limit", "--limit frames=-1", 2, "--limit"),
     ("cli_bad_coverage", "--coverage most", 2, "--coverage"),
+    ("cli_batched_budget", "--selection batched --budget balanced", 2, "--budget balanced"),
     ("cli_limit_frames", "-n 100000", 5, "--limit frames=N"),
     ("cli_limit_strokes", "--limit strokes-per-key=0", 2, "--limit"),
     ("cli_limit_points", "--limit points-per-stroke=2", 5, "points-per-stroke"),
