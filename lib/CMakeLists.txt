@@ -7,7 +7,8 @@ function(ib_module name)
   target_link_libraries(ib_${name} PUBLIC ${M_DEPS})
 endfunction()
 
-ib_module(core SOURCES core/error.cpp core/number_format.cpp core/text.cpp core/shared_library.cpp DEPS ${CMAKE_DL_LIBS})
+ib_module(core SOURCES core/error.cpp core/number_format.cpp core/text.cpp core/shared_library.cpp core/job_pool.cpp
+  DEPS ${CMAKE_DL_LIBS} Threads::Threads)
 ib_module(geom SOURCES geom/stroke.cpp geom/resample.cpp geom/proximity.cpp geom/ink.cpp geom/outline_centre_line.cpp DEPS ib_core glm::glm)
 ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/timing.cpp warp/lattice_warp.cpp warp/registration.cpp
   DEPS ib_geom Eigen3::Eigen)
@@ -24,7 +25,8 @@ ib_module(synth SOURCES
   DEPS ib_density ib_warp)
 ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
   metrics/report.cpp metrics/plot.cpp metrics/interval_metrics.cpp DEPS ib_synth)
-ib_module(app SOURCES app/scene.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp app/check.cpp app/flipbook.cpp DEPS ib_metrics ib_io Threads::Threads)
+ib_module(app SOURCES app/scene.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/run_plan.cpp app/key_candidates.cpp
+  app/output_frame_queue.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp app/check.cpp app/flipbook.cpp DEPS ib_metrics ib_io Threads::Threads)
 
 # Optional: GL context (OSMesa and/or EGL), shaders, raster outputs.
 if(INBETWEEN_WITH_GL)

@@ -6,14 +6,15 @@ add_executable(inbetween_tests
   main.cpp
   geom/test_stroke.cpp geom/test_outline_centre_line.cpp geom/test_ink.cpp
   io/test_json_value.cpp io/test_drawing_json.cpp io/test_svg_path.cpp
-  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
+  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp core/test_job_pool.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
   density/test_density_map.cpp
   synth/test_candidates.cpp synth/test_selection.cpp synth/test_naive_selection.cpp synth/test_part_selection.cpp
   synth/test_strategy.cpp synth/test_interval_layout.cpp synth/test_consensus.cpp synth/test_frame_preparation.cpp
   synth/test_ink_budget.cpp synth/test_frame_assembler.cpp synth/test_frame_diagnostics.cpp synth/test_interval.cpp
   warp/test_arap.cpp warp/test_lattice.cpp warp/test_timing.cpp warp/test_registration.cpp warp/test_stroke_binding.cpp
   metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp metrics/test_interval_metrics.cpp
-  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp app/test_check.cpp)
+  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp app/test_check.cpp
+  app/test_run_plan.cpp app/test_output_frame_queue.cpp app/test_key_candidates.cpp)
 target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -80,10 +80,7 @@ void check_key_limits(const std::vector<Stroke>& strokes, const std::string& sou
 }
 
 void check_limits(const Scene& scene, const ResourceLimits& limits) {
-    // The frames this run makes: the scene's, within the output range.
-    const double first = double(std::max(scene.first_frame, scene.output.first_frame));
-    const double last = double(std::min(scene.last_frame, scene.output.last_frame));
-    const double frames = std::max(0.0, last - first + 1);
+    const double frames = frames_to_make(scene).count();
     if (frames > double(limits.frames)) throw limit_exceeded("", "the run's frame count", frames, limits.frames, "frames");
     // Each synthesis job holds a few density maps of the grid (Sec. 3.2).
     const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);

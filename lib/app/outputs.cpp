@@ -110,9 +110,7 @@ private:
 
 // Frames a run writes: the scene's, within the output range.
 size_t output_frame_count(const Scene& scene) {
-    const long first = std::max(scene.first_frame, scene.output.first_frame);
-    const long last = std::min(scene.last_frame, scene.output.last_frame);
-    return last >= first ? size_t(last - first + 1) : 0;
+    return size_t(frames_to_make(scene).count());
 }
 
 }  // namespace

@@ -476,3 +476,18 @@ void validate_scene(const Scene& scene) {
 }
 
 }  // namespace ib
+
+namespace ib {
+
+FrameRange frames_to_make(const Scene& scene) {
+    return FrameRange{scene.first_frame, scene.last_frame}.intersect({scene.output.first_frame, scene.output.last_frame});
+}
+
+IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {
+    IntervalWarp reg;
+    static_cast<StrokeBinding&>(reg) = spec;
+    reg.warp = spec.lattice ? static_cast<const Warp*>(spec.lattice.get()) : &identity;
+    return reg;
+}
+
+}  // namespace ib

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/auto_register.h"
+#include "app/frame_range.h"
 #include "core/diagnostics.h"
 #include "core/error.h"
 #include "geom/stroke.h"
@@ -56,7 +57,7 @@ struct LayerKey {
 };
 
 // How a layer goes from one of its keys to the next.
-// Its StrokeBinding (synth/interval.h): key stroke id -> lattice unit per
+// Its StrokeBinding (warp/stroke_binding.h): key stroke id -> lattice unit per
 // side, extrapolation outside the lattice, and whether every unlisted key
 // stroke must lie in a unit (lattice files).
 struct IntervalSpec : StrokeBinding {
@@ -150,5 +151,12 @@ std::string file_prefix_problem(const std::string& name);
 
 // Checks what a scene needs before running; throws a Usage or Input error.
 void validate_scene(const Scene& scene);
+
+// The frames a run makes: the scene's, within its output range.
+FrameRange frames_to_make(const Scene& scene);
+
+// How synthesis sees an interval's registration: its lattice (or `identity`
+// when it has none) and stroke bindings. `identity` must outlive it.
+IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity);
 
 }  // namespace ib

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "app/key_candidates.h"
 #include "app/limits.h"
+#include "app/output_frame_queue.h"
 #include "app/scene.h"
 #include "core/diagnostics.h"
 #include "io/frame_info.h"
@@ -16,32 +18,6 @@
 #include "synth/interval.h"
 
 namespace ib {
-
-// What a layer shows at a frame.
-enum class LayerState {
-    None,        // outside the layer's keys: empty
-    Key,         // one of its keys, verbatim
-    Inbetween,   // synthesized
-    Hold,        // the key before an end marker, warped (Frite)
-};
-
-struct LayerFrame {
-    LayerState state = LayerState::None;
-    int interval = -1;         // index of the layer's interval (Inbetween, Hold)
-    FrameSynthesis synthesis;  // Inbetween only
-    bool has_metrics = false;  // Inbetween, and a Key that ends a synthesized interval, when RunOptions::metrics
-    FrameMetrics metrics;      // at a Key: E_f and E_p of the step from the last inbetween into it
-    double E_d = 0;
-    double key_median_length = 0;  // Key with metrics: median length of its strokes
-    std::optional<RegistrationFit> registration;  // with metrics: the interval's automatic registration, as used
-};
-
-// One output frame.
-struct OutputFrame {
-    FrameInfo info;
-    Drawing drawing;                // a layer per scene layer
-    std::vector<LayerFrame> layers;
-};
 
 struct SequenceStats {
     size_t candidates = 0;           // all layers and keys
@@ -87,13 +63,6 @@ struct RunOptions {
     std::function<void(size_t, size_t)> progress;
 };
 
-// How synthesis sees an interval's registration: its lattice (or `identity`
-// when it has none) and stroke assignments. `identity` must outlive it.
-IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity);
-
-// The key strokes synthesis works with: zero-length strokes dropped, long
-// segments subdivided to `max_segment` px.
-std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment);
 
 // Receives each output frame, in frame order, on the thread that called
 // run_sequence.

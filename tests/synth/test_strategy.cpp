@@ -47,7 +47,7 @@ TEST_CASE("the strategy state keeps appearing strokes Δa frames and holds disap
     CHECK_FALSE(state.held_back(2, 4));
 }
 
-TEST_CASE("desynchronized lifetimes start in [0, Δa) and follow the seed", "[synth][strategy]") {
+TEST_CASE("desynchronized lifetimes start below Δa and follow the seed", "[synth][strategy]") {
     const size_t n = 64;
     auto first_lifetimes = [&](uint64_t seed) {
         StrategyState state(Strategy{0, 4, 0.0, false}, seed, std::vector<size_t>(n, 0), 1);
