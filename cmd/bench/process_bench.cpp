@@ -100,7 +100,7 @@ void write_pair_1024(const std::string& samples, const fs::path& folder) {
         for (ib::Layer& layer : d.layers)
             for (ib::Stroke& st : layer.strokes)
                 for (ib::Vec2& p : st.points) p *= s;
-        ib::write_file_atomic((folder / name).string(), ib::write_drawing_json(d));
+        ib::write_file_atomic((folder / name).string(), ib::drawing_to_json(d));
     }
 }
 

@@ -243,8 +243,8 @@ int main(int argc, char** argv) {
                 same->strokes.push_back(std::move(st));
             }
         }
-        ib::write_file_atomic(out, ib::write_drawing_json(d));
-        if (!curve_out.empty()) ib::write_file_atomic(curve_out, ib::write_drawing_json(base_curves(d, layers)));
+        ib::write_file_atomic(out, ib::drawing_to_json(d));
+        if (!curve_out.empty()) ib::write_file_atomic(curve_out, ib::drawing_to_json(base_curves(d, layers)));
         if (!lattice_out.empty()) {
             const Spec m = parse_spec(move);
             const Spec first = parse_spec(layers.front());

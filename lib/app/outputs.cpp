@@ -159,12 +159,12 @@ void FrameFiles::add(const OutputFrame& f) {
     const fs::path dir = o.directory;
     const long max_frame = scene_.last_frame;
     if (o.svg || o.html) {
-        std::string svg = write_drawing_svg(f.drawing, f.info);
+        std::string svg = drawing_to_svg(f.drawing, f.info);
         if (o.html) book_.frames.push_back({f.info.frame, shows_key(f.info), o.svg ? svg : std::move(svg), "", "", ""});
         if (o.svg) sink_((dir / frame_file_name(o, f.info.frame, max_frame, "svg")).string(), std::move(svg));
     }
     if (o.json)
-        sink_((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(), write_drawing_json(f.drawing, &f.info));
+        sink_((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(), drawing_to_json(f.drawing, &f.info));
 #ifdef INBETWEEN_HAVE_GL
     if (!raster_) return;
     Raster& r = *raster_;

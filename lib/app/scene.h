@@ -19,7 +19,7 @@
 #include "io/drawing_file.h"
 #include "synth/interval.h"
 #include "warp/lattice_warp.h"
-#include "warp/timing.h"
+#include "warp/spacing.h"
 
 namespace ib {
 

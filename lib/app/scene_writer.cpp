@@ -51,7 +51,7 @@ std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene,
             d.width = scene.width;
             d.height = scene.height;
             d.layers.push_back(Layer{t.name, t.keys[k].strokes});
-            files.emplace_back((fs::path(folder) / name).string(), write_drawing_json(d));
+            files.emplace_back((fs::path(folder) / name).string(), drawing_to_json(d));
             o += (k ? ", " : "") + std::string("{\"drawing\": ") + quoted(name) + ", \"frame\": " + std::to_string(t.keys[k].frame) + "}";
         }
         o += "],\n     \"intervals\": [";

@@ -34,11 +34,11 @@ Drawing read_drawing_file(const std::string& path, Warnings& warnings) {
 
 std::string drawing_file_text(const Drawing& d, DrawingFormat format) {
     switch (format) {
-        case DrawingFormat::Svg: return write_drawing_svg(d, FrameInfo{});
-        case DrawingFormat::Scap: return write_drawing_scap(d);
+        case DrawingFormat::Svg: return drawing_to_svg(d, FrameInfo{});
+        case DrawingFormat::Scap: return drawing_to_scap(d);
         case DrawingFormat::Json: break;
     }
-    return write_drawing_json(d);
+    return drawing_to_json(d);
 }
 
 }  // namespace ib

@@ -119,7 +119,7 @@ std::string json_quoted(const std::string& s) {
     return out;
 }
 
-std::string write_drawing_json(const Drawing& d, const FrameInfo* info) {
+std::string drawing_to_json(const Drawing& d, const FrameInfo* info) {
     std::string o;
     o += "{\n  \"format\": \"";
     o += kFormat;

@@ -15,7 +15,7 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
 Drawing read_drawing_json(const std::string& path);
 
 
-std::string write_drawing_json(const Drawing& d, const FrameInfo* info = nullptr);
+std::string drawing_to_json(const Drawing& d, const FrameInfo* info = nullptr);
 
 // `s` as a JSON string literal (quotes, backslashes and control characters escaped).
 std::string json_quoted(const std::string& s);

@@ -134,7 +134,7 @@ Drawing read_drawing_scap(const std::string& path, Warnings& warnings) {
     return parse_drawing_scap(read_text_file(path), path, warnings);
 }
 
-std::string write_drawing_scap(const Drawing& d) {
+std::string drawing_to_scap(const Drawing& d) {
     std::string o = "#" + format_shortest(d.width) + "\t" + format_shortest(d.height) + "\n";
     // A sketch whose pressures are all 0 reads back at full width (the
     // format's "no pressure recorded"): such strokes are written as

@@ -19,6 +19,6 @@ Drawing read_drawing_scap(const std::string& path, Warnings& warnings);
 
 // Every layer's strokes in order (the format has no layers or colours: the
 // cluster id written is the layer index); widths as thickness x pressure.
-std::string write_drawing_scap(const Drawing& d);
+std::string drawing_to_scap(const Drawing& d);
 
 }  // namespace ib

@@ -88,7 +88,7 @@ std::string stroke_element(const Stroke& s) {
 
 }  // namespace
 
-std::string write_drawing_svg(const Drawing& d, const FrameInfo& info) {
+std::string drawing_to_svg(const Drawing& d, const FrameInfo& info) {
     const std::string w = format_shortest(d.width), h = format_shortest(d.height);
     std::string o;
     o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";

@@ -9,6 +9,6 @@
 
 namespace ib {
 
-std::string write_drawing_svg(const Drawing& d, const FrameInfo& info);
+std::string drawing_to_svg(const Drawing& d, const FrameInfo& info);
 
 }  // namespace ib

@@ -8,7 +8,7 @@
 
 #include "io/json_value.h"
 #include "warp/lattice_warp.h"
-#include "warp/timing.h"
+#include "warp/spacing.h"
 
 namespace ib {
 

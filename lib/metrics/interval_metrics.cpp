@@ -4,7 +4,7 @@
 
 namespace ib {
 
-std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, int side) {
+std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, KeySide side) {
     std::vector<TrackedStroke> out;
     for (size_t i = 0; i < prepared.size(); ++i)
         out.push_back({side, int(i), prepared[i].points, {}, arc_length(prepared[i])});
@@ -14,7 +14,7 @@ std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepar
 std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& f) {
     std::vector<TrackedStroke> out;
     for (size_t i = 0; i < f.strokes.size(); ++i)
-        out.push_back({int(f.refs[i].side), f.refs[i].key_stroke, f.strokes[i].points, f.flow[i], arc_length(f.strokes[i])});
+        out.push_back({f.refs[i].side, f.refs[i].key_stroke, f.strokes[i].points, f.flow[i], arc_length(f.strokes[i])});
     return out;
 }
 
@@ -22,9 +22,9 @@ IntervalMetrics measure_interval(const std::vector<Stroke>& first_key, const std
                                  const std::vector<FrameSynthesis>& frames, const GridSpec& grid,
                                  const DensityParams& density) {
     std::vector<MetricsFrame> seq;
-    seq.push_back({tracked_key_strokes(first_key, 0), false});
+    seq.push_back({tracked_key_strokes(first_key, KeySide::First), false});
     for (const FrameSynthesis& f : frames) seq.push_back({tracked_strokes(f), true});
-    seq.push_back({tracked_key_strokes(second_key, 1), true});
+    seq.push_back({tracked_key_strokes(second_key, KeySide::Second), true});
     MetricsParams mp;
     mp.neighbourhood = density.lattice_cell;
     IntervalMetrics out;

@@ -14,7 +14,7 @@
 namespace ib {
 
 // The metrics view of strokes: prepared key strokes of one side, or a synthesized frame's.
-std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, int side);
+std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, KeySide side);
 std::vector<TrackedStroke> tracked_strokes(const FrameSynthesis& frame);
 
 struct IntervalMetrics {

@@ -7,12 +7,13 @@
 #include <vector>
 
 #include "geom/stroke.h"
+#include "warp/warp.h"
 
 namespace ib {
 
 // A synthesized stroke as the metrics see it.
 struct TrackedStroke {
-    int side = 0;        // key of the interval it comes from (0 first, 1 second)
+    KeySide side = KeySide::First;  // key of the interval it comes from
     int key_stroke = 0;  // index of its key stroke; strokes of one key stroke have one point count
     std::vector<Vec2> points;
     std::vector<Vec2> flow;  // reference motion flow v(x_i) per point (empty when unknown)

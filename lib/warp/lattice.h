@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geom/stroke.h"
+#include "warp/warp.h"
 
 namespace ib {
 
@@ -24,7 +25,7 @@ struct Lattice {
     std::vector<Vec2> second;           // #V vertex positions at its second key
 
     size_t vertex_count() const { return first.size(); }
-    const std::vector<Vec2>& config(int side) const { return side == 0 ? first : second; }
+    const std::vector<Vec2>& config(KeySide side) const { return side == KeySide::First ? first : second; }
 };
 
 // A point's place in a lattice: bilinear coordinates (u, v) in quad `quad`:

@@ -50,7 +50,7 @@ public:
             out[i] = bilinear(V, q, e.coords[i].x, e.coords[i].y);
             if (e.offset.empty() || (e.offset[i].x == 0 && e.offset[i].y == 0)) continue;
             double a = 1, b = 0;
-            quad_similarity(l.config(int(e.side)), V, q, a, b);
+            quad_similarity(l.config(e.side), V, q, a, b);
             const Vec2 d = e.offset[i];
             out[i] += Vec2(a * d.x - b * d.y, b * d.x + a * d.y);
         }
@@ -124,7 +124,7 @@ Embedding LatticeWarp::embed(KeySide side, const std::vector<Vec2>& points, int 
         const Quad& q = units_[size_t(unit)]->unit.lattice.quads[size_t(c.quad)];
         e.coords[i] = Vec2(u, v);
         e.offset.resize(points.size(), Vec2(0, 0));
-        e.offset[i] = points[i] - bilinear(units_[size_t(unit)]->unit.lattice.config(s), q, u, v);
+        e.offset[i] = points[i] - bilinear(units_[size_t(unit)]->unit.lattice.config(side), q, u, v);
     }
     return e;
 }

@@ -10,7 +10,7 @@
 
 #include "warp/arap.h"
 #include "warp/lattice.h"
-#include "warp/timing.h"
+#include "warp/spacing.h"
 #include "warp/warp.h"
 
 namespace ib {

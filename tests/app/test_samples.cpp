@@ -103,7 +103,7 @@ TEST_CASE("SVG round trip on every sample: keys as SVG, and every frame read bac
         size_t strokes = 0;
         for (const OutputFrame& f : r.frames) {
             INFO("frame " << f.info.frame);
-            const Drawing back = parse_drawing_svg(write_drawing_svg(f.drawing, f.info), "frame.svg", {}, w);
+            const Drawing back = parse_drawing_svg(drawing_to_svg(f.drawing, f.info), "frame.svg", {}, w);
             require_same_strokes(f.drawing, back);
             for (const Layer& l : back.layers) strokes += l.strokes.size();
         }

@@ -87,7 +87,7 @@ TEST_CASE("a synthesized frame round-trips through its JSON", "[app][sequence]")
     Warnings w;
     const SequenceResult r = run_sequence(s, RunOptions{});
     const OutputFrame& f = r.frames[1];
-    const std::string text = write_drawing_json(f.drawing, &f.info);
+    const std::string text = drawing_to_json(f.drawing, &f.info);
     const Drawing back = parse_drawing_json(text, "frame.json");
     REQUIRE(back.layers.size() == f.drawing.layers.size());
     REQUIRE(back.layers[0].strokes.size() == f.drawing.layers[0].strokes.size());
@@ -95,7 +95,7 @@ TEST_CASE("a synthesized frame round-trips through its JSON", "[app][sequence]")
         CHECK(back.layers[0].strokes[i].points == f.drawing.layers[0].strokes[i].points);
         CHECK(back.layers[0].strokes[i].from.key_stroke == f.drawing.layers[0].strokes[i].from.key_stroke);
     }
-    CHECK(write_drawing_json(back, &f.info) == text);
+    CHECK(drawing_to_json(back, &f.info) == text);
 }
 
 TEST_CASE("a failing job's error is the first one by job order, whatever the threads", "[app][sequence]") {
@@ -153,7 +153,7 @@ TEST_CASE("frames stream to the sink in order as they are made, whatever the thr
             [&](OutputFrame&& f) {
                 CHECK(f.info.frame == last + 1);
                 last = f.info.frame;
-                frames.push_back(write_drawing_json(f.drawing, &f.info));
+                frames.push_back(drawing_to_json(f.drawing, &f.info));
             });
         CHECK(last == s.last_frame);
         if (threads == 1) {

@@ -13,9 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     // "[0,0]" is 5 bytes: a point costs at least 4.
     fuzz::check_drawing(d, size, 0.25);
-    const std::string written = write_drawing_json(d);
+    const std::string written = drawing_to_json(d);
     const Drawing back = parse_drawing_json(written, "written.json");
     fuzz::require_same_geometry(d, back, 1e-3);
-    fuzz::require(write_drawing_json(back) == written, "write(read(write(d))) != write(d)");
+    fuzz::require(drawing_to_json(back) == written, "write(read(write(d))) != write(d)");
     return 0;
 }

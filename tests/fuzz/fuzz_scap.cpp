@@ -14,9 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     // "0 0 0\n" is 6 bytes: a point costs at least 6.
     fuzz::check_drawing(d, size, 1.0 / 6);
-    const std::string written = write_drawing_scap(d);
+    const std::string written = drawing_to_scap(d);
     const Drawing back = parse_drawing_scap(written, "fuzz.scap", warnings);
     fuzz::require_same_geometry(d, back, 1e-3);
-    fuzz::require(write_drawing_scap(back) == written, "write(read(write(d))) != write(d)");
+    fuzz::require(drawing_to_scap(back) == written, "write(read(write(d))) != write(d)");
     return 0;
 }

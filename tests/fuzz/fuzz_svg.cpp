@@ -17,11 +17,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     // Curves flatten to at most 1024 points per command (arcs: 4 cubics), and a
     // command costs at least two bytes; <use> is not followed.
     fuzz::check_drawing(d, size, 2100.0);
-    const std::string written = write_drawing_svg(d, FrameInfo{});
+    const std::string written = drawing_to_svg(d, FrameInfo{});
     if (fuzz::shortest_stroke(d) < 1.0) return 0;
     Warnings w2;
     const Drawing back = parse_drawing_svg(written, "written.svg", SvgReadOptions{}, w2);
     fuzz::require_same_geometry(d, back, 1e-2);
-    fuzz::require(write_drawing_svg(back, FrameInfo{}) == written, "write(read(write(d))) != write(d)");
+    fuzz::require(drawing_to_svg(back, FrameInfo{}) == written, "write(read(write(d))) != write(d)");
     return 0;
 }

@@ -28,7 +28,7 @@ TEST_CASE("a drawing round-trips through JSON exactly", "[io][json]") {
     d.layers.push_back(l);
     d.layers.push_back(Layer{"empty", {}});
     FrameInfo info{12, {{0.25, false}, {0.25, false}}};
-    const std::string text = write_drawing_json(d, &info);
+    const std::string text = drawing_to_json(d, &info);
     const Drawing back = parse_drawing_json(text, "rt.json");
     REQUIRE(back.layers.size() == 2);
     CHECK(back.width == 640);
@@ -45,7 +45,7 @@ TEST_CASE("a drawing round-trips through JSON exactly", "[io][json]") {
     CHECK(back.layers[0].strokes[1].from.key == -1);
     CHECK(back.layers[1].strokes.empty());
     // Writing again gives the same bytes.
-    CHECK(write_drawing_json(back, &info) == text);
+    CHECK(drawing_to_json(back, &info) == text);
 }
 
 TEST_CASE("a coordinate that overflows to infinity is an error at its line and column", "[io][json][fp-unsafe]") {

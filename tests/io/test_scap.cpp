@@ -59,7 +59,7 @@ TEST_CASE(".scap: written and read back gives the same strokes", "[io][scap]") {
     d.layers[0].strokes.push_back(test::line_stroke(4, {1, 2}, {30, 2}, 5, 3.0));
     d.layers[1].strokes.push_back(test::arc_stroke(9, {20, 16}, 8, 0, 2, 9, 1.5));
     d.layers[1].strokes[0].pressure[3] = 0.25;
-    const Drawing back = read(write_drawing_scap(d));
+    const Drawing back = read(drawing_to_scap(d));
     REQUIRE(back.layers[0].strokes.size() == 2);
     for (size_t i = 0; i < 2; ++i) {
         const Stroke& s = d.layers[i].strokes[0];

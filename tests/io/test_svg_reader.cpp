@@ -87,7 +87,7 @@ TEST_CASE("a frame SVG this tool wrote reads back with its layer names", "[io][s
     s.points = {{1, 2}, {20, 30}};
     d.layers[0].strokes.push_back(s);
     d.layers.push_back({"", {s}});
-    const Drawing back = read(write_drawing_svg(d, FrameInfo{}));
+    const Drawing back = read(drawing_to_svg(d, FrameInfo{}));
     REQUIRE(back.layers.size() == 2);
     CHECK(back.layers[0].name == "arm");
     CHECK(back.layers[1].name.empty());

@@ -115,7 +115,7 @@ TEST_CASE("a frame's PNG and its SVG agree (inked IoU >= 0.9 against rsvg-conver
         for (const OutputFrame& f : res.frames) {
             const Image ours = r.render(f.drawing, RenderOptions{});
             const fs::path svg = tmp / "f.svg", png = tmp / "f.png";
-            std::ofstream(svg) << write_drawing_svg(f.drawing, f.info);
+            std::ofstream(svg) << drawing_to_svg(f.drawing, f.info);
             const std::string cmd = "rsvg-convert -b white -o '" + png.string() + "' '" + svg.string() + "'";
             REQUIRE(std::system(cmd.c_str()) == 0);
             const Image theirs = codec.read_image(png.string());

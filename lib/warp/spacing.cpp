@@ -1,4 +1,4 @@
-#include "warp/timing.h"
+#include "warp/spacing.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Timing: a spacing curve maps the linear time of a frame within its
+// Spacing: a spacing curve maps the linear time of a frame within its
 // interval, s = (f - F0) / (F1 - F0), to the interpolation time t
 // (docs/formats.md, "Timing").
 #pragma once

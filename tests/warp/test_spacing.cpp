@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "warp/timing.h"
+#include "warp/spacing.h"
 
 using namespace ib;
 
