@@ -151,7 +151,7 @@ std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFr
                 stamp_polyline_direct(pf.warped_keys[k][i], params_.density, k == 0 ? 1 - pf.t : pf.t, d);
         for (const auto& kp : part.kept_points) stamp_polyline_direct(kp, params_.density, -1.0, d);
     };
-    return select_part(params_, {pf.cands, eligible, part.targets, rebuild}, engine_, selected, profile_);
+    return select_part(params_, {pf.cands, eligible, part.targets}, engine_, selected, profile_, rebuild);
 }
 
 // Stages 4-7 for one part: D*, the strategy's kept strokes, the picks, the

@@ -24,8 +24,7 @@ void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams&
 // copy of the initial D*) minus all picks so far, and every C(S') from
 // scratch. The contract of select_strokes under the paper's rule and (up to
 // floating-point ties) the same picks.
-std::vector<int> select_strokes_naive(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                      const SelectionTargets& targets, const DensityParams& params,
+std::vector<int> select_strokes_naive(const SelectionProblem& problem, const DensityParams& params,
                                       DensityMap& target_density, double selected_length[2],
                                       SynthesisProfile* profile = nullptr,
                                       const std::function<void(DensityMap&)>& rebuild_target = {});

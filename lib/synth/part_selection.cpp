@@ -4,20 +4,18 @@
 
 namespace ib {
 
-std::vector<int> select_part(const SynthesisParams& params, const PartSelection& s, DensityEngine& engine,
-                             double selected_length[2], SynthesisProfile* profile) {
+std::vector<int> select_part(const SynthesisParams& params, const SelectionProblem& problem, DensityEngine& engine,
+                             double selected_length[2], SynthesisProfile* profile,
+                             const std::function<void(DensityMap&)>& rebuild_target) {
     switch (params.selection) {
-        case Selection::Exact:
-            return select_strokes(s.candidates, s.eligible, s.targets, engine, selected_length, profile, params.rule);
+        case Selection::Exact: return select_strokes(problem, engine, selected_length, profile, params.rule);
         case Selection::Batched:
-            return select_strokes_batched(s.candidates, s.eligible, s.targets, params.density, params.batch, engine,
-                                          selected_length, profile);
+            return select_strokes_batched(problem, params.density, params.batch, engine, selected_length, profile);
         case Selection::Naive: break;
     }
     DensityMap target, attribute;
     engine.read(target, attribute);
-    return select_strokes_naive(s.candidates, s.eligible, s.targets, params.density, target, selected_length, profile,
-                                s.rebuild_target);
+    return select_strokes_naive(problem, params.density, target, selected_length, profile, rebuild_target);
 }
 
 }  // namespace ib

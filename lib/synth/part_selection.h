@@ -13,20 +13,12 @@
 
 namespace ib {
 
-// One part's selection problem at one frame: the engine holds its D* less
-// the strokes already in Ŝ, of lengths `selected_length`.
-struct PartSelection {
-    const std::vector<FrameCandidate>& candidates;
-    const std::vector<char>& eligible;
-    const SelectionTargets& targets;
-    // The naive reference only: D* stamped from scratch (the part's key
-    // strokes, less the strokes already in Ŝ).
-    std::function<void(DensityMap&)> rebuild_target;
-};
-
-// The picks, in order; the engine's D* and `selected_length` are updated
-// as the selection's contract says.
-std::vector<int> select_part(const SynthesisParams& params, const PartSelection& selection, DensityEngine& engine,
-                             double selected_length[2], SynthesisProfile* profile);
+// The picks, in order. The engine holds the part's D* less the strokes
+// already in Ŝ, of lengths `selected_length`; both are updated as the
+// selection's contract says. The naive reference stamps D* from scratch
+// with `rebuild_target` (the part's key strokes, less the strokes already in Ŝ).
+std::vector<int> select_part(const SynthesisParams& params, const SelectionProblem& problem, DensityEngine& engine,
+                             double selected_length[2], SynthesisProfile* profile,
+                             const std::function<void(DensityMap&)>& rebuild_target = {});
 
 }  // namespace ib

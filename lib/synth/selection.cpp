@@ -174,9 +174,10 @@ private:
 // eligible and unpicked) of another length when that brings L(Ŝ) closer to
 // L*, and it lies on the target about as well (C_0 at least 90% of the
 // pick's). Picks are visited in order, each swapped at most once.
-void refine_lengths(const std::vector<FrameCandidate>& candidates, const Siblings& siblings,
-                    const std::vector<double>& initial, const SelectionTargets& targets, std::vector<int>& picks,
-                    double selected_length[2], Coverage& coverage) {
+void refine_lengths(const SelectionProblem& problem, const Siblings& siblings, const std::vector<double>& initial,
+                    std::vector<int>& picks, double selected_length[2], Coverage& coverage) {
+    const std::vector<FrameCandidate>& candidates = problem.candidates;
+    const SelectionTargets& targets = problem.targets;
     std::vector<char> picked(candidates.size(), 0);
     for (int p : picks) picked[size_t(p)] = 1;
     for (int& p : picks) {
@@ -205,9 +206,9 @@ void refine_lengths(const std::vector<FrameCandidate>& candidates, const Sibling
 
 }  // namespace
 
-std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
+std::vector<int> select_strokes(const SelectionProblem& problem, DensityEngine& engine, double selected_length[2],
                                 SynthesisProfile* profile, const SelectionRule& rule) {
+    const auto& [candidates, eligible, targets] = problem;
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     if (selected_length[0] + selected_length[1] >= L_star) return {};
@@ -255,7 +256,7 @@ std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, c
         timer.charge(&SynthesisProfile::density_update);
     }
     if (balanced(rule.budget) && rule.criterion == CoverageCriterion::Share)
-        refine_lengths(candidates, siblings, initial, targets, picks, selected_length, *coverage);
+        refine_lengths(problem, siblings, initial, picks, selected_length, *coverage);
     timer.charge(&SynthesisProfile::selection);
     return picks;
 }
@@ -274,10 +275,10 @@ static void order_by_coverage(const std::vector<FrameCandidate>& candidates, con
         });
 }
 
-std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                        const SelectionTargets& targets, const DensityParams& params,
+std::vector<int> select_strokes_batched(const SelectionProblem& problem, const DensityParams& params,
                                         const BatchParams& batch, DensityEngine& engine, double selected_length[2],
                                         SynthesisProfile* profile) {
+    const auto& [candidates, eligible, targets] = problem;
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     if (selected_length[0] + selected_length[1] >= L_star) return {};

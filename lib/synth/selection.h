@@ -51,6 +51,14 @@ struct SelectionTargets {
     }
 };
 
+// One part's selection problem at one frame: the candidates warped to t,
+// which of them may be picked (eligible[i] != 0) and the length targets.
+struct SelectionProblem {
+    const std::vector<FrameCandidate>& candidates;
+    const std::vector<char>& eligible;
+    const SelectionTargets& targets;
+};
+
 // Algorithm 1 from a given start: the engine's D* has the strokes already in
 // Ŝ subtracted, `selected_length` is L(Ŝ1), L(Ŝ2) of those strokes.
 // Picks, among candidates with eligible[i] != 0, the arg-max of the covered
@@ -68,8 +76,7 @@ struct SelectionTargets {
 // of its key stroke for this frame, and with both Share and the balanced
 // budget a last pass swaps picks for siblings of another length where that
 // brings L(Ŝ) closer to L* (whole strokes rarely add up to L* exactly).
-std::vector<int> select_strokes(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                const SelectionTargets& targets, DensityEngine& engine, double selected_length[2],
+std::vector<int> select_strokes(const SelectionProblem& problem, DensityEngine& engine, double selected_length[2],
                                 SynthesisProfile* profile = nullptr, const SelectionRule& rule = {});
 
 // Algorithm 1 line 7: the arg-max of C(S') over candidates of `side` with
@@ -89,8 +96,7 @@ struct BatchParams {
     double gamma = 0.5;   // γ
     double omega = 0.25;  // ω
 };
-std::vector<int> select_strokes_batched(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible,
-                                        const SelectionTargets& targets, const DensityParams& params,
+std::vector<int> select_strokes_batched(const SelectionProblem& problem, const DensityParams& params,
                                         const BatchParams& batch, DensityEngine& engine, double selected_length[2],
                                         SynthesisProfile* profile = nullptr);
 

@@ -33,8 +33,8 @@ TEST_CASE("the incremental selection picks what the naive reference picks", "[sy
         std::vector<char> eligible(a.cands.size(), 1);
         eligible[3] = 0;  // an excluded candidate stays excluded
         double sa[2] = {0, 0}, sb[2] = {0, 0};
-        const auto fast = select_strokes(a.cands, eligible, a.targets, a.engine, sa, nullptr, PaperRules::rule());
-        const auto naive = select_strokes_naive(b.cands, eligible, b.targets, b.dp, b.target, sb);
+        const auto fast = select_strokes({a.cands, eligible, a.targets}, a.engine, sa, nullptr, PaperRules::rule());
+        const auto naive = select_strokes_naive({b.cands, eligible, b.targets}, b.dp, b.target, sb);
         CHECK(fast == naive);
         CHECK(std::find(fast.begin(), fast.end(), 3) == fast.end());
         // Both leave the same D* behind.

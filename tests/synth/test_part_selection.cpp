@@ -17,9 +17,9 @@ TEST_CASE("a part's selection runs the implementation its parameters name", "[sy
     {
         SelectionFixture fx(t);
         double direct[2] = {0, 0}, dispatched[2] = {0, 0};
-        const auto want = select_strokes(expected.cands, eligible, expected.targets, expected.engine, direct, nullptr,
+        const auto want = select_strokes({expected.cands, eligible, expected.targets}, expected.engine, direct, nullptr,
                                          params.rule);
-        const auto got = select_part(params, {fx.cands, eligible, fx.targets, {}}, fx.engine, dispatched, nullptr);
+        const auto got = select_part(params, {fx.cands, eligible, fx.targets}, fx.engine, dispatched, nullptr);
         CHECK(got == want);
         CHECK(dispatched[0] == direct[0]);
     }
@@ -29,8 +29,8 @@ TEST_CASE("a part's selection runs the implementation its parameters name", "[sy
         params.batch.omega = 0.5;
         SelectionFixture a(t), b(t);
         double direct[2] = {0, 0}, dispatched[2] = {0, 0};
-        const auto want = select_strokes_batched(a.cands, eligible, a.targets, a.dp, params.batch, a.engine, direct);
-        const auto got = select_part(params, {b.cands, eligible, b.targets, {}}, b.engine, dispatched, nullptr);
+        const auto want = select_strokes_batched({a.cands, eligible, a.targets}, a.dp, params.batch, a.engine, direct);
+        const auto got = select_part(params, {b.cands, eligible, b.targets}, b.engine, dispatched, nullptr);
         CHECK(got == want);
         CHECK(dispatched[1] == direct[1]);
     }
@@ -45,8 +45,8 @@ TEST_CASE("a part's selection runs the implementation its parameters name", "[sy
             d = initial.target;
         };
         double direct[2] = {0, 0}, dispatched[2] = {0, 0};
-        const auto want = select_strokes_naive(a.cands, eligible, a.targets, a.dp, a.target, direct);
-        const auto got = select_part(params, {b.cands, eligible, b.targets, rebuild}, b.engine, dispatched, nullptr);
+        const auto want = select_strokes_naive({a.cands, eligible, a.targets}, a.dp, a.target, direct);
+        const auto got = select_part(params, {b.cands, eligible, b.targets}, b.engine, dispatched, nullptr, rebuild);
         CHECK(got == want);
         CHECK(rebuilt == int(got.size()) + 1);  // before each pick, and for the D* it leaves
     }

@@ -14,7 +14,7 @@ TEST_CASE("Algorithm 1 (paper rules) stops within one stroke above L*", "[synth]
         SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
+        const auto picks = select_strokes({fx.cands, eligible, fx.targets}, fx.engine, sel, nullptr, PaperRules::rule());
         REQUIRE(!picks.empty());
         const double L = sel[0] + sel[1];
         INFO("t = " << t << " L = " << L << " L* = " << fx.targets.L_star());
@@ -32,7 +32,7 @@ TEST_CASE("the length ratio decides the side, without dividing by zero near t = 
         SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
+        const auto picks = select_strokes({fx.cands, eligible, fx.targets}, fx.engine, sel, nullptr, PaperRules::rule());
         INFO("t = " << t);
         REQUIRE(!picks.empty());
         const KeySide expected = t < 0.5 ? KeySide::First : KeySide::Second;
@@ -50,10 +50,10 @@ TEST_CASE("nothing is picked where no candidate covers positive density", "[synt
     CpuDensityEngine empty(fx.grid, fx.dp);
     std::vector<char> eligible(fx.cands.size(), 1);
     double sel[2] = {0, 0};
-    CHECK(select_strokes(fx.cands, eligible, fx.targets, empty, sel).empty());
+    CHECK(select_strokes({fx.cands, eligible, fx.targets}, empty, sel).empty());
     // Already at L*: nothing to add.
     double full[2] = {1e6, 1e6};
-    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.engine, full).empty());
+    CHECK(select_strokes({fx.cands, eligible, fx.targets}, fx.engine, full).empty());
 }
 
 TEST_CASE("the balanced budget never moves L away from L*", "[synth][selection]") {
@@ -61,7 +61,7 @@ TEST_CASE("the balanced budget never moves L away from L*", "[synth][selection]"
         SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
+        const auto picks = select_strokes({fx.cands, eligible, fx.targets}, fx.engine, sel);
         REQUIRE(!picks.empty());
         const double L_star = fx.targets.L_star();
         double L = 0;
@@ -79,11 +79,11 @@ TEST_CASE("the balanced budget never moves L away from L*", "[synth][selection]"
     fx.targets.key_length[0] = fx.targets.key_length[1] = 15;  // L* = 15; candidates are 40 and 200 long
     std::vector<char> eligible(fx.cands.size(), 1);
     double sel[2] = {0, 0};
-    CHECK(select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel).empty());
+    CHECK(select_strokes({fx.cands, eligible, fx.targets}, fx.engine, sel).empty());
     double paper_sel[2] = {0, 0};
     SelectionFixture fp(0.5);
     fp.targets = fx.targets;
-    CHECK(select_strokes(fp.cands, eligible, fp.targets, fp.engine, paper_sel, nullptr, PaperRules::rule()).size() == 1);
+    CHECK(select_strokes({fp.cands, eligible, fp.targets}, fp.engine, paper_sel, nullptr, PaperRules::rule()).size() == 1);
 }
 
 TEST_CASE("the balanced budget takes nothing from a key whose share is zero", "[synth][selection]") {
@@ -91,7 +91,7 @@ TEST_CASE("the balanced budget takes nothing from a key whose share is zero", "[
         SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        const auto picks = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel);
+        const auto picks = select_strokes({fx.cands, eligible, fx.targets}, fx.engine, sel);
         REQUIRE(!picks.empty());
         const KeySide expected = t < 0.5 ? KeySide::First : KeySide::Second;
         for (int p : picks) CHECK(fx.cands[size_t(p)].side == expected);
@@ -123,7 +123,7 @@ TEST_CASE("the share criterion picks one candidate per key stroke and reaches sp
         CpuDensityEngine e = engine;
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        return select_strokes(fx.cands, eligible, fx.targets, e, sel, nullptr, rule);
+        return select_strokes({fx.cands, eligible, fx.targets}, e, sel, nullptr, rule);
     };
     const auto share = run(SelectionRule{});
     std::set<int> strokes;
@@ -157,14 +157,14 @@ TEST_CASE("Algorithm 2: omega -> 0 is Algorithm 1, gamma = 0 admits nothing, ome
         SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        exact = select_strokes(fx.cands, eligible, fx.targets, fx.engine, sel, nullptr, PaperRules::rule());
+        exact = select_strokes({fx.cands, eligible, fx.targets}, fx.engine, sel, nullptr, PaperRules::rule());
     }
     REQUIRE(!exact.empty());
     auto batched = [&](double gamma, double omega) {
         SelectionFixture fx(t);
         std::vector<char> eligible(fx.cands.size(), 1);
         double sel[2] = {0, 0};
-        return select_strokes_batched(fx.cands, eligible, fx.targets, fx.dp, BatchParams{gamma, omega}, fx.engine, sel);
+        return select_strokes_batched({fx.cands, eligible, fx.targets}, fx.dp, BatchParams{gamma, omega}, fx.engine, sel);
     };
     // A batch of one stroke recomputes C after every pick: Algorithm 1's picks.
     CHECK(batched(1e9, 1e-9) == exact);
@@ -174,7 +174,7 @@ TEST_CASE("Algorithm 2: omega -> 0 is Algorithm 1, gamma = 0 admits nothing, ome
     SelectionFixture fx(t);
     std::vector<char> eligible(fx.cands.size(), 1);
     double sel[2] = {0, 0};
-    const auto wide = select_strokes_batched(fx.cands, eligible, fx.targets, fx.dp, BatchParams{1e9, 1.0}, fx.engine, sel);
+    const auto wide = select_strokes_batched({fx.cands, eligible, fx.targets}, fx.dp, BatchParams{1e9, 1.0}, fx.engine, sel);
     REQUIRE(!wide.empty());
     CHECK(sel[0] + sel[1] >= fx.targets.L_star());
     CHECK(sel[0] + sel[1] - fx.cands[size_t(wide.back())].length < fx.targets.L_star());
