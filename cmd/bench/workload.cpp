@@ -22,7 +22,7 @@ void make_candidates(Workload& w) {
         w.candidates[k].clear();
         for (size_t i = 0; i < w.strokes[k].size(); ++i) {
             const ib::Stroke& s = w.strokes[k][i];
-            auto c = ib::generate_candidates(s, int(i), w.grid, w.scene.params.density, w.scene.params.candidates,
+            auto c = ib::generate_candidates({s, int(i)}, w.grid, w.scene.params.density, w.scene.params.candidates,
                                              ib::hash_key({w.scene.seed, 0x63616e64u, 0, uint64_t(k), uint64_t(s.id)}));
             w.candidates[k].insert(w.candidates[k].end(), c.begin(), c.end());
         }

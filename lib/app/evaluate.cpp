@@ -45,37 +45,56 @@ std::vector<EvaluatedStrategy> parse_strategy_list(const std::string& text) {
 
 namespace {
 
-// The cross-fade baseline's frame at t: both keys' strokes warped to t, whole
-// (their flow: the warp's motion since `previous`, updated), against the
-// target D* = (1 - t) D1(t) + t D2(t).
-FrameSynthesis crossfade_frame(const IntervalWarp& reg, const std::vector<Embedding> embedded[2],
-                               const std::vector<Stroke> keys[2], double t, const GridSpec& grid,
-                               const DensityParams& dp, std::vector<std::vector<Vec2>> previous[2]) {
-    FrameSynthesis f;
-    f.t = t;
-    DensityMap target(grid);
-    const std::unique_ptr<FrameWarp> at = reg.warp->at(t);
-    for (int s = 0; s < 2; ++s) {
-        std::vector<std::vector<Vec2>> now;
-        warp_embedded(*at, embedded[s], now);
-        DensityMap side(grid);
-        for (size_t k = 0; k < now.size(); ++k) {
-            stamp_polyline(now[k], dp, 1.0, side);
-            Stroke stroke = keys[s][k];
-            stroke.points = now[k];
-            std::vector<Vec2> flow(now[k].size());
-            for (size_t p = 0; p < flow.size(); ++p) flow[p] = now[k][p] - previous[s][k][p];
-            f.strokes.push_back(std::move(stroke));
-            f.refs.push_back({KeySide(s), int(k), int(k)});
-            f.flow.push_back(std::move(flow));
+// The cross-fade baseline of one interval: both keys' strokes warped to t,
+// whole, against the target D* = (1 - t) D1(t) + t D2(t); frames in order
+// (each stroke's flow is the warp's motion since the previous frame).
+class Crossfade {
+public:
+    Crossfade(const IntervalWarp& reg, const std::vector<Stroke> keys[2], const std::string sources[2],
+              const GridSpec& grid, const DensityParams& dp)
+        : reg_(reg), keys_(keys), grid_(grid), dp_(dp) {
+        const std::unique_ptr<FrameWarp> start = reg.warp->at(0.0);
+        for (int s = 0; s < 2; ++s) {
+            embedded_[s] = embed_key_strokes(reg, KeySide(s), keys[s], sources[s]);
+            warp_embedded(*start, embedded_[s], previous_[s]);
         }
-        const double w = s == 0 ? 1 - t : t;
-        for (size_t c = 0; c < grid.size(); ++c) target.value[c] += w * side.value[c];
-        previous[s] = std::move(now);
     }
-    f.target_integral = target.integral();
-    return f;
-}
+
+    FrameSynthesis frame(double t) {
+        FrameSynthesis f;
+        f.t = t;
+        DensityMap target(grid_);
+        const std::unique_ptr<FrameWarp> at = reg_.warp->at(t);
+        for (int s = 0; s < 2; ++s) {
+            std::vector<std::vector<Vec2>> now;
+            warp_embedded(*at, embedded_[s], now);
+            DensityMap side(grid_);
+            for (size_t k = 0; k < now.size(); ++k) {
+                stamp_polyline(now[k], dp_, 1.0, side);
+                Stroke stroke = keys_[s][k];
+                stroke.points = now[k];
+                std::vector<Vec2> flow(now[k].size());
+                for (size_t p = 0; p < flow.size(); ++p) flow[p] = now[k][p] - previous_[s][k][p];
+                f.strokes.push_back(std::move(stroke));
+                f.refs.push_back({KeySide(s), int(k), int(k)});
+                f.flow.push_back(std::move(flow));
+            }
+            const double w = s == 0 ? 1 - t : t;
+            for (size_t c = 0; c < grid_.size(); ++c) target.value[c] += w * side.value[c];
+            previous_[s] = std::move(now);
+        }
+        f.target_integral = target.integral();
+        return f;
+    }
+
+private:
+    const IntervalWarp& reg_;
+    const std::vector<Stroke>* keys_;
+    const GridSpec& grid_;
+    const DensityParams& dp_;
+    std::vector<Embedding> embedded_[2];
+    std::vector<std::vector<Vec2>> previous_[2];
+};
 
 }  // namespace
 
@@ -92,17 +111,12 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene) {
             const IntervalWarp reg = interval_warp(spec, identity);
             const std::vector<Stroke> key[2] = {prepare_key_strokes(track.keys[i].strokes, scene.max_segment),
                                                 prepare_key_strokes(track.keys[i + 1].strokes, scene.max_segment)};
-            const std::vector<Embedding> embedded[2] = {
-                embed_key_strokes(reg, KeySide::First, key[0], track.keys[i].source),
-                embed_key_strokes(reg, KeySide::Second, key[1], track.keys[i + 1].source)};
-            std::vector<std::vector<Vec2>> previous[2];
-            const std::unique_ptr<FrameWarp> start = reg.warp->at(0.0);
-            for (int s = 0; s < 2; ++s) warp_embedded(*start, embedded[s], previous[s]);
+            const std::string sources[2] = {track.keys[i].source, track.keys[i + 1].source};
+            Crossfade crossfade(reg, key, sources, grid, dp);
             const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
             std::vector<FrameSynthesis> frames;
             for (long f = f0 + 1; f < f1; ++f)
-                frames.push_back(crossfade_frame(reg, embedded, key,
-                                                 spec.spacing(double(f - f0) / double(f1 - f0)), grid, dp, previous));
+                frames.push_back(crossfade.frame(spec.spacing(double(f - f0) / double(f1 - f0))));
             const IntervalMetrics m = measure_interval(key[0], key[1], frames, grid, dp);
             for (size_t k = 0; k < frames.size(); ++k) {
                 MetricsRow r;

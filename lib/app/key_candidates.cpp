@@ -32,7 +32,7 @@ std::vector<Candidate> candidates_of_key(const Scene& scene, size_t l, size_t k,
         const Stroke& s = prepared[i];
         const uint64_t seed = hash_key({scene.seed, 0x63616e64u /* "cand" */, l, k, uint64_t(int64_t(s.id))});
         std::vector<Candidate> c =
-            generate_candidates(s, int(i), grid, params.density, cp, seed, key_ink ? &*key_ink : nullptr);
+            generate_candidates({s, int(i), key_ink ? &*key_ink : nullptr}, grid, params.density, cp, seed);
         out.insert(out.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));
     }
     return out;

@@ -130,7 +130,7 @@ public:
     }
 
     void subtract(const std::vector<Vec2>& stroke, double scale) override {
-        stamp_polyline(stroke, params_, -scale, target_, nullptr, 0.0, s_.samples);
+        stamp_polyline(stroke, params_, -scale, target_, {}, s_.samples);
     }
 
 private:
@@ -150,7 +150,7 @@ void CpuDensityEngine::clear() {
 }
 
 void CpuDensityEngine::stamp(const std::vector<Vec2>& polyline, double scale, double attribute) {
-    stamp_polyline(polyline, params_, scale, density_, attribute != 0 ? &attribute_ : nullptr, attribute,
+    stamp_polyline(polyline, params_, scale, density_, {attribute != 0 ? &attribute_ : nullptr, attribute},
                    scratch_.samples);
 }
 

@@ -11,9 +11,9 @@ double DensityMap::integral() const {
 }
 
 void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
-                    DensityMap& density, DensityMap* attribute, double attribute_value) {
+                    DensityMap& density, const AttributeStamp& attribute) {
     std::vector<WeightedPoint> samples;
-    stamp_polyline(points, params, scale, density, attribute, attribute_value, samples);
+    stamp_polyline(points, params, scale, density, attribute, samples);
 }
 
 namespace {
@@ -49,11 +49,10 @@ IB_SIMD_CLONES void stamp_samples(const std::vector<WeightedPoint>& samples, con
 }  // namespace
 
 void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
-                    DensityMap& density, DensityMap* attribute, double attribute_value,
-                    std::vector<WeightedPoint>& samples) {
+                    DensityMap& density, const AttributeStamp& attribute, std::vector<WeightedPoint>& samples) {
     samples.clear();
     resample_weighted(points, params.stamp_step(), samples);
-    stamp_samples(samples, params, scale, density, attribute, attribute_value);
+    stamp_samples(samples, params, scale, density, attribute.map, attribute.value);
 }
 
 DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params) {

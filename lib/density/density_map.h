@@ -39,16 +39,22 @@ struct DensityMap {
 template <class F>
 void for_each_stamp_row(const GridSpec& grid, const DensityParams& params, const Vec2& p, double w, F&& f);
 
+// An attribute map stamped with a density (Sec. 3.2's thickness map A*):
+// each stamp adds `value` times the density's into `map` (null: none).
+struct AttributeStamp {
+    DensityMap* map = nullptr;
+    double value = 0;
+};
+
 // Stamps a polyline resampled every params.stamp_step() px: adds
-// scale * w * G into `density` for every sample of weight w and, when
-// `attribute` is not null, scale * w * attribute_value * G into `attribute`
-// (scale -1 subtracts a stroke; 1 - t and t blend two keys).
+// scale * w * G into `density` for every sample of weight w and
+// scale * w * attribute.value * G into attribute.map, if any (scale -1
+// subtracts a stroke; 1 - t and t blend two keys).
 void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
-                    DensityMap& density, DensityMap* attribute = nullptr, double attribute_value = 0.0);
+                    DensityMap& density, const AttributeStamp& attribute = {});
 // The same, resampling into `samples` (a caller's buffer, reused).
 void stamp_polyline(const std::vector<Vec2>& points, const DensityParams& params, double scale,
-                    DensityMap& density, DensityMap* attribute, double attribute_value,
-                    std::vector<WeightedPoint>& samples);
+                    DensityMap& density, const AttributeStamp& attribute, std::vector<WeightedPoint>& samples);
 
 // The density D_S of one polyline alone.
 DensityMap polyline_density(const std::vector<Vec2>& points, const GridSpec& grid, const DensityParams& params);

@@ -8,7 +8,13 @@ namespace ib::gl {
 // (Re)creates a 2-D texture of the given format with nearest filtering and a
 // framebuffer object rendering into it; deletes `texture` and `fbo` first when
 // they exist. Throws when the framebuffer is incomplete.
-void make_render_target(const Functions& gl, int width, int height, GLint internal_format, GLenum format,
-                        GLenum type, GLuint& texture, GLuint& fbo);
+// A texture's storage: glTexImage2D's internal format, format and type.
+struct TextureFormat {
+    GLint internal_format;
+    GLenum format, type;
+};
+
+void make_render_target(const Functions& gl, int width, int height, const TextureFormat& texel, GLuint& texture,
+                        GLuint& fbo);
 
 }  // namespace ib::gl

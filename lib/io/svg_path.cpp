@@ -83,9 +83,20 @@ bool is_command(char c) {
     }
 }
 
+// An SVG elliptical arc from p0 to p1 (the A command's parameters).
+struct Arc {
+    Vec2 p0;
+    double rx, ry, phi_deg;
+    bool large, sweep;
+    Vec2 p1;
+};
+
 // Appends the cubic pieces of an SVG elliptical arc (SVG 1.1 appendix F.6).
-void arc_to_cubics(Vec2 p0, double rx, double ry, double phi_deg, bool large, bool sweep, Vec2 p1,
-                   std::vector<PathCommand>& out) {
+void arc_to_cubics(Arc arc, std::vector<PathCommand>& out) {
+    const Vec2 p0 = arc.p0, p1 = arc.p1;
+    double rx = arc.rx, ry = arc.ry;
+    const double phi_deg = arc.phi_deg;
+    const bool large = arc.large, sweep = arc.sweep;
     if (p0 == p1) return;
     rx = std::fabs(rx);
     ry = std::fabs(ry);
@@ -218,7 +229,7 @@ struct Normalizer {
                     !sc.flag(sweep) || !sc.number(v[3]) || !sc.number(v[4]))
                     return "expected rx ry angle large-arc-flag sweep-flag x y after arc";
                 const Vec2 p = base + Vec2(v[3], v[4]);
-                arc_to_cubics(cur, v[0], v[1], v[2], large, sweep, p, out);
+                arc_to_cubics({cur, v[0], v[1], v[2], large, sweep, p}, out);
                 cur = p;
                 break;
             }
@@ -274,7 +285,13 @@ PathParseResult parse_svg_path(std::string_view data) {
 // ~1e5 px off its chord) is drawn slightly coarser than the tolerance.
 constexpr int kMaxFlattenDepth = 10;
 
-static void flatten_cubic(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 p3, double tol, int depth, std::vector<Vec2>& out) {
+// A cubic Bézier segment: end points and control points.
+struct Cubic {
+    Vec2 p0, c1, c2, p3;
+};
+
+static void flatten_cubic(const Cubic& cubic, double tol, int depth, std::vector<Vec2>& out) {
+    const auto& [p0, c1, c2, p3] = cubic;
     // Flat when both control points lie within tol of the chord.
     const Vec2 d = p3 - p0;
     const double len2 = glm::dot(d, d);
@@ -288,8 +305,8 @@ static void flatten_cubic(Vec2 p0, Vec2 c1, Vec2 c2, Vec2 p3, double tol, int de
     }
     const Vec2 a = 0.5 * (p0 + c1), b = 0.5 * (c1 + c2), c = 0.5 * (c2 + p3);
     const Vec2 ab = 0.5 * (a + b), bc = 0.5 * (b + c), m = 0.5 * (ab + bc);
-    flatten_cubic(p0, a, ab, m, tol, depth + 1, out);
-    flatten_cubic(m, bc, c, p3, tol, depth + 1, out);
+    flatten_cubic({p0, a, ab, m}, tol, depth + 1, out);
+    flatten_cubic({m, bc, c, p3}, tol, depth + 1, out);
 }
 
 std::vector<std::vector<Vec2>> flatten_path(const std::vector<PathCommand>& commands, double tolerance) {
@@ -307,7 +324,7 @@ std::vector<std::vector<Vec2>> flatten_path(const std::vector<PathCommand>& comm
                 break;
             case PathCommand::CubicTo:
                 if (subpaths.empty()) subpaths.push_back({cur});
-                flatten_cubic(cur, c.c1, c.c2, c.p, tolerance, 0, subpaths.back());
+                flatten_cubic({cur, c.c1, c.c2, c.p}, tolerance, 0, subpaths.back());
                 break;
         }
         cur = c.p;

@@ -344,7 +344,7 @@ private:
             // SVG 2, 10.2: an auto radius takes the other's value; both are clamped to half the side.
             const auto rx = auto_length(e, "rx", st), ry = auto_length(e, "ry", st);
             const double rxv = std::min(rx ? *rx : ry.value_or(0), w / 2), ryv = std::min(ry ? *ry : rx.value_or(0), h / 2);
-            return {rect_outline(x, y, w, h, rxv, ryv, tol)};
+            return {rect_outline({x, y, w, h}, rxv, ryv, tol)};
         }
         if (name == "circle") {
             const double r = length_or(e, "r", st, 0);

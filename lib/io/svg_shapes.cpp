@@ -23,7 +23,8 @@ std::vector<Vec2> ellipse_outline(Vec2 centre, double rx, double ry, double tole
     return pts;
 }
 
-std::vector<Vec2> rect_outline(double x, double y, double w, double h, double rx, double ry, double tolerance) {
+std::vector<Vec2> rect_outline(const Rect& rect, double rx, double ry, double tolerance) {
+    const double x = rect.x, y = rect.y, w = rect.width, h = rect.height;
     if (!(rx > 0 && ry > 0))
         return {Vec2(x, y), Vec2(x + w, y), Vec2(x + w, y + h), Vec2(x, y + h), Vec2(x, y)};
     const int quarter = std::max(2, turn_segments(std::max(rx, ry), tolerance) / 4);

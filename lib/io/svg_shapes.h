@@ -15,6 +15,9 @@ std::vector<Vec2> ellipse_outline(Vec2 centre, double rx, double ry, double tole
 // A rectangle from (x + rx, y) clockwise on screen, corners rounded by
 // elliptical quarter arcs of radii rx, ry (already resolved and clamped to
 // half the width and height; 0: square corners), closed.
-std::vector<Vec2> rect_outline(double x, double y, double width, double height, double rx, double ry, double tolerance);
+struct Rect {
+    double x = 0, y = 0, width = 0, height = 0;
+};
+std::vector<Vec2> rect_outline(const Rect& rect, double rx, double ry, double tolerance);
 
 }  // namespace ib

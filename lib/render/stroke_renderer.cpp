@@ -57,8 +57,8 @@ Image StrokeRenderer::render(const std::vector<RenderPass>& passes, double width
     const int H = std::max(1, int(std::lround(height * options.scale)));
     if (W > 16384 || H > 16384) throw Error(ErrorKind::Usage, "image larger than 16384 px: lower --scale");
     if (W != s.width || H != s.height) {
-        gl::make_render_target(gl, W, H, GL_R8, GL_RED, GL_UNSIGNED_BYTE, s.coverage_tex, s.coverage_fbo);
-        gl::make_render_target(gl, W, H, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, s.image_tex, s.image_fbo);
+        gl::make_render_target(gl, W, H, {GL_R8, GL_RED, GL_UNSIGNED_BYTE}, s.coverage_tex, s.coverage_fbo);
+        gl::make_render_target(gl, W, H, {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE}, s.image_tex, s.image_fbo);
         s.width = W;
         s.height = H;
     }

@@ -71,9 +71,11 @@ static double ink_offset(const std::vector<Vec2>& points, const SegmentIndex& in
     return points.empty() ? 0.0 : sum / double(points.size());
 }
 
-std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_stroke_index, const GridSpec& grid,
-                                           const DensityParams& density, const CandidateParams& params,
-                                           uint64_t seed, const SegmentIndex* key_ink) {
+std::vector<Candidate> generate_candidates(const KeyStrokeSource& key, const GridSpec& grid,
+                                           const DensityParams& density, const CandidateParams& params, uint64_t seed) {
+    const Stroke& key_stroke = key.stroke;
+    const int key_stroke_index = key.index;
+    const SegmentIndex* key_ink = key.key_ink;
     std::vector<Candidate> out;
     out.push_back({key_stroke_index, key_stroke.id, 0, key_stroke.points});
     if (key_stroke.points.size() < 2 || params.per_stroke <= 0) return out;

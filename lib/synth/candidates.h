@@ -58,11 +58,18 @@ constexpr double kInkOffsetCap = 32.0;
 // The key's ink for the ink filter: every stroke of its layer.
 SegmentIndex key_ink_index(const std::vector<Stroke>& key_strokes);
 
+// A key stroke to perturb: the stroke, its index among its key's prepared
+// strokes, and its key's ink for the ink filter (key_ink_index; null: the
+// key stroke alone).
+struct KeyStrokeSource {
+    const Stroke& stroke;
+    int index = 0;
+    const SegmentIndex* key_ink = nullptr;
+};
+
 // Candidates of one key stroke, deterministic in `seed` (callers pass
 // hash(seed, key, layer, stroke id)). The result starts with the key stroke.
-// `key_ink` is its key's ink (key_ink_index); without it, the key stroke alone.
-std::vector<Candidate> generate_candidates(const Stroke& key_stroke, int key_stroke_index, const GridSpec& grid,
-                                           const DensityParams& density, const CandidateParams& params,
-                                           uint64_t seed, const SegmentIndex* key_ink = nullptr);
+std::vector<Candidate> generate_candidates(const KeyStrokeSource& key, const GridSpec& grid,
+                                           const DensityParams& density, const CandidateParams& params, uint64_t seed);
 
 }  // namespace ib

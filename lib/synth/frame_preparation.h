@@ -40,6 +40,7 @@ public:
     FramePreparation(const IntervalLayout& layout, const SynthesisParams& params, SynthesisProfile* profile);
 
     const IntervalLayout& layout() const { return layout_; }
+    const SynthesisParams& params() const { return params_; }
     // Null unless the length budget is LengthBudget::Ink.
     const InkBudget* ink_budget() const { return ink_budget_.get(); }
 

@@ -216,9 +216,10 @@ FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
 // and 4, with its own engine for the stamps). Each stage does the same work
 // on the same data as on one thread, so the frames are the same; a frame is
 // handed on once measured, in order.
-void synthesize_ahead(const IntervalLayout& layout, const FramePreparation& preparation, IntervalSynthesis& synthesis,
-                      const GridSpec& grid, const SynthesisParams& params, const std::vector<double>& times,
-                      const FrameConsumer& consume) {
+void synthesize_ahead(const FramePreparation& preparation, IntervalSynthesis& synthesis, const GridSpec& grid,
+                      const std::vector<double>& times, const FrameConsumer& consume) {
+    const IntervalLayout& layout = preparation.layout();
+    const SynthesisParams& params = preparation.params();
     PreparedFrame slots[2];
     CpuDensityEngine stamper(grid, params.density);
     FrameSynthesis made;  // frame f - 1, until measured
@@ -258,7 +259,7 @@ void synthesize_interval(const IntervalInput& interval, const std::vector<double
     const FramePreparation preparation(layout, params, profile);                       // stages 3, 4
     IntervalSynthesis synthesis(preparation, params, seed, engine, own_engine.get(), profile);  // stages 4-8
     if (resources.threads > 1 && own_engine && !profile && times.size() > 1) {
-        synthesize_ahead(layout, preparation, synthesis, interval.grid, params, times, consume);
+        synthesize_ahead(preparation, synthesis, interval.grid, times, consume);
         return;
     }
     PreparedFrame pf;

@@ -467,13 +467,22 @@ private:
     bool analysed_ = false;
 };
 
+// What a fit brings together: key 1's ink P (the points that move) and key
+// 2's ink, with its nearest-point index.
+struct FitInk {
+    const std::vector<Vec2>& P;
+    const Ink& key2;
+    const PointIndex& q_index;
+};
+
 // Stage 2: the lattice vertices V (second configuration) minimizing
 // sum_pairs r^T M r + w sum_edges |(V_i - V_j) - R_ij (A_i - A_j)|^2,
 // A the globally aligned lattice (so the affine part of the motion costs
 // nothing), alternating closest points, local rotations and one sparse
 // solve per iteration; w from rigid to flexible over the levels.
-void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, const std::vector<Vec2>& P,
-                 const Ink& key2, const PointIndex& q_index, const RegistrationParams& params) {
+void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, const FitInk& ink,
+                 const RegistrationParams& params) {
+    const auto& [P, key2, q_index] = ink;
     const QuadLocator locate(l, l.first);
     std::vector<LatticeCoords> at(P.size());
     for (size_t i = 0; i < P.size(); ++i) at[i] = locate.nearest(P[i]);
@@ -538,13 +547,13 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
 // it brings the ink closer (by level_gain). The fit after the stiff levels
 // (rigidity >= 1) is what says whether the keys show the same shape: softer
 // lattices can fold one shape onto another.
-void fit_levels(Registration& r, const std::vector<Vec2>& P, const Ink& key2, const PointIndex& q_index,
-                const RegistrationParams& params) {
+void fit_levels(Registration& r, const FitInk& ink, const RegistrationParams& params) {
+    const auto& [P, key2, q_index] = ink;
     const std::vector<Vec2>& Q = key2.points;
     const std::vector<Vec2> aligned = r.lattice.second;
     for (double rigidity : params.rigidity) {
         Lattice trial = r.lattice;
-        fit_lattice(trial, aligned, rigidity, P, key2, q_index, params);
+        fit_lattice(trial, aligned, rigidity, ink, params);
         const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index);
         if (fit.mean < params.level_gain * r.fit.mean) {
             r.lattice = std::move(trial);
@@ -558,8 +567,8 @@ void fit_levels(Registration& r, const std::vector<Vec2>& P, const Ink& key2, co
 // the coarse rigidities, takes the smooth part of the motion (cells that
 // span opposite sides of the drawing, before fine cells can slide along its
 // strokes); the fine lattice starts from where it carries it.
-void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, const Ink& key2,
-                const PointIndex& q_index, const RegistrationParams& params) {
+void fit_coarse(Registration& r, const Affine& a, const FitInk& ink, const RegistrationParams& params) {
+    const std::vector<Vec2>& P = ink.P;
     RegistrationParams coarse = params;
     coarse.cell = params.cell * params.coarse_factor;
     coarse.rigidity = params.coarse_rigidity;
@@ -567,7 +576,7 @@ void fit_coarse(Registration& r, const Affine& a, const std::vector<Vec2>& P, co
     c.fit = c.stiff_fit = r.fit;
     c.lattice = covering_lattice(P, coarse.cell, params.margin);
     for (Vec2& v : c.lattice.second) v = a(v);
-    fit_levels(c, P, key2, q_index, coarse);
+    fit_levels(c, ink, coarse);
     r.lattice.second = warp_points(c.lattice, r.lattice.first);
     r.fit = r.stiff_fit = c.fit;
 }
@@ -603,8 +612,9 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
     r.global_fit = residuals(moved, Q, q_index);
     r.fit = r.stiff_fit = r.global_fit;
-    if (params.coarse_factor > 1) fit_coarse(r, a, P, ink2, q_index, params);
-    fit_levels(r, P, ink2, q_index, params);
+    const FitInk ink{P, ink2, q_index};
+    if (params.coarse_factor > 1) fit_coarse(r, a, ink, params);
+    fit_levels(r, ink, params);
     return r;
 }
 

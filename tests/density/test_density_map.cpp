@@ -45,7 +45,7 @@ TEST_CASE("stamping with a negative sign undoes stamping", "[density]") {
     const GridSpec g = GridSpec::for_canvas(400, 300, p);
     const Stroke s = test::arc_stroke(0, {200, 150}, 60, 0, 3, 30, 3.0);
     DensityMap d(g), a(g);
-    stamp_polyline(s.points, p, 1.0, d, &a, s.thickness);
+    stamp_polyline(s.points, p, 1.0, d, {&a, s.thickness});
     // The attribute map normalized by density gives back the thickness.
     const Vec2 on = s.points[10];
     CHECK(a.at(on) / d.at(on) == Approx(3.0));

@@ -52,7 +52,7 @@ inline SampleInterval load_sample_interval(const std::string& sample, const Stra
     for (int k = 0; k < 2; ++k) {
         s.strokes[k] = prepare_key_strokes(d[k]->layers.at(0).strokes, 4.0);
         for (size_t i = 0; i < s.strokes[k].size(); ++i) {
-            auto c = generate_candidates(s.strokes[k][i], int(i), s.grid, s.params.density, s.params.candidates,
+            auto c = generate_candidates({s.strokes[k][i], int(i)}, s.grid, s.params.density, s.params.candidates,
                                          hash_key({1, uint64_t(k), i}));
             s.candidates[k].insert(s.candidates[k].end(), c.begin(), c.end());
         }

@@ -41,7 +41,7 @@ TEST_CASE("candidates: key stroke first, same point count, filtered by density",
     const Stroke s = test::arc_stroke(42, {200, 200}, 80, 0, 2.5, 60);
     CandidateParams cp;
     cp.max_ink_offset = PaperRules::max_ink_offset;  // the density filter alone
-    const auto c = generate_candidates(s, 3, g, dp, cp, 1234);
+    const auto c = generate_candidates({s, 3}, g, dp, cp, 1234);
     REQUIRE(c.size() >= 2);
     REQUIRE(int(c.size()) <= cp.per_stroke + 1);
     CHECK(c[0].index == 0);
@@ -65,15 +65,15 @@ TEST_CASE("candidates are deterministic in the seed", "[synth][candidates]") {
     const Stroke s = test::arc_stroke(0, {200, 200}, 80, 0, 2.5, 60);
     CandidateParams cp;
     cp.max_ink_offset = PaperRules::max_ink_offset;  // perturbations to compare (the ink filter keeps none here)
-    const auto a = generate_candidates(s, 0, g, dp, cp, 7), b = generate_candidates(s, 0, g, dp, cp, 7);
-    const auto other = generate_candidates(s, 0, g, dp, cp, 8);
+    const auto a = generate_candidates({s, 0}, g, dp, cp, 7), b = generate_candidates({s, 0}, g, dp, cp, 7);
+    const auto other = generate_candidates({s, 0}, g, dp, cp, 8);
     REQUIRE(a.size() == b.size());
     for (size_t i = 0; i < a.size(); ++i) CHECK(a[i].points == b[i].points);
     REQUIRE(a.size() >= 2);
     REQUIRE(other.size() >= 2);
     CHECK(other[1].points != a[1].points);
     // With the ink filter too: the same candidates for the same seed.
-    const auto fa = generate_candidates(s, 0, g, dp, {}, 7), fb = generate_candidates(s, 0, g, dp, {}, 7);
+    const auto fa = generate_candidates({s, 0}, g, dp, {}, 7), fb = generate_candidates({s, 0}, g, dp, {}, 7);
     REQUIRE(fa.size() == fb.size());
     for (size_t i = 0; i < fa.size(); ++i) CHECK(fa[i].points == fb[i].points);
 }
@@ -85,7 +85,7 @@ TEST_CASE("a narrow density kernel rejects candidates that leave the stroke", "[
     const Stroke s = test::arc_stroke(0, {200, 200}, 120, 0, 4, 200);  // long, curved
     CandidateParams cp;
     cp.max_ink_offset = PaperRules::max_ink_offset;  // the density filter alone
-    const auto c = generate_candidates(s, 0, g, dp, cp, 99);
+    const auto c = generate_candidates({s, 0}, g, dp, cp, 99);
     CHECK(int(c.size()) < cp.per_stroke + 1);
     CHECK(c[0].points == s.points);  // the key stroke is always kept
 }
@@ -99,7 +99,7 @@ TEST_CASE("the ink filter keeps candidates that lie on their key's ink", "[synth
     const SegmentIndex ink = key_ink_index(key);
     CandidateParams off;
     off.max_ink_offset = PaperRules::max_ink_offset;
-    const auto all = generate_candidates(key[2], 2, g, dp, off, 77, &ink);
+    const auto all = generate_candidates({key[2], 2, &ink}, g, dp, off, 77);
     size_t loose = 0;  // perturbations further than 1 px from the ink, on average
     for (const Candidate& c : all) {
         double sum = 0;
@@ -110,7 +110,7 @@ TEST_CASE("the ink filter keeps candidates that lie on their key's ink", "[synth
     for (const double tau : {0.5, 1.0}) {
         CandidateParams cp;
         cp.max_ink_offset = tau;
-        const auto kept = generate_candidates(key[2], 2, g, dp, cp, 77, &ink);
+        const auto kept = generate_candidates({key[2], 2, &ink}, g, dp, cp, 77);
         INFO("tau " << tau);
         CHECK(kept.front().points == key[2].points);  // the key stroke always stays
         CHECK(kept.size() < all.size());

@@ -74,7 +74,7 @@ GlDensityEngine::GlDensityEngine(gl::Context& context, const GridSpec& grid, con
     const gl::Functions& gl = context_.gl();
     stamp_ = gl::Program(gl, shaders::kStampVert, shaders::kStampFrag);
     covered_ = gl::Program::compute(gl, shaders::kCoveredComp);
-    gl::make_render_target(gl, grid.nx, grid.ny, GL_RG32F, GL_RG, GL_FLOAT, texture_, fbo_);  // D*, A*
+    gl::make_render_target(gl, grid.nx, grid.ny, {GL_RG32F, GL_RG, GL_FLOAT}, texture_, fbo_);  // D*, A*
     gl.GenVertexArrays(1, &vao_);
     gl.GenBuffers(1, &vbo_);
     gl.BindVertexArray(vao_);
