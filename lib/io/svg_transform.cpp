@@ -6,8 +6,6 @@
 
 namespace ib {
 
-double Affine::mean_scale() const { return std::sqrt(std::fabs(a * d - b * c)); }
-
 std::optional<Affine> parse_svg_transform(std::string_view s, size_t* error_offset) {
     size_t i = 0;
     auto space = [&] {

@@ -9,6 +9,7 @@
 #include <Eigen/Sparse>
 #include <nanoflann.hpp>
 
+#include "geom/affine.h"
 #include "geom/resample.h"
 
 namespace ib {
@@ -41,13 +42,6 @@ private:
     using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud, 2, size_t>;
     Cloud cloud_;
     Tree tree_;
-};
-
-// x -> M x + t.
-struct Affine {
-    double m[4] = {1, 0, 0, 1};
-    Vec2 t{0, 0};
-    Vec2 operator()(const Vec2& p) const { return Vec2(m[0] * p.x + m[1] * p.y, m[2] * p.x + m[3] * p.y) + t; }
 };
 
 // The drawing's ink as a point set: stroke points every `step` px, one per
@@ -146,18 +140,15 @@ Affine fit_affine(const std::vector<Vec2>& P, const std::vector<Pair>& pairs, bo
         const double norm = sxx + syy;
         if (!(norm > 0)) return a;
         const double c = (dxsx + dysy) / norm, s = (dysx - dxsy) / norm;
-        a.m[0] = c;
-        a.m[1] = -s;
-        a.m[2] = s;
-        a.m[3] = c;
+        a = Affine::from_rows(c, -s, s, c, {0, 0});
     } else {
         // M = [d s^T] [s s^T]^-1.
-        a.m[0] = (dxsx * syy - dxsy * sxy) / det;
-        a.m[1] = (dxsy * sxx - dxsx * sxy) / det;
-        a.m[2] = (dysx * syy - dysy * sxy) / det;
-        a.m[3] = (dysy * sxx - dysx * sxy) / det;
+        a = Affine::from_rows((dxsx * syy - dxsy * sxy) / det, (dxsy * sxx - dxsx * sxy) / det,
+                              (dysx * syy - dysy * sxy) / det, (dysy * sxx - dysx * sxy) / det, {0, 0});
     }
-    a.t = dc - Vec2(a.m[0] * sc.x + a.m[1] * sc.y, a.m[2] * sc.x + a.m[3] * sc.y);
+    const Vec2 t = dc - a.linear(sc);
+    a.e = t.x;
+    a.f = t.y;
     return a;
 }
 
@@ -170,8 +161,8 @@ double mean_distance(const std::vector<Pair>& pairs) {
 // How far two maps are apart: the largest change of a matrix entry, or of
 // the translation in units of 1000 px (so 1e-4 is 0.1 px at 1000 px).
 double max_change(const Affine& a, const Affine& b) {
-    double d = std::max(std::fabs(a.t.x - b.t.x), std::fabs(a.t.y - b.t.y)) / 1000;
-    for (int i = 0; i < 4; ++i) d = std::max(d, std::fabs(a.m[i] - b.m[i]));
+    double d = std::max(std::fabs(a.e - b.e), std::fabs(a.f - b.f)) / 1000;
+    for (double m : {a.a - b.a, a.b - b.b, a.c - b.c, a.d - b.d}) d = std::max(d, std::fabs(m));
     return d;
 }
 
@@ -295,12 +286,11 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
         const double angle = 2 * M_PI * k / starts, c = std::cos(angle), s = std::sin(angle);
         // M = sq R wp.
         const double r[4] = {c * wp[0] - s * wp[2], c * wp[1] - s * wp[3], s * wp[0] + c * wp[2], s * wp[1] + c * wp[3]};
-        Affine a;
-        a.m[0] = sq[0] * r[0] + sq[1] * r[2];
-        a.m[1] = sq[0] * r[1] + sq[1] * r[3];
-        a.m[2] = sq[2] * r[0] + sq[3] * r[2];
-        a.m[3] = sq[2] * r[1] + sq[3] * r[3];
-        a.t = mq.mean - Vec2(a.m[0] * mp.mean.x + a.m[1] * mp.mean.y, a.m[2] * mp.mean.x + a.m[3] * mp.mean.y);
+        Affine a = Affine::from_rows(sq[0] * r[0] + sq[1] * r[2], sq[0] * r[1] + sq[1] * r[3],
+                                     sq[2] * r[0] + sq[3] * r[2], sq[2] * r[1] + sq[3] * r[3], {0, 0});
+        const Vec2 t = mq.mean - a.linear(mp.mean);
+        a.e = t.x;
+        a.f = t.y;
         // A similarity (few degrees of freedom, little sliding along the
         // strokes), the general affine map refined from it, and the general
         // map refined from the moment-matched start itself (for a stretched
