@@ -6,22 +6,24 @@ add_executable(inbetween_tests
   main.cpp
   geom/test_stroke.cpp geom/test_outline_centre_line.cpp geom/test_ink.cpp geom/test_affine.cpp
   io/test_json_value.cpp io/test_drawing_json.cpp io/test_svg_path.cpp
-  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp core/test_job_pool.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
+  io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp core/test_job_pool.cpp core/test_check.cpp core/test_diagnostics.cpp
+  core/test_shared_library.cpp core/test_simd.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
+  io/test_svg_length.cpp io/test_svg_shapes.cpp io/test_xml_error.cpp io/test_frame_info.cpp
   density/test_density_map.cpp
   synth/test_candidates.cpp synth/test_selection.cpp synth/test_naive_selection.cpp synth/test_part_selection.cpp
   synth/test_strategy.cpp synth/test_interval_layout.cpp synth/test_consensus.cpp synth/test_frame_preparation.cpp
-  synth/test_ink_budget.cpp synth/test_frame_assembler.cpp synth/test_frame_diagnostics.cpp synth/test_interval.cpp
+  synth/test_ink_budget.cpp synth/test_frame_assembler.cpp synth/test_frame_diagnostics.cpp synth/test_interval.cpp synth/test_synthesis_params.cpp synth/test_key_embedding.cpp
   warp/test_arap.cpp warp/test_lattice.cpp warp/test_spacing.cpp warp/test_registration.cpp warp/test_stroke_binding.cpp
-  metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp metrics/test_interval_metrics.cpp
+  metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp metrics/test_interval_metrics.cpp metrics/test_stroke_matching.cpp metrics/test_plot.cpp
   app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp app/test_check.cpp
-  app/test_run_plan.cpp app/test_output_frame_queue.cpp app/test_key_candidates.cpp)
+  app/test_run_plan.cpp app/test_output_frame_queue.cpp app/test_key_candidates.cpp app/test_metrics_rows.cpp app/test_flipbook.cpp)
 target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                    INBETWEEN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 target_link_libraries(inbetween_tests PRIVATE ib_app Catch2::Catch2)
 if(INBETWEEN_WITH_GL)
-  target_sources(inbetween_tests PRIVATE render/test_render.cpp density/test_gl_density.cpp io/test_svg_conformance.cpp
-                                         gl/test_context.cpp)
+  target_sources(inbetween_tests PRIVATE render/test_render.cpp render/test_image.cpp density/test_gl_density.cpp io/test_svg_conformance.cpp
+                                         gl/test_context.cpp gl/test_program.cpp)
 endif()
 catch_discover_tests(inbetween_tests PROPERTIES SKIP_RETURN_CODE 77)
 

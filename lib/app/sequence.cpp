@@ -93,7 +93,8 @@ private:
                          std::lock_guard<std::mutex> lock(mutex_);
                          changed_.notify_all();
                      });
-        pool_ = &pool;
+        pool_ = &pool;  // before any job runs: they read it
+        pool.start();
         if (pool.threaded()) emit_while_running(pool);
         std::exception_ptr job_error;
         try {

@@ -6,10 +6,17 @@
 namespace ib {
 
 JobPool::JobPool(size_t n, int threads, std::function<void(size_t)> job, std::function<void()> on_worker_exit)
-    : n_(n), job_(std::move(job)), on_worker_exit_(std::move(on_worker_exit)), errors_(n) {
-    const size_t count = threads <= 1 ? 0 : std::min(size_t(threads), n);
-    running_ = int(count);
-    for (size_t k = 0; k < count; ++k)
+    : n_(n),
+      threads_(threads <= 1 ? 0 : std::min(size_t(threads), n)),
+      job_(std::move(job)),
+      on_worker_exit_(std::move(on_worker_exit)),
+      errors_(n) {
+    running_ = int(threads_);
+}
+
+void JobPool::start() {
+    if (!workers_.empty()) return;
+    for (size_t k = 0; k < threads_; ++k)
         workers_.emplace_back([this] {
             for (size_t j = next_++; j < n_ && !skipped(j); j = next_++) run_job(j);
             --running_;
@@ -37,6 +44,7 @@ void JobPool::wait() {
 
 void JobPool::join() {
     if (threaded()) {
+        start();
         wait();
     } else {
         for (size_t j = 0; j < n_ && !skipped(j); ++j) run_job(j);

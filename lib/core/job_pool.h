@@ -14,17 +14,19 @@ namespace ib {
 
 class JobPool {
 public:
-    // Starts min(threads, n) workers running `job` on indices 0, 1, ...;
-    // with threads <= 1 none start, and join() runs the jobs on the calling
-    // thread. `on_worker_exit` (may be empty) runs on each worker as it
-    // ends, for a caller that waits for `finished()` on a condition of its own.
+    // Jobs 0..n-1 of `job` on min(threads, n) workers (with threads <= 1
+    // none: join() runs the jobs on the calling thread). `on_worker_exit`
+    // (may be empty) runs on each worker as it ends, for a caller that waits
+    // for `finished()` on a condition of its own. Nothing runs before start().
     JobPool(size_t n, int threads, std::function<void(size_t)> job, std::function<void()> on_worker_exit = {});
+    // Starts the workers (once); a no-op for inline pools.
+    void start();
     ~JobPool();  // joins (without rethrowing)
     JobPool(const JobPool&) = delete;
     JobPool& operator=(const JobPool&) = delete;
 
     // Whether the jobs run on worker threads (else in join(), inline).
-    bool threaded() const { return !workers_.empty(); }
+    bool threaded() const { return threads_ > 0; }
     // Every worker has ended (always true for inline pools).
     bool finished() const { return running_.load() == 0; }
     // No job starts after this call (those running finish).
@@ -41,7 +43,7 @@ private:
     void run_job(size_t j);
     void wait();
 
-    size_t n_;
+    size_t n_, threads_;
     std::function<void(size_t)> job_;
     std::function<void()> on_worker_exit_;
     std::vector<std::exception_ptr> errors_;

@@ -1,0 +1,21 @@
+#include <catch2/catch.hpp>
+
+#include "core/diagnostics.h"
+
+using namespace ib;
+
+TEST_CASE("warnings and notes are kept once each, in first-seen order, and merge", "[core][diagnostics]") {
+    Warnings a, b;
+    a.add("layer 2 has no strokes");
+    a.add("lattice refit");
+    a.add("layer 2 has no strokes");
+    a.note("registered 3 intervals");
+    CHECK(a.list() == std::vector<std::string>{"layer 2 has no strokes", "lattice refit"});
+    CHECK(a.notes() == std::vector<std::string>{"registered 3 intervals"});
+    b.add("lattice refit");
+    b.add("key 4 empty");
+    b.note("registered 3 intervals");
+    a.merge(b);
+    CHECK(a.list() == std::vector<std::string>{"layer 2 has no strokes", "lattice refit", "key 4 empty"});
+    CHECK(a.notes().size() == 1);
+}
