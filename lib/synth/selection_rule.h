@@ -23,7 +23,8 @@ enum class LengthBudget {
     Balanced,  // the side furthest below its share of L* picks; a pick must bring
                // L(Ŝ) closer to L* (so short L* cannot be overshot by a long stroke)
     Ink,       // balanced, then the frame's rendered ink brought to its keys'
-               // interpolated ink: trailing picks dropped, or more picked
+               // interpolated ink by one width factor per part (no stroke
+               // added or dropped)
                // (docs/method.md, "The ink budget")
 };
 // Balanced and Ink spend L* the same way inside Algorithm 1.
