@@ -78,10 +78,14 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
-    app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png, html (a flipbook page of the shot) (default svg)");
+    app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png, html (a flipbook page of the shot) (default svg)")
+        ->delimiter(',')
+        ->check(CLI::IsMember({"svg", "json", "png", "html"}));
     app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(kFinite)->check(CLI::Range(0.01, 16.0));
-    app.add_option("--background", o.background, "PNG background: white (default) or transparent");
-    app.add_option("--gl", o.gl, "OpenGL context for PNG: auto (default), osmesa or egl");
+    app.add_option("--background", o.background, "PNG background: white (default) or transparent")
+        ->check(CLI::IsMember({"white", "transparent"}));
+    app.add_option("--gl", o.gl, "OpenGL context for PNG and --backend gl: auto (default), osmesa or egl")
+        ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     app.add_flag("--sheet", o.sheet, "Also write NAME_sheet.png: an onion-skin contact sheet (keys grey, frames black)");
     app.add_option("--gif", o.gif_fps, "Also write NAME.gif, the frames as an animated GIF at this frame rate")
         ->check(CLI::Range(1, 100));
@@ -100,12 +104,16 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_option("--seed", o.seed, "Random seed (default 1)")->check(CLI::Range(0LL, (1LL << 53)));
     app.add_option("--backend", o.backend,
                    "Density maps and covered densities on the cpu (default), with OpenGL (gl), or auto: gl where EGL "
-                   "reaches a hardware GPU, else cpu");
-    app.add_option("--selection", o.selection, "Algorithm 1 (exact, default) or its batched variant Algorithm 2 (batched)");
+                   "reaches a hardware GPU, else cpu")
+        ->check(CLI::IsMember({"cpu", "gl", "auto"}));
+    app.add_option("--selection", o.selection, "Algorithm 1 (exact, default) or its batched variant Algorithm 2 (batched)")
+        ->check(CLI::IsMember({"exact", "batched"}));
     app.add_option("--coverage", o.coverage,
-                   "Algorithm 1's criterion: share (default: C/C0, one candidate per key stroke) or paper (C)");
+                   "Algorithm 1's criterion: share (default: C/C0, one candidate per key stroke) or paper (C)")
+        ->check(CLI::IsMember({"share", "paper"}));
     app.add_option("--budget", o.budget,
-                   "Length budget: ink (default: balanced, then the frame's rendered ink matched to its keys'), balanced (each pick brings L closer to L*) or paper (stop at L >= L*)");
+                   "Length budget: ink (default: balanced, then the frame's rendered ink matched to its keys'), balanced (each pick brings L closer to L*) or paper (stop at L >= L*)")
+        ->check(CLI::IsMember({"ink", "balanced", "paper"}));
     app.add_option("--key-fade", o.key_fade, "Time over which candidates fade in from their key stroke (default 0.25; 0: the paper's)")
         ->check(kFinite)->check(CLI::Range(0.0, 1.0));
     app.add_option("--filter-level", o.filter_level,
@@ -189,31 +197,15 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         out.directory_refused.reset();
     }
     if (out.directory_refused) throw *out.directory_refused;
-    if (!o.formats.empty()) {
+    if (!o.formats.empty()) {  // each one of CLI11's IsMember
         out.svg = out.json = false;
-        size_t start = 0;
-        while (true) {
-            const size_t comma = o.formats.find(',', start);
-            const std::string f = o.formats.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-            if (!enable_output_format(out, f))
-                throw Error(ErrorKind::Usage, "--format: unknown format \"" + f + "\" (expected svg, json, png, html)");
-            if (comma == std::string::npos) break;
-            start = comma + 1;
-        }
+        for (const std::string& f : o.formats) enable_output_format(out, f);
     }
     if (o.scale > 0) out.scale = o.scale;
     if (o.sheet) out.sheet = true;
     if (o.gif_fps > 0) out.gif_fps = o.gif_fps;
-    if (!o.background.empty()) {
-        if (o.background != "white" && o.background != "transparent")
-            throw Error(ErrorKind::Usage, "--background: expected white or transparent");
-        out.transparent = o.background == "transparent";
-    }
-    if (!o.gl.empty()) {
-        if (o.gl != "auto" && o.gl != "osmesa" && o.gl != "egl")
-            throw Error(ErrorKind::Usage, "--gl: expected auto, osmesa or egl");
-        out.gl = o.gl;
-    }
+    if (!o.background.empty()) out.transparent = o.background == "transparent";
+    if (!o.gl.empty()) out.gl = o.gl;
     if (!o.name.empty()) {
         const std::string problem = file_prefix_problem(o.name);
         if (!problem.empty()) throw Error(ErrorKind::Usage, "--name: " + problem);
@@ -243,25 +235,19 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     if (o.sync) st.sync = true;
     if (o.seed >= 0) seed = uint64_t(o.seed);
     if (o.candidates >= 0) params.candidates.per_stroke = o.candidates;
-    if (!o.backend.empty() && !parse_backend(o.backend)) throw Error(ErrorKind::Usage, "--backend: expected cpu, gl or auto");
+    // The names below passed CLI11's IsMember: they parse.
     if (!o.selection.empty()) {
-        const auto sel = parse_selection(o.selection);
-        if (!sel) throw Error(ErrorKind::Usage, "--selection: expected exact or batched");
-        params.selection = *sel;
+        params.selection = *parse_selection(o.selection);
     }
     if (o.cell > 0) params.density.lattice_cell = o.cell;
     if (o.paper) {
         use_paper_rules(params);
     }
     if (!o.coverage.empty()) {
-        const auto c = parse_coverage_criterion(o.coverage);
-        if (!c) throw Error(ErrorKind::Usage, "--coverage: expected share or paper");
-        params.rule.criterion = *c;
+        params.rule.criterion = *parse_coverage_criterion(o.coverage);
     }
     if (!o.budget.empty()) {
-        const auto b = parse_length_budget(o.budget);
-        if (!b) throw Error(ErrorKind::Usage, "--budget: expected ink, balanced or paper");
-        params.rule.budget = *b;
+        params.rule.budget = *parse_length_budget(o.budget);
     }
     if (params.selection == Selection::Batched) {
         // Algorithm 2 has its own rule: another is a contradiction, not a choice.

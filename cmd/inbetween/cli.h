@@ -30,7 +30,7 @@ struct Options {
     // Set only when given on the command line (they override a scene file).
     long inbetweens = -1;
     std::string output;
-    std::string formats;
+    std::vector<std::string> formats;
     std::string name;
     std::string frames;
     long interval = -1;  // --interval K: farm job K's frames

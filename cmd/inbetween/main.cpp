@@ -83,12 +83,11 @@ void write_stdout(const ib::cli::Options& options, const std::string& text) {
                         std::string("cannot write: ") + (errno ? std::strerror(errno) : "write failed"));
 }
 
-// What a run and `evaluate` share: threads, --limit, the GL context kind.
+// What a run and `evaluate` share: threads, --limit, the backend.
 ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene& scene) {
     ib::RunOptions run_options;
     run_options.threads = options.threads;
     for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
-    run_options.gl = scene.output.gl;
     if (!options.backend.empty())
         run_options.backend = ib::resolve_backend(*ib::parse_backend(options.backend));  // checked by make_scene
     return run_options;

@@ -31,7 +31,7 @@ struct OutputOptions {
     bool html = false;               // NAME.html: the shot as a flipbook page (app/flipbook.h)
     double scale = 1.0;              // PNG size = canvas x scale
     bool transparent = false;        // PNG background: white, or transparent
-    std::string gl = "auto";         // GL context for PNG: auto | osmesa | egl
+    std::string gl = "auto";         // GL context for PNG and --backend gl: auto | osmesa | egl
     bool sheet = false;              // NAME_sheet.png: onion-skin contact sheet of the frames
     int gif_fps = 0;                 // > 0: NAME.gif, the frames as an animated GIF
     std::string name = "frame";  // files are NAME_NNNN.ext

@@ -219,7 +219,7 @@ private:
 #ifdef INBETWEEN_HAVE_GL
         // One context per job, current on this thread only.
         gl::ContextKind kind = gl::ContextKind::Auto;
-        gl::parse_context_kind(options_.gl, kind);
+        gl::parse_context_kind(scene_.output.gl, kind);  // the PNG output's, one --gl for both
         const std::unique_ptr<gl::Context> context = gl::create_context(kind);
         GlDensityEngine engine(*context, grid_, scene_.params.density);
         // The sink may render with a context of its own (PNG output).

@@ -57,7 +57,6 @@ struct RunOptions {
     int threads = 1;
     Backend backend = Backend::Cpu;
     ResourceLimits limits;  // checked before any candidate is made
-    std::string gl = "auto";  // GL context kind for Backend::Gl: auto | osmesa | egl
     bool metrics = false;  // compute E_f, E_p, E_s, E_m, E_d per inbetween (read-only)
     // Called from the calling thread as frames are handed on: (done, total).
     std::function<void(size_t, size_t)> progress;

@@ -312,7 +312,7 @@ else
   check "--backend auto is then the CPU backend's frames" bash -c "cmp -s <(cat '$work'/auto/*.json) <(cat '$work'/auto_cpu/*.json)"
 fi
 run 2 "$k1" "$k2" -n 1 -o "$work/auto_bad" --backend fast
-check "--backend fast: names the choices" grep -q "expected cpu, gl or auto" "$work/stderr"
+check "--backend fast: names the choices" grep -q "fast not in {cpu,gl,auto}" "$work/stderr"
 run 0 "$k1" "$k2" -n 3 -o "$work/ink_wide" --ink-offset 1000 --format json
 check "--ink-offset 1000 keeps the paper's candidates" bash -c "cmp -s <(cat '$work'/ink_wide/*.json) <(cat '$work'/ink_off/*.json)"
 printf '{"format": "inbetween-scene", "version": 1, "keys": [{"drawing": "%s", "frame": 0}, {"drawing": "%s", "frame": 3}], "parameters": {"ink_offset": "loose"}}' "$k1" "$k2" >"$work/ink_scene.json"
@@ -341,7 +341,7 @@ for n in names:
 assert changed > 0, 'no width changed'
 PY"
 run 2 "$k1" "$k2" -n 1 -o "$work/budget_bad" --budget heavy
-check "--budget heavy: names the choices" bash -c "grep -q -- '--budget: expected ink, balanced or paper' '$work/stderr'"
+check "--budget heavy: names the choices" bash -c "grep -q -- '--budget: heavy not in {ink,balanced,paper}' '$work/stderr'"
 
 # A farm job registers only its own interval; `plan` registers none.
 run 0 "$k1" "$work/moved.json" "$k1" "$work/moved.json" -n 2 -o "$work/reg_job" --interval 1 --stats
