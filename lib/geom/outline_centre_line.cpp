@@ -3,26 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geom/resample.h"
+
 namespace ib {
 namespace {
-
-// `n` points at equal arc-length spacing along a polyline, both ends kept.
-std::vector<Vec2> uniform_points(const std::vector<Vec2>& line, size_t n) {
-    // A polyline collapsed to one point (a hostile viewBox scale can do
-    // that) has nothing to space along: n copies of it.
-    if (line.size() < 2 || n < 2) return std::vector<Vec2>(line.empty() ? 0 : n, line.empty() ? Vec2() : line.front());
-    const std::vector<double> s = cumulative_length(line);
-    std::vector<Vec2> out;
-    size_t seg = 0;
-    for (size_t k = 0; k < n; ++k) {
-        const double at = s.back() * double(k) / double(n - 1);
-        while (seg + 2 < line.size() && s[seg + 1] < at) ++seg;
-        const double len = s[seg + 1] - s[seg];
-        const double u = len > 0 ? std::clamp((at - s[seg]) / len, 0.0, 1.0) : 0.0;
-        out.push_back(line[seg] + (line[seg + 1] - line[seg]) * u);
-    }
-    return out;
-}
 
 double signed_area(const std::vector<Vec2>& ring) {
     double a = 0;
@@ -104,7 +88,7 @@ bool outline_centre_line(const std::vector<Vec2>& outline, CentreLine& out, std:
     if (closed.front() != closed.back()) closed.push_back(closed.front());
     const double perimeter = arc_length(closed);
     const size_t n = size_t(std::clamp(std::ceil(perimeter), 32.0, 4096.0));
-    std::vector<Vec2> ring = uniform_points(closed, n + 1);
+    std::vector<Vec2> ring = resample_uniform(closed, n + 1);
     ring.pop_back();  // the closing point
     const double step = perimeter / double(n);
     const double area = signed_area(ring);
@@ -134,7 +118,7 @@ bool outline_centre_line(const std::vector<Vec2>& outline, CentreLine& out, std:
     std::vector<Vec2> b = ring_side(ring, tip2, tip1);
     std::reverse(b.begin(), b.end());
     const size_t m = size_t(std::clamp(std::ceil(std::max(arc_length(a), arc_length(b)) / 2), 2.0, 2048.0));
-    const std::vector<Vec2> ua = uniform_points(a, m), ub = uniform_points(b, m);
+    const std::vector<Vec2> ua = resample_uniform(a, m), ub = resample_uniform(b, m);
     out.points.clear();
     out.widths.clear();
     for (size_t k = 0; k < m; ++k) {

@@ -7,11 +7,13 @@
 
 namespace ib {
 
-void resample_weighted(const std::vector<Vec2>& points, double step, std::vector<WeightedPoint>& out) {
-    const double length = arc_length(points);
-    if (points.size() < 2 || !(length > 0)) return;
-    // At most 1e7 samples, whatever the stroke (inputs are bounded to ±1e7 px).
-    const int segments = int(std::clamp(std::ceil(length / step - 1e-9), 1.0, 1e7));
+namespace {
+
+// The one arc-length walk: `segments` + 1 points at arc lengths k L /
+// segments (the last at L exactly) of a polyline of length L > 0, each
+// handed to `emit(k, point)`.
+template <class Emit>
+void walk_evenly(const std::vector<Vec2>& points, double length, int segments, Emit&& emit) {
     const double spacing = length / segments;
     size_t seg = 0;        // current polyline segment [seg, seg+1]
     double seg_start = 0;  // arc length at points[seg]
@@ -24,10 +26,31 @@ void resample_weighted(const std::vector<Vec2>& points, double step, std::vector
             seg_len = glm::distance(points[seg], points[seg + 1]);
         }
         const double a = seg_len > 0 ? std::clamp((s - seg_start) / seg_len, 0.0, 1.0) : 0.0;
-        const Vec2 p = points[seg] + a * (points[seg + 1] - points[seg]);
-        const double w = (k == 0 || k == segments) ? 0.5 * spacing : spacing;
-        out.push_back({p, w});
+        emit(k, points[seg] + a * (points[seg + 1] - points[seg]));
     }
+}
+
+}  // namespace
+
+void resample_weighted(const std::vector<Vec2>& points, double step, std::vector<WeightedPoint>& out) {
+    const double length = arc_length(points);
+    if (points.size() < 2 || !(length > 0)) return;
+    // At most 1e7 samples, whatever the stroke (inputs are bounded to ±1e7 px).
+    const int segments = int(std::clamp(std::ceil(length / step - 1e-9), 1.0, 1e7));
+    const double spacing = length / segments;
+    walk_evenly(points, length, segments, [&](int k, const Vec2& p) {
+        out.push_back({p, (k == 0 || k == segments) ? 0.5 * spacing : spacing});
+    });
+}
+
+std::vector<Vec2> resample_uniform(const std::vector<Vec2>& points, size_t n) {
+    const double length = arc_length(points);
+    if (points.size() < 2 || n < 2 || !(length > 0))
+        return std::vector<Vec2>(points.empty() ? 0 : n, points.empty() ? Vec2() : points.front());
+    std::vector<Vec2> out;
+    out.reserve(n);
+    walk_evenly(points, length, int(n - 1), [&](int, const Vec2& p) { out.push_back(p); });
+    return out;
 }
 
 void subdivide_long_segments(Stroke& s, double max_segment) {

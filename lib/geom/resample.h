@@ -19,6 +19,11 @@ struct WeightedPoint {
 // zero-length polyline yields nothing.
 void resample_weighted(const std::vector<Vec2>& points, double step, std::vector<WeightedPoint>& out);
 
+// `n` points spaced evenly along the polyline's arc length, both ends
+// included (the same walk as resample_weighted); n copies of its point when
+// it has no length, none when it is empty.
+std::vector<Vec2> resample_uniform(const std::vector<Vec2>& points, size_t n);
+
 // Inserts points so that no segment is longer than `max_segment` px; existing
 // points are kept, consecutive duplicates dropped.
 void subdivide_long_segments(Stroke& s, double max_segment);
