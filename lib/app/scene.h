@@ -125,8 +125,9 @@ Drawing key_without_strokes(const std::string& path, Warnings& warnings);
 // of layers each with its own keys and intervals); paths inside it are
 // relative to the file's folder.
 Scene load_scene_file(const std::string& path, Warnings& warnings, DrawingReader read_key = read_drawing_file);
-// The same from the file's text; `path` names it in messages and gives the
-// folder that relative paths inside it start from.
+// The same from the file's text. Not text alone: the key drawings it names
+// are read with `read_key` and its lattice files from disk, relative to the
+// folder of `path` (which also names it in messages).
 Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings,
                   DrawingReader read_key = read_drawing_file);
 
