@@ -45,6 +45,45 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Frite's end marker: key `key` (of interval `interval`) held through the
+// interval, its own strokes following the lattice; frame k of `times` to `deliver`.
+void held_key_frames(const LayerKey& key, size_t interval, const IntervalWarp& reg, const std::vector<double>& times,
+                     const std::function<void(size_t, LayerFrame&&)>& deliver) {
+    const std::vector<Embedding> emb = embed_key_strokes(reg, KeySide::First, key.strokes, key.source);
+    std::vector<std::vector<Vec2>> warped;
+    for (size_t k = 0; k < times.size(); ++k) {
+        warp_embedded(*reg.warp->at(times[k]), emb, warped);
+        LayerFrame lf;
+        lf.state = LayerState::Hold;
+        lf.interval = int(interval);
+        lf.synthesis.t = times[k];
+        lf.synthesis.strokes = key.strokes;
+        for (size_t s = 0; s < key.strokes.size(); ++s) lf.synthesis.strokes[s].points = warped[s];
+        deliver(k, std::move(lf));
+    }
+}
+
+// An interval on the GL backend: one context per job, current on this
+// thread only (`gl_kind`: auto, osmesa or egl).
+void synthesize_on_gl(const IntervalInput& interval, const std::vector<double>& times, const SynthesisParams& params,
+                      uint64_t seed, const std::string& gl_kind, const FrameConsumer& consume) {
+#ifdef INBETWEEN_HAVE_GL
+    gl::ContextKind kind = gl::ContextKind::Auto;
+    gl::parse_context_kind(gl_kind, kind);
+    const std::unique_ptr<gl::Context> context = gl::create_context(kind);
+    GlDensityEngine engine(*context, interval.grid, params.density);
+    // The sink may render with a context of its own (PNG output).
+    const FrameConsumer consume_here = [&](size_t index, FrameSynthesis&& f) {
+        consume(index, std::move(f));
+        if (!context->make_current()) throw Error(ErrorKind::Internal, "cannot make the GL context current again");
+    };
+    synthesize_interval(interval, times, params, seed, consume_here, {&engine, 1, nullptr});
+#else
+    (void)interval, (void)times, (void)params, (void)seed, (void)gl_kind, (void)consume;
+    throw Error(ErrorKind::Usage, "--backend gl: this build has no GL backend");
+#endif
+}
+
 // One run of a scene's frame loop, in stages: which (layer, key) and
 // (layer, interval) jobs the frame range needs (plan_run), candidates per
 // key (make_key_candidates), then the needed intervals synthesized on the
@@ -192,45 +231,20 @@ private:
 
     // Frite's end marker: the key's own strokes follow the lattice.
     void hold_key(size_t j, const IntervalWarp& reg, const std::vector<double>& times) {
-        const size_t i = plan_.intervals[j].index;
-        const LayerKey& key = scene_.layers[plan_.intervals[j].layer].keys[i];
-        const std::vector<Embedding> emb = embed_key_strokes(reg, KeySide::First, key.strokes, key.source);
-        std::vector<std::vector<Vec2>> warped;
-        for (size_t k = 0; k < times.size(); ++k) {
-            warp_embedded(*reg.warp->at(times[k]), emb, warped);
-            LayerFrame lf;
-            lf.state = LayerState::Hold;
-            lf.interval = int(i);
-            lf.synthesis.t = times[k];
-            lf.synthesis.strokes = key.strokes;
-            for (size_t s = 0; s < key.strokes.size(); ++s) lf.synthesis.strokes[s].points = warped[s];
-            deliver(j, key.frame + 1 + long(k), std::move(lf));
-        }
+        const LayerKey& key = scene_.layers[plan_.intervals[j].layer].keys[plan_.intervals[j].index];
+        held_key_frames(key, plan_.intervals[j].index, reg, times,
+                        [&](size_t k, LayerFrame&& lf) { deliver(j, key.frame + 1 + long(k), std::move(lf)); });
     }
 
     void synthesize(const IntervalInput& interval, const std::vector<double>& times, uint64_t seed,
                     const FrameConsumer& consume) const {
-        if (options_.backend != Backend::Gl) {
-            // Threads the jobs leave idle prepare frames ahead within a job.
-            const int per_job = options_.threads >= 2 * int(plan_.intervals.size()) ? 2 : 1;
-            synthesize_interval(interval, times, synthesis_params_, seed, consume, {nullptr, per_job, nullptr});
+        if (options_.backend == Backend::Gl) {
+            synthesize_on_gl(interval, times, synthesis_params_, seed, scene_.output.gl, consume);
             return;
         }
-#ifdef INBETWEEN_HAVE_GL
-        // One context per job, current on this thread only.
-        gl::ContextKind kind = gl::ContextKind::Auto;
-        gl::parse_context_kind(scene_.output.gl, kind);  // the PNG output's, one --gl for both
-        const std::unique_ptr<gl::Context> context = gl::create_context(kind);
-        GlDensityEngine engine(*context, grid_, scene_.params.density);
-        // The sink may render with a context of its own (PNG output).
-        const FrameConsumer consume_here = [&](size_t index, FrameSynthesis&& f) {
-            consume(index, std::move(f));
-            if (!context->make_current()) throw Error(ErrorKind::Internal, "cannot make the GL context current again");
-        };
-        synthesize_interval(interval, times, synthesis_params_, seed, consume_here, {&engine, 1, nullptr});
-#else
-        throw Error(ErrorKind::Usage, "--backend gl: this build has no GL backend");
-#endif
+        // Threads the jobs leave idle prepare frames ahead within a job.
+        const int per_job = options_.threads >= 2 * int(plan_.intervals.size()) ? 2 : 1;
+        synthesize_interval(interval, times, synthesis_params_, seed, consume, {nullptr, per_job, nullptr});
     }
 
     // Job j's layer's finished part of frame f (outside the range: dropped).

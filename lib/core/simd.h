@@ -9,7 +9,10 @@
 // marked IB_INLINE_INTO_CLONES so that they are.
 #pragma once
 
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+// ThreadSanitizer instruments the clones' ifunc resolvers, which the loader
+// runs before the sanitizer's runtime is up: no clones under it.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(__SANITIZE_THREAD__)
 #define IB_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define IB_SIMD_CLONES

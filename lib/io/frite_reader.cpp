@@ -21,9 +21,68 @@ namespace {
 
 using tinyxml2::XMLElement;
 
+// Attribute and text values of Frite elements, each checked: an error names
+// the element's line.
+class AttributeReader {
+public:
+    explicit AttributeReader(std::string file) : file_(std::move(file)) {}
+
+    double number(const XMLElement* e, const char* name) const {
+        double v = 0;
+        if (e->QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v))
+            throw input_error(at(e), std::string("<") + e->Name() + "> needs a numeric attribute " + name);
+        return v;
+    }
+    // A canvas coordinate: within ±kMaxCoordinate px, as every reader bounds them.
+    double coordinate(const XMLElement* e, const char* name) const {
+        const double v = number(e, name);
+        if (!(std::fabs(v) <= kMaxCoordinate))
+            throw input_error(at(e), std::string("<") + e->Name() + "> " + name + " is beyond ±1e7 px");
+        return v;
+    }
+    long integer(const XMLElement* e, const char* name) const {
+        const std::optional<long> v = optional_integer(e, name);
+        if (!v) throw input_error(at(e), std::string("<") + e->Name() + "> needs an integer attribute " + name);
+        return *v;
+    }
+
+    // An integer attribute, absent -> nullopt; one that is not an integer
+    // or out of range is an error (tinyxml2 saturates 1e20 to 2^63 - 1).
+    std::optional<long> optional_integer(const XMLElement* e, const char* name) const {
+        const char* attribute = e->Attribute(name);
+        if (!attribute) return std::nullopt;
+        const std::string_view text = trim_blanks(attribute);
+        long v = 0;
+        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
+            throw input_error(at(e), std::string("<") + e->Name() + "> attribute " + name + " \"" + e->Attribute(name) +
+                                         "\" is not an integer in range");
+        return v;
+    }
+
+    std::vector<double> numbers(const XMLElement* e) const {
+        std::vector<double> v;
+        const char* t = e->GetText();
+        if (!t) return v;
+        std::istringstream ss(t);
+        std::string tok;
+        while (ss >> tok) {
+            char* end = nullptr;
+            const double x = std::strtod(tok.c_str(), &end);
+            if (*end != '\0' || !std::isfinite(x)) throw input_error(at(e), "not a number: \"" + tok + "\"");
+            v.push_back(x);
+        }
+        return v;
+    }
+
+private:
+    FileLoc at(const XMLElement* e) const { return {file_, e->GetLineNum()}; }
+    std::string file_;
+};
+
 class Reader {
 public:
-    Reader(const std::string& file, Warnings& w) : file_(file), warnings_(w) {}
+    Reader(const std::string& file, Warnings& w) : file_(file), warnings_(w), values_(file) {}
 
     FriteDocument read(const std::string& text) {
         tinyxml2::XMLDocument doc;
@@ -35,8 +94,8 @@ public:
         const XMLElement* editor = root->FirstChildElement("editor");
         if (!editor) throw input_error({file_, root->GetLineNum()}, "Frite document has no <editor>");
         FriteDocument d;
-        d.width = number(editor, "width");
-        d.height = number(editor, "height");
+        d.width = values_.number(editor, "width");
+        d.height = values_.number(editor, "height");
         if (!(d.width > 0 && d.height > 0)) throw input_error(at(editor), "editor width and height must be positive");
         if (d.width > kMaxCanvasSize || d.height > kMaxCanvasSize) throw input_error(at(editor), "editor canvas larger than 1e6 px");
         centre_ = Vec2(d.width / 2, d.height / 2);
@@ -70,54 +129,6 @@ private:
                            "> (not used by inbetween)");
     }
 
-    double number(const XMLElement* e, const char* name) {
-        double v = 0;
-        if (e->QueryDoubleAttribute(name, &v) != tinyxml2::XML_SUCCESS || !std::isfinite(v))
-            throw input_error(at(e), std::string("<") + e->Name() + "> needs a numeric attribute " + name);
-        return v;
-    }
-    // A canvas coordinate: within ±kMaxCoordinate px, as every reader bounds them.
-    double coordinate(const XMLElement* e, const char* name) {
-        const double v = number(e, name);
-        if (!(std::fabs(v) <= kMaxCoordinate))
-            throw input_error(at(e), std::string("<") + e->Name() + "> " + name + " is beyond ±1e7 px");
-        return v;
-    }
-    long integer(const XMLElement* e, const char* name) {
-        const std::optional<long> v = optional_integer(e, name);
-        if (!v) throw input_error(at(e), std::string("<") + e->Name() + "> needs an integer attribute " + name);
-        return *v;
-    }
-
-    // An integer attribute, absent -> nullopt; one that is not an integer
-    // or out of range is an error (tinyxml2 saturates 1e20 to 2^63 - 1).
-    std::optional<long> optional_integer(const XMLElement* e, const char* name) {
-        const char* attribute = e->Attribute(name);
-        if (!attribute) return std::nullopt;
-        const std::string_view text = trim_blanks(attribute);
-        long v = 0;
-        const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-        if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size())
-            throw input_error(at(e), std::string("<") + e->Name() + "> attribute " + name + " \"" + e->Attribute(name) +
-                                         "\" is not an integer in range");
-        return v;
-    }
-
-    std::vector<double> numbers(const XMLElement* e) {
-        std::vector<double> v;
-        const char* t = e->GetText();
-        if (!t) return v;
-        std::istringstream ss(t);
-        std::string tok;
-        while (ss >> tok) {
-            char* end = nullptr;
-            const double x = std::strtod(tok.c_str(), &end);
-            if (*end != '\0' || !std::isfinite(x)) throw input_error(at(e), "not a number: \"" + tok + "\"");
-            v.push_back(x);
-        }
-        return v;
-    }
-
     FriteLayer layer(const XMLElement* l) {
         FriteLayer layer;
         if (const char* n = l->Attribute("name")) layer.name = n;
@@ -138,11 +149,11 @@ private:
     Spacing spacing(const XMLElement* s) {
         const XMLElement* pts = s->FirstChildElement("interp_points");
         if (!pts) return Spacing::linear();
-        const std::vector<double> v = numbers(pts);
+        const std::vector<double> v = values_.numbers(pts);
         std::vector<Vec2> knots;
         for (size_t i = 0; i + 1 < v.size(); i += 2) knots.emplace_back(v[i], v[i + 1]);
         std::vector<double> slopes;
-        if (const XMLElement* g = s->FirstChildElement("interp_gradients")) slopes = numbers(g);
+        if (const XMLElement* g = s->FirstChildElement("interp_gradients")) slopes = values_.numbers(g);
         if (slopes.size() != knots.size()) slopes.clear();
         const std::string err = check_spacing_knots(knots, slopes);
         if (!err.empty() || knots.front() != Vec2(0, 0) || std::fabs(knots.back().x - 1) > 1e-6 ||
@@ -157,7 +168,7 @@ private:
 
     FriteKey keyframe(const XMLElement* k) {
         FriteKey key;
-        key.frame = integer(k, "frame");
+        key.frame = values_.integer(k, "frame");
         if (key.frame < 0 || key.frame > 99999999)
             throw input_error(at(k), "keyframe " + std::to_string(key.frame) + ": frame numbers must be in [0, 99999999]");
         key.line = k->GetLineNum();
@@ -173,7 +184,7 @@ private:
             } else if (name == "spacing") {
                 key.spacing = spacing(e);
             } else if (name == "corresp") {
-                const std::vector<double> v = numbers(e);
+                const std::vector<double> v = values_.numbers(e);
                 if (v.size() % 2) throw input_error(at(e), "<corresp> needs pairs of group ids");
                 for (size_t i = 0; i + 1 < v.size(); i += 2) key.correspondence[int(v[i])] = int(v[i + 1]);
             } else {
@@ -207,8 +218,8 @@ private:
 
     Stroke stroke(const XMLElement* s) {
         Stroke st;
-        st.id = int(integer(s, "id"));
-        const long size = integer(s, "size");
+        st.id = int(values_.integer(s, "id"));
+        const long size = values_.integer(s, "size");
         if (s->IntAttribute("invisible", 0) != 0) {
             ++invisible_;
             return st;
@@ -218,10 +229,10 @@ private:
             const unsigned long v = std::strtoul(c, nullptr, 16);
             st.color = Color{uint8_t((v >> 16) & 255), uint8_t((v >> 8) & 255), uint8_t(v & 255), uint8_t((v >> 24) & 255)};
         }
-        st.thickness = s->Attribute("thickness") ? number(s, "thickness") : 1.0;
+        st.thickness = s->Attribute("thickness") ? values_.number(s, "thickness") : 1.0;
         if (!(st.thickness >= 0 && st.thickness <= 1e4))
             throw input_error(at(s), "stroke " + std::to_string(st.id) + ": thickness must be in [0, 1e4] px");
-        const std::vector<double> v = numbers(s);
+        const std::vector<double> v = values_.numbers(s);
         if (v.size() != size_t(size) * 4)
             throw input_error(at(s), "stroke " + std::to_string(st.id) + " has " + std::to_string(v.size()) +
                                          " numbers for size " + std::to_string(size) + " (x y interval pressure each)");
@@ -237,11 +248,11 @@ private:
 
     FriteGroup group(const XMLElement* g) {
         FriteGroup grp;
-        grp.id = int(integer(g, "id"));
+        grp.id = int(values_.integer(g, "id"));
         if (const XMLElement* strokes = g->FirstChildElement("strokes")) {
             for (const XMLElement* s = strokes->FirstChildElement("stroke"); s; s = s->NextSiblingElement("stroke")) {
-                const int id = int(integer(s, "id"));
-                const std::vector<double> iv = numbers(s);  // point intervals: from to [from to ...]
+                const int id = int(values_.integer(s, "id"));
+                const std::vector<double> iv = values_.numbers(s);  // point intervals: from to [from to ...]
                 int held = 0;
                 for (size_t i = 0; i + 1 < iv.size(); i += 2)
                     held += int(std::clamp(iv[i + 1] - iv[i] + 1, 0.0, 1e6));  // counts only: clamped, never overflows
@@ -268,18 +279,18 @@ private:
     // 3 top-right, 0 bottom-right, 1 bottom-left (checked against the grid
     // positions in the shared Frite documents).
     bool lattice(const XMLElement* e, Lattice& l) {
-        l.cell = number(e, "cellSize");
+        l.cell = values_.number(e, "cellSize");
         std::map<long, std::array<int, 4>> corners_of;  // quad key -> TL TR BR BL vertex
         for (const XMLElement* q = e->FirstChildElement("quad"); q; q = q->NextSiblingElement("quad"))
-            corners_of[integer(q, "key")] = {-1, -1, -1, -1};
+            corners_of[values_.integer(q, "key")] = {-1, -1, -1, -1};
         static const int kRole[4] = {2, 3, 0, 1};  // slot k -> position in TL TR BR BL
         for (const XMLElement* c = e->FirstChildElement("corner"); c; c = c->NextSiblingElement("corner")) {
             const int v = int(l.first.size());
-            l.first.push_back(Vec2(coordinate(c, "coord_REF_POS_x"), coordinate(c, "coord_REF_POS_y")) + centre_);
-            l.second.push_back(Vec2(coordinate(c, "coord_TARGET_POS_x"), coordinate(c, "coord_TARGET_POS_y")) + centre_);
+            l.first.push_back(Vec2(values_.coordinate(c, "coord_REF_POS_x"), values_.coordinate(c, "coord_REF_POS_y")) + centre_);
+            l.second.push_back(Vec2(values_.coordinate(c, "coord_TARGET_POS_x"), values_.coordinate(c, "coord_TARGET_POS_y")) + centre_);
             for (int k = 0; k < 4; ++k) {
                 const std::string attr = "quadKey_" + std::to_string(k);
-                const std::optional<long> qk = optional_integer(c, attr.c_str());
+                const std::optional<long> qk = values_.optional_integer(c, attr.c_str());
                 if (!qk || *qk == 2147483647) continue;  // Frite writes INT_MAX for "no quad"
                 auto it = corners_of.find(*qk);
                 if (it != corners_of.end()) it->second[size_t(kRole[k])] = v;
@@ -301,6 +312,7 @@ private:
 
     std::string file_;
     Warnings& warnings_;
+    AttributeReader values_;
     Vec2 centre_{0, 0};
     std::set<std::string> ignored_;
     bool partial_ = false;
