@@ -234,6 +234,5 @@ std::vector<Vec2> arap_solve(const ArapData& d, double t) {
     return out;
 }
 
-const std::vector<double>& arap_angles(const ArapData& d) { return d.angles; }
 
 }  // namespace ib

@@ -25,7 +25,4 @@ std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice);
 // t = 0 and t = 1 give back the two key configurations.
 std::vector<Vec2> arap_solve(const ArapData& data, double t);
 
-// Per-triangle rotation angle θ (for tests): triangles 2q and 2q+1 of quad q.
-const std::vector<double>& arap_angles(const ArapData& data);
-
 }  // namespace ib

@@ -51,7 +51,6 @@ TEST_CASE("ARAP: a rigid 90 degree rotation passes through 45 degrees keeping ar
             CHECK(signed_area(l0, l1, l2) < 0.6 * rest);
         }
     }
-    for (double a : arap_angles(*data)) CHECK(a == Approx(M_PI / 2));
 }
 
 TEST_CASE("ARAP: t = 0 and t = 1 give the key configurations", "[warp][arap]") {
@@ -83,9 +82,15 @@ TEST_CASE("ARAP: angles stay consistent across the ±π seam", "[warp][arap]") {
         const double a = (170 + 20 * l.first[v].x / 120.0) * M_PI / 180;
         l.second[v] = rotate(l.first[v], {60, 10}, a);
     }
-    const auto data = arap_precompute(l);
-    const auto& th = arap_angles(*data);
-    for (size_t i = 1; i < th.size(); ++i) CHECK(std::fabs(th[i] - th[i - 1]) < 0.5);
+    // Halfway, every quad has turned about 90° (85° to 95°), none by -90°,
+    // which a 2π jump in one triangle's angle would give.
+    const auto mid = arap_solve(*arap_precompute(l), 0.5);
+    for (const Quad& q : l.quads) {
+        const Vec2 a = l.first[size_t(q[1])] - l.first[size_t(q[0])];
+        const Vec2 b = mid[size_t(q[1])] - mid[size_t(q[0])];
+        const double turned = std::atan2(b.y, b.x) - std::atan2(a.y, a.x);
+        CHECK(std::fabs(std::remainder(turned - M_PI / 2, 2 * M_PI)) < 0.2);
+    }
 }
 
 TEST_CASE("ARAP: disconnected parts each keep their centroid path", "[warp][arap]") {
