@@ -132,23 +132,6 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
     o.finish();
 }
 
-bool enable_output_format(OutputOptions& output, const std::string& name) {
-    if (name == "svg") output.svg = true;
-    else if (name == "json") output.json = true;
-    else if (name == "png") output.png = true;
-    else if (name == "html") output.html = true;
-    else return false;
-    return true;
-}
-
-std::string file_prefix_problem(const std::string& name) {
-    if (name.empty()) return "the file name prefix is empty";
-    if (name == "." || name == "..") return "the file name prefix must not be \".\" or \"..\"";
-    for (unsigned char c : name)
-        if (c == '/' || c == '\\' || c < 0x20 || c == 0x7f)
-            return "the file name prefix must be a plain name (no '/', '\\' or control characters)";
-    return "";
-}
 
 static std::string relative_to(const fs::path& base, const std::string& p) {
     const fs::path path = p;

@@ -13,6 +13,7 @@
 
 #include "app/auto_register.h"
 #include "app/frame_range.h"
+#include "app/output_options.h"
 #include "core/diagnostics.h"
 #include "core/error.h"
 #include "geom/stroke.h"
@@ -22,31 +23,6 @@
 #include "warp/spacing.h"
 
 namespace ib {
-
-struct OutputOptions {
-    std::string directory = "out";
-    bool svg = true;
-    bool json = false;
-    bool png = false;
-    bool html = false;               // NAME.html: the shot as a flipbook page (app/flipbook.h)
-    double scale = 1.0;              // PNG size = canvas x scale
-    bool transparent = false;        // PNG background: white, or transparent
-    std::string gl = "auto";         // GL context for PNG and --backend gl: auto | osmesa | egl
-    bool sheet = false;              // NAME_sheet.png: onion-skin contact sheet of the frames
-    int gif_fps = 0;                 // > 0: NAME.gif, the frames as an animated GIF
-    std::string name = "frame";  // files are NAME_NNNN.ext
-    // A scene's output.directory that leaves the scene's folder: refused
-    // (validate_output_directory) unless -o names the folder instead.
-    std::optional<Error> directory_refused;
-    // Only frames in [first_frame, last_frame] are made and written; only
-    // the intervals they need are synthesized, and a frame is the same
-    // whatever the range (farm runs: docs/farm.md).
-    long first_frame = LONG_MIN;
-    long last_frame = LONG_MAX;
-};
-
-// Turns on output format `name` ("svg", "json" or "png"); false for another name.
-bool enable_output_format(OutputOptions& output, const std::string& name);
 
 // One key of one layer.
 struct LayerKey {
@@ -145,10 +121,6 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings);
 
 // Loads a lattice file into an interval (its warp and stroke assignments).
 void load_interval_lattice(const std::string& path, IntervalSpec& spec);
-
-// Why `name` cannot prefix output files (empty when it can): it must be a
-// plain file name, no '/', '\\', NUL or control characters, not "." or "..".
-std::string file_prefix_problem(const std::string& name);
 
 // Checks what a scene needs before running; throws a Usage or Input error.
 void validate_scene(const Scene& scene);
