@@ -291,7 +291,7 @@ struct Cubic {
 };
 
 static void flatten_cubic(const Cubic& cubic, double tol, int depth, std::vector<Vec2>& out) {
-    const auto& [p0, c1, c2, p3] = cubic;
+    const Vec2 &p0 = cubic.p0, &c1 = cubic.c1, &c2 = cubic.c2, &p3 = cubic.p3;
     // Flat when both control points lie within tol of the chord.
     const Vec2 d = p3 - p0;
     const double len2 = glm::dot(d, d);

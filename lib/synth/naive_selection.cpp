@@ -30,7 +30,9 @@ void stamp_polyline_direct(const std::vector<Vec2>& points, const DensityParams&
 std::vector<int> select_strokes_naive(const SelectionProblem& problem, const DensityParams& params,
                                       DensityMap& target_density, double selected_length[2], SynthesisProfile* profile,
                                       const std::function<void(DensityMap&)>& rebuild_target) {
-    const auto& [candidates, eligible, targets] = problem;
+    const std::vector<FrameCandidate>& candidates = problem.candidates;
+    const std::vector<char>& eligible = problem.eligible;
+    const SelectionTargets& targets = problem.targets;
     PhaseTimer timer(profile);
     const DensityMap initial = target_density;
     const double L_star = targets.L_star();

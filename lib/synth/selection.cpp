@@ -208,7 +208,9 @@ void refine_lengths(const SelectionProblem& problem, const Siblings& siblings, c
 
 std::vector<int> select_strokes(const SelectionProblem& problem, DensityEngine& engine, double selected_length[2],
                                 SynthesisProfile* profile, const SelectionRule& rule) {
-    const auto& [candidates, eligible, targets] = problem;
+    const std::vector<FrameCandidate>& candidates = problem.candidates;
+    const std::vector<char>& eligible = problem.eligible;
+    const SelectionTargets& targets = problem.targets;
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     if (selected_length[0] + selected_length[1] >= L_star) return {};
@@ -278,7 +280,9 @@ static void order_by_coverage(const std::vector<FrameCandidate>& candidates, con
 std::vector<int> select_strokes_batched(const SelectionProblem& problem, const DensityParams& params,
                                         const BatchParams& batch, DensityEngine& engine, double selected_length[2],
                                         SynthesisProfile* profile) {
-    const auto& [candidates, eligible, targets] = problem;
+    const std::vector<FrameCandidate>& candidates = problem.candidates;
+    const std::vector<char>& eligible = problem.eligible;
+    const SelectionTargets& targets = problem.targets;
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     if (selected_length[0] + selected_length[1] >= L_star) return {};

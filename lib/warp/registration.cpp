@@ -472,7 +472,9 @@ struct FitInk {
 // solve per iteration; w from rigid to flexible over the levels.
 void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, const FitInk& ink,
                  const RegistrationParams& params) {
-    const auto& [P, key2, q_index] = ink;
+    const std::vector<Vec2>& P = ink.P;
+    const Ink& key2 = ink.key2;
+    const PointIndex& q_index = ink.q_index;
     const QuadLocator locate(l, l.first);
     std::vector<LatticeCoords> at(P.size());
     for (size_t i = 0; i < P.size(); ++i) at[i] = locate.nearest(P[i]);
@@ -538,7 +540,9 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
 // (rigidity >= 1) is what says whether the keys show the same shape: softer
 // lattices can fold one shape onto another.
 void fit_levels(Registration& r, const FitInk& ink, const RegistrationParams& params) {
-    const auto& [P, key2, q_index] = ink;
+    const std::vector<Vec2>& P = ink.P;
+    const Ink& key2 = ink.key2;
+    const PointIndex& q_index = ink.q_index;
     const std::vector<Vec2>& Q = key2.points;
     const std::vector<Vec2> aligned = r.lattice.second;
     for (double rigidity : params.rigidity) {
