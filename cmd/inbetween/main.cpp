@@ -89,7 +89,7 @@ ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene&
     run_options.threads = options.threads;
     for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
     if (!options.backend.empty())
-        run_options.backend = ib::resolve_backend(*ib::parse_backend(options.backend));  // checked by make_scene
+        run_options.backend = ib::resolve_backend(*ib::parse_backend(options.backend));  // CLI11 checked the name
     return run_options;
 }
 

@@ -23,13 +23,6 @@ namespace {
 // Δa's lifetimes; none would release strokes every frame as the share shrinks).
 constexpr double kKeptSlack = 0.1;
 
-// Each candidate's key stroke, as one index over both keys' strokes.
-std::vector<size_t> key_stroke_slots(const IntervalLayout& layout) {
-    std::vector<size_t> slot(layout.candidate_count());
-    for (size_t g = 0; g < slot.size(); ++g) slot[g] = layout.key_stroke_slot(g);
-    return slot;
-}
-
 // One part of the frame being synthesized: its targets and maps, and the
 // strokes the strategy keeps in it (Δa, as perturbed by β).
 struct PartFrame {
@@ -56,7 +49,7 @@ public:
           engine_(engine),
           cpu_engine_(cpu_engine),
           profile_(profile),
-          strategy_(params.strategy, seed, key_stroke_slots(layout_), layout_.key_stroke_slots()),
+          strategy_(params.strategy, seed, layout_.key_stroke_slot_of_candidates(), layout_.key_stroke_slots()),
           previous_warp_(layout_.warp().at(0.0)) {}
 
     // Stages 4-8 on a prepared frame; frames in order, fi = 0, 1, ...

@@ -73,6 +73,12 @@ public:
         return (g < n0_ ? 0 : key_strokes(0).size()) + size_t(candidate(g).key_stroke_index);
     }
     size_t key_stroke_slots() const { return key_strokes(0).size() + key_strokes(1).size(); }
+    // key_stroke_slot of every candidate, by global id (what StrategyState tracks per key stroke).
+    std::vector<size_t> key_stroke_slot_of_candidates() const {
+        std::vector<size_t> slot(candidate_count());
+        for (size_t g = 0; g < slot.size(); ++g) slot[g] = key_stroke_slot(g);
+        return slot;
+    }
 
 private:
     const Warp& warp_;

@@ -28,6 +28,7 @@ TEST_CASE("an interval's layout numbers candidates across keys and groups them b
     // Siblings: the candidates of one key stroke; slots: one per key stroke.
     CHECK(layout.siblings(4) == std::vector<size_t>{3, 4, 5});
     CHECK(layout.key_stroke_slots() == 4);
+    CHECK(layout.key_stroke_slot_of_candidates() == std::vector<size_t>{0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3});
     CHECK(layout.key_stroke_slot(0) == 0);
     CHECK(layout.key_stroke_slot(4) == 1);
     CHECK(layout.key_stroke_slot(6) == 2);
