@@ -84,7 +84,7 @@ void write_stdout(const ib::cli::Options& options, const std::string& text) {
 }
 
 // What a run and `evaluate` share: threads, --limit, the backend.
-ib::RunOptions run_options_for(const ib::cli::Options& options, const ib::Scene& scene) {
+ib::RunOptions run_options_for(const ib::cli::Options& options) {
     ib::RunOptions run_options;
     run_options.threads = options.threads;
     for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
@@ -129,7 +129,7 @@ int evaluate(const ib::cli::Options& options) {
     return guarded(options, [&](ib::Warnings& warnings) {
         const ib::Scene scene = ib::cli::make_scene(options, warnings);
         const auto strategies = ib::parse_strategy_list(options.strategies);
-        const ib::RunOptions run_options = run_options_for(options, scene);
+        const ib::RunOptions run_options = run_options_for(options);
         const auto runs = ib::evaluate_strategies(scene, strategies, run_options);
         std::vector<std::pair<std::string, std::string>> files;
         const std::string plot = options.plot.empty() ? scene.output.directory + "/evaluate.svg" : options.plot;
@@ -272,7 +272,7 @@ struct RunResult {
 };
 RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path) {
     const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO));
-    ib::RunOptions run_options = run_options_for(options, scene);
+    ib::RunOptions run_options = run_options_for(options);
     if (show_progress) run_options.progress = progress_printer();
     run_options.metrics = !metrics_path.empty();
     std::vector<std::string> inputs = ib::scene_inputs(scene);

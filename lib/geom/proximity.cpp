@@ -20,11 +20,9 @@ double SegmentIndex::Segment::squared_distance(const Vec2& p) const {
     return glm::dot(d, d);
 }
 
-int64_t SegmentIndex::cell_of(double v) const { return int64_t(std::floor(std::clamp(v / cell_, -4e5, 4e5))); }
-
 SegmentIndex::SegmentIndex(const std::vector<const std::vector<Vec2>*>& polylines, double radius, double cell)
     : radius_(radius > 0 ? radius : 1.0), cell_(cell > 0 ? std::min(cell, radius_) : radius_),
-      rings_(int(std::ceil(radius_ / cell_ - 1e-9))) {
+      rings_(int(std::ceil(radius_ / cell_ - 1e-9))), buckets_(cell_) {
     for (const std::vector<Vec2>* line : polylines) {
         const std::vector<Vec2>& pts = *line;
         auto add = [&](const Vec2& a, const Vec2& b) {
@@ -37,40 +35,35 @@ SegmentIndex::SegmentIndex(const std::vector<const std::vector<Vec2>*>& polyline
     }
     // A segment goes into every cell its bounding box touches; a query then
     // looks at its own cell and the rings around it out to the radius.
+    // An absurdly long segment (over 4096 cells) is not indexed.
     for (size_t s = 0; s < segments_.size(); ++s) {
         const Vec2 a = segments_[s].a, b = a + segments_[s].ab;
-        const int64_t x0 = cell_of(std::min(a.x, b.x)), x1 = cell_of(std::max(a.x, b.x));
-        const int64_t y0 = cell_of(std::min(a.y, b.y)), y1 = cell_of(std::max(a.y, b.y));
-        if ((x1 - x0 + 1) * (y1 - y0 + 1) > 4096) continue;  // absurdly long segment: not indexed
-        for (int64_t x = x0; x <= x1; ++x)
-            for (int64_t y = y0; y <= y1; ++y) buckets_[key(x, y)].push_back(uint32_t(s));
+        buckets_.insert_box(glm::min(a, b), glm::max(a, b), uint32_t(s));
     }
 }
 
 double SegmentIndex::nearest(const Vec2& p, bool any, double within) const {
-    const int64_t cx = cell_of(p.x), cy = cell_of(p.y);
+    const GridCell c = buckets_.cell_of(p);
     const double radius2 = within * within;
     const int rings = std::min(rings_, int(std::ceil(within / cell_ - 1e-9)));
     double best2 = std::numeric_limits<double>::infinity();  // squared distances
     // p's distance to the edge of its own bucket.
-    const double fx = p.x - double(cx) * cell_, fy = p.y - double(cy) * cell_;
+    const double fx = p.x - double(c.x) * cell_, fy = p.y - double(c.y) * cell_;
     const double margin = std::max(0.0, std::min({fx, cell_ - fx, fy, cell_ - fy}));
     for (int r = 0; r <= rings; ++r) {
         // Every point of ring r's buckets is at least (r - 1) cells and the
         // margin from p.
         const double ring = double(r - 1) * cell_ + margin;
         if (r > 0 && ring * ring >= best2) break;
-        for (int64_t dx = -r; dx <= r; ++dx)
-            for (int64_t dy = -r; dy <= r; ++dy) {
-                if (std::max(std::abs(dx), std::abs(dy)) != r) continue;  // the ring only
-                auto it = buckets_.find(key(cx + dx, cy + dy));
-                if (it == buckets_.end()) continue;
-                for (uint32_t s : it->second) {
-                    const double d2 = segments_[s].squared_distance(p);
-                    if (d2 < best2) best2 = d2;
-                    if (any && d2 <= radius2) return std::sqrt(d2);
-                }
+        const bool searched = buckets_.for_each_in_ring(c, r, [&](const std::vector<uint32_t>& ids) {
+            for (uint32_t s : ids) {
+                const double d2 = segments_[s].squared_distance(p);
+                if (d2 < best2) best2 = d2;
+                if (any && d2 <= radius2) return false;  // found one: stop
             }
+            return true;
+        });
+        if (!searched) return std::sqrt(best2);
     }
     return std::sqrt(best2);
 }

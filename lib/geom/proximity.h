@@ -1,4 +1,4 @@
-// "Is there ink near this point, and how far is it?": a bucket grid of
+// "Is there ink near this point, and how far is it?": a BucketGrid of
 // polyline segments for proximity queries up to a fixed radius (the
 // key-coverage and ink-distance diagnostics, docs/metrics.md; the candidates'
 // ink offset, docs/method.md).
@@ -6,9 +6,9 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
+#include "geom/bucket_grid.h"
 #include "geom/stroke.h"
 
 namespace ib {
@@ -40,8 +40,6 @@ private:
         double inv_len2;  // 1 / |ab|², 0 for a point
         double squared_distance(const Vec2& p) const;
     };
-    int64_t key(int64_t ix, int64_t iy) const { return ix * 0x100000 + iy; }
-    int64_t cell_of(double v) const;
     // The nearest segment's distance (infinity when none is within
     // `within`), searching rings of buckets around p's, nearest first; stops
     // once a ring cannot hold anything closer, or with `any` at the first
@@ -50,7 +48,7 @@ private:
     double radius_, cell_;
     int rings_;
     std::vector<Segment> segments_;
-    std::unordered_map<int64_t, std::vector<uint32_t>> buckets_;  // cell -> segments
+    BucketGrid buckets_;  // cell -> segments
 };
 
 // Distance from p to the segment ab.

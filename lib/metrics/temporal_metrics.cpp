@@ -1,7 +1,8 @@
 #include "metrics/temporal_metrics.h"
 
 #include <cmath>
-#include <map>
+
+#include "geom/bucket_grid.h"
 
 namespace ib {
 
@@ -128,30 +129,26 @@ double motion_incoherence(const std::vector<MetricsFrame>& frames, const Matches
         Vec2 x, v;
     };
     std::vector<P> pts;
-    std::map<std::pair<long, long>, std::vector<size_t>> grid;
+    BucketGrid grid(l);
     for (size_t i = 0; i < S.size(); ++i) {
         if (m.back[t][i] < 0) continue;
         const TrackedStroke& a = frames[t - 1].strokes[size_t(m.back[t][i])];
         for (size_t p = 0; p < S[i].points.size(); ++p) {
             const Vec2 x = S[i].points[p];
-            grid[{long(std::floor(x.x / l)), long(std::floor(x.y / l))}].push_back(pts.size());
+            grid.insert(x, uint32_t(pts.size()));
             pts.push_back({x, x - a.points[p]});
         }
     }
     auto mean_motion_near = [&](const Vec2& x) {
         Vec2 avg(0, 0);
         size_t count = 0;
-        const long cx = long(std::floor(x.x / l)), cy = long(std::floor(x.y / l));
-        for (long gy = cy - 1; gy <= cy + 1; ++gy)
-            for (long gx = cx - 1; gx <= cx + 1; ++gx) {
-                auto it = grid.find({gx, gy});
-                if (it == grid.end()) continue;
-                for (size_t q : it->second)
-                    if (glm::distance(pts[q].x, x) < l) {
-                        avg += pts[q].v;
-                        ++count;
-                    }
-            }
+        grid.for_each_within(grid.cell_of(x), 1, [&](const std::vector<uint32_t>& ids) {
+            for (uint32_t q : ids)
+                if (glm::distance(pts[q].x, x) < l) {
+                    avg += pts[q].v;
+                    ++count;
+                }
+        });
         return avg / double(count);  // count >= 1: the point itself
     };
     double E = 0;

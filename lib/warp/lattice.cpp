@@ -42,38 +42,46 @@ static double outside_distance(double u, double v) {
     return du + dv;
 }
 
-QuadLocator::QuadLocator(const Lattice& lattice, const std::vector<Vec2>& positions)
-    : lattice_(lattice), positions_(positions) {
-    // Buckets the size of a typical quad in this configuration (the file's
-    // `cell` is informative and may not match the vertices).
-    std::vector<double> extents;
-    for (size_t i = 0; i < lattice.quads.size(); ++i) {
+namespace {
+
+std::vector<BBox> quad_boxes(const Lattice& lattice, const std::vector<Vec2>& positions) {
+    std::vector<BBox> boxes;
+    for (const Quad& q : lattice.quads) {
         BBox b;
-        for (int k : lattice.quads[i]) b.add(positions[size_t(k)]);
-        boxes_.push_back(b);
+        for (int k : q) b.add(positions[size_t(k)]);
+        boxes.push_back(b);
+    }
+    return boxes;
+}
+
+// Buckets the size of a typical quad in this configuration (the file's
+// `cell` is informative and may not match the vertices): the median extent.
+double typical_extent(const std::vector<BBox>& boxes) {
+    std::vector<double> extents;
+    for (const BBox& b : boxes) {
         const double e = std::max(b.hi.x - b.lo.x, b.hi.y - b.lo.y);
         if (std::isfinite(e) && e > 0) extents.push_back(e);
     }
-    if (!extents.empty()) {
-        std::nth_element(extents.begin(), extents.begin() + long(extents.size() / 2), extents.end());
-        bucket_ = extents[extents.size() / 2];
-    }
-    for (size_t i = 0; i < lattice.quads.size(); ++i) {
-        const BBox& b = boxes_[i];
-        const long x0 = bucket_of(b.lo.x), x1 = bucket_of(b.hi.x);
-        const long y0 = bucket_of(b.lo.y), y1 = bucket_of(b.hi.y);
-        // A degenerate (collapsed) quad spanning absurdly many buckets is only
-        // found by nearest().
-        if (x1 - x0 >= 4096 || y1 - y0 >= 4096 || (x1 - x0 + 1) * (y1 - y0 + 1) > 4096) continue;
-        for (long y = y0; y <= y1; ++y)
-            for (long x = x0; x <= x1; ++x) buckets_[{y, x}].push_back(int(i));
-    }
+    if (extents.empty()) return 1.0;
+    std::nth_element(extents.begin(), extents.begin() + long(extents.size() / 2), extents.end());
+    return extents[extents.size() / 2];
+}
+
+}  // namespace
+
+QuadLocator::QuadLocator(const Lattice& lattice, const std::vector<Vec2>& positions)
+    : lattice_(lattice), positions_(positions), boxes_(quad_boxes(lattice, positions)),
+      buckets_(typical_extent(boxes_)) {
+    // A degenerate (collapsed) quad spanning absurdly many buckets is only
+    // found by nearest().
+    for (size_t i = 0; i < boxes_.size(); ++i) buckets_.insert_box(boxes_[i].lo, boxes_[i].hi, uint32_t(i));
 }
 
 LatticeCoords QuadLocator::locate(const Vec2& p) const {
-    auto it = buckets_.find({bucket_of(p.y), bucket_of(p.x)});
-    if (it == buckets_.end()) return {};
-    for (int i : it->second) {
+    const std::vector<uint32_t>* ids = buckets_.at(buckets_.cell_of(p));
+    if (!ids) return {};
+    for (uint32_t q : *ids) {
+        const int i = int(q);
         const BBox& b = boxes_[size_t(i)];
         const double eps = 1e-9 * (1 + (b.hi.x - b.lo.x) + (b.hi.y - b.lo.y));
         if (p.x < b.lo.x - eps || p.x > b.hi.x + eps || p.y < b.lo.y - eps || p.y > b.hi.y + eps) continue;
@@ -100,16 +108,13 @@ LatticeCoords QuadLocator::nearest(const Vec2& p) const {
     };
     // Rings of buckets around p; one more ring after the first hit, since a
     // quad of the next ring can still be nearer in (u, v).
-    const long bx = bucket_of(p.x), by = bucket_of(p.y);
+    const GridCell c = buckets_.cell_of(p);
     int stop_at = -1;
     for (int r = 0; r <= 8 && (stop_at < 0 || r <= stop_at); ++r) {
-        for (long y = by - r; y <= by + r; ++y)
-            for (long x = bx - r; x <= bx + r; ++x) {
-                if (std::max(std::labs(x - bx), std::labs(y - by)) != r) continue;
-                auto it = buckets_.find({y, x});
-                if (it == buckets_.end()) continue;
-                for (int i : it->second) consider(i);
-            }
+        buckets_.for_each_in_ring(c, r, [&](const std::vector<uint32_t>& ids) {
+            for (uint32_t i : ids) consider(int(i));
+            return true;
+        });
         if (best.quad >= 0 && stop_at < 0) stop_at = r + 1;
     }
     if (best.quad < 0)

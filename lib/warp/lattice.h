@@ -9,6 +9,7 @@
 #include <map>
 #include <vector>
 
+#include "geom/bucket_grid.h"
 #include "geom/stroke.h"
 #include "warp/warp.h"
 
@@ -62,14 +63,8 @@ public:
 private:
     const Lattice& lattice_;
     const std::vector<Vec2>& positions_;
-    double bucket_ = 1;
-    // Bucket index of a coordinate, clamped so that no coordinate overflows it.
-    long bucket_of(double v) const {
-        const double b = std::floor(v / bucket_);
-        return long(std::isfinite(b) ? std::clamp(b, -1e15, 1e15) : 0.0);
-    }
     std::vector<BBox> boxes_;
-    std::map<std::pair<long, long>, std::vector<int>> buckets_;
+    BucketGrid buckets_;  // the quads' bounding boxes
 };
 
 // A lattice of ℓ-sized quads over every cell touched by the points (dilated

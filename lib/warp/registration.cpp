@@ -10,6 +10,7 @@
 #include <nanoflann.hpp>
 
 #include "geom/affine.h"
+#include "geom/bucket_grid.h"
 #include "geom/resample.h"
 
 namespace ib {
@@ -54,9 +55,11 @@ struct Ink {
 
 Ink sample_ink(const std::vector<Stroke>& strokes, double step) {
     Ink out;
-    std::set<std::pair<long, long>> occupied;
+    BucketGrid occupied(step);  // the cells that hold a point
     auto add = [&](const Vec2& p, const Vec2& tangent) {
-        if (!occupied.insert({long(std::floor(p.x / step)), long(std::floor(p.y / step))}).second) return;
+        const GridCell c = occupied.cell_of(p);
+        if (occupied.at(c)) return;
+        occupied.insert(c, uint32_t(out.points.size()));
         const double len = glm::length(tangent);
         out.points.push_back(p);
         out.normals.push_back(len > 0 ? Vec2(-tangent.y, tangent.x) / len : Vec2(0, 0));

@@ -1,0 +1,25 @@
+#include "geom/bucket_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ib {
+
+BucketGrid::BucketGrid(double cell, double max_index) : cell_(cell > 0 ? cell : 1.0), max_index_(max_index) {}
+
+int64_t BucketGrid::index_of(double v) const {
+    const double i = std::floor(v / cell_);
+    if (std::isnan(i)) return 0;
+    return int64_t(std::clamp(i, -max_index_, max_index_));
+}
+
+bool BucketGrid::insert_box(const Vec2& lo, const Vec2& hi, uint32_t id, int64_t max_cells) {
+    const GridCell a = cell_of(lo), b = cell_of(hi);
+    const int64_t columns = b.x - a.x + 1, rows = b.y - a.y + 1;
+    if (columns > max_cells || rows > max_cells || columns * rows > max_cells) return false;
+    for (int64_t y = a.y; y <= b.y; ++y)
+        for (int64_t x = a.x; x <= b.x; ++x) insert(GridCell{x, y}, id);
+    return true;
+}
+
+}  // namespace ib

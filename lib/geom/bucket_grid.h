@@ -1,0 +1,78 @@
+// The one spatial hash: item ids filed in the square cells of a fixed size
+// that their point or bounding box touches, for queries near a point. Used by
+// the segment index (geom/proximity.h), point location in lattices
+// (warp/lattice.h) and E_m's neighbourhoods (metrics/temporal_metrics.cpp);
+// nanoflann's k-d tree serves registration's nearest-point queries.
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "geom/stroke.h"
+
+namespace ib {
+
+// A cell of a square grid: column x, row y.
+struct GridCell {
+    int64_t x = 0, y = 0;
+    bool operator==(const GridCell& o) const { return x == o.x && y == o.y; }
+};
+
+class BucketGrid {
+public:
+    // Cells of `cell` px (> 0). Coordinates are clamped to ±`max_index`
+    // cells (NaN to cell 0), so absurd coordinates land in the outermost cells.
+    explicit BucketGrid(double cell, double max_index = 1e15);
+
+    double cell_size() const { return cell_; }
+    int64_t index_of(double v) const;
+    GridCell cell_of(const Vec2& p) const { return {index_of(p.x), index_of(p.y)}; }
+
+    // Files `id` in p's cell. Ids keep their filing order within a cell.
+    void insert(const Vec2& p, uint32_t id) { insert(cell_of(p), id); }
+    void insert(GridCell c, uint32_t id) { cells_[c].push_back(id); }
+    // Files `id` in every cell the box touches, unless that is more than
+    // `max_cells` cells (then nothing: the caller finds it otherwise).
+    bool insert_box(const Vec2& lo, const Vec2& hi, uint32_t id, int64_t max_cells = 4096);
+
+    // The ids filed in cell c (null when none).
+    const std::vector<uint32_t>* at(GridCell c) const {
+        const auto it = cells_.find(c);
+        return it == cells_.end() ? nullptr : &it->second;
+    }
+
+    // f(ids) for every non-empty cell of the ring at Chebyshev distance r
+    // around c (r = 0: c itself), rows in order, columns in order within a
+    // row, until f returns false. False when f stopped it.
+    template <class F>
+    bool for_each_in_ring(GridCell c, int64_t r, F&& f) const {
+        for (int64_t y = c.y - r; y <= c.y + r; ++y) {
+            const bool edge_row = y == c.y - r || y == c.y + r;
+            const int64_t step = edge_row || r == 0 ? 1 : 2 * r;
+            for (int64_t x = c.x - r; x <= c.x + r; x += step)
+                if (const std::vector<uint32_t>* ids = at({x, y}))
+                    if (!f(*ids)) return false;
+        }
+        return true;
+    }
+    // f(ids) for every non-empty cell within Chebyshev distance r of c, rows
+    // in order, columns in order within a row.
+    template <class F>
+    void for_each_within(GridCell c, int64_t r, F&& f) const {
+        for (int64_t y = c.y - r; y <= c.y + r; ++y)
+            for (int64_t x = c.x - r; x <= c.x + r; ++x)
+                if (const std::vector<uint32_t>* ids = at({x, y})) f(*ids);
+    }
+
+private:
+    struct CellHash {
+        size_t operator()(const GridCell& c) const {
+            return std::hash<uint64_t>()(uint64_t(c.x) * 0x9E3779B97F4A7C15ull ^ uint64_t(c.y));
+        }
+    };
+    double cell_, max_index_;
+    std::unordered_map<GridCell, std::vector<uint32_t>, CellHash> cells_;
+};
+
+}  // namespace ib
