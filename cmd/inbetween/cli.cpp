@@ -224,9 +224,8 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
     }
     Strategy& st = params.strategy;
     if (!o.strategy.empty()) {
-        std::string error;
-        auto parsed = parse_strategy(o.strategy, error);
-        if (!parsed) throw Error(ErrorKind::Usage, "--strategy: " + error);
+        const Parsed<Strategy> parsed = parse_strategy(o.strategy);
+        if (!parsed) throw Error(ErrorKind::Usage, "--strategy: " + parsed.error().message);
         st = *parsed;
     }
     if (o.delta_d >= 0) st.delta_d = o.delta_d;

@@ -28,9 +28,8 @@ std::vector<EvaluatedStrategy> parse_strategy_list(const std::string& text) {
             if (item == "crossfade") {
                 e.crossfade = true;
             } else {
-                std::string error;
-                auto s = parse_strategy(item, error);
-                if (!s) throw Error(ErrorKind::Usage, "--strategies: " + error);
+                const Parsed<Strategy> s = parse_strategy(item);
+                if (!s) throw Error(ErrorKind::Usage, "--strategies: " + s.error().message);
                 e.strategy = *s;
                 e.label = "{" + item + "}";
             }

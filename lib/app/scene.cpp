@@ -31,9 +31,8 @@ std::vector<long> evenly_spaced_frames(size_t key_count, long inbetweens) {
 
 static void read_strategy(const JsonValue& v, Strategy& s) {
     if (v.is_string()) {
-        std::string error;
-        auto parsed = parse_strategy(v.string(), error);
-        if (!parsed) v.fail(error);
+        const Parsed<Strategy> parsed = parse_strategy(v.string());
+        if (!parsed) v.fail(parsed.error().message);
         s = *parsed;
         return;
     }

@@ -18,13 +18,15 @@ static int hex_digit(char c) {
     return -1;
 }
 
-std::optional<Color> parse_color(std::string_view s) {
+Parsed<Color> parse_color(std::string_view s) {
+    const Parsed<Color> not_a_colour(
+        ParseError{0, "expected #rrggbb, #rrggbbaa, #rgb, rgb(r, g, b) or a colour name"});
     s = trim_blanks(s);
-    if (s.empty()) return std::nullopt;
+    if (s.empty()) return not_a_colour;
     if (s[0] == '#') {
         s.remove_prefix(1);
         for (char c : s)
-            if (hex_digit(c) < 0) return std::nullopt;
+            if (hex_digit(c) < 0) return not_a_colour;
         Color c;
         if (s.size() == 3) {
             c.r = uint8_t(hex_digit(s[0]) * 17);
@@ -40,7 +42,7 @@ std::optional<Color> parse_color(std::string_view s) {
             if (s.size() == 8) c.a = byte(6);
             return c;
         }
-        return std::nullopt;
+        return not_a_colour;
     }
     if (s.substr(0, 4) == "rgb(" && s.back() == ')') {
         std::string_view body = s.substr(4, s.size() - 5);
@@ -49,7 +51,7 @@ std::optional<Color> parse_color(std::string_view s) {
             body = trim_blanks(body);
             double v = 0;
             auto r = std::from_chars(body.data(), body.data() + body.size(), v);
-            if (r.ec != std::errc()) return std::nullopt;
+            if (r.ec != std::errc()) return not_a_colour;
             body.remove_prefix(size_t(r.ptr - body.data()));
             if (!body.empty() && body[0] == '%') {
                 v = v * 255.0 / 100.0;
@@ -58,11 +60,11 @@ std::optional<Color> parse_color(std::string_view s) {
             channel[k] = int(std::clamp(v + 0.5, 0.0, 255.0));
             body = trim_blanks(body);
             if (k < 2) {
-                if (body.empty() || body[0] != ',') return std::nullopt;
+                if (body.empty() || body[0] != ',') return not_a_colour;
                 body.remove_prefix(1);
             }
         }
-        if (!trim_blanks(body).empty()) return std::nullopt;
+        if (!trim_blanks(body).empty()) return not_a_colour;
         return Color{uint8_t(channel[0]), uint8_t(channel[1]), uint8_t(channel[2]), 255};
     }
     struct Named {
@@ -81,7 +83,7 @@ std::optional<Color> parse_color(std::string_view s) {
     std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     for (const Named& n : kNamed)
         if (lower == n.name) return n.c;
-    return std::nullopt;
+    return not_a_colour;
 }
 
 std::string format_color(const Color& c) {

@@ -42,7 +42,7 @@ static Stroke parse_stroke(const JsonValue& v, int default_id) {
     if (o.has("color")) {
         const JsonValue c = o.get("color");
         auto color = parse_color(c.string());
-        if (!color) c.fail("not a colour: \"" + c.string() + "\" (expected #rrggbb, #rrggbbaa, #rgb, rgb(r, g, b) or a colour name)");
+        if (!color) c.fail("not a colour: \"" + c.string() + "\" (" + color.error().message + ")");
         s.color = *color;
     }
     if (o.has("from")) {

@@ -24,24 +24,26 @@ static double px_per_unit(std::string_view unit, const LengthContext& c) {
     return 0;
 }
 
-std::optional<double> parse_svg_length(std::string_view text, const LengthContext& context) {
+Parsed<double> parse_svg_length(std::string_view text, const LengthContext& context) {
     const std::string_view s = trim_blanks(text);
+    const size_t at = size_t(s.data() - text.data());  // offsets in `text`
     const char* b = s.data();
     const char* end = s.data() + s.size();
     if (!s.empty() && *b == '+') ++b;
     double v = 0;
     auto r = std::from_chars(b, end, v);
-    if (r.ec != std::errc() || !std::isfinite(v)) return std::nullopt;
+    if (r.ec != std::errc() || !std::isfinite(v)) return ParseError{at, "expected a finite number"};
     const std::string_view unit(r.ptr, size_t(end - r.ptr));
     if (unit.empty()) return v;
     const double scale = px_per_unit(unit, context);
-    if (!(scale > 0) || !std::isfinite(v * scale)) return std::nullopt;
+    const size_t unit_at = at + size_t(r.ptr - s.data());
+    if (!(scale > 0)) return ParseError{unit_at, "not a unit of length here: \"" + std::string(unit) + "\""};
+    if (!std::isfinite(v * scale)) return ParseError{at, "too large"};
     return v * scale;
 }
 
-std::vector<double> parse_number_list(std::string_view s, size_t& error_offset) {
+Parsed<std::vector<double>> parse_number_list(std::string_view s) {
     std::vector<double> out;
-    error_offset = std::string_view::npos;
     size_t i = 0;
     while (true) {
         while (i < s.size() && (std::isspace(static_cast<unsigned char>(s[i])) || s[i] == ',')) ++i;
@@ -49,10 +51,7 @@ std::vector<double> parse_number_list(std::string_view s, size_t& error_offset) 
         double v = 0;
         const size_t from = s[i] == '+' ? i + 1 : i;
         auto r = std::from_chars(s.data() + from, s.data() + s.size(), v);
-        if (r.ec != std::errc() || !std::isfinite(v)) {
-            error_offset = i;
-            return out;
-        }
+        if (r.ec != std::errc() || !std::isfinite(v)) return {ParseError{i, "expected a finite number"}, out};
         out.push_back(v);
         i = size_t(r.ptr - s.data());
     }

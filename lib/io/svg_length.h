@@ -3,9 +3,10 @@
 // points).
 #pragma once
 
-#include <optional>
 #include <string_view>
 #include <vector>
+
+#include "core/parsed.h"
 
 namespace ib {
 
@@ -16,13 +17,12 @@ struct LengthContext {
     double root_font_size = 16;  // rem: the root element's font size
 };
 
-// px; nullopt when `text` is not a length (an unknown unit, trailing text, a
-// non-finite number). Absolute units are at 96 px per inch.
-std::optional<double> parse_svg_length(std::string_view text, const LengthContext& context);
+// px; an error when `text` is not a length (an unknown unit, trailing
+// text, a non-finite number). Absolute units are at 96 px per inch.
+Parsed<double> parse_svg_length(std::string_view text, const LengthContext& context);
 
 // Finite numbers separated by white space and/or commas, each with an
-// optional sign: those before the first error; `error_offset` is that
-// error's byte offset, or npos when the whole text is a list.
-std::vector<double> parse_number_list(std::string_view text, size_t& error_offset);
+// optional sign; on an error, the numbers before it.
+Parsed<std::vector<double>> parse_number_list(std::string_view text);
 
 }  // namespace ib

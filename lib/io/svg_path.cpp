@@ -248,16 +248,13 @@ struct Normalizer {
 
 // The tokenizer: command letters as written, and implicit repetition of the
 // previous command (after M/m as L/l); each command goes to the normalizer.
-PathParseResult parse_svg_path(std::string_view data) {
-    PathParseResult r;
+Parsed<std::vector<PathCommand>> parse_svg_path(std::string_view data) {
+    std::vector<PathCommand> commands;
     Scanner sc{data};
     Normalizer norm;
     char cmd = 0;
-    auto fail = [&](const std::string& what) {
-        r.ok = false;
-        r.error_offset = sc.i;
-        r.error = what;
-        return r;
+    auto fail = [&](const std::string& what) -> Parsed<std::vector<PathCommand>> {
+        return {ParseError{sc.i, what}, std::move(commands)};
     };
     while (true) {
         sc.skip_space();
@@ -272,12 +269,12 @@ PathParseResult parse_svg_path(std::string_view data) {
         } else {
             return fail(std::string("unexpected character '") + c + "'");
         }
-        if (r.commands.empty() && cmd != 'M' && cmd != 'm') return fail("path data must start with a moveto");
+        if (commands.empty() && cmd != 'M' && cmd != 'm') return fail("path data must start with a moveto");
         const bool rel = std::islower(static_cast<unsigned char>(cmd));
-        const std::string error = norm.command(char(std::toupper(static_cast<unsigned char>(cmd))), rel, sc, r.commands);
+        const std::string error = norm.command(char(std::toupper(static_cast<unsigned char>(cmd))), rel, sc, commands);
         if (!error.empty()) return fail(error);
     }
-    return r;
+    return commands;
 }
 
 // At most 2^10 = 1024 segments per cubic: a hostile path cannot turn a few

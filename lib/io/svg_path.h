@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/parsed.h"
 #include "geom/stroke.h"
 
 namespace ib {
@@ -17,16 +18,9 @@ struct PathCommand {
     Vec2 c1{0, 0}, c2{0, 0}, p{0, 0};  // control points for CubicTo; p = end point
 };
 
-struct PathParseResult {
-    std::vector<PathCommand> commands;  // everything before the first error
-    bool ok = true;
-    size_t error_offset = 0;            // byte offset of the error in the data
-    std::string error;                  // what was wrong
-};
-
-// Parses and normalizes path data. On malformed data, returns the commands
-// parsed before the error (SVG's error rule) with ok = false.
-PathParseResult parse_svg_path(std::string_view data);
+// Parses and normalizes path data. On malformed data, the error and the
+// commands parsed before it (SVG's error rule: render up to the error).
+Parsed<std::vector<PathCommand>> parse_svg_path(std::string_view data);
 
 // Flattens normalized commands into polylines, one per subpath, with cubics
 // subdivided until their control polygon is within `tolerance` px of the chord.

@@ -185,7 +185,7 @@ public:
         }
         if (!(std::fabs(*x) <= kMaxCoordinate))
             throw input_error(c_.at(e), std::string("attribute ") + name + "=\"" + v + "\" is beyond ±1e7 px");
-        return x;
+        return *x;
     }
 
     double length_or(const tinyxml2::XMLElement* e, const char* name, const Style& st, double fallback) {
@@ -203,12 +203,11 @@ public:
         std::vector<Vec2> pts;
         const char* v = e->Attribute("points");
         if (!v) return pts;
-        size_t error = 0;
-        const std::vector<double> nums = parse_number_list(v, error);
-        if (error != std::string_view::npos)  // SVG: render the points up to the error.
-            c_.warnings.add(c_.at(e).str() + ": malformed points list at byte " + std::to_string(error) +
+        const Parsed<std::vector<double>> nums = parse_number_list(v);
+        if (!nums)  // SVG: render the points up to the error.
+            c_.warnings.add(c_.at(e).str() + ": malformed points list at byte " + std::to_string(nums.error().offset) +
                           "; using the points before it");
-        for (size_t k = 0; k + 1 < nums.size(); k += 2) pts.emplace_back(nums[k], nums[k + 1]);
+        for (size_t k = 0; k + 1 < nums->size(); k += 2) pts.emplace_back((*nums)[k], (*nums)[k + 1]);
         return pts;
     }
 
@@ -220,12 +219,12 @@ public:
         if (name == "path") {
             const char* d = e->Attribute("d");
             if (!d) return {};
-            PathParseResult r = parse_svg_path(d);
+            const Parsed<std::vector<PathCommand>> path = parse_svg_path(d);
             // SVG's error rule: the path is drawn up to the error.
-            if (!r.ok)
-                c_.warnings.add(c_.at(e).str() + ": malformed path data at byte " + std::to_string(r.error_offset) + ": " +
-                              r.error + "; drawn up to there");
-            return flatten_path(r.commands, tol);
+            if (!path)
+                c_.warnings.add(c_.at(e).str() + ": malformed path data at byte " + std::to_string(path.error().offset) +
+                                ": " + path.error().message + "; drawn up to there");
+            return flatten_path(path.value(), tol);
         }
         if (name == "line")
             return {{Vec2(length_or(e, "x1", st, 0), length_or(e, "y1", st, 0)),
@@ -330,9 +329,9 @@ public:
     void apply_point_widths(const tinyxml2::XMLElement* e, const Affine& m, Stroke& s) const {
         const char* v = e->Attribute("data-widths");
         if (!v) return;
-        size_t error = 0;
-        std::vector<double> widths = parse_number_list(v, error);
-        if (error != std::string_view::npos || widths.size() != s.size()) return;
+        const Parsed<std::vector<double>> parsed = parse_number_list(v);
+        if (!parsed || parsed->size() != s.size()) return;
+        std::vector<double> widths = *parsed;
         for (double& w : widths) {
             if (!(w >= 0 && w <= kMaxStrokeWidth)) return;
             w *= m.mean_scale();
@@ -447,8 +446,7 @@ private:
         double vb[4] = {0, 0, 0, 0};
         bool has_vb = false;
         if (const char* v = root->Attribute("viewBox")) {
-            size_t error = 0;
-            const std::vector<double> nums = parse_number_list(v, error);
+            const std::vector<double> nums = parse_number_list(v).value();  // the numbers before any error
             if (nums.size() >= 4) std::copy(nums.begin(), nums.begin() + 4, vb);
             has_vb = nums.size() >= 4 && vb[2] > 0 && vb[3] > 0;
             if (!has_vb) throw input_error(c_.at(root), std::string("malformed viewBox \"") + v + "\"");
@@ -474,11 +472,10 @@ private:
     Affine element_transform(const tinyxml2::XMLElement* e, const Affine& parent) {
         const char* t = e->Attribute("transform");
         if (!t) return parent;
-        size_t off = 0;
-        auto m = parse_svg_transform(t, &off);
+        const Parsed<Affine> m = parse_svg_transform(t);
         if (m) return parent * *m;
         c_.warnings.add(c_.at(e).str() + ": ignoring malformed transform \"" + std::string(t) + "\" (at byte " +
-                      std::to_string(off) + ")");
+                        std::to_string(m.error().offset) + ": " + m.error().message + ")");
         return parent;
     }
 

@@ -6,7 +6,7 @@
 
 namespace ib {
 
-std::optional<Affine> parse_svg_transform(std::string_view s, size_t* error_offset) {
+Parsed<Affine> parse_svg_transform(std::string_view s) {
     size_t i = 0;
     auto space = [&] {
         while (i < s.size() && (s[i] == ' ' || s[i] == '\t' || s[i] == '\n' || s[i] == '\r')) ++i;
@@ -16,10 +16,7 @@ std::optional<Affine> parse_svg_transform(std::string_view s, size_t* error_offs
         if (i < s.size() && s[i] == ',') ++i;
         space();
     };
-    auto fail = [&]() -> std::optional<Affine> {
-        if (error_offset) *error_offset = i;
-        return std::nullopt;
-    };
+    auto fail = [&](const char* what) -> Parsed<Affine> { return ParseError{i, what}; };
     Affine m;
     space();
     while (i < s.size()) {
@@ -29,22 +26,22 @@ std::optional<Affine> parse_svg_transform(std::string_view s, size_t* error_offs
         space();
         if (i >= s.size() || s[i] != '(') {
             i = n0;
-            return fail();
+            return fail("expected a transform: matrix, translate, scale, rotate, skewX or skewY and \"(\"");
         }
         ++i;
         double v[6];
         int count = 0;
         space();
         while (i < s.size() && s[i] != ')') {
-            if (count == 6) return fail();
+            if (count == 6) return fail("more than 6 numbers");
             const size_t from = (s[i] == '+') ? i + 1 : i;
             auto r = std::from_chars(s.data() + from, s.data() + s.size(), v[count]);
-            if (r.ec != std::errc() || !std::isfinite(v[count])) return fail();
+            if (r.ec != std::errc() || !std::isfinite(v[count])) return fail("expected a finite number");
             i = size_t(r.ptr - s.data());
             ++count;
             sep();
         }
-        if (i >= s.size()) return fail();
+        if (i >= s.size()) return fail("expected \")\"");
         ++i;  // ')'
         Affine t;
         if (name == "matrix" && count == 6) {
@@ -69,7 +66,8 @@ std::optional<Affine> parse_svg_transform(std::string_view s, size_t* error_offs
         } else if (name == "skewY" && count == 1) {
             t.b = std::tan(v[0] * M_PI / 180.0);
         } else {
-            return fail();
+            i = n0;
+            return fail("unknown transform or wrong number of arguments");
         }
         m = m * t;
         sep();

@@ -11,43 +11,42 @@
 
 namespace ib {
 
-std::optional<Strategy> parse_strategy(const std::string& text, std::string& error) {
-    std::vector<std::string> parts;
+Parsed<Strategy> parse_strategy(const std::string& text) {
+    struct Field {
+        std::string text;
+        size_t offset;  // in `text`
+    };
+    std::vector<Field> parts;
     size_t start = 0;
     while (true) {
         const size_t comma = text.find(',', start);
-        std::string p = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
-        while (!p.empty() && p.front() == ' ') p.erase(p.begin());
-        while (!p.empty() && p.back() == ' ') p.pop_back();
-        parts.push_back(p);
+        const size_t end = comma == std::string::npos ? text.size() : comma;
+        size_t a = start, b = end;
+        while (a < b && text[a] == ' ') ++a;
+        while (b > a && text[b - 1] == ' ') --b;
+        parts.push_back({text.substr(a, b - a), a});
         if (comma == std::string::npos) break;
         start = comma + 1;
     }
-    if (parts.size() != 3 && parts.size() != 4) {
-        error = "expected Δd,Δa,β or Δd,Δa,β,sync (e.g. 3,3,0.05), got \"" + text + "\"";
-        return std::nullopt;
-    }
+    if (parts.size() != 3 && parts.size() != 4)
+        return ParseError{0, "expected Δd,Δa,β or Δd,Δa,β,sync (e.g. 3,3,0.05), got \"" + text + "\""};
     Strategy s;
-    auto integer = [&](const std::string& p, int& out, const char* name) {
+    auto whole = [](const std::string& p, int& out) {
         auto r = std::from_chars(p.data(), p.data() + p.size(), out);
-        if (r.ec != std::errc() || r.ptr != p.data() + p.size() || out < 0 || out > 10000) {
-            error = std::string(name) + " must be a whole number of frames >= 0, got \"" + p + "\"";
-            return false;
-        }
-        return true;
+        return r.ec == std::errc() && r.ptr == p.data() + p.size() && out >= 0 && out <= 10000;
     };
-    if (!integer(parts[0], s.delta_d, "Δd") || !integer(parts[1], s.delta_a, "Δa")) return std::nullopt;
-    auto r = std::from_chars(parts[2].data(), parts[2].data() + parts[2].size(), s.beta);
-    if (r.ec != std::errc() || r.ptr != parts[2].data() + parts[2].size() || !std::isfinite(s.beta) || s.beta < 0 ||
-        s.beta > 1) {
-        error = "β must be a number in [0, 1], got \"" + parts[2] + "\"";
-        return std::nullopt;
-    }
+    for (int k = 0; k < 2; ++k)
+        if (!whole(parts[size_t(k)].text, k == 0 ? s.delta_d : s.delta_a))
+            return ParseError{parts[size_t(k)].offset, std::string(k == 0 ? "Δd" : "Δa") +
+                                                           " must be a whole number of frames >= 0, got \"" +
+                                                           parts[size_t(k)].text + "\""};
+    const std::string& beta = parts[2].text;
+    auto r = std::from_chars(beta.data(), beta.data() + beta.size(), s.beta);
+    if (r.ec != std::errc() || r.ptr != beta.data() + beta.size() || !std::isfinite(s.beta) || s.beta < 0 || s.beta > 1)
+        return ParseError{parts[2].offset, "β must be a number in [0, 1], got \"" + beta + "\""};
     if (parts.size() == 4) {
-        if (parts[3] != "sync") {
-            error = "the fourth field may only be \"sync\", got \"" + parts[3] + "\"";
-            return std::nullopt;
-        }
+        if (parts[3].text != "sync")
+            return ParseError{parts[3].offset, "the fourth field may only be \"sync\", got \"" + parts[3].text + "\""};
         s.sync = true;
     }
     return s;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/parsed.h"
 #include "geom/stroke.h"
 
 namespace ib {
@@ -23,9 +24,8 @@ struct Strategy {
     }
 };
 
-// Parses "Δd,Δa,β" or "Δd,Δa,β,sync" (e.g. "3,3,0.05"); nullopt with a
-// reason in `error` when malformed.
-std::optional<Strategy> parse_strategy(const std::string& text, std::string& error);
+// Parses "Δd,Δa,β" or "Δd,Δa,β,sync" (e.g. "3,3,0.05").
+Parsed<Strategy> parse_strategy(const std::string& text);
 std::string format_strategy(const Strategy& s);
 
 // What the strategy remembers of each candidate of an interval (ids

@@ -23,12 +23,18 @@ TEST_CASE("SVG lengths resolve absolute and relative units to px", "[io][svg]") 
     }
     c.percent_of = 0;
     CHECK_FALSE(parse_svg_length("50%", c));
+    // Where and what: the unit after the number, or the number itself.
+    const Parsed<double> unit = parse_svg_length(" 12furlongs", c);
+    REQUIRE_FALSE(unit);
+    CHECK(unit.error().offset == 3);
+    CHECK(unit.error().message.find("furlongs") != std::string::npos);
+    CHECK(parse_svg_length("  px", c).error().offset == 2);
 }
 
 TEST_CASE("number lists split on white space and commas and stop at an error", "[io][svg]") {
-    size_t error = 0;
-    CHECK(parse_number_list("1,2 -3e1\t.5", error) == std::vector<double>{1, 2, -30, 0.5});
-    CHECK(error == std::string::npos);
-    CHECK(parse_number_list("4 5 x 6", error) == std::vector<double>{4, 5});
-    CHECK(error == 4);
+    CHECK(parse_number_list("1,2 -3e1\t.5") == std::vector<double>{1, 2, -30, 0.5});
+    const Parsed<std::vector<double>> bad = parse_number_list("4 5 x 6");
+    REQUIRE_FALSE(bad);
+    CHECK(bad.value() == std::vector<double>{4, 5});  // the numbers before the error
+    CHECK(bad.error().offset == 4);
 }

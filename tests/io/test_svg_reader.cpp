@@ -157,7 +157,7 @@ TEST_CASE("an invalid transform is ignored with a warning (SVG 2)", "[io][svg]")
     const Drawing d = read("<svg width='10' height='10'>\n\n<path transform='translate(1' d='M0 0 L5 5'/></svg>", &w);
     CHECK(d.layers[0].strokes[0].points[0] == Vec2(0, 0));
     REQUIRE(w.list().size() == 1);
-    CHECK(w.list()[0] == "k.svg:3: ignoring malformed transform \"translate(1\" (at byte 11)");
+    CHECK(w.list()[0] == "k.svg:3: ignoring malformed transform \"translate(1\" (at byte 11: expected \")\")");
 }
 
 TEST_CASE("rect and ellipse radii: auto values and clamping (SVG 2)", "[io][svg]") {

@@ -28,10 +28,18 @@ TEST_CASE("rotate about a centre, skew and matrix", "[io][svg]") {
 }
 
 TEST_CASE("malformed transforms are rejected with an offset", "[io][svg]") {
-    size_t off = 0;
-    CHECK_FALSE(parse_svg_transform("translate(10", &off));
-    CHECK_FALSE(parse_svg_transform("rotate(1 2)", &off));
-    CHECK_FALSE(parse_svg_transform("spin(3)", &off));
-    CHECK_FALSE(parse_svg_transform("scale(2) x", &off));
-    CHECK(off == 9);
+    struct Bad {
+        const char* text;
+        size_t offset;
+        const char* says;
+    };
+    for (const Bad& b : {Bad{"translate(10", 12, ")"}, Bad{"rotate(1 2)", 0, "wrong number of arguments"},
+                         Bad{"spin(3)", 0, "unknown transform"}, Bad{"scale(2) x", 9, "expected a transform"},
+                         Bad{"matrix(1 2 3 4 5 6 7)", 19, "more than 6"}, Bad{"scale(1e999)", 6, "finite number"}}) {
+        const Parsed<Affine> m = parse_svg_transform(b.text);
+        INFO(b.text);
+        REQUIRE_FALSE(m);
+        CHECK(m.error().offset == b.offset);
+        CHECK(m.error().message.find(b.says) != std::string::npos);
+    }
 }

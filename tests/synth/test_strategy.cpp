@@ -8,18 +8,24 @@
 using namespace ib;
 
 TEST_CASE("strategies parse from Δd,Δa,β[,sync]", "[synth][strategy]") {
-    std::string err;
-    auto s = parse_strategy("3,3,0.05", err);
+    auto s = parse_strategy("3,3,0.05");
     REQUIRE(s);
     CHECK(*s == Strategy{3, 3, 0.05, false});
-    s = parse_strategy("0, 2, 0, sync", err);
+    s = parse_strategy("0, 2, 0, sync");
     REQUIRE(s);
     CHECK(*s == Strategy{0, 2, 0.0, true});
     CHECK(format_strategy(*s) == "0,2,0,sync");
-    for (const char* bad : {"3,3", "3,3,x", "-1,3,0", "3,3,0,async", "3.5,3,0", "3,3,2"}) {
-        INFO(bad);
-        CHECK_FALSE(parse_strategy(bad, err));
-        CHECK_FALSE(err.empty());
+    struct Bad {
+        const char* text;
+        size_t offset;  // of the bad field
+    };
+    for (const Bad& bad : {Bad{"3,3", 0}, Bad{"3,3,x", 4}, Bad{"-1,3,0", 0}, Bad{"3,3,0, async", 7},
+                           Bad{"3, 3.5,0", 3}, Bad{"3,3,2", 4}}) {
+        INFO(bad.text);
+        const Parsed<Strategy> p = parse_strategy(bad.text);
+        REQUIRE_FALSE(p);
+        CHECK(p.error().offset == bad.offset);
+        CHECK_FALSE(p.error().message.empty());
     }
 }
 
