@@ -80,97 +80,40 @@ private:
     std::string file_;
 };
 
-class Reader {
-public:
-    Reader(const std::string& file, Warnings& w) : file_(file), warnings_(w), values_(file) {}
-
-    FriteDocument read(const std::string& text) {
-        tinyxml2::XMLDocument doc;
-        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
-            throw input_error({file_, doc.ErrorLineNum(), 0}, xml_error_text(doc));
-        const XMLElement* root = doc.RootElement();
-        if (!root || std::strcmp(root->Name(), "document") != 0)
-            throw input_error({file_, root ? root->GetLineNum() : 1}, "not a Frite document (no <document> root)");
-        const XMLElement* editor = root->FirstChildElement("editor");
-        if (!editor) throw input_error({file_, root->GetLineNum()}, "Frite document has no <editor>");
-        FriteDocument d;
-        d.width = values_.number(editor, "width");
-        d.height = values_.number(editor, "height");
-        if (!(d.width > 0 && d.height > 0)) throw input_error(at(editor), "editor width and height must be positive");
-        if (d.width > kMaxCanvasSize || d.height > kMaxCanvasSize) throw input_error(at(editor), "editor canvas larger than 1e6 px");
-        centre_ = Vec2(d.width / 2, d.height / 2);
-        for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement())
-            if (std::strcmp(e->Name(), "editor") != 0) ignore(e);
-        for (const XMLElement* l = editor->FirstChildElement(); l; l = l->NextSiblingElement()) {
-            if (std::strcmp(l->Name(), "layer") != 0) {
-                ignore(l);
-                continue;
-            }
-            d.layers.push_back(layer(l));
-        }
-        if (partial_)
-            warnings_.add(file_ + ": some groups hold only part of a stroke; each stroke follows the group holding most of it");
-        if (invisible_)
-            warnings_.add(file_ + ": " + std::to_string(invisible_) + " invisible strokes ignored");
-        if (!ignored_.empty())
-            warnings_.add(file_ + ": " + std::to_string(ignored_.size()) +
-                          " kinds of Frite element not used by inbetween were skipped (--verbose lists them)");
-        return d;
-    }
-
-private:
-    FileLoc at(const XMLElement* e) const { return {file_, e->GetLineNum()}; }
-
+// What the readers of one document share: the file, its warnings, the
+// checked attribute values, the canvas centre (Frite's origin) and what was
+// skipped or merged, for the summary warnings.
+struct FriteContext {
+    FriteContext(const std::string& f, Warnings& w) : file(f), warnings(w), values(f) {}
+    FileLoc at(const XMLElement* e) const { return {file, e->GetLineNum()}; }
     // Elements inbetween knowingly does not use: one note per kind, where
     // it first appears, and one warning line for them all.
     void ignore(const XMLElement* e) {
-        if (ignored_.insert(e->Name()).second)
-            warnings_.note(file_ + ":" + std::to_string(e->GetLineNum()) + ": ignoring <" + e->Name() +
-                           "> (not used by inbetween)");
+        if (ignored.insert(e->Name()).second)
+            warnings.note(file + ":" + std::to_string(e->GetLineNum()) + ": ignoring <" + e->Name() +
+                          "> (not used by inbetween)");
     }
 
-    FriteLayer layer(const XMLElement* l) {
-        FriteLayer layer;
-        if (const char* n = l->Attribute("name")) layer.name = n;
-        for (const XMLElement* k = l->FirstChildElement(); k; k = k->NextSiblingElement()) {
-            if (std::strcmp(k->Name(), "vectorkeyframe") != 0) {
-                ignore(k);
-                continue;
-            }
-            FriteKey key = keyframe(k);
-            if (!layer.keys.empty() && key.frame <= layer.keys.back().frame)
-                throw input_error(at(k), "keyframe " + std::to_string(key.frame) + " does not come after keyframe " +
-                                             std::to_string(layer.keys.back().frame));
-            layer.keys.push_back(std::move(key));
-        }
-        return layer;
-    }
+    std::string file;
+    Warnings& warnings;
+    AttributeReader values;
+    Vec2 centre{0, 0};
+    std::set<std::string> ignored;
+    bool partial = false;  // a stroke split over groups
+    int invisible = 0;
+};
 
-    Spacing spacing(const XMLElement* s) {
-        const XMLElement* pts = s->FirstChildElement("interp_points");
-        if (!pts) return Spacing::linear();
-        const std::vector<double> v = values_.numbers(pts);
-        std::vector<Vec2> knots;
-        for (size_t i = 0; i + 1 < v.size(); i += 2) knots.emplace_back(v[i], v[i + 1]);
-        std::vector<double> slopes;
-        if (const XMLElement* g = s->FirstChildElement("interp_gradients")) slopes = values_.numbers(g);
-        if (slopes.size() != knots.size()) slopes.clear();
-        const std::string err = check_spacing_knots(knots, slopes);
-        if (!err.empty() || knots.front() != Vec2(0, 0) || std::fabs(knots.back().x - 1) > 1e-6 ||
-            std::fabs(knots.back().y - 1) > 1e-6) {
-            warnings_.add(at(s).str() + ": spacing curve not usable (" + (err.empty() ? "must run from (0,0) to (1,1)" : err) +
-                          "); using linear timing");
-            return Spacing::linear();
-        }
-        knots.back() = Vec2(1, 1);
-        return Spacing::curve(std::move(knots), std::move(slopes));
-    }
+// One <vectorkeyframe>: its strokes, groups with their lattices and
+// spacing, and the group correspondence to the next key.
+class KeyframeReader {
+public:
+    explicit KeyframeReader(FriteContext& context) : c_(context) {}
 
     FriteKey keyframe(const XMLElement* k) {
         FriteKey key;
-        key.frame = values_.integer(k, "frame");
+        key.frame = c_.values.integer(k, "frame");
         if (key.frame < 0 || key.frame > 99999999)
-            throw input_error(at(k), "keyframe " + std::to_string(key.frame) + ": frame numbers must be in [0, 99999999]");
+            throw input_error(c_.at(k), "keyframe " + std::to_string(key.frame) + ": frame numbers must be in [0, 99999999]");
         key.line = k->GetLineNum();
         for (const XMLElement* e = k->FirstChildElement(); e; e = e->NextSiblingElement()) {
             const std::string name = e->Name();
@@ -184,15 +127,36 @@ private:
             } else if (name == "spacing") {
                 key.spacing = spacing(e);
             } else if (name == "corresp") {
-                const std::vector<double> v = values_.numbers(e);
-                if (v.size() % 2) throw input_error(at(e), "<corresp> needs pairs of group ids");
+                const std::vector<double> v = c_.values.numbers(e);
+                if (v.size() % 2) throw input_error(c_.at(e), "<corresp> needs pairs of group ids");
                 for (size_t i = 0; i + 1 < v.size(); i += 2) key.correspondence[int(v[i])] = int(v[i + 1]);
             } else {
-                ignore(e);
+                c_.ignore(e);
             }
         }
         for (auto* list : {&key.post, &key.pre}) resolve_shared_strokes(*list);
         return key;
+    }
+
+private:
+    Spacing spacing(const XMLElement* s) {
+        const XMLElement* pts = s->FirstChildElement("interp_points");
+        if (!pts) return Spacing::linear();
+        const std::vector<double> v = c_.values.numbers(pts);
+        std::vector<Vec2> knots;
+        for (size_t i = 0; i + 1 < v.size(); i += 2) knots.emplace_back(v[i], v[i + 1]);
+        std::vector<double> slopes;
+        if (const XMLElement* g = s->FirstChildElement("interp_gradients")) slopes = c_.values.numbers(g);
+        if (slopes.size() != knots.size()) slopes.clear();
+        const std::string err = check_spacing_knots(knots, slopes);
+        if (!err.empty() || knots.front() != Vec2(0, 0) || std::fabs(knots.back().x - 1) > 1e-6 ||
+            std::fabs(knots.back().y - 1) > 1e-6) {
+            c_.warnings.add(c_.at(s).str() + ": spacing curve not usable (" + (err.empty() ? "must run from (0,0) to (1,1)" : err) +
+                          "); using linear timing");
+            return Spacing::linear();
+        }
+        knots.back() = Vec2(1, 1);
+        return Spacing::curve(std::move(knots), std::move(slopes));
     }
 
     // A stroke split over several groups follows the one holding most of it.
@@ -204,7 +168,7 @@ private:
                 if (it == best.end()) {
                     best[id] = {n, g};
                 } else {
-                    partial_ = true;
+                    c_.partial = true;
                     if (n > it->second.first) it->second = {n, g};
                 }
             }
@@ -218,10 +182,10 @@ private:
 
     Stroke stroke(const XMLElement* s) {
         Stroke st;
-        st.id = int(values_.integer(s, "id"));
-        const long size = values_.integer(s, "size");
+        st.id = int(c_.values.integer(s, "id"));
+        const long size = c_.values.integer(s, "size");
         if (s->IntAttribute("invisible", 0) != 0) {
-            ++invisible_;
+            ++c_.invisible;
             return st;
         }
         if (const char* c = s->Attribute("color")) {
@@ -229,30 +193,30 @@ private:
             const unsigned long v = std::strtoul(c, nullptr, 16);
             st.color = Color{uint8_t((v >> 16) & 255), uint8_t((v >> 8) & 255), uint8_t(v & 255), uint8_t((v >> 24) & 255)};
         }
-        st.thickness = s->Attribute("thickness") ? values_.number(s, "thickness") : 1.0;
+        st.thickness = s->Attribute("thickness") ? c_.values.number(s, "thickness") : 1.0;
         if (!(st.thickness >= 0 && st.thickness <= 1e4))
-            throw input_error(at(s), "stroke " + std::to_string(st.id) + ": thickness must be in [0, 1e4] px");
-        const std::vector<double> v = values_.numbers(s);
+            throw input_error(c_.at(s), "stroke " + std::to_string(st.id) + ": thickness must be in [0, 1e4] px");
+        const std::vector<double> v = c_.values.numbers(s);
         if (v.size() != size_t(size) * 4)
-            throw input_error(at(s), "stroke " + std::to_string(st.id) + " has " + std::to_string(v.size()) +
+            throw input_error(c_.at(s), "stroke " + std::to_string(st.id) + " has " + std::to_string(v.size()) +
                                          " numbers for size " + std::to_string(size) + " (x y interval pressure each)");
         for (size_t i = 0; i + 3 < v.size(); i += 4) {
             if (!(std::fabs(v[i]) <= kMaxCoordinate && std::fabs(v[i + 1]) <= kMaxCoordinate))
-                throw input_error(at(s), "stroke " + std::to_string(st.id) + ": coordinates beyond ±1e7 px");
-            st.points.push_back(Vec2(v[i], v[i + 1]) + centre_);
+                throw input_error(c_.at(s), "stroke " + std::to_string(st.id) + ": coordinates beyond ±1e7 px");
+            st.points.push_back(Vec2(v[i], v[i + 1]) + c_.centre);
             st.pressure.push_back(std::max(0.0, v[i + 3]));
         }
-        if (st.points.empty()) throw input_error(at(s), "stroke " + std::to_string(st.id) + " has no points");
+        if (st.points.empty()) throw input_error(c_.at(s), "stroke " + std::to_string(st.id) + " has no points");
         return st;
     }
 
     FriteGroup group(const XMLElement* g) {
         FriteGroup grp;
-        grp.id = int(values_.integer(g, "id"));
+        grp.id = int(c_.values.integer(g, "id"));
         if (const XMLElement* strokes = g->FirstChildElement("strokes")) {
             for (const XMLElement* s = strokes->FirstChildElement("stroke"); s; s = s->NextSiblingElement("stroke")) {
-                const int id = int(values_.integer(s, "id"));
-                const std::vector<double> iv = values_.numbers(s);  // point intervals: from to [from to ...]
+                const int id = int(c_.values.integer(s, "id"));
+                const std::vector<double> iv = c_.values.numbers(s);  // point intervals: from to [from to ...]
                 int held = 0;
                 for (size_t i = 0; i + 1 < iv.size(); i += 2)
                     held += int(std::clamp(iv[i + 1] - iv[i] + 1, 0.0, 1e6));  // counts only: clamped, never overflows
@@ -268,7 +232,7 @@ private:
             } else if (name == "spacing") {
                 grp.unit.spacing = spacing(e);
             } else {
-                ignore(e);
+                c_.ignore(e);
             }
         }
         return grp;
@@ -279,18 +243,18 @@ private:
     // 3 top-right, 0 bottom-right, 1 bottom-left (checked against the grid
     // positions in the shared Frite documents).
     bool lattice(const XMLElement* e, Lattice& l) {
-        l.cell = values_.number(e, "cellSize");
+        l.cell = c_.values.number(e, "cellSize");
         std::map<long, std::array<int, 4>> corners_of;  // quad key -> TL TR BR BL vertex
         for (const XMLElement* q = e->FirstChildElement("quad"); q; q = q->NextSiblingElement("quad"))
-            corners_of[values_.integer(q, "key")] = {-1, -1, -1, -1};
+            corners_of[c_.values.integer(q, "key")] = {-1, -1, -1, -1};
         static const int kRole[4] = {2, 3, 0, 1};  // slot k -> position in TL TR BR BL
         for (const XMLElement* c = e->FirstChildElement("corner"); c; c = c->NextSiblingElement("corner")) {
             const int v = int(l.first.size());
-            l.first.push_back(Vec2(values_.coordinate(c, "coord_REF_POS_x"), values_.coordinate(c, "coord_REF_POS_y")) + centre_);
-            l.second.push_back(Vec2(values_.coordinate(c, "coord_TARGET_POS_x"), values_.coordinate(c, "coord_TARGET_POS_y")) + centre_);
+            l.first.push_back(Vec2(c_.values.coordinate(c, "coord_REF_POS_x"), c_.values.coordinate(c, "coord_REF_POS_y")) + c_.centre);
+            l.second.push_back(Vec2(c_.values.coordinate(c, "coord_TARGET_POS_x"), c_.values.coordinate(c, "coord_TARGET_POS_y")) + c_.centre);
             for (int k = 0; k < 4; ++k) {
                 const std::string attr = "quadKey_" + std::to_string(k);
-                const std::optional<long> qk = values_.optional_integer(c, attr.c_str());
+                const std::optional<long> qk = c_.values.optional_integer(c, attr.c_str());
                 if (!qk || *qk == 2147483647) continue;  // Frite writes INT_MAX for "no quad"
                 auto it = corners_of.find(*qk);
                 if (it != corners_of.end()) it->second[size_t(kRole[k])] = v;
@@ -298,25 +262,79 @@ private:
         }
         for (const auto& [key, q] : corners_of) {
             if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[3] < 0) {
-                warnings_.add(at(e).str() + ": lattice quad " + std::to_string(key) + " lacks corners; skipped");
+                c_.warnings.add(c_.at(e).str() + ": lattice quad " + std::to_string(key) + " lacks corners; skipped");
                 continue;
             }
             l.quads.push_back({q[0], q[1], q[2], q[3]});
         }
         for (const XMLElement* x = e->FirstChildElement(); x; x = x->NextSiblingElement()) {
             const std::string name = x->Name();
-            if (name != "quad" && name != "corner" && name != "transform") ignore(x);
+            if (name != "quad" && name != "corner" && name != "transform") c_.ignore(x);
         }
         return !l.quads.empty();
     }
 
-    std::string file_;
-    Warnings& warnings_;
-    AttributeReader values_;
-    Vec2 centre_{0, 0};
-    std::set<std::string> ignored_;
-    bool partial_ = false;
-    int invisible_ = 0;
+    FriteContext& c_;
+};
+
+// The document: the editor's canvas and its layers of keyframes.
+class Reader {
+public:
+    Reader(const std::string& file, Warnings& w) : c_(file, w) {}
+
+    FriteDocument read(const std::string& text) {
+        tinyxml2::XMLDocument doc;
+        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
+            throw input_error({c_.file, doc.ErrorLineNum(), 0}, xml_error_text(doc));
+        const XMLElement* root = doc.RootElement();
+        if (!root || std::strcmp(root->Name(), "document") != 0)
+            throw input_error({c_.file, root ? root->GetLineNum() : 1}, "not a Frite document (no <document> root)");
+        const XMLElement* editor = root->FirstChildElement("editor");
+        if (!editor) throw input_error({c_.file, root->GetLineNum()}, "Frite document has no <editor>");
+        FriteDocument d;
+        d.width = c_.values.number(editor, "width");
+        d.height = c_.values.number(editor, "height");
+        if (!(d.width > 0 && d.height > 0)) throw input_error(c_.at(editor), "editor width and height must be positive");
+        if (d.width > kMaxCanvasSize || d.height > kMaxCanvasSize) throw input_error(c_.at(editor), "editor canvas larger than 1e6 px");
+        c_.centre = Vec2(d.width / 2, d.height / 2);
+        for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement())
+            if (std::strcmp(e->Name(), "editor") != 0) c_.ignore(e);
+        for (const XMLElement* l = editor->FirstChildElement(); l; l = l->NextSiblingElement()) {
+            if (std::strcmp(l->Name(), "layer") != 0) {
+                c_.ignore(l);
+                continue;
+            }
+            d.layers.push_back(layer(l));
+        }
+        if (c_.partial)
+            c_.warnings.add(c_.file + ": some groups hold only part of a stroke; each stroke follows the group holding most of it");
+        if (c_.invisible)
+            c_.warnings.add(c_.file + ": " + std::to_string(c_.invisible) + " invisible strokes ignored");
+        if (!c_.ignored.empty())
+            c_.warnings.add(c_.file + ": " + std::to_string(c_.ignored.size()) +
+                          " kinds of Frite element not used by inbetween were skipped (--verbose lists them)");
+        return d;
+    }
+
+private:
+    FriteLayer layer(const XMLElement* l) {
+        FriteLayer layer;
+        if (const char* n = l->Attribute("name")) layer.name = n;
+        for (const XMLElement* k = l->FirstChildElement(); k; k = k->NextSiblingElement()) {
+            if (std::strcmp(k->Name(), "vectorkeyframe") != 0) {
+                c_.ignore(k);
+                continue;
+            }
+            FriteKey key = KeyframeReader(c_).keyframe(k);
+            if (!layer.keys.empty() && key.frame <= layer.keys.back().frame)
+                throw input_error(c_.at(k), "keyframe " + std::to_string(key.frame) + " does not come after keyframe " +
+                                             std::to_string(layer.keys.back().frame));
+            layer.keys.push_back(std::move(key));
+        }
+        return layer;
+    }
+
+    FriteContext c_;
 };
 
 }  // namespace
