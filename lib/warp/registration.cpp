@@ -6,6 +6,7 @@
 #include <memory>
 #include <set>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
 #include <nanoflann.hpp>
 
@@ -191,19 +192,19 @@ Moments moments(const std::vector<Vec2>& pts) {
     return m;
 }
 
-// The symmetric square root (power +1/2 or -1/2) of a 2x2 covariance.
+// The symmetric square root (power +1/2 or -1/2) of a 2x2 covariance, its
+// eigenvalues kept above 1e-9 (a degenerate, collinear set stays invertible).
 void covariance_power(const Moments& m, double power, double out[4]) {
-    const double tr = m.xx + m.yy, det = m.xx * m.yy - m.xy * m.xy;
-    const double disc = std::sqrt(std::max(0.0, 0.25 * tr * tr - det));
-    const double l1 = std::max(1e-9, 0.5 * tr + disc), l2 = std::max(1e-9, 0.5 * tr - disc);
-    // Eigenvector of l1.
-    Vec2 e1 = std::fabs(m.xy) > 1e-12 ? glm::normalize(Vec2(l1 - m.yy, m.xy)) : (m.xx >= m.yy ? Vec2(1, 0) : Vec2(0, 1));
-    const Vec2 e2(-e1.y, e1.x);
-    const double p1 = std::pow(l1, power), p2 = std::pow(l2, power);
-    out[0] = p1 * e1.x * e1.x + p2 * e2.x * e2.x;
-    out[1] = p1 * e1.x * e1.y + p2 * e2.x * e2.y;
-    out[2] = out[1];
-    out[3] = p1 * e1.y * e1.y + p2 * e2.y * e2.y;
+    Eigen::Matrix2d c;
+    c << m.xx, m.xy, m.xy, m.yy;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen;
+    eigen.computeDirect(c);
+    const Eigen::Vector2d p = eigen.eigenvalues().cwiseMax(1e-9).array().pow(power).matrix();
+    const Eigen::Matrix2d root = eigen.eigenvectors() * p.asDiagonal() * eigen.eigenvectors().transpose();
+    out[0] = root(0, 0);
+    out[1] = root(0, 1);
+    out[2] = root(1, 0);
+    out[3] = root(1, 1);
 }
 
 // Mean distance a point of P moves under a.
