@@ -84,6 +84,37 @@ void synthesize_on_gl(const IntervalInput& interval, const std::vector<double>& 
 #endif
 }
 
+// The scene's parameters, with the diagnostics the metrics report reads.
+SynthesisParams run_parameters(const Scene& scene, const RunOptions& options) {
+    SynthesisParams p = scene.params;
+    p.ink_diagnostics = options.metrics;
+    p.diagnostics = options.metrics;
+    p.candidates.max_ink_offset = ink_offset_for(scene.params);
+    return p;
+}
+
+LayerFrame inbetween_frame(size_t interval, FrameSynthesis&& f) {
+    LayerFrame lf;
+    lf.state = LayerState::Inbetween;
+    lf.interval = int(interval);
+    lf.synthesis = std::move(f);
+    return lf;
+}
+
+// How the run's interval jobs synthesize: its parameters, on its backend.
+struct JobSynthesis {
+    SynthesisParams params;
+    Backend backend = Backend::Cpu;
+    std::string gl;           // the GL context kind, for the GL backend
+    int threads_per_job = 1;  // threads the jobs leave idle prepare frames ahead within a job
+
+    void operator()(const IntervalInput& interval, const std::vector<double>& times, uint64_t seed,
+                    const FrameConsumer& consume) const {
+        if (backend == Backend::Gl) synthesize_on_gl(interval, times, params, seed, gl, consume);
+        else synthesize_interval(interval, times, params, seed, consume, {nullptr, threads_per_job, nullptr});
+    }
+};
+
 // One run of a scene's frame loop, in stages: which (layer, key) and
 // (layer, interval) jobs the frame range needs (plan_run), candidates per
 // key (make_key_candidates), then the needed intervals synthesized on the
@@ -96,11 +127,13 @@ public:
     SequenceRun(const Scene& scene, const RunOptions& options, const FrameSink& sink)
         : scene_(scene), options_(options), sink_(sink), range_(frames_to_make(scene)),
           grid_(GridSpec::for_canvas(scene.width, scene.height, scene.params.density)),
-          synthesis_params_(run_parameters(scene, options)), plan_(plan_run(scene, range_, options.metrics)) {}
+          plan_(plan_run(scene, range_, options.metrics)),
+          synthesize_{run_parameters(scene, options), options.backend, scene.output.gl,
+                      options.threads >= 2 * int(plan_.intervals.size()) ? 2 : 1} {}
 
     SequenceStats run() {
         const auto t0 = Clock::now();
-        keys_ = make_key_candidates(scene_, plan_.keys, synthesis_params_, options_.threads);
+        keys_ = make_key_candidates(scene_, plan_.keys, synthesize_.params, options_.threads);
         stats_.candidate_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
         stats_.gl_backend = options_.backend == Backend::Gl;
         stats_.candidates = keys_.candidate_count;
@@ -112,15 +145,6 @@ public:
     }
 
 private:
-    // The scene's parameters, with the diagnostics the metrics report reads.
-    static SynthesisParams run_parameters(const Scene& scene, const RunOptions& options) {
-        SynthesisParams p = scene.params;
-        p.ink_diagnostics = options.metrics;
-        p.diagnostics = options.metrics;
-        p.candidates.max_ink_offset = ink_offset_for(scene.params);
-        return p;
-    }
-
     // Interval jobs on the pool's workers (or inline with one thread or the
     // GL backend); finished frames are handed to the sink from this thread,
     // in order, while later ones are still being made.
@@ -201,14 +225,14 @@ private:
             grid_};
         const uint64_t seed = hash_key({scene_.seed, 0x696e7476u /* "intv" */, l, i});
         if (!options_.metrics) {
-            synthesize(interval, times, seed, [&](size_t index, FrameSynthesis&& f) {
+            synthesize_(interval, times, seed, [&](size_t index, FrameSynthesis&& f) {
                 deliver(j, f0 + 1 + long(index), inbetween_frame(i, std::move(f)));
             });
             return;
         }
         // The temporal metrics need the whole interval: its frames wait for them.
         std::vector<FrameSynthesis> frames;
-        synthesize(interval, times, seed, [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); });
+        synthesize_(interval, times, seed, [&](size_t, FrameSynthesis&& f) { frames.push_back(std::move(f)); });
         const IntervalMetrics measured =
             measure_interval(keys_.prepared[l][i], keys_.prepared[l][i + 1], frames, grid_, scene_.params.density);
         into_key_[j] = measured.into_second_key;
@@ -221,30 +245,11 @@ private:
         }
     }
 
-    static LayerFrame inbetween_frame(size_t interval, FrameSynthesis&& f) {
-        LayerFrame lf;
-        lf.state = LayerState::Inbetween;
-        lf.interval = int(interval);
-        lf.synthesis = std::move(f);
-        return lf;
-    }
-
     // Frite's end marker: the key's own strokes follow the lattice.
     void hold_key(size_t j, const IntervalWarp& reg, const std::vector<double>& times) {
         const LayerKey& key = scene_.layers[plan_.intervals[j].layer].keys[plan_.intervals[j].index];
         held_key_frames(key, plan_.intervals[j].index, reg, times,
                         [&](size_t k, LayerFrame&& lf) { deliver(j, key.frame + 1 + long(k), std::move(lf)); });
-    }
-
-    void synthesize(const IntervalInput& interval, const std::vector<double>& times, uint64_t seed,
-                    const FrameConsumer& consume) const {
-        if (options_.backend == Backend::Gl) {
-            synthesize_on_gl(interval, times, synthesis_params_, seed, scene_.output.gl, consume);
-            return;
-        }
-        // Threads the jobs leave idle prepare frames ahead within a job.
-        const int per_job = options_.threads >= 2 * int(plan_.intervals.size()) ? 2 : 1;
-        synthesize_interval(interval, times, synthesis_params_, seed, consume, {nullptr, per_job, nullptr});
     }
 
     // Job j's layer's finished part of frame f (outside the range: dropped).
@@ -293,8 +298,8 @@ private:
     const FrameRange range_;
     const IdentityWarp identity_;
     const GridSpec grid_;
-    const SynthesisParams synthesis_params_;
     const RunPlan plan_;
+    const JobSynthesis synthesize_;
     KeyCandidates keys_;
     SequenceStats stats_;
     std::vector<std::optional<FrameMetrics>> into_key_;  // per interval job, with metrics: the pop into its key

@@ -360,6 +360,55 @@ private:
     ReadContext& c_;
 };
 
+// A group that only holds groups, and is no layer itself: Blender's
+// <g id="blender_frame_1"><g id="blender_object_Stroke"> around its
+// layers' groups. Its groups are the layers.
+bool is_wrapper(const tinyxml2::XMLElement* g) {
+    if (is_inkscape_layer(g) || g->Attribute("data-layer")) return false;
+    bool groups = false;
+    for (const tinyxml2::XMLElement* c = g->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        const char* n = local_name(c);
+        if (std::strcmp(n, "g") == 0 && !c->Attribute("data-id")) groups = true;
+        else if (!draws_nothing(n)) return false;
+    }
+    return groups;
+}
+
+// The <svg> element: the canvas size, and the viewBox -> canvas map.
+Affine read_canvas(ReadContext& c, const tinyxml2::XMLElement* root, Drawing& d) {
+    const LengthContext px{0, c.root_font_size, c.root_font_size};
+    const char* ws = root->Attribute("width");
+    const char* hs = root->Attribute("height");
+    const double pw = ws ? parse_svg_length(ws, px).value_or(0) : 0;  // 0: not a usable length
+    const double ph = hs ? parse_svg_length(hs, px).value_or(0) : 0;
+    const bool has_w = pw > 0, has_h = ph > 0;
+    if (ws && !has_w) c.warnings.add(c.at(root).str() + ": width \"" + ws + "\" is not a length; using the viewBox");
+    if (hs && !has_h) c.warnings.add(c.at(root).str() + ": height \"" + hs + "\" is not a length; using the viewBox");
+    double vb[4] = {0, 0, 0, 0};
+    bool has_vb = false;
+    if (const char* v = root->Attribute("viewBox")) {
+        const std::vector<double> nums = parse_number_list(v).value();  // the numbers before any error
+        if (nums.size() >= 4) std::copy(nums.begin(), nums.begin() + 4, vb);
+        has_vb = nums.size() >= 4 && vb[2] > 0 && vb[3] > 0;
+        if (!has_vb) throw input_error(c.at(root), std::string("malformed viewBox \"") + v + "\"");
+    }
+    double w = has_w ? pw : has_vb ? vb[2] : 0;
+    double h = has_h ? ph : has_vb ? vb[3] : 0;
+    if (has_vb && has_w != has_h) {  // one side given: the other keeps the viewBox's aspect
+        if (has_w) h = w * vb[3] / vb[2];
+        else w = h * vb[2] / vb[3];
+    }
+    if (!(w > 0 && h > 0)) throw input_error(c.at(root), "<svg> has no usable width/height or viewBox");
+    if (w > kMaxCanvasSize || h > kMaxCanvasSize) throw input_error(c.at(root), "canvas larger than 1e6 px");
+    d.width = w;
+    d.height = h;
+    // Percentages of the elements' lengths refer to the viewBox (user units).
+    c.viewport = has_vb ? Vec2(vb[2], vb[3]) : Vec2(w, h);
+    if (!has_vb) return Affine{};
+    const char* aspect = root->Attribute("preserveAspectRatio");
+    return view_box_map(vb, w, h, aspect ? aspect : "xMidYMid meet");
+}
+
 // The tree walk: layers, the canvas, transforms, <use>.
 class Reader {
 public:
@@ -378,7 +427,7 @@ public:
         apply_style(c_, root, style);
         c_.root_font_size = style.font_size;
         Drawing d;
-        const Affine view = canvas(root, d);
+        const Affine view = read_canvas(c_, root, d);
         d.layers.emplace_back();  // shapes directly under <svg>; dropped below when it stays empty
         read_layers(root, view, style, d);
         if (d.layers[0].strokes.empty()) d.layers.erase(d.layers.begin());
@@ -405,20 +454,6 @@ private:
         }
     }
 
-    // A group that only holds groups, and is no layer itself: Blender's
-    // <g id="blender_frame_1"><g id="blender_object_Stroke"> around its
-    // layers' groups. Its groups are the layers.
-    static bool is_wrapper(const tinyxml2::XMLElement* g) {
-        if (is_inkscape_layer(g) || g->Attribute("data-layer")) return false;
-        bool groups = false;
-        for (const tinyxml2::XMLElement* c = g->FirstChildElement(); c; c = c->NextSiblingElement()) {
-            const char* n = local_name(c);
-            if (std::strcmp(n, "g") == 0 && !c->Attribute("data-id")) groups = true;
-            else if (!draws_nothing(n)) return false;
-        }
-        return groups;
-    }
-
     void index_ids(const tinyxml2::XMLElement* e) {
         for (; e; e = e->NextSiblingElement()) {
             if (const char* id = e->Attribute("id")) ids_.emplace(id, e);  // the first of a repeated id wins
@@ -431,41 +466,6 @@ private:
         if (const char* id = g->Attribute("id")) return id;
         if (const char* name = g->Attribute("data-name")) return name;  // frames this tool wrote
         return "layer" + std::to_string(index);
-    }
-
-    // Canvas size and the viewBox -> canvas map.
-    Affine canvas(const tinyxml2::XMLElement* root, Drawing& d) {
-        const LengthContext px{0, c_.root_font_size, c_.root_font_size};
-        const char* ws = root->Attribute("width");
-        const char* hs = root->Attribute("height");
-        const double pw = ws ? parse_svg_length(ws, px).value_or(0) : 0;  // 0: not a usable length
-        const double ph = hs ? parse_svg_length(hs, px).value_or(0) : 0;
-        const bool has_w = pw > 0, has_h = ph > 0;
-        if (ws && !has_w) c_.warnings.add(c_.at(root).str() + ": width \"" + ws + "\" is not a length; using the viewBox");
-        if (hs && !has_h) c_.warnings.add(c_.at(root).str() + ": height \"" + hs + "\" is not a length; using the viewBox");
-        double vb[4] = {0, 0, 0, 0};
-        bool has_vb = false;
-        if (const char* v = root->Attribute("viewBox")) {
-            const std::vector<double> nums = parse_number_list(v).value();  // the numbers before any error
-            if (nums.size() >= 4) std::copy(nums.begin(), nums.begin() + 4, vb);
-            has_vb = nums.size() >= 4 && vb[2] > 0 && vb[3] > 0;
-            if (!has_vb) throw input_error(c_.at(root), std::string("malformed viewBox \"") + v + "\"");
-        }
-        double w = has_w ? pw : has_vb ? vb[2] : 0;
-        double h = has_h ? ph : has_vb ? vb[3] : 0;
-        if (has_vb && has_w != has_h) {  // one side given: the other keeps the viewBox's aspect
-            if (has_w) h = w * vb[3] / vb[2];
-            else w = h * vb[2] / vb[3];
-        }
-        if (!(w > 0 && h > 0)) throw input_error(c_.at(root), "<svg> has no usable width/height or viewBox");
-        if (w > kMaxCanvasSize || h > kMaxCanvasSize) throw input_error(c_.at(root), "canvas larger than 1e6 px");
-        d.width = w;
-        d.height = h;
-        // Percentages of the elements' lengths refer to the viewBox (user units).
-        c_.viewport = has_vb ? Vec2(vb[2], vb[3]) : Vec2(w, h);
-        if (!has_vb) return Affine{};
-        const char* aspect = root->Attribute("preserveAspectRatio");
-        return view_box_map(vb, w, h, aspect ? aspect : "xMidYMid meet");
     }
 
     // An invalid transform is ignored (SVG 2, 8.5): the element is drawn untransformed.
