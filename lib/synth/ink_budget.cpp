@@ -31,6 +31,25 @@ InkBudget::InkBudget(const IntervalLayout& layout) : layout_(layout) {
             for (size_t i : part.strokes[k]) strokes.push_back(&layout.key_strokes(k)[i]);
         scale_.push_back(kInkBudgetScale * ink_scale_for(strokes, 2e7));
     }
+    // Keys whose strokes stay put: their points at t are their embedded ones.
+    static_ink_.resize(layout.parts().size());
+    std::vector<std::vector<Vec2>> rest;
+    for (int k = 0; k < 2; ++k) {
+        const std::vector<Embedding>& embeddings = layout.key(k).stroke_embeddings;
+        rest.clear();
+        for (const Embedding& e : embeddings) rest.push_back(e.coords);
+        for (size_t p = 0; p < layout.parts().size(); ++p) {
+            const std::vector<size_t>& strokes = layout.parts()[p].strokes[k];
+            if (std::all_of(strokes.begin(), strokes.end(), [&](size_t i) { return embeddings[i].unit < 0; }))
+                static_ink_[p][size_t(k)] = render_key(p, k, rest);
+        }
+    }
+}
+
+double InkBudget::render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points) const {
+    InkCanvas canvas(scale_[part], kInkTolerance);
+    for (size_t i : layout_.parts()[part].strokes[side]) canvas.add(layout_.key_strokes(side)[i], points[i]);
+    return canvas.ink();
 }
 
 std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2]) const {
@@ -40,9 +59,8 @@ std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<V
         for (int k = 0; k < 2; ++k) {
             const double weight = k == 0 ? 1 - t : t;
             if (!(weight > 0)) continue;
-            InkCanvas canvas(scale_[p], kInkTolerance);
-            for (size_t i : parts[p].strokes[k]) canvas.add(layout_.key_strokes(k)[i], warped_keys[k][i]);
-            ink[p] += weight * canvas.ink();
+            const std::optional<double>& fixed = static_ink_[p][size_t(k)];
+            ink[p] += weight * (fixed ? *fixed : render_key(p, k, warped_keys[k]));
         }
     return ink;
 }

@@ -7,6 +7,8 @@
 // measure, is left as Algorithm 1 picked it.
 #pragma once
 
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "synth/interval_layout.h"
@@ -24,6 +26,8 @@ public:
     // Measured at every frame: a key warped far from its own pose can overlap
     // itself more or less than either end of the interval suggests (the flour
     // sack's key 15 warped to t = 0 renders 41% more ink than at t = 1/4).
+    // A part's key whose strokes all stay put (in no warp unit: no lattice,
+    // or outside it) renders the same ink at every t: measured once, here.
     std::vector<double> key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2]) const;
 
     // Stage 7b: the widths of strokes[first..] scaled by one factor so that
@@ -32,8 +36,12 @@ public:
     void match(size_t part, double target, std::vector<Stroke>& strokes, size_t first) const;
 
 private:
+    double render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points) const;
+
     const IntervalLayout& layout_;
     std::vector<double> scale_;  // per part
+    // Per part and side: the key's ink when its strokes stay put, else nullopt.
+    std::vector<std::array<std::optional<double>, 2>> static_ink_;
 };
 
 }  // namespace ib

@@ -42,3 +42,46 @@ TEST_CASE("the ink budget measures I* per part and scales a part's widths toward
     budget.match(1, 0.0, strokes, 0);
     CHECK(strokes[0].thickness == in.strokes[0][0].thickness);
 }
+
+namespace {
+
+// Every point in unit 0, which never moves: rendered at every frame.
+class StillUnitWarp final : public Warp {
+public:
+    Embedding embed(KeySide side, const std::vector<Vec2>& points, int) const override {
+        Embedding e;
+        e.side = side;
+        e.unit = 0;
+        e.cell.assign(points.size(), 0);
+        e.coords = points;
+        return e;
+    }
+    std::unique_ptr<FrameWarp> at(double) const override { return IdentityWarp().at(0); }
+};
+
+}  // namespace
+
+TEST_CASE("keys whose strokes stay put have their ink measured once, to the bit", "[synth][ink]") {
+    test::TwoPartInterval in(1, 2.0);
+    const IdentityWarp identity;
+    const StillUnitWarp still;
+    IntervalWarp at_rest, in_unit;
+    at_rest.warp = &identity;  // no unit: strokes stay put
+    in_unit.warp = &still;     // a unit that happens not to move
+    const IntervalLayout rest_layout(in.key(0), in.key(1), at_rest), unit_layout(in.key(0), in.key(1), in_unit);
+    const InkBudget once(rest_layout), every_frame(unit_layout);
+    std::vector<std::vector<Vec2>> warped[2], elsewhere[2];
+    for (int k = 0; k < 2; ++k)
+        for (const Stroke& s : in.strokes[k]) {
+            warped[k].push_back(s.points);
+            elsewhere[k].push_back(std::vector<Vec2>(s.points.size(), Vec2(500, 500)));
+        }
+    for (double t : {0.0, 0.3, 1.0}) {
+        INFO(t);
+        const std::vector<double> measured = every_frame.key_ink(t, warped);
+        CHECK(once.key_ink(t, warped) == measured);
+        // The points given are not read again: the ink is the keys' own.
+        CHECK(once.key_ink(t, elsewhere) == measured);
+        CHECK_FALSE(every_frame.key_ink(t, elsewhere) == measured);
+    }
+}
