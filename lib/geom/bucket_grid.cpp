@@ -7,12 +7,6 @@ namespace ib {
 
 BucketGrid::BucketGrid(double cell, double max_index) : cell_(cell > 0 ? cell : 1.0), max_index_(max_index) {}
 
-int64_t BucketGrid::index_of(double v) const {
-    const double i = std::floor(v / cell_);
-    if (std::isnan(i)) return 0;
-    return int64_t(std::clamp(i, -max_index_, max_index_));
-}
-
 bool BucketGrid::insert_box(const Vec2& lo, const Vec2& hi, uint32_t id, int64_t max_cells) {
     const GridCell a = cell_of(lo), b = cell_of(hi);
     const int64_t columns = b.x - a.x + 1, rows = b.y - a.y + 1;

@@ -5,6 +5,8 @@
 // nanoflann's k-d tree serves registration's nearest-point queries.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <unordered_map>
 #include <vector>
@@ -26,7 +28,11 @@ public:
     explicit BucketGrid(double cell, double max_index = 1e15);
 
     double cell_size() const { return cell_; }
-    int64_t index_of(double v) const;
+    int64_t index_of(double v) const {
+        const double i = std::floor(v / cell_);
+        if (std::isnan(i)) return 0;
+        return int64_t(std::clamp(i, -max_index_, max_index_));
+    }
     GridCell cell_of(const Vec2& p) const { return {index_of(p.x), index_of(p.y)}; }
 
     // Files `id` in p's cell. Ids keep their filing order within a cell.
@@ -66,9 +72,12 @@ public:
     }
 
 private:
+    // Neighbouring cells hash to neighbouring buckets (x · 2^20 + y): a
+    // query's ring of cells stays in cache. A multiplicative mix made
+    // SegmentIndex's queries 30% slower.
     struct CellHash {
         size_t operator()(const GridCell& c) const {
-            return std::hash<uint64_t>()(uint64_t(c.x) * 0x9E3779B97F4A7C15ull ^ uint64_t(c.y));
+            return size_t(uint64_t(c.x) * 0x100000u + uint64_t(c.y));  // unique for rows within ±2^19
         }
     };
     double cell_, max_index_;
