@@ -314,6 +314,7 @@ int run(const ib::cli::Options& options) {
 class TemporaryFolder {
 public:
     TemporaryFolder() {
+        // mkdtemp replaces the six X with a unique suffix.
         std::string pattern = (std::filesystem::temp_directory_path() / "inbetween-check-XXXXXX").string();
         if (!::mkdtemp(pattern.data()))
             throw ib::Error(ib::ErrorKind::Output, ib::FileLoc{pattern},

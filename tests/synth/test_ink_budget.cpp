@@ -43,28 +43,10 @@ TEST_CASE("the ink budget measures I* per part and scales a part's widths toward
     CHECK(strokes[0].thickness == in.strokes[0][0].thickness);
 }
 
-namespace {
-
-// Every point in unit 0, which never moves: rendered at every frame.
-class StillUnitWarp final : public Warp {
-public:
-    Embedding embed(KeySide side, const std::vector<Vec2>& points, int) const override {
-        Embedding e;
-        e.side = side;
-        e.unit = 0;
-        e.cell.assign(points.size(), 0);
-        e.coords = points;
-        return e;
-    }
-    std::unique_ptr<FrameWarp> at(double) const override { return IdentityWarp().at(0); }
-};
-
-}  // namespace
-
 TEST_CASE("keys whose strokes stay put have their ink measured once, to the bit", "[synth][ink]") {
     test::TwoPartInterval in(1, 2.0);
     const IdentityWarp identity;
-    const StillUnitWarp still;
+    const test::StillUnitWarp still;
     IntervalWarp at_rest, in_unit;
     at_rest.warp = &identity;  // no unit: strokes stay put
     in_unit.warp = &still;     // a unit that happens not to move

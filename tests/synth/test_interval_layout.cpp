@@ -40,18 +40,7 @@ TEST_CASE("a layout's strokes outside their required unit are an input error nam
     IntervalWarp registration = in.registration();
     registration.require_unit = true;
     // A warp whose embeddings all lie outside: the binding forbids it.
-    class OutsideWarp final : public Warp {
-    public:
-        Embedding embed(KeySide side, const std::vector<Vec2>& points, int) const override {
-            Embedding e;
-            e.side = side;
-            e.unit = 0;
-            e.coords = points;
-            e.first_outside = 0;
-            return e;
-        }
-        std::unique_ptr<FrameWarp> at(double) const override { return nullptr; }
-    } outside;
+    const test::StillUnitWarp outside(0);
     registration.warp = &outside;
     const std::string error = test::input_error_of([&] { IntervalLayout(in.key(0), in.key(1), registration); });
     CHECK(error.find("key1") != std::string::npos);

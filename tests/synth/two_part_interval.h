@@ -38,6 +38,23 @@ private:
     };
 };
 
+// Every point embedded in unit 0 (as given), which never moves; with
+// `first_outside` 0, every stroke is reported outside that unit.
+class StillUnitWarp final : public Warp {
+public:
+    explicit StillUnitWarp(int first_outside = -1) : first_outside_(first_outside) {}
+    Embedding embed(KeySide side, const std::vector<Vec2>& points, int) const override {
+        Embedding e = IdentityWarp().embed(side, points);
+        e.unit = 0;
+        e.first_outside = first_outside_;
+        return e;
+    }
+    std::unique_ptr<FrameWarp> at(double) const override { return IdentityWarp().at(0); }
+
+private:
+    int first_outside_;
+};
+
 struct TwoPartInterval {
     std::vector<Stroke> strokes[2];
     std::vector<Candidate> candidates[2];
