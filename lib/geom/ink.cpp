@@ -25,24 +25,58 @@ struct Pixel {
 // Pixels in sparse square tiles, created on first touch.
 class TiledImage {
 public:
-    Pixel& at(int64_t x, int64_t y) {
-        const int64_t tx = floor_div(x), ty = floor_div(y);
-        const int64_t key = tx * 0x1000000 + ty;
-        if (!last_ || key != last_key_) {  // neighbouring pixels share a tile: look it up once
-            std::vector<Pixel>& tile = tiles_[key];
-            if (tile.empty()) tile.resize(kTile * kTile);
-            last_ = tile.data();
-            last_key_ = key;
+    static constexpr int kShift = 4;  // kTile = 2^kShift
+    static_assert(kTile == 1 << kShift, "tiles are a power of two wide");
+
+    // The tile holding pixel (tx * kTile, ty * kTile), created blank on first use.
+    Pixel* tile(int64_t tx, int64_t ty) {
+        std::vector<Pixel>& tile = tiles_[tx * 0x1000000 + ty];
+        if (tile.empty()) {
+            if (spare_.empty()) {
+                tile.resize(kTile * kTile);
+            } else {
+                tile = std::move(spare_.back());
+                spare_.pop_back();
+                std::fill(tile.begin(), tile.end(), Pixel{});
+            }
         }
-        return last_[size_t((y - ty * kTile) * kTile + (x - tx * kTile))];
+        return tile.data();
     }
     const std::unordered_map<int64_t, std::vector<Pixel>>& tiles() const { return tiles_; }
 
+    // Blank again; the tiles' memory is kept for the next picture (no
+    // allocation, no page faults: a budget renders a few pictures a frame).
+    void clear() {
+        for (auto& entry : tiles_) spare_.push_back(std::move(entry.second));
+        tiles_.clear();
+    }
+
 private:
-    static int64_t floor_div(int64_t v) { return v >= 0 ? v / kTile : -((-v + kTile - 1) / kTile); }
     std::unordered_map<int64_t, std::vector<Pixel>> tiles_;  // rehashing moves no vector's data
-    Pixel* last_ = nullptr;
-    int64_t last_key_ = 0;
+    std::vector<std::vector<Pixel>> spare_;
+};
+
+// One row of pixels, walked left to right: a tile is looked up when the
+// walk enters it, not at every pixel (an arithmetic shift floors negative
+// coordinates too).
+class TileRow {
+public:
+    TileRow(TiledImage& image, int64_t y)
+        : image_(image), ty_(y >> TiledImage::kShift), offset_(size_t((y - (ty_ << TiledImage::kShift)) * kTile)) {}
+    Pixel& at(int64_t x) {
+        const int64_t tx = x >> TiledImage::kShift;
+        if (!tile_ || tx != tx_) {
+            tile_ = image_.tile(tx, ty_);
+            tx_ = tx;
+        }
+        return tile_[offset_ + size_t(x - (tx << TiledImage::kShift))];
+    }
+
+private:
+    TiledImage& image_;
+    int64_t ty_, tx_ = 0;
+    size_t offset_;
+    Pixel* tile_ = nullptr;
 };
 
 // Coverage of a pixel whose centre lies d px from the centre line of a
@@ -53,51 +87,66 @@ double edge_coverage(double d, double r) {
     return 2 * r * std::clamp(1.0 - d, 0.0, 1.0);
 }
 
-// The x range, on the line y = yc, of the points within R of segment ab
-// (a capsule: convex, so the range is the hull of its two end discs' and
-// its band's), widened by a hair so that rounding loses no pixel the
-// distance test would keep. False when the line misses it.
-bool capsule_row(Vec2 a, Vec2 b, double R, double yc, double& lo, double& hi) {
-    lo = std::numeric_limits<double>::infinity();
-    hi = -lo;
-    for (const Vec2& e : {a, b}) {
-        const double dy = yc - e.y;
-        if (dy * dy >= R * R) continue;
-        const double half = std::sqrt(R * R - dy * dy);
-        lo = std::min(lo, e.x - half);
-        hi = std::max(hi, e.x + half);
+// The points within R of segment ab (a capsule), row by row. The range on a
+// row is the hull of its two end discs' and its band's, widened by a hair
+// so that rounding loses no pixel the distance test would keep; what is
+// constant along the segment is computed once.
+class CapsuleRows {
+public:
+    CapsuleRows(Vec2 a, Vec2 b, double R) : a_(a), b_(b), R_(R), R2_(R * R), ab_(b - a), len_(glm::length(ab_)) {
+        // The band: points a + s ab/len + w n/len, s in [0, len], |w| <= R,
+        // i.e. 0 <= (p - a) . ab <= |ab|^2 and |ab x (p - a)| <= R |ab|;
+        // on a row each is linear in x, with slopes ab.x and -ab.y.
+        inv_along_ = ab_.x != 0 ? 1 / ab_.x : 0.0;
+        inv_across_ = ab_.y != 0 ? -1 / ab_.y : 0.0;
     }
-    const Vec2 ab = b - a;
-    const double len = glm::length(ab);
-    if (len > 0) {
-        // Points a + s ab/len + w n/len with s in [0, len], |w| <= R; on
-        // the line, x is linear in (s, w): the band's range is that of its
-        // four corners' crossings, found by clipping the band to the row.
-        double band_lo = -std::numeric_limits<double>::infinity(), band_hi = -band_lo;
-        auto clip = [&](double k, double c, double min, double max) {  // min <= k x + c <= max
-            if (k == 0) {
-                if (c < min || c > max) band_lo = std::numeric_limits<double>::infinity();
-                return;
-            }
-            double x0 = (min - c) / k, x1 = (max - c) / k;
-            if (x0 > x1) std::swap(x0, x1);
-            band_lo = std::max(band_lo, x0);
-            band_hi = std::min(band_hi, x1);
-        };
-        const double dy = yc - a.y;
-        clip(ab.x, ab.y * dy - ab.x * a.x, 0, len * len);            // 0 <= (p - a) . ab <= |ab|^2
-        clip(-ab.y, ab.x * dy + ab.y * a.x, -R * len, R * len);       // |ab x (p - a)| <= R |ab|
-        if (band_lo <= band_hi) {
-            lo = std::min(lo, band_lo);
-            hi = std::max(hi, band_hi);
+
+    // False when the row y = yc misses the capsule.
+    bool row(double yc, double& lo, double& hi) const {
+        lo = std::numeric_limits<double>::infinity();
+        hi = -lo;
+        for (const Vec2& e : {a_, b_}) {
+            const double dy = yc - e.y;
+            if (dy * dy >= R2_) continue;
+            const double half = std::sqrt(R2_ - dy * dy);
+            lo = std::min(lo, e.x - half);
+            hi = std::max(hi, e.x + half);
         }
+        if (len_ > 0) {
+            double band_lo = -std::numeric_limits<double>::infinity(), band_hi = -band_lo;
+            const double dy = yc - a_.y;
+            clip(ab_.x, inv_along_, ab_.y * dy - ab_.x * a_.x, 0, len_ * len_, band_lo, band_hi);
+            clip(-ab_.y, inv_across_, ab_.x * dy + ab_.y * a_.x, -R_ * len_, R_ * len_, band_lo, band_hi);
+            if (band_lo <= band_hi) {
+                lo = std::min(lo, band_lo);
+                hi = std::max(hi, band_hi);
+            }
+        }
+        if (!(lo <= hi)) return false;
+        const double hair = 1e-6 * (1 + std::fabs(lo) + std::fabs(hi));
+        lo -= hair;
+        hi += hair;
+        return true;
     }
-    if (!(lo <= hi)) return false;
-    const double hair = 1e-6 * (1 + std::fabs(lo) + std::fabs(hi));
-    lo -= hair;
-    hi += hair;
-    return true;
-}
+
+private:
+    // Narrows [lo, hi] to the x with min <= k x + c <= max (inv_k = 1 / k).
+    static void clip(double k, double inv_k, double c, double min, double max, double& lo, double& hi) {
+        if (k == 0) {
+            if (c < min || c > max) lo = std::numeric_limits<double>::infinity();
+            return;
+        }
+        double x0 = (min - c) * inv_k, x1 = (max - c) * inv_k;
+        if (x0 > x1) std::swap(x0, x1);
+        lo = std::max(lo, x0);
+        hi = std::min(hi, x1);
+    }
+
+    Vec2 a_, b_;
+    double R_, R2_;
+    Vec2 ab_;
+    double len_, inv_along_, inv_across_;
+};
 
 // A stroke's centre line in pixels: points and half-widths.
 struct Outline {
@@ -152,10 +201,12 @@ double composite_stroke(const Outline& o, float opacity, uint32_t id, TiledImage
         const double outside2 = std::max(1.0, (std::max(ra, rb) + 0.5) * (std::max(ra, rb) + 0.5));  // no coverage beyond
         const double R = std::sqrt(outside2);
         const int64_t y0 = int64_t(std::floor(std::min(a.y, b.y) - R)), y1 = int64_t(std::ceil(std::max(a.y, b.y) + R));
+        const CapsuleRows capsule(a, b, R);
         for (int64_t y = y0; y <= y1; ++y) {
             double lo, hi;  // pixel centres of this row within R of the segment
-            if (!capsule_row(a, b, R, double(y) + 0.5, lo, hi)) continue;
+            if (!capsule.row(double(y) + 0.5, lo, hi)) continue;
             const int64_t x0 = int64_t(std::floor(lo - 0.5)), x1 = int64_t(std::ceil(hi - 0.5));
+            TileRow row(image, y);
             for (int64_t x = x0; x <= x1; ++x) {
                 const Vec2 c(double(x) + 0.5, double(y) + 0.5);
                 const double u = std::clamp(glm::dot(c - a, ab) * inv_len2, 0.0, 1.0);
@@ -164,7 +215,7 @@ double composite_stroke(const Outline& o, float opacity, uint32_t id, TiledImage
                 if (d2 >= outside2) continue;
                 const float cov = float(edge_coverage(std::sqrt(d2), ra + u * (rb - ra)));
                 if (!(cov > 0)) continue;
-                Pixel& p = image.at(x, y);
+                Pixel& p = row.at(x);
                 if (p.stroke != id) {
                     p.stroke = id;
                     p.before = p.alpha;
@@ -204,6 +255,16 @@ struct InkCanvas::Pixels {
 InkCanvas::InkCanvas(double scale, double tolerance)
     : scale_(scale), tolerance_(tolerance), pixels_(std::make_unique<Pixels>()) {}
 InkCanvas::~InkCanvas() = default;
+InkCanvas::InkCanvas(InkCanvas&&) noexcept = default;
+InkCanvas& InkCanvas::operator=(InkCanvas&&) noexcept = default;
+
+void InkCanvas::reset(double scale, double tolerance) {
+    scale_ = scale;
+    tolerance_ = tolerance;
+    pixels_->image.clear();
+    pixels_->strokes = 0;
+    ink_ = 0;
+}
 
 double InkCanvas::add(const Stroke& s, double width_scale) { return add_along(s, s.points, width_scale); }
 

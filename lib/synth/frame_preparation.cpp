@@ -34,7 +34,7 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
     warp_candidates(pf);
     timer.charge(&SynthesisProfile::warping);
     pf.key_ink.clear();
-    if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys);
+    if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys, pf.ink_canvas);
     timer.charge(&SynthesisProfile::key_ink);
     pf.parts.clear();
     if (!stamper) return;

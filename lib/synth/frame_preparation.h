@@ -31,6 +31,7 @@ struct PreparedFrame {
     };
     std::vector<PartTarget> parts;  // empty: stamped on the frame's engine in stage 4
     std::vector<double> key_ink;    // per part: I* (the ink budget; empty without)
+    InkCanvas ink_canvas;           // where I* is rendered (reused frame to frame)
 };
 
 class FramePreparation {

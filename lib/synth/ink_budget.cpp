@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "geom/ink.h"
 
 namespace ib {
 
@@ -34,6 +33,7 @@ InkBudget::InkBudget(const IntervalLayout& layout) : layout_(layout) {
     // Keys whose strokes stay put: their points at t are their embedded ones.
     static_ink_.resize(layout.parts().size());
     std::vector<std::vector<Vec2>> rest;
+    InkCanvas canvas;
     for (int k = 0; k < 2; ++k) {
         const std::vector<Embedding>& embeddings = layout.key(k).stroke_embeddings;
         rest.clear();
@@ -41,18 +41,20 @@ InkBudget::InkBudget(const IntervalLayout& layout) : layout_(layout) {
         for (size_t p = 0; p < layout.parts().size(); ++p) {
             const std::vector<size_t>& strokes = layout.parts()[p].strokes[k];
             if (std::all_of(strokes.begin(), strokes.end(), [&](size_t i) { return embeddings[i].unit < 0; }))
-                static_ink_[p][size_t(k)] = render_key(p, k, rest);
+                static_ink_[p][size_t(k)] = render_key(p, k, rest, canvas);
         }
     }
 }
 
-double InkBudget::render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points) const {
-    InkCanvas canvas(scale_[part], kInkTolerance);
+double InkBudget::render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points,
+                             InkCanvas& canvas) const {
+    canvas.reset(scale_[part], kInkTolerance);
     for (size_t i : layout_.parts()[part].strokes[side]) canvas.add(layout_.key_strokes(side)[i], points[i]);
     return canvas.ink();
 }
 
-std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2]) const {
+std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2],
+                                       InkCanvas& scratch) const {
     const std::vector<Part>& parts = layout_.parts();
     std::vector<double> ink(parts.size(), 0.0);
     for (size_t p = 0; p < parts.size(); ++p)
@@ -60,17 +62,18 @@ std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<V
             const double weight = k == 0 ? 1 - t : t;
             if (!(weight > 0)) continue;
             const std::optional<double>& fixed = static_ink_[p][size_t(k)];
-            ink[p] += weight * (fixed ? *fixed : render_key(p, k, warped_keys[k]));
+            ink[p] += weight * (fixed ? *fixed : render_key(p, k, warped_keys[k], scratch));
         }
     return ink;
 }
 
-void InkBudget::match(size_t part, double target, std::vector<Stroke>& strokes, size_t first) const {
+void InkBudget::match(size_t part, double target, std::vector<Stroke>& strokes, size_t first,
+                      InkCanvas& scratch) const {
     if (!(target > 0) || first == strokes.size()) return;
     auto ink_at = [&](double factor) {
-        InkCanvas canvas(scale_[part], kInkTolerance);
-        for (size_t i = first; i < strokes.size(); ++i) canvas.add(strokes[i], factor);
-        return canvas.ink();
+        scratch.reset(scale_[part], kInkTolerance);
+        for (size_t i = first; i < strokes.size(); ++i) scratch.add(strokes[i], factor);
+        return scratch.ink();
     };
     double factor = 1, ink = ink_at(1);
     for (int round = 1; ink > 0 && std::fabs(ink / target - 1) > kInkSlack; ++round) {

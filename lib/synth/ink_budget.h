@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "geom/ink.h"
 #include "synth/interval_layout.h"
 
 namespace ib {
@@ -28,15 +29,18 @@ public:
     // sack's key 15 warped to t = 0 renders 41% more ink than at t = 1/4).
     // A part's key whose strokes all stay put (in no warp unit: no lattice,
     // or outside it) renders the same ink at every t: measured once, here.
-    std::vector<double> key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2]) const;
+    // `scratch` is the caller's canvas, reset for each render: its memory is
+    // reused from frame to frame (one per thread).
+    std::vector<double> key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2],
+                                InkCanvas& scratch) const;
 
     // Stage 7b: the widths of strokes[first..] scaled by one factor so that
     // their rendered ink comes within 3% of `target` (at most two
     // corrections, the factor within [1/1.1, 1.1]).
-    void match(size_t part, double target, std::vector<Stroke>& strokes, size_t first) const;
+    void match(size_t part, double target, std::vector<Stroke>& strokes, size_t first, InkCanvas& scratch) const;
 
 private:
-    double render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points) const;
+    double render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points, InkCanvas& canvas) const;
 
     const IntervalLayout& layout_;
     std::vector<double> scale_;  // per part

@@ -75,6 +75,7 @@ private:
     std::shared_ptr<const FrameWarp> previous_warp_;
     // A part's D* and A* when stamped on the frame's engine (buffers reused).
     DensityMap stamped_target_, stamped_attribute_;
+    InkCanvas ink_canvas_;  // where the ink budget renders the frame's strokes
 };
 
 // Stage 4 on the frame's engine: the part's D* stamped there, or the
@@ -167,7 +168,7 @@ void IntervalSynthesis::synthesize_part(int fi, const PreparedFrame& pf, PartFra
     for (int pick : picks) assembler.emit(part.maps, size_t(pick), pf.cands[size_t(pick)].points, false, out);
     timer.charge(&SynthesisProfile::assembly);
     if (const InkBudget* ink_budget = preparation_.ink_budget()) {
-        ink_budget->match(part.index, pf.key_ink[part.index], out.strokes, first);
+        ink_budget->match(part.index, pf.key_ink[part.index], out.strokes, first, ink_canvas_);
         timer.charge(&SynthesisProfile::ink_budget);
     }
     for (size_t g : part.kept_ids) shown[g] = 1;

@@ -57,6 +57,25 @@ TEST_CASE("ink canvas: each stroke's added ink, summing to the rendered ink", "[
     CHECK(InkCanvas().add(Stroke{}) == 0.0);
 }
 
+TEST_CASE("ink canvas: a reset canvas renders as a new one, at its new scale", "[geom][ink]") {
+    const Stroke a = test::line_stroke(0, {100.3, 100.6}, {200.3, 140.6}, 26, 4.0);
+    Stroke b = a;
+    for (Vec2& p : b.points) p += Vec2(-40.0, 3.0);  // crossing tiles a left blank
+    InkCanvas fresh(0.5, 0.1);
+    fresh.add(b);
+    const double expected = fresh.add(a);
+    InkCanvas reused(1.0, 0.0);
+    reused.add(a);
+    reused.add(a);
+    reused.reset(0.5, 0.1);
+    CHECK(reused.ink() == 0.0);
+    CHECK(reused.summed_ink() == 0.0);
+    reused.add(b);
+    CHECK(reused.add(a) == expected);  // to the bit: nothing of the first picture is left
+    CHECK(reused.ink() == fresh.ink());
+    CHECK(reused.summed_ink() == fresh.summed_ink());
+}
+
 TEST_CASE("ink canvas: a tolerance drops points, not ink", "[geom][ink]") {
     // An arc of radius 80 px sampled every 0.5 px, with a pressure ramp.
     Stroke arc;
