@@ -200,12 +200,16 @@ double composite_stroke(const Outline& o, float opacity, uint32_t id, TiledImage
         const double inv_len2 = len2 > 1e-200 ? 1 / len2 : 0.0;  // a dot: u = 0
         const double outside2 = std::max(1.0, (std::max(ra, rb) + 0.5) * (std::max(ra, rb) + 0.5));  // no coverage beyond
         const double R = std::sqrt(outside2);
-        const int64_t y0 = int64_t(std::floor(std::min(a.y, b.y) - R)), y1 = int64_t(std::ceil(std::max(a.y, b.y) + R));
+        // Rows and pixels whose centres (y + ½, x + ½) lie within R, give or
+        // take a hair: the others have no coverage.
+        const double top = std::min(a.y, b.y) - R - 0.5, bottom = std::max(a.y, b.y) + R - 0.5;
+        const double hair = 1e-6 * (1 + std::fabs(top) + std::fabs(bottom));
+        const int64_t y0 = int64_t(std::ceil(top - hair)), y1 = int64_t(std::floor(bottom + hair));
         const CapsuleRows capsule(a, b, R);
         for (int64_t y = y0; y <= y1; ++y) {
             double lo, hi;  // pixel centres of this row within R of the segment
             if (!capsule.row(double(y) + 0.5, lo, hi)) continue;
-            const int64_t x0 = int64_t(std::floor(lo - 0.5)), x1 = int64_t(std::ceil(hi - 0.5));
+            const int64_t x0 = int64_t(std::ceil(lo - 0.5)), x1 = int64_t(std::floor(hi - 0.5));
             TileRow row(image, y);
             for (int64_t x = x0; x <= x1; ++x) {
                 const Vec2 c(double(x) + 0.5, double(y) + 0.5);
