@@ -24,18 +24,28 @@ std::string format_shortest(double v) {
     return std::string(buf, r.ptr);
 }
 
-std::string format_fixed(double v, int decimals) {
+void append_fixed(std::string& out, double v, int decimals) {
     require_finite(v);
     // Fixed notation of the largest double has 309 digits before the point.
     char buf[400];
     auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, std::min(decimals, 60));
     if (r.ec != std::errc()) throw Error(ErrorKind::Internal, "number formatting failed");
-    std::string s(buf, r.ptr);
-    if (s.find('.') != std::string::npos) {
-        while (s.back() == '0') s.pop_back();
-        if (s.back() == '.') s.pop_back();
+    const char* const start = buf;
+    const char* end = r.ptr;
+    if (std::find(start, end, '.') != end) {
+        while (end[-1] == '0') --end;
+        if (end[-1] == '.') --end;
     }
-    if (s == "-0") s = "0";
+    if (end - start == 2 && buf[0] == '-' && buf[1] == '0') {
+        out += '0';
+        return;
+    }
+    out.append(start, end);
+}
+
+std::string format_fixed(double v, int decimals) {
+    std::string s;
+    append_fixed(s, v, decimals);
     return s;
 }
 

@@ -65,13 +65,20 @@ std::string run_path(const Stroke& s, const std::vector<double>& widths, size_t 
     double w = 0;
     for (size_t i = from; i <= to; ++i) w += widths[i];
     w /= double(to - from + 1);
-    std::string d = "M";
+    std::string o = "stroke-width=\"";
+    append_fixed(o, w, 3);
+    o += "\" d=\"M";
+    o.reserve(o.size() + 16 * (to - from + 1) + 8);
     for (size_t i = from; i <= to; ++i) {
-        if (i == from + 1) d += " L";
-        d += " " + format_fixed(s.points[i].x, 3) + " " + format_fixed(s.points[i].y, 3);
+        if (i == from + 1) o += " L";
+        o += ' ';
+        append_fixed(o, s.points[i].x, 3);
+        o += ' ';
+        append_fixed(o, s.points[i].y, 3);
     }
-    if (to == from) d += " Z";
-    return "stroke-width=\"" + format_fixed(w, 3) + "\" d=\"" + d + "\"";
+    if (to == from) o += " Z";
+    o += '"';
+    return o;
 }
 
 std::string stroke_element(const Stroke& s) {

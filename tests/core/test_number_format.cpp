@@ -22,6 +22,22 @@ TEST_CASE("fixed notation of huge numbers is exact, never uninitialized bytes", 
     CHECK(format_fixed(-0.0001, 3) == "0");
 }
 
+TEST_CASE("appended fixed notation is format_fixed's text after what was there", "[io][number_format]") {
+    std::string out = "d=\"M";
+    for (double v : {12.3456, -0.0004, 2.0, -7.25, 100.0, 0.0005})
+        append_fixed(out += ' ', v, 3);
+    CHECK(out == "d=\"M 12.346 0 2 -7.25 100 0.001");
+    for (double v : {-0.4, 0.5, 1e60, -3.0, 1.25})
+        for (int decimals : {0, 1, 3, 6}) {
+            std::string appended = "x";
+            append_fixed(appended, v, decimals);
+            CHECK(appended == "x" + format_fixed(v, decimals));
+        }
+    std::string unchanged = "kept";
+    CHECK_THROWS_AS(append_fixed(unchanged, std::nan(""), 3), Error);
+    CHECK(unchanged == "kept");
+}
+
 TEST_CASE("a non-finite number reaching a writer is reported as a bug", "[io][number_format]") {
     for (double v : {std::nan(""), std::numeric_limits<double>::infinity()}) {
         CHECK_THROWS_AS(format_fixed(v, 3), Error);
