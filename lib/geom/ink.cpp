@@ -50,6 +50,11 @@ public:
         for (auto& entry : tiles_) spare_.push_back(std::move(entry.second));
         tiles_.clear();
     }
+    // Blank, its memory given back.
+    void release() {
+        tiles_ = {};
+        spare_ = {};
+    }
 
 private:
     std::unordered_map<int64_t, std::vector<Pixel>> tiles_;  // rehashing moves no vector's data
@@ -266,6 +271,12 @@ void InkCanvas::reset(double scale, double tolerance) {
     scale_ = scale;
     tolerance_ = tolerance;
     pixels_->image.clear();
+    pixels_->strokes = 0;
+    ink_ = 0;
+}
+
+void InkCanvas::release() {
+    pixels_->image.release();
     pixels_->strokes = 0;
     ink_ = 0;
 }

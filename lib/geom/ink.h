@@ -35,6 +35,9 @@ public:
     // A blank canvas again, as InkCanvas(scale, tolerance) would be, that
     // keeps the memory of its pixels: the same ink, without the allocations.
     void reset(double scale = 1.0, double tolerance = 0.0);
+    // Blank, and the pixels' memory given back (between frames, so that
+    // what a frame's renders hold does not add to the run's peak).
+    void release();
     double add(const Stroke& s, double width_scale = 1.0);
     // The stroke drawn along `points` instead of its own (as many: a warped copy).
     double add(const Stroke& s, const std::vector<Vec2>& points);

@@ -68,7 +68,6 @@ std::string run_path(const Stroke& s, const std::vector<double>& widths, size_t 
     std::string o = "stroke-width=\"";
     append_fixed(o, w, 3);
     o += "\" d=\"M";
-    o.reserve(o.size() + 16 * (to - from + 1) + 8);
     for (size_t i = from; i <= to; ++i) {
         if (i == from + 1) o += " L";
         o += ' ';

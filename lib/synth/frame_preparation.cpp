@@ -21,7 +21,8 @@ double FramePreparation::fade(int side, double t) const {
     return std::min(1.0, d / params_.key_fade);
 }
 
-void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper) const {
+void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper,
+                                InkCanvas& ink_canvas) const {
     PhaseTimer timer(profile_);
     pf.t = t;
     pf.warp = layout_.warp().at(t);
@@ -34,7 +35,7 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
     warp_candidates(pf);
     timer.charge(&SynthesisProfile::warping);
     pf.key_ink.clear();
-    if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys, pf.ink_canvas);
+    if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys, ink_canvas);
     timer.charge(&SynthesisProfile::key_ink);
     pf.parts.clear();
     if (!stamper) return;

@@ -31,7 +31,6 @@ struct PreparedFrame {
     };
     std::vector<PartTarget> parts;  // empty: stamped on the frame's engine in stage 4
     std::vector<double> key_ink;    // per part: I* (the ink budget; empty without)
-    InkCanvas ink_canvas;           // where I* is rendered (reused frame to frame)
 };
 
 class FramePreparation {
@@ -46,8 +45,9 @@ public:
     const InkBudget* ink_budget() const { return ink_budget_.get(); }
 
     // Stage 3 and, with `stamper`, stage 4 for every part: frame t into `pf`.
-    // Reads only what the constructor set, so it may run on another thread.
-    void prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper) const;
+    // Reads only what the constructor set, so it may run on another thread,
+    // with its own `ink_canvas` (where I* is rendered; its memory is reused).
+    void prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper, InkCanvas& ink_canvas) const;
 
     // Stage 4: a part's D* = (1 - t) D1(t) + t D2(t) from its warped key
     // strokes (Sec. 3.2), stamped on `engine` with weights 1 - t and t (the

@@ -54,6 +54,9 @@ public:
 
     // Stages 4-8 on a prepared frame; frames in order, fi = 0, 1, ...
     FrameSynthesis frame(int fi, const PreparedFrame& pf);
+    // Where the ink budget renders the frame's strokes; on one thread the
+    // preparation renders I* there too, so one canvas's memory serves both.
+    InkCanvas& ink_canvas() { return ink_canvas_; }
 
 private:
     void stamp_target(const PreparedFrame& pf, PartFrame& part, FrameSynthesis& out);
@@ -201,6 +204,7 @@ FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
     // Stage 8: the strategy's histories; appearing strokes get their lifetime (Δa).
     strategy_.update(fi, shown);
     previous_warp_ = pf.warp;
+    ink_canvas_.release();
     timer.charge(&SynthesisProfile::assembly);
     return out;
 }
@@ -217,12 +221,16 @@ void synthesize_ahead(const FramePreparation& preparation, IntervalSynthesis& sy
     PreparedFrame slots[2];
     CpuDensityEngine stamper(grid, params.density);
     FrameSynthesis made;  // frame f - 1, until measured
-    preparation.prepare(times[0], slots[0], &stamper);
+    InkCanvas helper_canvas;  // the helper thread's
+    preparation.prepare(times[0], slots[0], &stamper, helper_canvas);
     auto started = std::chrono::steady_clock::now();
     for (size_t f = 0; f <= times.size(); ++f) {
         std::future<void> helper = std::async(std::launch::async, [&, f] {
             if (f > 0) measure_diagnostics(layout, params, slots[(f - 1) % 2], made);
-            if (f + 1 < times.size()) preparation.prepare(times[f + 1], slots[(f + 1) % 2], &stamper);
+            if (f + 1 < times.size()) {
+                preparation.prepare(times[f + 1], slots[(f + 1) % 2], &stamper, helper_canvas);
+                helper_canvas.release();
+            }
         });
         FrameSynthesis next;
         if (f < times.size()) next = synthesis.frame(int(f), slots[f % 2]);
@@ -259,7 +267,7 @@ void synthesize_interval(const IntervalInput& interval, const std::vector<double
     PreparedFrame pf;
     for (size_t f = 0; f < times.size(); ++f) {
         const auto started = std::chrono::steady_clock::now();
-        preparation.prepare(times[f], pf, nullptr);
+        preparation.prepare(times[f], pf, nullptr, synthesis.ink_canvas());
         FrameSynthesis frame = synthesis.frame(int(f), pf);
         PhaseTimer timer(profile);
         measure_diagnostics(layout, params, pf, frame);

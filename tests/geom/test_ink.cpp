@@ -74,6 +74,9 @@ TEST_CASE("ink canvas: a reset canvas renders as a new one, at its new scale", "
     CHECK(reused.add(a) == expected);  // to the bit: nothing of the first picture is left
     CHECK(reused.ink() == fresh.ink());
     CHECK(reused.summed_ink() == fresh.summed_ink());
+    reused.release();  // memory given back: blank as well
+    CHECK(reused.summed_ink() == 0.0);
+    CHECK(reused.add(b) == InkCanvas(0.5, 0.1).add(b));
 }
 
 TEST_CASE("ink canvas: a tolerance drops points, not ink", "[geom][ink]") {

@@ -30,7 +30,8 @@ TEST_CASE("frame diagnostics measure key coverage per part and the frame's ink a
     params.rule.budget = LengthBudget::Paper;
     const FramePreparation preparation(layout, params, nullptr);
     PreparedFrame pf;
-    preparation.prepare(0.25, pf, nullptr);
+    InkCanvas canvas;
+    preparation.prepare(0.25, pf, nullptr, canvas);
 
     // Key 1's left stroke and key 2's right one: part 0 covered by (1 - t),
     // part 1 by t of its points.

@@ -22,7 +22,8 @@ TEST_CASE("a prepared frame holds the candidates warped to t and faded to their 
     s.params.rule.budget = LengthBudget::Balanced;
     const FramePreparation preparation(s.layout, s.params, nullptr);
     PreparedFrame pf;
-    preparation.prepare(0.1, pf, nullptr);
+    InkCanvas canvas;
+    preparation.prepare(0.1, pf, nullptr, canvas);
     CHECK(pf.t == 0.1);
     REQUIRE(pf.cands.size() == 8);
     CHECK(pf.parts.empty());
@@ -52,8 +53,9 @@ TEST_CASE("a part's D* blends its warped keys and is the same stamped ahead or o
     REQUIRE(preparation.ink_budget());
     CpuDensityEngine stamper(s.grid, s.params.density), engine(s.grid, s.params.density);
     PreparedFrame ahead, here;
-    preparation.prepare(0.3, ahead, &stamper);
-    preparation.prepare(0.3, here, nullptr);
+    InkCanvas canvas;
+    preparation.prepare(0.3, ahead, &stamper, canvas);
+    preparation.prepare(0.3, here, nullptr, canvas);
     REQUIRE(ahead.parts.size() == 2);
     REQUIRE(ahead.key_ink.size() == 2);
     CHECK(ahead.key_ink[0] > 0);
