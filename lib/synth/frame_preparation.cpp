@@ -8,9 +8,12 @@
 namespace ib {
 
 FramePreparation::FramePreparation(const IntervalLayout& layout, const SynthesisParams& params,
-                                   SynthesisProfile* profile)
+                                   SynthesisProfile* profile, size_t frames)
     : layout_(layout), params_(params), profile_(profile), consensus_weight_(consensus_weights(layout, params.rule)) {
-    if (params.rule.budget == LengthBudget::Ink) ink_budget_ = std::make_unique<InkBudget>(layout);
+    if (params.rule.budget != LengthBudget::Ink) return;
+    PhaseTimer timer(profile);
+    ink_budget_ = std::make_unique<InkBudget>(layout, frames);
+    timer.charge(&SynthesisProfile::key_ink);  // a long interval's sampled I* (stage 2)
 }
 
 // The key fade: near a key, its candidates approach their key stroke

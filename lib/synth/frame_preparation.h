@@ -35,9 +35,11 @@ struct PreparedFrame {
 
 class FramePreparation {
 public:
-    // With the ink budget (LengthBudget::Ink) it measures I* too. `profile`
-    // may be null; `layout`, `params` and `profile` must outlive this.
-    FramePreparation(const IntervalLayout& layout, const SynthesisParams& params, SynthesisProfile* profile);
+    // With the ink budget (LengthBudget::Ink) it measures I* too, for an
+    // interval of `frames` frames (InkBudget). `profile` may be null;
+    // `layout`, `params` and `profile` must outlive this.
+    FramePreparation(const IntervalLayout& layout, const SynthesisParams& params, SynthesisProfile* profile,
+                     size_t frames = 0);
 
     const IntervalLayout& layout() const { return layout_; }
     const SynthesisParams& params() const { return params_; }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "synth/key_embedding.h"
+
 
 namespace ib {
 
@@ -20,10 +22,13 @@ constexpr double kInkBudgetScale = 0.5;
 // ... on strokes whose points within 0.1 of those pixels of the line through
 // their neighbours are dropped (fewer segments to rasterize).
 constexpr double kInkTolerance = 0.1;
+// A long interval's sampled key ink is interpolated between samples where
+// its second difference is within this share of its value.
+constexpr double kInkBend = 0.01;
 
 }  // namespace
 
-InkBudget::InkBudget(const IntervalLayout& layout) : layout_(layout) {
+InkBudget::InkBudget(const IntervalLayout& layout, size_t frames) : layout_(layout) {
     for (const Part& part : layout.parts()) {
         std::vector<const Stroke*> strokes;
         for (int k = 0; k < 2; ++k)
@@ -44,6 +49,35 @@ InkBudget::InkBudget(const IntervalLayout& layout) : layout_(layout) {
                 static_ink_[p][size_t(k)] = render_key(p, k, rest, canvas);
         }
     }
+    if (frames > size_t(kInkSamples)) sample_key_ink(canvas);
+}
+
+void InkBudget::sample_key_ink(InkCanvas& canvas) {
+    sampled_ink_.resize(layout_.parts().size());
+    std::vector<std::vector<Vec2>> warped;
+    for (int j = 0; j <= kInkSamples; ++j) {
+        const double t = double(j) / kInkSamples;
+        const std::shared_ptr<const FrameWarp> warp = layout_.warp().at(t);
+        for (int k = 0; k < 2; ++k) {
+            warp_embedded(*warp, layout_.key(k).stroke_embeddings, warped);
+            for (size_t p = 0; p < sampled_ink_.size(); ++p)
+                if (!static_ink_[p][size_t(k)]) sampled_ink_[p][size_t(k)].at.push_back(render_key(p, k, warped, canvas));
+        }
+    }
+    // A span is interpolated where the ink bends little at both its ends:
+    // the second difference at a sample within kInkBend of its value (an
+    // error of about an eighth of that: 0.1%). Where a warp folds a key over
+    // itself the ink bends sharply and those spans are rendered at each frame.
+    for (auto& sides : sampled_ink_)
+        for (SampledInk& s : sides) {
+            if (s.at.empty()) continue;
+            auto bends = [&](int j) {
+                if (j <= 0 || j >= kInkSamples) return false;
+                const double second = s.at[size_t(j - 1)] - 2 * s.at[size_t(j)] + s.at[size_t(j + 1)];
+                return !(std::fabs(second) <= kInkBend * s.at[size_t(j)]);
+            };
+            for (int j = 0; j < kInkSamples; ++j) s.linear.push_back(!bends(j) && !bends(j + 1));
+        }
 }
 
 double InkBudget::render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points,
@@ -57,12 +91,25 @@ std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<V
                                        InkCanvas& scratch) const {
     const std::vector<Part>& parts = layout_.parts();
     std::vector<double> ink(parts.size(), 0.0);
+    const SampledInk none;
     for (size_t p = 0; p < parts.size(); ++p)
         for (int k = 0; k < 2; ++k) {
             const double weight = k == 0 ? 1 - t : t;
             if (!(weight > 0)) continue;
             const std::optional<double>& fixed = static_ink_[p][size_t(k)];
-            ink[p] += weight * (fixed ? *fixed : render_key(p, k, warped_keys[k], scratch));
+            const SampledInk& sampled = sampled_ink_.empty() ? none : sampled_ink_[p][size_t(k)];
+            const double x = std::clamp(t, 0.0, 1.0) * kInkSamples;
+            const int j = std::min(int(x), kInkSamples - 1);
+            double key;
+            if (fixed) {
+                key = *fixed;
+            } else if (!sampled.at.empty() && sampled.linear[size_t(j)]) {
+                const double u = x - j;
+                key = (1 - u) * sampled.at[size_t(j)] + u * sampled.at[size_t(j) + 1];
+            } else {
+                key = render_key(p, k, warped_keys[k], scratch);
+            }
+            ink[p] += weight * key;
         }
     return ink;
 }

@@ -19,14 +19,20 @@ namespace ib {
 class InkBudget {
 public:
     // Stage 2 (once per interval): the pixel size each part is rendered at,
-    // 2 px unless hostile widths need larger.
-    explicit InkBudget(const IntervalLayout& layout);
+    // 2 px unless hostile widths need larger. An interval of more than
+    // kInkSamples inbetweens (`frames`: all of them, whatever range is
+    // written) has each key's ink measured at t = j / kInkSamples, j = 0..8,
+    // and interpolated linearly between where it bends little (else the
+    // span's frames are rendered; docs/method.md, "The ink budget").
+    explicit InkBudget(const IntervalLayout& layout, size_t frames = 0);
+    static constexpr int kInkSamples = 8;
 
     // Stage 3: each part's I* = (1 - t) I1(t) + t I2(t), the rendered ink of
     // its key strokes warped to t (`warped_keys`, per side and key stroke).
-    // Measured at every frame: a key warped far from its own pose can overlap
-    // itself more or less than either end of the interval suggests (the flour
-    // sack's key 15 warped to t = 0 renders 41% more ink than at t = 1/4).
+    // Measured at every frame of a short interval, at nine times of a long
+    // one: a key warped far from its own pose can overlap itself more or
+    // less than either end of the interval suggests (the flour sack's key 15
+    // warped to t = 0 renders 41% more ink than at t = 1/4).
     // A part's key whose strokes all stay put (in no warp unit: no lattice,
     // or outside it) renders the same ink at every t: measured once, here.
     // `scratch` is the caller's canvas, reset for each render: its memory is
@@ -41,11 +47,19 @@ public:
 
 private:
     double render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points, InkCanvas& canvas) const;
+    void sample_key_ink(InkCanvas& canvas);
 
     const IntervalLayout& layout_;
     std::vector<double> scale_;  // per part
     // Per part and side: the key's ink when its strokes stay put, else nullopt.
     std::vector<std::array<std::optional<double>, 2>> static_ink_;
+    // Per part and side, in long intervals: the key's ink at t = j / kInkSamples,
+    // and whether each span between two samples is interpolated (else rendered).
+    struct SampledInk {
+        std::vector<double> at;
+        std::vector<char> linear;
+    };
+    std::vector<std::array<SampledInk, 2>> sampled_ink_;
 };
 
 }  // namespace ib

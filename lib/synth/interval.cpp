@@ -258,7 +258,7 @@ void synthesize_interval(const IntervalInput& interval, const std::vector<double
     DensityEngine& engine = resources.engine ? *resources.engine : *own_engine;
     SynthesisProfile* profile = resources.profile;
     const IntervalLayout layout(interval.first, interval.second, interval.registration);  // stages 1, 2
-    const FramePreparation preparation(layout, params, profile);                       // stages 3, 4
+    const FramePreparation preparation(layout, params, profile, times.size());       // stages 3, 4
     IntervalSynthesis synthesis(preparation, params, seed, engine, own_engine.get(), profile);  // stages 4-8
     if (resources.threads > 1 && own_engine && !profile && times.size() > 1) {
         synthesize_ahead(preparation, synthesis, interval.grid, times, consume);

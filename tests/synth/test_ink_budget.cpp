@@ -1,7 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
+
 #include "geom/ink.h"
 #include "synth/ink_budget.h"
+#include "synth/key_embedding.h"
 #include "synth/two_part_interval.h"
 
 using namespace ib;
@@ -67,5 +71,103 @@ TEST_CASE("keys whose strokes stay put have their ink measured once, to the bit"
         // The points given are not read again: the ink is the keys' own.
         CHECK(once.key_ink(t, elsewhere, scratch) == measured);
         CHECK_FALSE(every_frame.key_ink(t, elsewhere, scratch) == measured);
+    }
+}
+
+namespace {
+
+// Unit 0 scaled about (100, 50) by scale(t): the keys' ink follows it.
+class ScalingWarp final : public Warp {
+public:
+    explicit ScalingWarp(double (*scale)(double)) : scale_(scale) {}
+    Embedding embed(KeySide side, const std::vector<Vec2>& points, int) const override {
+        Embedding e = IdentityWarp().embed(side, points);
+        e.unit = 0;
+        return e;
+    }
+    std::unique_ptr<FrameWarp> at(double t) const override { return std::make_unique<Frame>(scale_(t)); }
+
+private:
+    class Frame final : public FrameWarp {
+    public:
+        explicit Frame(double s) : s_(s) {}
+        void apply(const Embedding& e, std::vector<Vec2>& out) const override {
+            out = e.coords;
+            for (Vec2& p : out) p = Vec2(100, 50) + s_ * (p - Vec2(100, 50));
+        }
+
+    private:
+        double s_;
+    };
+    double (*scale_)(double);
+};
+
+struct SampledBudgets {
+    test::TwoPartInterval in{1, 2.0};
+    ScalingWarp warp;
+    IntervalWarp reg;
+    IntervalLayout layout;
+    InkBudget every_frame, sampled;  // an interval of kInkSamples frames, and one frame more
+    std::vector<std::vector<Vec2>> elsewhere[2];
+
+    explicit SampledBudgets(double (*scale)(double))
+        : warp(scale), reg(registration(warp)), layout(in.key(0), in.key(1), reg),
+          every_frame(layout, size_t(InkBudget::kInkSamples)), sampled(layout, size_t(InkBudget::kInkSamples) + 1) {
+        for (int k = 0; k < 2; ++k)
+            for (const Stroke& s : in.strokes[k]) elsewhere[k].push_back(std::vector<Vec2>(s.points.size(), Vec2(500, 500)));
+    }
+    static IntervalWarp registration(const Warp& w) {
+        IntervalWarp r;
+        r.warp = &w;
+        return r;
+    }
+    std::array<std::vector<std::vector<Vec2>>, 2> warped_at(double t) const {
+        std::array<std::vector<std::vector<Vec2>>, 2> w;
+        for (int k = 0; k < 2; ++k) warp_embedded(*warp.at(t), layout.key(k).stroke_embeddings, w[size_t(k)]);
+        return w;
+    }
+};
+
+}  // namespace
+
+TEST_CASE("a long interval's I* is measured at nine times and interpolated between", "[synth][ink]") {
+    const SampledBudgets b([](double t) { return 1 + 2 * t; });
+    InkCanvas scratch;
+    for (double t : {0.0, 0.25, 0.625, 1.0}) {  // sampled times: the same to the bit
+        INFO(t);
+        const auto w = b.warped_at(t);
+        const std::vector<double> measured = b.every_frame.key_ink(t, w.data(), scratch);
+        CHECK(b.sampled.key_ink(t, w.data(), scratch) == measured);
+        CHECK(b.sampled.key_ink(t, b.elsewhere, scratch) == measured);  // not rendered again
+    }
+    const auto w0 = b.warped_at(0), w1 = b.warped_at(1);
+    CHECK(b.every_frame.key_ink(1, w1.data(), scratch)[0] > 2.5 * b.every_frame.key_ink(0, w0.data(), scratch)[0]);
+    for (double t : {0.03, 0.3, 0.61, 0.97}) {  // between: within 1% of the measured ink
+        INFO(t);
+        const auto w = b.warped_at(t);
+        const std::vector<double> measured = b.every_frame.key_ink(t, w.data(), scratch);
+        const std::vector<double> interpolated = b.sampled.key_ink(t, w.data(), scratch);
+        REQUIRE(measured.size() == b.layout.parts().size());
+        REQUIRE(interpolated.size() == measured.size());
+        for (size_t p = 0; p < measured.size(); ++p) CHECK(interpolated[p] == Approx(measured[p]).epsilon(0.01));
+        CHECK(b.sampled.key_ink(t, b.elsewhere, scratch) == interpolated);
+        CHECK_FALSE(b.every_frame.key_ink(t, b.elsewhere, scratch) == measured);  // short intervals: rendered
+    }
+}
+
+TEST_CASE("where a key's sampled ink bends sharply, its frames are rendered", "[synth][ink]") {
+    // Smallest at t = 1/2: the spans on either side of it, t in [3/8, 5/8], bend.
+    const SampledBudgets b([](double t) { return 1 + 4 * std::fabs(t - 0.5); });
+    InkCanvas scratch;
+    for (double t : {0.4, 0.5, 0.6}) {
+        INFO(t);
+        const auto w = b.warped_at(t);
+        CHECK(b.sampled.key_ink(t, w.data(), scratch) == b.every_frame.key_ink(t, w.data(), scratch));
+        CHECK(b.sampled.key_ink(t, b.elsewhere, scratch) == b.every_frame.key_ink(t, b.elsewhere, scratch));
+    }
+    for (double t : {0.1, 0.3, 0.7, 0.9}) {  // straight spans: interpolated
+        INFO(t);
+        const auto w = b.warped_at(t);
+        CHECK(b.sampled.key_ink(t, b.elsewhere, scratch) == b.sampled.key_ink(t, w.data(), scratch));
     }
 }
