@@ -15,6 +15,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # No fused multiply-add: results stay the same bits on every machine and in
 # every run-time clone (lib/core/simd.h).
 add_compile_options(-ffp-contract=off)
+# Math functions need not set errno (nothing reads it): sqrt becomes one
+# instruction, which loops can vectorize. Results are the same bits.
+add_compile_options(-fno-math-errno)
 if(INBETWEEN_WERROR)
   add_compile_options(-Werror)
 endif()

@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
         }
         const std::vector<bench::Row>& rows = bench::stage_rows();
         std::printf("inbetween_bench: %d repetitions, medians, one thread, CPU backend\n\n", reps);
-        std::vector<double> totals, batched_totals;
+        std::vector<double> totals, batched_totals, run_totals;
         std::vector<std::vector<double>> table, batched_table;  // per workload, per row (ms per frame)
         std::vector<double> pre, naive_total, ratio;
         std::vector<size_t> counts, frames;
@@ -168,7 +168,7 @@ int main(int argc, char** argv) {
             counts.push_back(w.candidates[0].size() + w.candidates[1].size());
             frames.push_back(w.times.size());
             std::vector<std::vector<double>> per_row(std::size(rows));
-            std::vector<double> total_times;
+            std::vector<double> total_times, run_times;
             std::vector<ib::FrameSynthesis> exact;
             for (int r = 0; r < reps; ++r) {
                 ib::SynthesisProfile p;
@@ -176,12 +176,14 @@ int main(int argc, char** argv) {
                 exact = synthesize(w, ib::Selection::Exact, &p);
                 const double total = seconds_since(t0);
                 total_times.push_back(total * 1e3 / double(p.frames));
+                run_times.push_back((total - p.diagnostics) * 1e3 / double(p.frames));
                 for (size_t k = 0; k < std::size(rows); ++k) per_row[k].push_back(p.*(rows[k].field) * 1e3 / double(p.frames));
             }
             std::vector<double> col;
             for (auto& v : per_row) col.push_back(median(v));
             table.push_back(col);
             totals.push_back(median(total_times));
+            run_totals.push_back(median(run_times));
             {
                 std::vector<std::vector<double>> rows_b(std::size(rows));
                 std::vector<double> totals_b;
@@ -239,6 +241,10 @@ int main(int argc, char** argv) {
         }
         std::printf("%-40s", "Total (per frame)");
         for (double t : totals) std::printf(" %14.3f", t);
+        // Stage 9 is measured only for the metrics report: a run without
+        // --metrics (SynthesisParams::diagnostics off) costs this much.
+        std::printf("\n%-40s", "Total without diagnostics (no --metrics)");
+        for (double t : run_totals) std::printf(" %14.3f", t);
         std::printf("\n-- per frame, ms (CPU backend, batched selection: Algorithm 2, gamma 1/2, omega 1/4) --\n");
         for (size_t k = 0; k < std::size(rows); ++k) {
             std::printf("%-40s", rows[k].label);

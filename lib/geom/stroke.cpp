@@ -1,14 +1,36 @@
 #include "geom/stroke.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
 
+#include "core/simd.h"
+
 namespace ib {
 
+namespace {
+
+// |p[i + 1] - p[i]| for i < n: the square roots side by side (vectorized);
+// the caller sums them in order, so the total is the same bits as one loop.
+IB_SIMD_CLONES void segment_lengths(const Vec2* __restrict p, size_t n, double* __restrict out) {
+    for (size_t i = 0; i < n; ++i) {
+        const double dx = p[i + 1].x - p[i].x, dy = p[i + 1].y - p[i].y;
+        out[i] = std::sqrt(dx * dx + dy * dy);
+    }
+}
+
+}  // namespace
+
 double arc_length(const std::vector<Vec2>& points) {
+    constexpr size_t kBlock = 64;
+    double lengths[kBlock];
     double len = 0;
-    for (size_t i = 1; i < points.size(); ++i) len += glm::distance(points[i - 1], points[i]);
+    for (size_t i = 0; i + 1 < points.size(); i += kBlock) {
+        const size_t n = std::min(kBlock, points.size() - 1 - i);
+        segment_lengths(points.data() + i, n, lengths);
+        for (size_t k = 0; k < n; ++k) len += lengths[k];
+    }
     return len;
 }
 

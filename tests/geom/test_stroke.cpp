@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
 #include "geom/resample.h"
 #include "support.h"
 
@@ -12,6 +16,19 @@ TEST_CASE("arc length and cumulative length of a polyline", "[geom]") {
     REQUIRE(s.size() == 3);
     CHECK(s[1] == Approx(5.0));
     CHECK(s[2] == Approx(11.0));
+}
+
+TEST_CASE("arc length is the in-order sum of its segments, to the bit, across blocks", "[geom]") {
+    CHECK(arc_length(std::vector<Vec2>{}) == 0.0);
+    CHECK(arc_length(std::vector<Vec2>{{3, 4}}) == 0.0);
+    for (size_t n : {2, 63, 64, 65, 66, 129, 300}) {  // blocks of 64 segments
+        INFO(n);
+        std::vector<Vec2> pts;
+        for (size_t i = 0; i < n; ++i) pts.push_back({0.37 * double(i * i % 17), 1.3 * std::sin(double(i))});
+        double sequential = 0;
+        for (size_t i = 1; i < n; ++i) sequential += glm::distance(pts[i - 1], pts[i]);
+        CHECK(arc_length(pts) == sequential);
+    }
 }
 
 TEST_CASE("weighted resampling keeps the length and the step", "[geom]") {
