@@ -63,18 +63,19 @@ private:
 
 // One row of pixels, walked left to right: a tile is looked up when the
 // walk enters it, not at every pixel (an arithmetic shift floors negative
-// coordinates too).
+// coordinates too; shifting a negative value left would be undefined, so
+// tile origins are multiplied back).
 class TileRow {
 public:
     TileRow(TiledImage& image, int64_t y)
-        : image_(image), ty_(y >> TiledImage::kShift), offset_(size_t((y - (ty_ << TiledImage::kShift)) * kTile)) {}
+        : image_(image), ty_(y >> TiledImage::kShift), offset_(size_t((y - ty_ * kTile) * kTile)) {}
     Pixel& at(int64_t x) {
         const int64_t tx = x >> TiledImage::kShift;
         if (!tile_ || tx != tx_) {
             tile_ = image_.tile(tx, ty_);
             tx_ = tx;
         }
-        return tile_[offset_ + size_t(x - (tx << TiledImage::kShift))];
+        return tile_[offset_ + size_t(x - tx * kTile)];
     }
 
 private:
