@@ -265,8 +265,6 @@ struct InkCanvas::Pixels {
 InkCanvas::InkCanvas(double scale, double tolerance)
     : scale_(scale), tolerance_(tolerance), pixels_(std::make_unique<Pixels>()) {}
 InkCanvas::~InkCanvas() = default;
-InkCanvas::InkCanvas(InkCanvas&&) noexcept = default;
-InkCanvas& InkCanvas::operator=(InkCanvas&&) noexcept = default;
 
 void InkCanvas::reset(double scale, double tolerance) {
     scale_ = scale;

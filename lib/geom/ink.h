@@ -30,8 +30,6 @@ public:
     ~InkCanvas();
     InkCanvas(const InkCanvas&) = delete;
     InkCanvas& operator=(const InkCanvas&) = delete;
-    InkCanvas(InkCanvas&&) noexcept;
-    InkCanvas& operator=(InkCanvas&&) noexcept;
     // A blank canvas again, as InkCanvas(scale, tolerance) would be, that
     // keeps the memory of its pixels: the same ink, without the allocations.
     void reset(double scale = 1.0, double tolerance = 0.0);

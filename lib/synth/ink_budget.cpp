@@ -5,7 +5,6 @@
 
 #include "synth/key_embedding.h"
 
-
 namespace ib {
 
 namespace {
