@@ -1,9 +1,11 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <thread>
 
 #include "core/job_pool.h"
 
@@ -35,10 +37,20 @@ TEST_CASE("the job pool reports the first failing job by index and starts none a
     for (int threads : {1, 3}) {
         INFO("threads " << threads);
         std::atomic<int> after{0};
+        JobPool* self = nullptr;
         JobPool pool(100, threads, [&](size_t j) {
             if (j == 7 || j == 9) throw std::runtime_error("job " + std::to_string(j));
-            if (j > 40) ++after;  // well after the failure: never started
+            // Jobs fetched while job 7 is still throwing (other workers) may
+            // run; they hold their worker until the failure is recorded (at
+            // most 10 s), so that no worker can reach job 41 before it is.
+            if (j > 7 && j <= 40) {
+                const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+                while (!self->skipped(41) && std::chrono::steady_clock::now() < deadline)
+                    std::this_thread::sleep_for(std::chrono::microseconds(50));
+            }
+            if (j > 40) ++after;  // after the failure was recorded: never started
         });
+        self = &pool;
         try {
             pool.join();
             FAIL("no error");
