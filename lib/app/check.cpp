@@ -282,6 +282,7 @@ MetricsBounds parse_metrics_bounds(const std::string& text, const std::string& p
     if (o.has("E_d_max")) b.E_d_max = o.get("E_d_max").number_in(0, 1e9);
     if (o.has("E_f_mean_max")) b.E_f_mean_max = o.get("E_f_mean_max").number_in(0, 1e9);
     if (o.has("key_coverage_min")) b.key_coverage_min = o.get("key_coverage_min").number_in(0, 1);
+    if (o.has("part_coverage_min")) b.part_coverage_min = o.get("part_coverage_min").number_in(0, 1);
     if (o.has("ink_ratio_range")) {
         const JsonValue r = o.get("ink_ratio_range");
         if (r.array_size() != 2) r.fail("expected [low, high]");
@@ -308,11 +309,12 @@ std::vector<BoundCheck> check_bounds(const MetricsBounds& b, const std::vector<M
                               std::to_string(inbetween.size()) + " rows, expected " + std::to_string(*b.inbetween_rows));
     if (b.key_rows) add("key_rows", keys == *b.key_rows,
                         std::to_string(keys) + " rows, expected " + std::to_string(*b.key_rows));
-    double e_d = 0, e_f = 0, coverage = 1, ink_lo = INFINITY, ink_hi = -INFINITY;
+    double e_d = 0, e_f = 0, coverage = 1, part_coverage = 1, ink_lo = INFINITY, ink_hi = -INFINITY;
     for (const MetricsRow* r : inbetween) {
         e_d = std::max(e_d, r->E_d);
         e_f += r->E_f;
         coverage = std::min(coverage, r->key_coverage);
+        part_coverage = std::min(part_coverage, r->part_coverage_min);
         if (r->has_ink) {
             ink_lo = std::min(ink_lo, r->ink_ratio);
             ink_hi = std::max(ink_hi, r->ink_ratio);
@@ -328,6 +330,9 @@ std::vector<BoundCheck> check_bounds(const MetricsBounds& b, const std::vector<M
     if (b.key_coverage_min)
         add("key_coverage_min", coverage >= *b.key_coverage_min,
             "least key coverage " + num(coverage) + ", bound " + bound(*b.key_coverage_min));
+    if (b.part_coverage_min)
+        add("part_coverage_min", part_coverage >= *b.part_coverage_min,
+            "least part coverage " + num(part_coverage) + ", bound " + bound(*b.part_coverage_min));
     if (b.ink_ratio_range) {
         const auto [lo, hi] = *b.ink_ratio_range;
         const bool none = ink_lo > ink_hi;

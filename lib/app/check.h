@@ -65,7 +65,7 @@ FolderCheck compare_folders(const std::string& approved_dir, const std::string& 
 // are not checked.
 struct MetricsBounds {
     std::optional<long> frames, inbetween_rows, key_rows;
-    std::optional<double> E_d_max, E_f_mean_max, key_coverage_min;
+    std::optional<double> E_d_max, E_f_mean_max, key_coverage_min, part_coverage_min;
     std::optional<std::pair<double, double>> ink_ratio_range;
 };
 MetricsBounds parse_metrics_bounds(const std::string& text, const std::string& path);

@@ -20,7 +20,7 @@ static std::string csv_field(const std::string& s) {
 std::string metrics_csv(const std::vector<MetricsRow>& rows, bool timings) {
     std::string o =
         "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
-        "key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95";
+        "key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min";
     o += timings ? ",synthesis_ms\n" : "\n";
     auto num = [](double v) { return format_fixed(v, 6); };
     for (const MetricsRow& r : rows) {
@@ -34,6 +34,9 @@ std::string metrics_csv(const std::vector<MetricsRow>& rows, bool timings) {
         o += "," + num(r.median_length) + "," + num(r.key_median_length);
         o += r.has_ink ? "," + num(r.ink_ratio) + "," + num(r.ink_distance) + "," + num(r.looseness) : ",,,";
         o += r.has_registration ? "," + num(r.registration_mean) + "," + num(r.registration_p95) : ",,";
+        // Appended after the earlier columns, so that scripts reading them by
+        // position keep reading the same values.
+        o += r.key ? "," : "," + num(r.part_coverage_min);
         if (timings) o += "," + format_fixed(r.synthesis_ms, 3);
         o += "\n";
     }

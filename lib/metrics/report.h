@@ -21,6 +21,10 @@ struct MetricsRow {
     // to t, weighted by 1 - t and t) near a synthesized stroke, and the
     // frame's median stroke length against the keys' interpolated median.
     double key_coverage = 1;
+    // The least of the same share taken part by part (docs/method.md,
+    // "Synthesis": parts): a group the frame dropped shows here even when
+    // the rest of the drawing keeps key_coverage high.
+    double part_coverage_min = 1;
     double median_length = 0, key_median_length = 0;
     // Ink diagnostics: rendered ink over the keys' interpolated ink, and the
     // distance of the frame's ink to the keys' ink, in px and relative to

@@ -27,6 +27,7 @@ MetricsRow row(double e_d, double e_f, double coverage, double ink, bool key = f
     r.E_d = e_d;
     r.E_f = e_f;
     r.key_coverage = coverage;
+    r.part_coverage_min = coverage;
     r.has_ink = true;
     r.ink_ratio = ink;
     r.key = key;
@@ -101,6 +102,15 @@ TEST_CASE("check: bounds on the run's metrics report their numbers", "[app][chec
     }
     CHECK(broken == 4);
     CHECK_THROWS_AS(parse_metrics_bounds(R"({"E_d_maks": 1})", "bounds.json"), Error);
+    // A part that lost its strokes fails the part bound, not the whole's.
+    const MetricsBounds parts = parse_metrics_bounds(R"({"key_coverage_min": 0.9, "part_coverage_min": 0.8})", "b.json");
+    std::vector<MetricsRow> dropped = good;
+    dropped[1].part_coverage_min = 0.25;
+    for (const BoundCheck& c : check_bounds(parts, dropped, 3)) {
+        CHECK(c.ok == (c.name != "part_coverage_min"));
+        if (c.name == "part_coverage_min") CHECK(c.detail == "least part coverage 0.25, bound 0.8");
+    }
+    CHECK(check_bounds(parts, dropped, 3).size() == 2);
     CHECK_THROWS_AS(parse_metrics_bounds(R"({"ink_ratio_range": [2, 1]})", "bounds.json"), Error);
 }
 

@@ -29,6 +29,7 @@ TEST_CASE("a run's metrics rows: one per inbetween and layer, and one per key af
         CHECK(rows[i].strokes == r.frames[i + 1].drawing.layers[0].strokes.size());
         CHECK(rows[i].E_d < 0.05);
         CHECK(rows[i].has_ink);
+        CHECK(rows[i].part_coverage_min == rows[i].key_coverage);  // one part
     }
     CHECK(rows[4].key);
     CHECK(rows[4].frame == 5);
@@ -37,4 +38,23 @@ TEST_CASE("a run's metrics rows: one per inbetween and layer, and one per key af
     for (const OutputFrame& f : r.frames) append_metrics_rows(f, streamed);
     REQUIRE(streamed.size() == rows.size());
     for (size_t i = 0; i < rows.size(); ++i) CHECK(streamed[i].E_f == rows[i].E_f);
+}
+
+TEST_CASE("a metrics row's part coverage is its least covered part's", "[app][metrics]") {
+    OutputFrame f;
+    f.drawing.layers.resize(2);
+    f.layers.resize(2);
+    for (LayerFrame& lf : f.layers) {
+        lf.state = LayerState::Inbetween;
+        lf.has_metrics = true;
+    }
+    f.layers[0].synthesis.key_coverage = 0.85;
+    f.layers[0].synthesis.part_coverage = {0.9, 0.25, 0.95};  // a group that lost its strokes
+    f.layers[1].synthesis.key_coverage = 0.75;                // a layer measured without parts
+    std::vector<MetricsRow> rows;
+    append_metrics_rows(f, rows);
+    REQUIRE(rows.size() == 2);
+    CHECK(rows[0].key_coverage == 0.85);
+    CHECK(rows[0].part_coverage_min == 0.25);
+    CHECK(rows[1].part_coverage_min == 0.75);
 }

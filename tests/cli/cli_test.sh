@@ -185,7 +185,7 @@ run 2 "$k1" "$k2" --timing bouncy
 
 # Metrics report: valid CSV, reproducible, read-only for the frames.
 run 0 "$k1" "$k2" -n 5 -o "$work/r" --metrics "$work/r.csv" --threads 1
-check "report header" test "$(head -1 "$work/r.csv")" = "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95"
+check "report header" test "$(head -1 "$work/r.csv")" = "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min"
 check "one row per inbetween, one for the key" test "$(wc -l <"$work/r.csv")" -eq 7
 check "key row last" test "$(tail -1 "$work/r.csv" | cut -d, -f1,4)" = "6,key"
 check "metrics do not change frames" diff -r "$work/a" "$work/r"
