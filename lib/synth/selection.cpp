@@ -66,7 +66,7 @@ public:
             if (available[i] && usable(i, initial[i]))
                 for (int p = 0; p < passes_; ++p) heap_[p][int(candidates[i].side)].push_back(entry(i, initial[i]));
         for (int p = 0; p < passes_; ++p)
-            for (auto& h : heap_[p]) std::make_heap(h.begin(), h.end(), below);
+            for (auto& h : heap_[p]) std::make_heap(h.begin(), h.end(), Below());
     }
 
     // After each subtraction from D*: every C may have fallen.
@@ -78,19 +78,19 @@ public:
         // Without a length test the passes differ in nothing: one heap serves.
         std::vector<Entry>& h = heap_[passes_ == 2 ? pass : 0][int(side)];
         while (!h.empty()) {
-            std::pop_heap(h.begin(), h.end(), below);
-            const Entry e = h.back();
-            h.pop_back();
-            const size_t i = size_t(e.index);
-            if (!available_[i]) continue;
-            if (passes_ == 2 && candidates_[i].length > 2 * remaining) continue;
-            const double c = covered_now(i, coverage);
-            if (!usable(i, c)) continue;  // C only falls: never usable again
-            h.push_back(entry(i, c));
-            std::push_heap(h.begin(), h.end(), below);
-            if (h.front().index == e.index) {  // at least every other bound
+            const size_t i = size_t(h.front().index);
+            const bool gone = !available_[i] || (passes_ == 2 && candidates_[i].length > 2 * remaining);
+            const double c = gone ? 0.0 : covered_now(i, coverage);
+            if (gone || !usable(i, c)) {  // C only falls: never usable again
+                std::pop_heap(h.begin(), h.end(), Below());
+                h.pop_back();
+                continue;
+            }
+            // The top's bound made exact: still first when it ranks above
+            // both children (each the first of its subtree), else it sinks.
+            if (sift_down(h, entry(i, c))) {
                 covered = c;
-                return e.index;
+                return int(i);
             }
         }
         return -1;
@@ -102,11 +102,30 @@ private:
         int index;
     };
     // Heap order: a below b when b ranks first (higher score, then higher C,
-    // then lower index).
-    static bool below(const Entry& a, const Entry& b) {
-        if (a.score != b.score) return a.score < b.score;
-        if (a.covered != b.covered) return a.covered < b.covered;
-        return a.index > b.index;
+    // then lower index). A type, not a function pointer, so that the heap's
+    // loops inline it.
+    struct Below {
+        bool operator()(const Entry& a, const Entry& b) const {
+            if (a.score != b.score) return a.score < b.score;
+            if (a.covered != b.covered) return a.covered < b.covered;
+            return a.index > b.index;
+        }
+    };
+    // Puts `top` in place of h's first entry and lets it sink to where the
+    // heap order holds (std::push_heap's layout: children of k at 2k + 1 and
+    // 2k + 2). True when it stays first.
+    static bool sift_down(std::vector<Entry>& h, const Entry& top) {
+        const Below below;
+        const size_t n = h.size();
+        size_t k = 0;
+        for (size_t child = 1; child < n; child = 2 * k + 1) {
+            if (child + 1 < n && below(h[child], h[child + 1])) ++child;
+            if (!below(top, h[child])) break;
+            h[k] = h[child];
+            k = child;
+        }
+        h[k] = top;
+        return k == 0;
     }
     Entry entry(size_t i, double c) const {
         const bool share = !paper_ && rule_.criterion == CoverageCriterion::Share;

@@ -8,11 +8,6 @@
 
 namespace ib {
 
-Vec2 bilinear(const std::vector<Vec2>& P, const Quad& q, double u, double v) {
-    return (1 - u) * (1 - v) * P[size_t(q[0])] + u * (1 - v) * P[size_t(q[1])] + u * v * P[size_t(q[2])] +
-           (1 - u) * v * P[size_t(q[3])];
-}
-
 bool inverse_bilinear(const std::vector<Vec2>& P, const Quad& q, const Vec2& p, double& u, double& v) {
     const Vec2 a = P[size_t(q[0])], b = P[size_t(q[1])], c = P[size_t(q[2])], d = P[size_t(q[3])];
     // f(u, v) = a + u e + v f + uv g - p.

@@ -36,8 +36,12 @@ struct LatticeCoords {
     double u = 0, v = 0;
 };
 
-// Bilinear interpolation in quad q of configuration `positions`.
-Vec2 bilinear(const std::vector<Vec2>& positions, const Quad& q, double u, double v);
+// Bilinear interpolation in quad q of configuration `positions` (inline:
+// every candidate point is warped by it at every frame).
+inline Vec2 bilinear(const std::vector<Vec2>& P, const Quad& q, double u, double v) {
+    return (1 - u) * (1 - v) * P[size_t(q[0])] + u * (1 - v) * P[size_t(q[1])] + u * v * P[size_t(q[2])] +
+           (1 - u) * v * P[size_t(q[3])];
+}
 
 // Inverse bilinear map: (u, v) with bilinear(q, u, v) = p, by Newton's method
 // (exact for parallelograms in one step, converges in a few for strongly
