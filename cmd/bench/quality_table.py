@@ -144,7 +144,9 @@ def main():
                 continue
             line = f"{name:16} {label:24} "
             flag = ""
-            if before:
+            if before and all(x != x for x in before[label]):  # a build without the column
+                line += f"{'(not measured)':>21} "
+            elif before:
                 bv = before[label]
                 line += f"{min(bv):10.4f}–{max(bv):<10.4f} "
                 if worse(av, bv, direction):
