@@ -24,8 +24,8 @@ double FramePreparation::fade(int side, double t) const {
     return std::min(1.0, d / params_.key_fade);
 }
 
-void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper,
-                                InkCanvas& ink_canvas) const {
+void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper, InkCanvas& ink_canvas,
+                               Candidates candidates) const {
     PhaseTimer timer(profile_);
     pf.t = t;
     pf.warp = layout_.warp().at(t);
@@ -35,7 +35,7 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
         for (size_t i = 0; i < pf.warped_keys[k].size(); ++i)
             pf.warped_key_length[k][i] = arc_length(pf.warped_keys[k][i]);
     }
-    warp_candidates(pf);
+    warp_candidates(pf, candidates);
     timer.charge(&SynthesisProfile::warping);
     pf.key_ink.clear();
     if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys, ink_canvas);
@@ -51,23 +51,32 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
 
 // Stage 3: the candidates warped to t (S_k(t), Sec. 3.2), faded towards
 // their warped key stroke near their key, with their consensus weight.
-void FramePreparation::warp_candidates(PreparedFrame& pf) const {
+void FramePreparation::warp_candidates(PreparedFrame& pf, Candidates which) const {
     pf.cands.resize(layout_.candidate_count());
+    pf.warped.assign(pf.cands.size(), 0);
     for (size_t g = 0; g < pf.cands.size(); ++g) {
         const int side = layout_.side_of(g);
         FrameCandidate& fc = pf.cands[g];
         fc.side = KeySide(side);
         fc.key_stroke = layout_.candidate(g).key_stroke_index;
-        pf.warp->apply(layout_.embedding_of(g), fc.points);
-        const double a = fade(side, pf.t);
-        if (a < 1) {
-            const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
-            for (size_t i = 0; i < fc.points.size() && i < key.size(); ++i)
-                fc.points[i] = key[i] + a * (fc.points[i] - key[i]);
-        }
-        fc.length = arc_length(fc.points);
         fc.weight = consensus_weight_[size_t(side)][size_t(fc.key_stroke)];
+        if (which == Candidates::All) warp_candidate(pf, g);
     }
+}
+
+void FramePreparation::warp_candidate(PreparedFrame& pf, size_t g) const {
+    if (pf.warped[g]) return;
+    FrameCandidate& fc = pf.cands[g];
+    const int side = int(fc.side);
+    pf.warp->apply(layout_.embedding_of(g), fc.points);
+    const double a = fade(side, pf.t);
+    if (a < 1) {
+        const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
+        for (size_t i = 0; i < fc.points.size() && i < key.size(); ++i)
+            fc.points[i] = key[i] + a * (fc.points[i] - key[i]);
+    }
+    fc.length = arc_length(fc.points);
+    pf.warped[g] = 1;
 }
 
 void FramePreparation::stamp_part(size_t p, const PreparedFrame& pf, DensityEngine& engine,

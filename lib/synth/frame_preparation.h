@@ -19,7 +19,10 @@ namespace ib {
 
 struct PreparedFrame {
     double t = 0;
-    std::vector<FrameCandidate> cands;  // with the key fade, by global id
+    // With the key fade, by global id. The points and length of cands[g] are
+    // those at t where warped[g]; the others are left from an earlier frame.
+    std::vector<FrameCandidate> cands;
+    std::vector<char> warped;
     // The warp at t: where it alone places the candidates (the reference
     // flow of the strokes emitted, Sec. 4.2).
     std::shared_ptr<const FrameWarp> warp;
@@ -46,10 +49,19 @@ public:
     // Null unless the length budget is LengthBudget::Ink.
     const InkBudget* ink_budget() const { return ink_budget_.get(); }
 
+    // Which candidates stage 3 warps: every one, or none until
+    // warp_candidate asks (on one thread, where a frame warps only those it
+    // may keep or pick: about half, beside the strategy's kept strokes and
+    // their siblings).
+    enum class Candidates { All, OnDemand };
     // Stage 3 and, with `stamper`, stage 4 for every part: frame t into `pf`.
     // Reads only what the constructor set, so it may run on another thread,
     // with its own `ink_canvas` (where I* is rendered; its memory is reused).
-    void prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper, InkCanvas& ink_canvas) const;
+    void prepare(double t, PreparedFrame& pf, CpuDensityEngine* stamper, InkCanvas& ink_canvas,
+                 Candidates candidates = Candidates::All) const;
+    // Candidate g warped to pf.t (S_k(t)), unless it is already: the same
+    // points and length whenever it is called.
+    void warp_candidate(PreparedFrame& pf, size_t g) const;
 
     // Stage 4: a part's D* = (1 - t) D1(t) + t D2(t) from its warped key
     // strokes (Sec. 3.2), stamped on `engine` with weights 1 - t and t (the
@@ -59,7 +71,7 @@ public:
 
 private:
     double fade(int side, double t) const;
-    void warp_candidates(PreparedFrame& pf) const;
+    void warp_candidates(PreparedFrame& pf, Candidates which) const;
 
     const IntervalLayout& layout_;
     const SynthesisParams& params_;

@@ -32,8 +32,8 @@ struct FrameSynthesis {
     double L_star = 0;                   // L*
     double selected_length[2] = {0, 0};  // L(Ŝ1), L(Ŝ2)
     double target_integral = 0;          // I[D*] before synthesis (all parts)
-    double max_candidate_length = 0;     // longest candidate at this frame
-    double min_candidate_length = 0;     // shortest candidate at this frame
+    // Longest and shortest candidate the frame could keep or pick (0: none).
+    double max_candidate_length = 0, min_candidate_length = 0;
     // Diagnostics (docs/metrics.md): key coverage is the share of both keys'
     // points, warped to t and weighted by 1 - t and t, within
     // kCoverageRadius of a synthesized stroke; per part likewise.

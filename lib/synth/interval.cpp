@@ -1,6 +1,7 @@
 #include "synth/interval.h"
 
 #include <chrono>
+#include <limits>
 #include <future>
 
 #include "core/error.h"
@@ -53,19 +54,21 @@ public:
           previous_warp_(layout_.warp().at(0.0)) {}
 
     // Stages 4-8 on a prepared frame; frames in order, fi = 0, 1, ...
-    FrameSynthesis frame(int fi, const PreparedFrame& pf);
+    FrameSynthesis frame(int fi, PreparedFrame& pf);
     // Where the ink budget renders the frame's strokes; on one thread the
     // preparation renders I* there too, so one canvas's memory serves both.
     InkCanvas& ink_canvas() { return ink_canvas_; }
 
 private:
     void stamp_target(const PreparedFrame& pf, PartFrame& part, FrameSynthesis& out);
-    void keep_strokes(const PreparedFrame& pf, int fi, PartFrame& part, std::vector<char>& eligible);
+    void keep_strokes(PreparedFrame& pf, int fi, PartFrame& part, std::vector<char>& eligible);
     void exclude_with_siblings(size_t g, std::vector<char>& eligible) const;
     std::vector<int> select(const PreparedFrame& pf, const PartFrame& part, const std::vector<char>& eligible,
                             double selected[2]);
-    void synthesize_part(int fi, const PreparedFrame& pf, PartFrame& part, std::vector<char>& eligible,
+    void synthesize_part(int fi, PreparedFrame& pf, PartFrame& part, std::vector<char>& eligible,
                          std::vector<char>& shown, FrameSynthesis& out);
+    void warp_considered(PreparedFrame& pf, const PartFrame& part, const std::vector<char>& eligible,
+                         FrameSynthesis& out) const;
 
     const IntervalLayout& layout_;
     const FramePreparation& preparation_;
@@ -107,10 +110,11 @@ void IntervalSynthesis::stamp_target(const PreparedFrame& pf, PartFrame& part, F
 // criterion a kept stroke also takes its key stroke's other candidates out;
 // under the balanced budget a kept stroke is let go when its side already
 // holds its share of L* (so frames near a key are not held by the other key).
-void IntervalSynthesis::keep_strokes(const PreparedFrame& pf, int fi, PartFrame& part, std::vector<char>& eligible) {
+void IntervalSynthesis::keep_strokes(PreparedFrame& pf, int fi, PartFrame& part, std::vector<char>& eligible) {
     const bool share = params_.rule.criterion == CoverageCriterion::Share;
     for (size_t g : layout_.parts()[part.index].candidates) {
         if (strategy_.kept(g, fi)) {
+            preparation_.warp_candidate(pf, g);
             std::vector<Vec2> pts = strategy_.perturbed(g, fi, pf.cands[g].points, ink_offset_for(params_));
             const int side = layout_.side_of(g);
             const double length = arc_length(pts);
@@ -153,7 +157,24 @@ std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFr
 
 // Stages 4-7 for one part: D*, the strategy's kept strokes, the picks, the
 // output strokes (and the ink budget's widths); `shown` marks its strokes.
-void IntervalSynthesis::synthesize_part(int fi, const PreparedFrame& pf, PartFrame& part, std::vector<char>& eligible,
+// Stage 3 for what the part may keep or pick (its kept strokes are warped
+// already): the other candidates are never read at this frame. The longest
+// and shortest of them are the frame's.
+void IntervalSynthesis::warp_considered(PreparedFrame& pf, const PartFrame& part, const std::vector<char>& eligible,
+                                        FrameSynthesis& out) const {
+    auto consider = [&](size_t g) {
+        out.max_candidate_length = std::max(out.max_candidate_length, pf.cands[g].length);
+        out.min_candidate_length = std::min(out.min_candidate_length, pf.cands[g].length);
+    };
+    for (size_t g : layout_.parts()[part.index].candidates) {
+        if (!eligible[g]) continue;
+        preparation_.warp_candidate(pf, g);
+        consider(g);
+    }
+    for (size_t g : part.kept_ids) consider(g);
+}
+
+void IntervalSynthesis::synthesize_part(int fi, PreparedFrame& pf, PartFrame& part, std::vector<char>& eligible,
                                         std::vector<char>& shown, FrameSynthesis& out) {
     PhaseTimer timer(profile_);
     const Part& p = layout_.parts()[part.index];
@@ -162,6 +183,8 @@ void IntervalSynthesis::synthesize_part(int fi, const PreparedFrame& pf, PartFra
     for (size_t g : p.candidates) eligible[g] = 1;
     keep_strokes(pf, fi, part, eligible);
     timer.charge(&SynthesisProfile::selection);
+    warp_considered(pf, part, eligible, out);
+    timer.charge(&SynthesisProfile::warping);
     const std::vector<int> picks = select(pf, part, eligible, part.selected);
     timer = PhaseTimer(profile_);
     const FrameAssembler assembler(layout_, *pf.warp, *previous_warp_);
@@ -182,24 +205,21 @@ void IntervalSynthesis::synthesize_part(int fi, const PreparedFrame& pf, PartFra
     timer.charge(&SynthesisProfile::other);
 }
 
-FrameSynthesis IntervalSynthesis::frame(int fi, const PreparedFrame& pf) {
+FrameSynthesis IntervalSynthesis::frame(int fi, PreparedFrame& pf) {
     PhaseTimer timer(profile_);
     FrameSynthesis out;
     out.t = pf.t;
     if (profile_) ++profile_->frames;
-    out.min_candidate_length = pf.cands.empty() ? 0 : pf.cands[0].length;
-    for (const FrameCandidate& c : pf.cands) {
-        out.max_candidate_length = std::max(out.max_candidate_length, c.length);
-        out.min_candidate_length = std::min(out.min_candidate_length, c.length);
-    }
     std::vector<char> shown(pf.cands.size(), 0);
     std::vector<char> eligible(pf.cands.size(), 0);
+    out.min_candidate_length = std::numeric_limits<double>::infinity();
     timer.charge(&SynthesisProfile::other);
     for (size_t p = 0; p < layout_.parts().size(); ++p) {
         PartFrame part;
         part.index = p;
         synthesize_part(fi, pf, part, eligible, shown, out);
     }
+    if (!(out.min_candidate_length < std::numeric_limits<double>::infinity())) out.min_candidate_length = 0;
     timer = PhaseTimer(profile_);
     // Stage 8: the strategy's histories; appearing strokes get their lifetime (Δa).
     strategy_.update(fi, shown);
@@ -267,7 +287,7 @@ void synthesize_interval(const IntervalInput& interval, const std::vector<double
     PreparedFrame pf;
     for (size_t f = 0; f < times.size(); ++f) {
         const auto started = std::chrono::steady_clock::now();
-        preparation.prepare(times[f], pf, nullptr, synthesis.ink_canvas());
+        preparation.prepare(times[f], pf, nullptr, synthesis.ink_canvas(), FramePreparation::Candidates::OnDemand);
         FrameSynthesis frame = synthesis.frame(int(f), pf);
         PhaseTimer timer(profile);
         measure_diagnostics(layout, params, pf, frame);

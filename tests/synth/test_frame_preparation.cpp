@@ -74,3 +74,27 @@ TEST_CASE("a part's D* blends its warped keys and is the same stamped ahead or o
         CHECK(target.integral() == Approx(60).epsilon(0.02));
     }
 }
+
+TEST_CASE("candidates warped on demand are those warped up front, and the others wait", "[synth][preparation]") {
+    Prepared s;
+    s.params.key_fade = 0.25;
+    const FramePreparation preparation(s.layout, s.params, nullptr);
+    PreparedFrame all, lazy;
+    InkCanvas canvas;
+    preparation.prepare(0.1, all, nullptr, canvas);
+    preparation.prepare(0.1, lazy, nullptr, canvas, FramePreparation::Candidates::OnDemand);
+    REQUIRE(lazy.cands.size() == all.cands.size());
+    for (size_t g = 0; g < all.cands.size(); ++g) {
+        CHECK(all.warped[g]);
+        CHECK_FALSE(lazy.warped[g]);
+        CHECK(lazy.cands[g].side == all.cands[g].side);
+        CHECK(lazy.cands[g].key_stroke == all.cands[g].key_stroke);
+        CHECK(lazy.cands[g].weight == all.cands[g].weight);
+    }
+    preparation.warp_candidate(lazy, 1);
+    preparation.warp_candidate(lazy, 1);  // once only: the fade is not applied twice
+    CHECK(lazy.warped[1]);
+    CHECK_FALSE(lazy.warped[0]);
+    CHECK(lazy.cands[1].points == all.cands[1].points);
+    CHECK(lazy.cands[1].length == all.cands[1].length);
+}
