@@ -110,8 +110,7 @@ public:
                 for (const Vec2& p : *candidates[i]) s_.cells.push_back(grid.cell_of(p));
         }
         s_.offsets[candidates.size()] = s_.cells.size();
-        s_.covered.assign(candidates.size(), 0.0);
-        for (size_t i = 0; i < candidates.size(); ++i) s_.covered[i] = refresh(i);
+        s_.covered.assign(candidates.size(), 0.0);  // summed when asked for (covered())
     }
 
     const std::vector<double>& covered() override {
