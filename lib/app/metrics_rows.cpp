@@ -43,8 +43,8 @@ void append_metrics_rows(const OutputFrame& f, std::vector<MetricsRow>& rows) {
         r.E_m = lf.metrics.E_m;
         r.E_d = lf.E_d;
         r.key_coverage = lf.synthesis.key_coverage;
-        r.part_coverage_min = lf.synthesis.part_coverage.empty() ? lf.synthesis.key_coverage : 1.0;
-        for (double c : lf.synthesis.part_coverage) r.part_coverage_min = std::min(r.part_coverage_min, c);
+        const std::vector<double>& parts = lf.synthesis.part_coverage;
+        r.part_coverage_min = parts.empty() ? r.key_coverage : *std::min_element(parts.begin(), parts.end());
         r.median_length = lf.synthesis.median_length;
         r.key_median_length = lf.synthesis.key_median_length;
         r.ink_ratio = lf.synthesis.ink_ratio;

@@ -1,8 +1,8 @@
 #include "synth/interval.h"
 
 #include <chrono>
-#include <limits>
 #include <future>
+#include <limits>
 
 #include "core/error.h"
 #include "synth/frame_assembler.h"
