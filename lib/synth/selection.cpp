@@ -40,17 +40,59 @@ struct SelectionStart {
     std::unique_ptr<Coverage> coverage;
 };
 
+// The eligible candidates of each key stroke (siblings), built once per call
+// so that the one-per-key-stroke rule, the length pass and the arg-max's
+// groups touch only them. A candidate without a key stroke is a group of its own.
+class Siblings {
+public:
+    Siblings(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible)
+        : group_(candidates.size(), -1) {
+        std::vector<int> index[2];  // key stroke -> group, per side
+        for (size_t i = 0; i < candidates.size(); ++i) {
+            if (!eligible[i]) continue;
+            if (candidates[i].key_stroke < 0) {
+                group_[i] = int(members_.size());
+                members_.push_back({int(i)});
+                continue;
+            }
+            std::vector<int>& side = index[int(candidates[i].side)];
+            const size_t k = size_t(candidates[i].key_stroke);
+            if (k >= side.size()) side.resize(k + 1, -1);
+            if (side[k] < 0) {
+                side[k] = int(members_.size());
+                members_.emplace_back();
+            }
+            group_[i] = side[k];
+            members_[size_t(side[k])].push_back(int(i));
+        }
+    }
+    // Eligible candidates of i's key stroke (i included); none when i is not eligible.
+    const std::vector<int>& of(size_t i) const { return group_[i] < 0 ? none_ : members_[size_t(group_[i])]; }
+    int group_of(size_t i) const { return group_[i]; }
+    size_t groups() const { return members_.size(); }
+
+private:
+    std::vector<int> group_;
+    std::vector<std::vector<int>> members_;
+    std::vector<int> none_;
+};
+
 // The arg-max of Algorithm 1 line 9 under a SelectionRule: the score is C or
 // C / C_0 (times the candidate's weight); under the balanced budget a
 // candidate longer than twice the remaining length L* - L(Ŝ) would leave
 // L(Ŝ) further from L* and is passed over. Ties go to the larger C, then the
 // lowest index.
 //
-// Kept lazily, per side, in a heap of scores as last computed: picks only
+// Kept lazily, per side, in heaps of scores as last computed: picks only
 // subtract from D*, so a candidate's C never grows within the loop and its
-// last score bounds its score now. The top is recomputed (Coverage::refresh)
-// until one is still at least the next one's bound: that one is the arg-max,
-// and most candidates are never looked at again.
+// last score bounds its score now. The first is recomputed
+// (Coverage::refresh) until one is still at least every other bound: that
+// one is the arg-max, and most candidates are never looked at again. The
+// heaps have two levels: one per key stroke (its siblings, drawn over one
+// another, so a pick lowers many of them at once), and one of those by their
+// first. A recomputed score then sinks through two small heaps instead of one
+// of every candidate, and the siblings a pick rules out leave a small heap.
+// Any such bounds give the same arg-max: the order is total.
 class LazyArgMax {
 public:
     // Which length a pass holds a pick to: its side's share of L* left (or
@@ -58,16 +100,13 @@ public:
     // candidate once too long for a pass stays too long for it.
     enum Pass { SideShare = 0, Total = 1 };
 
+    // `groups_leave_whole`: a pick takes its siblings out too (one per key stroke).
     LazyArgMax(const std::vector<FrameCandidate>& candidates, const std::vector<char>& available,
-               const std::vector<double>& initial, const SelectionRule& rule, bool paper)
-        : candidates_(candidates), available_(available), initial_(initial), rule_(rule), paper_(paper),
-          passes_(!paper && balanced(rule.budget) ? 2 : 1), covered_(initial), covered_at_(initial.size(), 0) {
-        for (size_t i = 0; i < candidates.size(); ++i)
-            if (available[i] && usable(i, initial[i]))
-                for (int p = 0; p < passes_; ++p) heap_[p][int(candidates[i].side)].push_back(entry(i, initial[i]));
-        for (int p = 0; p < passes_; ++p)
-            for (auto& h : heap_[p]) std::make_heap(h.begin(), h.end(), Below());
-    }
+               const std::vector<double>& initial, const Siblings& groups, const SelectionRule& rule, bool paper,
+               bool groups_leave_whole)
+        : candidates_(candidates), available_(available), initial_(initial), groups_(groups), rule_(rule),
+          paper_(paper), groups_leave_whole_(groups_leave_whole),
+          passes_(!paper && balanced(rule.budget) ? 2 : 1), covered_(initial), covered_at_(initial.size(), 0) {}
 
     // After each subtraction from D*: every C may have fallen.
     void subtracted() { ++version_; }
@@ -76,21 +115,33 @@ public:
     // (when the budget is balanced), -1 if none; its C now in `covered`.
     int best(KeySide side, Pass pass, double remaining, Coverage& coverage, double& covered) {
         // Without a length test the passes differ in nothing: one heap serves.
-        std::vector<Entry>& h = heap_[passes_ == 2 ? pass : 0][int(side)];
-        while (!h.empty()) {
-            const size_t i = size_t(h.front().index);
-            const bool gone = !available_[i] || (passes_ == 2 && candidates_[i].length > 2 * remaining);
+        Heaps& hs = heaps(passes_ == 2 ? pass : 0, side);
+        std::vector<Entry>& first = hs.firsts;
+        while (!first.empty()) {
+            const int g = first.front().group;
+            Entry* h = &hs.members[hs.start[size_t(g)]];
+            uint32_t& n = hs.size[size_t(g)];
+            const size_t i = size_t(h[0].index);
+            const bool unavailable = !available_[i];
+            if (unavailable && groups_leave_whole_) n = 0;  // a sibling was picked: the group is done
+            const bool gone = unavailable || (passes_ == 2 && candidates_[i].length > 2 * remaining);
             const double c = gone ? 0.0 : covered_now(i, coverage);
-            if (gone || !usable(i, c)) {  // C only falls: never usable again
-                std::pop_heap(h.begin(), h.end(), Below());
-                h.pop_back();
+            if (n > 0 && (gone || !usable(i, c))) {  // C only falls: never usable again
+                std::pop_heap(h, h + n, Below());
+                --n;
+            } else if (n > 0 && sift_down(h, n, entry(i, c, g))) {
+                // The first of its group; first overall when still above the other groups' firsts.
+                if (sift_down(first.data(), first.size(), h[0])) {
+                    covered = c;
+                    return int(i);
+                }
                 continue;
             }
-            // The top's bound made exact: still first when it ranks above
-            // both children (each the first of its subtree), else it sinks.
-            if (sift_down(h, entry(i, c))) {
-                covered = c;
-                return int(i);
+            if (n == 0) {
+                std::pop_heap(first.begin(), first.end(), Below());
+                first.pop_back();
+            } else {
+                sift_down(first.data(), first.size(), h[0]);
             }
         }
         return -1;
@@ -99,7 +150,7 @@ public:
 private:
     struct Entry {
         double score, covered;
-        int index;
+        int index, group;
     };
     // Heap order: a below b when b ranks first (higher score, then higher C,
     // then lower index). A type, not a function pointer, so that the heap's
@@ -111,12 +162,49 @@ private:
             return a.index > b.index;
         }
     };
+    // One pass and side: each group's candidates in a heap of their own
+    // (members[start[g] .. start[g] + size[g])), and the heap of each
+    // non-empty group's first.
+    struct Heaps {
+        bool built = false;
+        std::vector<Entry> members, firsts;
+        std::vector<uint32_t> start, size;
+    };
+    // Built when a pass first asks, from C_0 (a bound at any time) and the
+    // candidates still available.
+    Heaps& heaps(int pass, KeySide side) {
+        Heaps& hs = heaps_[pass][int(side)];
+        if (hs.built) return hs;
+        hs.built = true;
+        const size_t ngroups = groups_.groups();
+        hs.start.assign(ngroups + 1, 0);
+        hs.size.assign(ngroups, 0);
+        auto member = [&](size_t i) {
+            return available_[i] && candidates_[i].side == side && usable(i, initial_[i]) && groups_.group_of(i) >= 0;
+        };
+        for (size_t i = 0; i < candidates_.size(); ++i)
+            if (member(i)) ++hs.start[size_t(groups_.group_of(i)) + 1];
+        for (size_t g = 0; g < ngroups; ++g) hs.start[g + 1] += hs.start[g];
+        hs.members.resize(hs.start[ngroups]);
+        for (size_t i = 0; i < candidates_.size(); ++i) {
+            if (!member(i)) continue;
+            const int g = groups_.group_of(i);
+            hs.members[hs.start[size_t(g)] + hs.size[size_t(g)]++] = entry(i, initial_[i], g);
+        }
+        for (size_t g = 0; g < ngroups; ++g) {
+            if (hs.size[g] == 0) continue;
+            Entry* h = &hs.members[hs.start[g]];
+            std::make_heap(h, h + hs.size[g], Below());
+            hs.firsts.push_back(h[0]);
+        }
+        std::make_heap(hs.firsts.begin(), hs.firsts.end(), Below());
+        return hs;
+    }
     // Puts `top` in place of h's first entry and lets it sink to where the
     // heap order holds (std::push_heap's layout: children of k at 2k + 1 and
     // 2k + 2). True when it stays first.
-    static bool sift_down(std::vector<Entry>& h, const Entry& top) {
+    static bool sift_down(Entry* h, size_t n, const Entry& top) {
         const Below below;
-        const size_t n = h.size();
         size_t k = 0;
         for (size_t child = 1; child < n; child = 2 * k + 1) {
             if (child + 1 < n && below(h[child], h[child + 1])) ++child;
@@ -127,9 +215,9 @@ private:
         h[k] = top;
         return k == 0;
     }
-    Entry entry(size_t i, double c) const {
+    Entry entry(size_t i, double c, int group) const {
         const bool share = !paper_ && rule_.criterion == CoverageCriterion::Share;
-        return {share ? candidates_[i].weight * c / initial_[i] : c, c, int(i)};
+        return {share ? candidates_[i].weight * c / initial_[i] : c, c, int(i), group};
     }
     // Share: any candidate on the target (C_0 > 0) may fill the budget,
     // ranked by what is left along it; Paper criterion: C > 0 (line 10),
@@ -150,42 +238,14 @@ private:
     const std::vector<FrameCandidate>& candidates_;
     const std::vector<char>& available_;
     const std::vector<double>& initial_;
+    const Siblings& groups_;
     const SelectionRule& rule_;
-    bool paper_;
-    int passes_;                     // heaps per side: 2 under the balanced budget's length test
-    std::vector<Entry> heap_[2][2];  // per Pass and side
+    bool paper_, groups_leave_whole_;
+    int passes_;              // heaps per side: 2 under the balanced budget's length test
+    Heaps heaps_[2][2];       // per Pass and side
     std::vector<double> covered_;
     std::vector<uint64_t> covered_at_;
     uint64_t version_ = 0;
-};
-
-// The eligible candidates of each key stroke (siblings), built once per call
-// so that the one-per-key-stroke rule and the length pass touch only them.
-class Siblings {
-public:
-    Siblings(const std::vector<FrameCandidate>& candidates, const std::vector<char>& eligible)
-        : group_(candidates.size(), -1) {
-        std::vector<int> index[2];  // key stroke -> group, per side
-        for (size_t i = 0; i < candidates.size(); ++i) {
-            if (!eligible[i] || candidates[i].key_stroke < 0) continue;
-            std::vector<int>& side = index[int(candidates[i].side)];
-            const size_t k = size_t(candidates[i].key_stroke);
-            if (k >= side.size()) side.resize(k + 1, -1);
-            if (side[k] < 0) {
-                side[k] = int(members_.size());
-                members_.emplace_back();
-            }
-            group_[i] = side[k];
-            members_[size_t(side[k])].push_back(int(i));
-        }
-    }
-    // Eligible candidates of i's key stroke (i included); none when i has no key stroke.
-    const std::vector<int>& of(size_t i) const { return group_[i] < 0 ? none_ : members_[size_t(group_[i])]; }
-
-private:
-    std::vector<int> group_;
-    std::vector<std::vector<int>> members_;
-    std::vector<int> none_;
 };
 
 // The balanced budget's last step: L(Ŝ) is a sum of whole strokes, so a
@@ -239,8 +299,8 @@ std::vector<int> select_strokes(const SelectionProblem& problem, DensityEngine& 
     std::vector<int> picks;
     const bool paper = rule.criterion == CoverageCriterion::Paper && rule.budget == LengthBudget::Paper;
     const bool one_per_key_stroke = rule.criterion == CoverageCriterion::Share;
-    const Siblings siblings = one_per_key_stroke ? Siblings(candidates, eligible) : Siblings({}, {});
-    LazyArgMax arg_max(candidates, available, initial, rule, paper);
+    const Siblings siblings(candidates, eligible);
+    LazyArgMax arg_max(candidates, available, initial, siblings, rule, paper, one_per_key_stroke);
     timer.charge(&SynthesisProfile::stroke_densities);
     while (selected_length[0] + selected_length[1] < L_star) {
         KeySide side = targets.side_for(rule.budget, selected_length);

@@ -67,9 +67,9 @@ struct SelectionProblem {
 // side has no candidate with C > 0 left. Returns the picks in order;
 // The engine's D* and `selected_length` are updated.
 //
-// On the CPU engine covered densities are maintained incrementally: a pick
-// changes D* only in its stamp footprint, so only candidate points in those
-// cells are touched.
+// The arg-max is kept lazily (scores as last computed bound the scores now,
+// since C only falls), and C is summed from D* for the candidates it has to
+// look at again (DensityEngine::lazy_coverage).
 //
 // `rule` changes the arg-max score and the budget (SelectionRule); with
 // CoverageCriterion::Share, picking a candidate removes the other candidates

@@ -2,6 +2,8 @@
 
 #include <set>
 
+#include "core/rng.h"
+
 #include "synth/selection.h"
 #include "synth/selection_fixture.h"
 
@@ -133,6 +135,79 @@ TEST_CASE("the share criterion picks one candidate per key stroke and reaches sp
     int isolated = 0;
     for (int p : run(PaperRules::rule())) isolated += fx.cands[size_t(p)].key_stroke == 10;
     CHECK(isolated == 0);
+}
+
+// Algorithm 1 with the share criterion and the paper's budget, every score
+// computed from D* after every pick: what the lazy arg-max must pick.
+static std::vector<int> share_by_full_scan(const std::vector<FrameCandidate>& cands, std::vector<char> available,
+                                           const SelectionTargets& targets, const DensityParams& dp,
+                                           DensityMap target) {
+    auto covered = [&](size_t i) {
+        double sum = 0;
+        for (const Vec2& x : cands[i].points) sum += target.at(x);
+        return sum;
+    };
+    std::vector<double> initial(cands.size(), 0);
+    for (size_t i = 0; i < cands.size(); ++i)
+        if (available[i]) initial[i] = covered(i);
+    std::vector<int> picks;
+    double selected[2] = {0, 0};
+    while (selected[0] + selected[1] < targets.L_star()) {
+        const KeySide side = targets.side_to_pick(selected);
+        int best = -1;
+        double best_score = 0, best_c = 0;
+        for (size_t i = 0; i < cands.size(); ++i) {
+            if (!available[i] || cands[i].side != side || !(initial[i] > 0)) continue;
+            const double c = covered(i), score = cands[i].weight * c / initial[i];
+            if (best < 0 || score > best_score || (score == best_score && c > best_c)) {
+                best = int(i);
+                best_score = score;
+                best_c = c;
+            }
+        }
+        if (best < 0) break;
+        picks.push_back(best);
+        for (size_t i = 0; i < cands.size(); ++i)
+            if (cands[i].side == cands[size_t(best)].side && cands[i].key_stroke == cands[size_t(best)].key_stroke)
+                available[i] = 0;
+        selected[int(side)] += cands[size_t(best)].length;
+        stamp_polyline(cands[size_t(best)].points, dp, -1.0, target);
+    }
+    return picks;
+}
+
+TEST_CASE("the lazy arg-max picks what a full scan of every score picks", "[synth][selection]") {
+    // Rough bundles: key strokes drawn over one another, each with several
+    // candidates (siblings) a few px apart, on both sides, some not eligible.
+    for (uint64_t seed = 1; seed <= 6; ++seed) {
+        Rng rng(seed);
+        SelectionFixture fx(0.5);
+        fx.cands.clear();
+        DensityMap target(fx.grid);
+        for (int side = 0; side < 2; ++side)
+            for (int k = 0; k < 14; ++k) {
+                const Vec2 a(rng.uniform(80, 200), rng.uniform(150, 250));
+                const Vec2 b = a + Vec2(rng.uniform(40, 160), rng.uniform(-30, 30));
+                stamp_polyline({a, b}, fx.dp, 0.5, target);
+                for (int c = 0, n = 2 + int(rng.below(5)); c < n; ++c) {
+                    const Vec2 d(rng.uniform(-4, 4), rng.uniform(-4, 4));
+                    fx.add(KeySide(side), a + d, b - d, k);
+                    fx.cands.back().weight = rng.uniform(0.9, 1.0);
+                }
+            }
+        std::vector<char> eligible(fx.cands.size(), 1);
+        for (size_t i = 0; i < eligible.size(); ++i) eligible[i] = rng.uniform() > 0.15;
+        fx.targets.t = 0.5;
+        fx.targets.key_length[0] = fx.targets.key_length[1] = 900;
+        CpuDensityEngine engine(fx.grid, fx.dp);
+        engine.load(target, DensityMap(fx.grid));
+        double selected[2] = {0, 0};
+        const SelectionRule rule{CoverageCriterion::Share, LengthBudget::Paper};
+        const std::vector<int> lazy = select_strokes({fx.cands, eligible, fx.targets}, engine, selected, nullptr, rule);
+        const std::vector<int> full = share_by_full_scan(fx.cands, eligible, fx.targets, fx.dp, target);
+        CHECK(lazy.size() > 8);
+        CHECK(lazy == full);
+    }
 }
 
 TEST_CASE("I[D_S] of a polyline matches its map", "[synth][selection]") {
