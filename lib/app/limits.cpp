@@ -6,8 +6,9 @@
 
 #include "app/scene.h"
 #include "core/error.h"
-#include "density/grid.h"
 #include "core/number_format.h"
+#include "density/density_engine.h"
+#include "density/grid.h"
 
 namespace ib {
 
@@ -85,12 +86,13 @@ void check_limits(const Scene& scene, const ResourceLimits& limits) {
     // Each synthesis job holds a few density maps of the grid (Sec. 3.2).
     const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     const double cells = double(grid.nx) * double(grid.ny);
-    if (cells > double(limits.grid_cells))
+    // Cells are indexed by 32-bit integers (CpuDensityEngine), whatever the limit.
+    if (cells > double(std::min<long>(limits.grid_cells, kMaxGridCells)))
         throw Error(ErrorKind::Limit, "a " + std::to_string(long(scene.width)) + "x" + std::to_string(long(scene.height)) +
                                           " canvas with lattice cell " + format_shortest(scene.params.density.lattice_cell) +
                                           " px needs a density grid of " + std::to_string(grid.nx) + "x" +
                                           std::to_string(grid.ny) + " cells, over the limit of " +
-                                          std::to_string(limits.grid_cells) +
+                                          std::to_string(std::min<long>(limits.grid_cells, kMaxGridCells)) +
                                           " (use a larger --cell, or raise it with --limit grid-cells=N)");
     for (const LayerTrack& t : scene.layers) {
         for (const LayerKey& k : t.keys)

@@ -1,6 +1,9 @@
 #include "density/density_engine.h"
 
+#include "core/error.h"
 #include "core/simd.h"
+
+#include <glm/gtc/type_ptr.hpp>
 
 namespace ib {
 
@@ -24,6 +27,41 @@ IB_SIMD_CLONES void accumulate_stamps(const std::vector<WeightedPoint>& samples,
                            });
 }
 
+// GridSpec::cell_of of n points (-1 off the grid) without branches, so that
+// the AVX2 clone vectorizes it; the grid has fewer than 2^31 cells
+// (check_limits).
+IB_SIMD_CLONES void point_cells(const GridSpec& grid, const Vec2* points, size_t n, int32_t* __restrict cells) {
+    // Locals: the stores could otherwise alias the grid's int fields. The
+    // points as x, y pairs of doubles: glm's union members do not vectorize.
+    const double ox = grid.origin.x, oy = grid.origin.y, h = grid.h, nx = grid.nx, ny = grid.ny;
+    const int32_t row = grid.nx;
+    const double* xy = glm::value_ptr(points[0]);
+    for (size_t k = 0; k < n; ++k) {
+        // On [0, nx) truncation is floor, and v < nx is floor(v) < nx.
+        const double vx = (xy[2 * k] - ox) / h, vy = (xy[2 * k + 1] - oy) / h;
+        const bool inside = (vx >= 0) & (vy >= 0) & (vx < nx) & (vy < ny);  // & : no branches
+        const int32_t c = int32_t(inside ? vy : 0.0) * row + int32_t(inside ? vx : 0.0);
+        cells[k] = inside ? c : -1;
+    }
+}
+
+// The cells of every eligible candidate's points, candidate i's at
+// s.point_cells[s.offsets[i] .. s.offsets[i + 1]) (none when not eligible).
+void list_point_cells(const std::vector<const std::vector<Vec2>*>& candidates, const std::vector<char>& eligible,
+                      const GridSpec& grid, CoverageScratch& s) {
+    s.offsets.assign(candidates.size() + 1, 0);
+    size_t total = 0;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        s.offsets[i] = total;
+        if (eligible[i]) total += candidates[i]->size();
+    }
+    s.offsets[candidates.size()] = total;
+    s.point_cells.resize(total);
+    for (size_t i = 0; i < candidates.size(); ++i)
+        if (eligible[i] && !candidates[i]->empty())
+            point_cells(grid, candidates[i]->data(), candidates[i]->size(), &s.point_cells[s.offsets[i]]);
+}
+
 // Covered densities kept exact under D* updates: a cell -> candidate points
 // index (CSR, one entry per point) is built once; subtracting a stroke's
 // stamp from D* updates only the candidates with points in the touched cells.
@@ -35,29 +73,21 @@ public:
         : params_(params), target_(target), s_(scratch) {
         const GridSpec& grid = target.grid;
         const size_t ncells = grid.size();
-        // One pass computes every eligible point's cell; the index is then
-        // counted, summed and filled from it.
-        s_.cells.clear();
+        // Every eligible point's cell first; the index is then counted,
+        // summed and filled from them.
+        list_point_cells(candidates, eligible, grid, s_);
         s_.start.assign(ncells + 1, 0);
-        for (size_t i = 0; i < candidates.size(); ++i) {
-            if (!eligible[i]) continue;
-            for (const Vec2& p : *candidates[i]) {
-                const long c = grid.cell_of(p);
-                s_.cells.push_back(c);
-                if (c >= 0) ++s_.start[size_t(c) + 1];
-            }
-        }
+        for (int32_t c : s_.point_cells)
+            if (c >= 0) ++s_.start[size_t(c) + 1];
         for (size_t c = 0; c < ncells; ++c) s_.start[c + 1] += s_.start[c];
         s_.entry.resize(s_.start[ncells]);
         s_.fill.assign(s_.start.begin(), s_.start.end() - 1);
         s_.covered.assign(candidates.size(), 0.0);
         const std::vector<double>& D = target.value;
-        size_t next = 0;
         for (size_t i = 0; i < candidates.size(); ++i) {
-            if (!eligible[i]) continue;
             double sum = 0;
-            for (size_t k = 0; k < candidates[i]->size(); ++k) {
-                const long c = s_.cells[next++];
+            for (size_t k = s_.offsets[i]; k < s_.offsets[i + 1]; ++k) {
+                const int32_t c = s_.point_cells[k];
                 if (c < 0) continue;
                 s_.entry[s_.fill[size_t(c)]++] = uint32_t(i);
                 sum += D[size_t(c)];
@@ -101,15 +131,7 @@ public:
     CpuLazyCoverage(const std::vector<const std::vector<Vec2>*>& candidates, const std::vector<char>& eligible,
                     const DensityParams& params, DensityMap& target, CoverageScratch& scratch)
         : params_(params), target_(target), s_(scratch) {
-        const GridSpec& grid = target.grid;
-        s_.cells.clear();
-        s_.offsets.assign(candidates.size() + 1, 0);
-        for (size_t i = 0; i < candidates.size(); ++i) {
-            s_.offsets[i] = s_.cells.size();
-            if (eligible[i])
-                for (const Vec2& p : *candidates[i]) s_.cells.push_back(grid.cell_of(p));
-        }
-        s_.offsets[candidates.size()] = s_.cells.size();
+        list_point_cells(candidates, eligible, target.grid, s_);
         s_.covered.assign(candidates.size(), 0.0);  // summed when asked for (covered())
     }
 
@@ -119,12 +141,11 @@ public:
     }
 
     double refresh(size_t i) override {
-        const std::vector<double>& D = target_.value;
+        const double* D = target_.value.data();
+        const int32_t* cells = s_.point_cells.data();
         double sum = 0;
-        for (size_t k = s_.offsets[i]; k < s_.offsets[i + 1]; ++k) {
-            const long c = s_.cells[k];
-            if (c >= 0) sum += D[size_t(c)];
-        }
+        for (size_t k = s_.offsets[i]; k < s_.offsets[i + 1]; ++k)
+            if (cells[k] >= 0) sum += D[cells[k]];
         return sum;
     }
 
@@ -141,7 +162,14 @@ private:
 }  // namespace
 
 CpuDensityEngine::CpuDensityEngine(const GridSpec& grid, const DensityParams& params)
-    : params_(params), density_(grid), attribute_(grid) {}
+    : params_(params), density_(checked(grid)), attribute_(grid) {}
+
+const GridSpec& CpuDensityEngine::checked(const GridSpec& grid) {
+    if (double(grid.nx) * double(grid.ny) > double(kMaxGridCells))
+        throw Error(ErrorKind::Limit, "a density grid of " + std::to_string(grid.nx) + "x" + std::to_string(grid.ny) +
+                                          " cells is over the CPU engine's " + std::to_string(kMaxGridCells));
+    return grid;
+}
 
 void CpuDensityEngine::clear() {
     std::fill(density_.value.begin(), density_.value.end(), 0.0);

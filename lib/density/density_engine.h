@@ -55,15 +55,19 @@ public:
 // the stamp being subtracted), kept by its engine so that a frame allocates
 // nothing once the first has sized them.
 struct CoverageScratch {
-    std::vector<long> cells;                // cell of each eligible candidate point
+    std::vector<int32_t> point_cells;       // cell of each eligible candidate point (-1: off the grid)
+    std::vector<size_t> offsets;            // candidate i's point cells start here
     std::vector<uint32_t> start, fill, entry, touched;
     std::vector<double> covered, delta;     // delta: all zero between subtractions
     std::vector<WeightedPoint> samples;
-    std::vector<size_t> offsets;            // lazy coverage: candidate i's cells start here
 };
+
+// The most cells a CPU engine's grid may have: cells are indexed by int32_t.
+constexpr long kMaxGridCells = 2147483647;
 
 class CpuDensityEngine final : public DensityEngine {
 public:
+    // Throws ErrorKind::Limit for a grid of more than kMaxGridCells cells.
     CpuDensityEngine(const GridSpec& grid, const DensityParams& params);
     const GridSpec& grid() const override { return density_.grid; }
     void clear() override;
@@ -77,6 +81,7 @@ public:
                                             const std::vector<char>& eligible) override;
 
 private:
+    static const GridSpec& checked(const GridSpec& grid);
     DensityParams params_;
     DensityMap density_, attribute_;
     CoverageScratch scratch_;
