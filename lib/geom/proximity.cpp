@@ -22,7 +22,8 @@ double SegmentIndex::Segment::squared_distance(const Vec2& p) const {
 
 SegmentIndex::SegmentIndex(const std::vector<const std::vector<Vec2>*>& polylines, double radius, double cell)
     : radius_(radius > 0 ? radius : 1.0), cell_(cell > 0 ? std::min(cell, radius_) : radius_),
-      rings_(int(std::ceil(radius_ / cell_ - 1e-9))), buckets_(cell_) {
+      rings_(int(std::ceil(radius_ / cell_ - 1e-9))), hints_exact_(std::sqrt(radius_ * radius_) <= radius_),
+      buckets_(cell_) {
     for (const std::vector<Vec2>* line : polylines) {
         const std::vector<Vec2>& pts = *line;
         auto add = [&](const Vec2& a, const Vec2& b) {
@@ -42,11 +43,19 @@ SegmentIndex::SegmentIndex(const std::vector<const std::vector<Vec2>*>& polyline
     }
 }
 
-double SegmentIndex::nearest(const Vec2& p, bool any, double within) const {
+bool SegmentIndex::near(const Vec2& p, long& hint) const {
+    if (hint >= 0 && hints_exact_ && segments_[size_t(hint)].squared_distance(p) <= radius_ * radius_) return true;
+    const bool found = nearest(p, true, radius_, &hint) <= radius_;
+    if (!found) hint = -1;
+    return found;
+}
+
+double SegmentIndex::nearest(const Vec2& p, bool any, double within, long* found) const {
     const GridCell c = buckets_.cell_of(p);
     const double radius2 = within * within;
     const int rings = std::min(rings_, int(std::ceil(within / cell_ - 1e-9)));
     double best2 = std::numeric_limits<double>::infinity();  // squared distances
+    long best = -1;
     // p's distance to the edge of its own bucket.
     const double fx = p.x - double(c.x) * cell_, fy = p.y - double(c.y) * cell_;
     const double margin = std::max(0.0, std::min({fx, cell_ - fx, fy, cell_ - fy}));
@@ -58,13 +67,17 @@ double SegmentIndex::nearest(const Vec2& p, bool any, double within) const {
         const bool searched = buckets_.for_each_in_ring(c, r, [&](const std::vector<uint32_t>& ids) {
             for (uint32_t s : ids) {
                 const double d2 = segments_[s].squared_distance(p);
-                if (d2 < best2) best2 = d2;
+                if (d2 < best2) {
+                    best2 = d2;
+                    best = long(s);
+                }
                 if (any && d2 <= radius2) return false;  // found one: stop
             }
             return true;
         });
-        if (!searched) return std::sqrt(best2);
+        if (!searched) break;
     }
+    if (found) *found = best;
     return std::sqrt(best2);
 }
 

@@ -23,6 +23,10 @@ public:
 
     // True when some indexed segment passes within `radius` of p.
     bool near(const Vec2& p) const { return nearest(p, true, radius_) <= radius_; }
+    // The same answer, trying first the segment `hint` that a previous query
+    // found (the points of one line are mostly near the segment their
+    // neighbour was near); `hint` is then a segment within the radius, or -1.
+    bool near(const Vec2& p, long& hint) const;
     // Distance from p to the nearest indexed segment, or `radius` when none
     // lies closer (so means of it are capped at the radius).
     double distance(const Vec2& p) const { return std::min(radius_, nearest(p, false, radius_)); }
@@ -44,9 +48,13 @@ private:
     // `within`), searching rings of buckets around p's, nearest first; stops
     // once a ring cannot hold anything closer, or with `any` at the first
     // segment within `within`.
-    double nearest(const Vec2& p, bool any, double within) const;
+    // `found`, if given, is set to the segment whose distance is returned (-1: none).
+    double nearest(const Vec2& p, bool any, double within, long* found = nullptr) const;
     double radius_, cell_;
     int rings_;
+    // A hint's d² <= radius² then answers as the search would: the search's
+    // segment has d² <= radius² too, and √(radius²) <= radius.
+    bool hints_exact_;
     std::vector<Segment> segments_;
     BucketGrid buckets_;  // cell -> segments
 };

@@ -27,11 +27,13 @@ void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, Fra
         double near = 0, total = 0;
         for (int k = 0; k < 2; ++k) {
             const double w = k == 0 ? 1 - t : t;
-            for (size_t i : part.strokes[k])
+            for (size_t i : part.strokes[k]) {
+                long hint = -1;  // the segment the stroke's previous point was near
                 for (const Vec2& p : pf.warped_keys[k][i]) {
                     total += w;
-                    if (index.near(p)) near += w;
+                    if (index.near(p, hint)) near += w;
                 }
+            }
         }
         out.part_coverage.push_back(total > 0 ? near / total : 1.0);
         all_near += near;
