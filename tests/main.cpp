@@ -38,7 +38,10 @@ CATCH_REGISTER_LISTENER(FpTrapListener)
 #endif
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
+
+#include "support.h"
 
 namespace {
 // Test cases of this process that skipped (test::skip).
@@ -57,7 +60,13 @@ void skip(const std::string& why) {
 }  // namespace ib::test
 
 // 77 (ctest: skipped) when every test case that ran passed and one skipped.
+// This process's scratch folder (test::temp_folder) is removed when every
+// test case passed, and kept for a look when one failed.
 int main(int argc, char* argv[]) {
     const int failures = Catch::Session().run(argc, argv);
+    if (failures == 0) {
+        std::error_code ec;
+        std::filesystem::remove_all(ib::test::temp_root(), ec);
+    }
     return failures == 0 && skipped_count() > 0 ? 77 : failures;
 }

@@ -16,12 +16,16 @@
 
 namespace ib::test {
 
-// A fresh, empty folder for one test, under the system's temporary folder and
-// named after this process too, so two suites running at once (a developer's
-// and CI's) never share one.
+// This process's scratch folder, under the system's temporary folder and
+// named after the process, so two suites running at once (a developer's and
+// CI's) never share one; tests/main.cpp removes it when every test passed.
+inline std::filesystem::path temp_root() {
+    return std::filesystem::temp_directory_path() / ("inbetween-tests-" + std::to_string(::getpid()));
+}
+// A fresh, empty folder for one test, in temp_root().
 inline std::filesystem::path temp_folder(const std::string& name) {
     namespace fs = std::filesystem;
-    const fs::path d = fs::temp_directory_path() / ("inbetween-tests-" + std::to_string(::getpid())) / name;
+    const fs::path d = temp_root() / name;
     fs::remove_all(d);
     fs::create_directories(d);
     return d;

@@ -74,7 +74,8 @@ check "--update --partial keeps the selection" test "$(ls "$work/some" | wc -l)"
 # An update killed while it runs leaves the approved files as they were.
 "$bin" check "$large" --golden "$work/gold_large" --update -q -j 1 >/dev/null || exit 1
 cp -r "$work/gold_large" "$work/gold_large_before"
-"$bin" check "$large" --golden "$work/gold_large" --update -q -j 1 --seed 99 &  # other frames, if it landed
+# (Its temporary folder, which a killed process cannot remove, goes under $work.)
+TMPDIR=$work "$bin" check "$large" --golden "$work/gold_large" --update -q -j 1 --seed 99 &  # other frames, if it landed
 pid=$!
 sleep 0.3
 kill -9 "$pid" 2>/dev/null
