@@ -1,7 +1,9 @@
-// "Is there ink near this point, and how far is it?": a BucketGrid of
-// polyline segments for proximity queries up to a fixed radius (the
+// "Is there ink near this point, and how far is it?": polyline segments filed
+// in square cells for proximity queries up to a fixed radius (the
 // key-coverage and ink-distance diagnostics, docs/metrics.md; the candidates'
-// ink offset, docs/method.md).
+// ink offset, docs/method.md). The cells are one array over the segments'
+// window when that is compact (a frame's strokes), else a BucketGrid (strokes
+// scattered over an absurd extent); both hold the same ids in the same order.
 #pragma once
 
 #include <algorithm>
@@ -50,14 +52,50 @@ private:
     // segment within `within`.
     // `found`, if given, is set to the segment whose distance is returned (-1: none).
     double nearest(const Vec2& p, bool any, double within, long* found = nullptr) const;
+    static constexpr int64_t kMaxCells = 4096;  // of one segment's box; longer ones are not indexed
+    bool cells_of(size_t s, GridCell& lo, GridCell& hi) const;
+    bool index_densely();
+    void file_in_buckets();
+    // BucketGrid::for_each_in_ring's visit (the same cells in the same order),
+    // over the dense cells when there are, with a span of ids.
+    template <class F>
+    bool for_each_in_ring(GridCell c, int64_t r, F&& f) const;
     double radius_, cell_;
     int rings_;
     // A hint's d² <= radius² then answers as the search would: the search's
     // segment has d² <= radius² too, and √(radius²) <= radius.
     bool hints_exact_;
     std::vector<Segment> segments_;
-    BucketGrid buckets_;  // cell -> segments
+    BucketGrid buckets_;  // cell -> segments, unless dense_
+    // Dense: cell window_ + (x, y) holds ids_[start_[k] .. start_[k + 1]),
+    // k = y * columns_ + x.
+    bool dense_ = false;
+    GridCell window_;
+    int64_t columns_ = 0, rows_ = 0;
+    std::vector<uint32_t> start_, ids_;
 };
+
+template <class F>
+bool SegmentIndex::for_each_in_ring(GridCell c, int64_t r, F&& f) const {
+    if (!dense_) return buckets_.for_each_in_ring(c, r, [&](const std::vector<uint32_t>& ids) { return f(ids); });
+    struct Span {
+        const uint32_t *first, *last;
+        const uint32_t* begin() const { return first; }
+        const uint32_t* end() const { return last; }
+    };
+    for (int64_t y = c.y - r; y <= c.y + r; ++y) {
+        if (y < window_.y || y >= window_.y + rows_) continue;
+        const bool edge_row = y == c.y - r || y == c.y + r;
+        const int64_t step = edge_row || r == 0 ? 1 : 2 * r;
+        const uint32_t* row = start_.data() + (y - window_.y) * columns_;
+        for (int64_t x = c.x - r; x <= c.x + r; x += step) {
+            if (x < window_.x || x >= window_.x + columns_) continue;
+            const uint32_t b = row[x - window_.x], e = row[x - window_.x + 1];
+            if (b != e && !f(Span{ids_.data() + b, ids_.data() + e})) return false;
+        }
+    }
+    return true;
+}
 
 // Distance from p to the segment ab.
 double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);
