@@ -1,6 +1,7 @@
 // The one spatial hash: item ids filed in the square cells of a fixed size
 // that their point or bounding box touches, for queries near a point. Used by
-// the segment index (geom/proximity.h), point location in lattices
+// the segment index where its segments are scattered (geom/proximity.h; it
+// keeps a compact window's cells in one array), point location in lattices
 // (warp/lattice.h) and E_m's neighbourhoods (metrics/temporal_metrics.cpp);
 // nanoflann's k-d tree serves registration's nearest-point queries.
 #pragma once
