@@ -28,8 +28,8 @@ IB_SIMD_CLONES void accumulate_stamps(const std::vector<WeightedPoint>& samples,
 }
 
 // GridSpec::cell_of of n points (-1 off the grid) without branches, so that
-// the AVX2 clone vectorizes it; the grid has fewer than 2^31 cells
-// (check_limits).
+// the AVX2 clone vectorizes it; the grid has at most kMaxGridCells cells
+// (the engine's constructor checks).
 IB_SIMD_CLONES void point_cells(const GridSpec& grid, const Vec2* points, size_t n, int32_t* __restrict cells) {
     // Locals: the stores could otherwise alias the grid's int fields. The
     // points as x, y pairs of doubles: glm's union members do not vectorize.
