@@ -1,7 +1,5 @@
 #include <catch2/catch.hpp>
 
-#include <limits>
-
 #include "core/error.h"
 #include "density/density_engine.h"
 
@@ -10,7 +8,8 @@ using namespace ib;
 namespace {
 
 // A D* with a distinct value in every cell, and candidates whose points sit
-// on and just off the grid's edges (and one not a number).
+// on and just off the grid's edges, or absurdly far (no NaN: inputs are
+// checked before they reach an engine, and Debug builds trap on it).
 struct EdgeFixture {
     DensityParams dp;
     GridSpec grid = GridSpec::for_canvas(200, 120, dp);
@@ -20,11 +19,11 @@ struct EdgeFixture {
     EdgeFixture() {
         for (size_t c = 0; c < target.value.size(); ++c) target.value[c] = 1.0 + 0.001 * double(c);
         const Vec2 o = grid.origin, end = o + grid.h * Vec2(grid.nx, grid.ny);
-        const double tiny = 1e-9, nan = std::numeric_limits<double>::quiet_NaN();
+        const double tiny = 1e-9;
         points = {
             {o, o - Vec2(tiny, 0), o - Vec2(0, tiny), o + Vec2(grid.h, grid.h)},
             {end, end - Vec2(tiny, tiny), Vec2(end.x, o.y + 1), Vec2(o.x + 1, end.y)},
-            {Vec2(nan, 0), Vec2(0, nan), Vec2(1e300, 0), Vec2(-1e300, -1e300), Vec2(50, 60)},
+            {Vec2(1e300, 0), Vec2(0, -1e300), Vec2(-1e300, -1e300), Vec2(50, 60)},
             {},
             {Vec2(o.x - 0.5 * grid.h, o.y + 3), Vec2(10.25, 20.75), Vec2(199.9, 119.9)},
         };
