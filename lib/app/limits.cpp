@@ -87,12 +87,13 @@ void check_limits(const Scene& scene, const ResourceLimits& limits) {
     const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
     const double cells = double(grid.nx) * double(grid.ny);
     // Cells are indexed by 32-bit integers (CpuDensityEngine), whatever the limit.
-    if (cells > double(std::min<long>(limits.grid_cells, kMaxGridCells)))
+    const long max_cells = std::min<long>(limits.grid_cells, kMaxGridCells);
+    if (cells > double(max_cells))
         throw Error(ErrorKind::Limit, "a " + std::to_string(long(scene.width)) + "x" + std::to_string(long(scene.height)) +
                                           " canvas with lattice cell " + format_shortest(scene.params.density.lattice_cell) +
                                           " px needs a density grid of " + std::to_string(grid.nx) + "x" +
                                           std::to_string(grid.ny) + " cells, over the limit of " +
-                                          std::to_string(std::min<long>(limits.grid_cells, kMaxGridCells)) +
+                                          std::to_string(max_cells) +
                                           " (use a larger --cell, or raise it with --limit grid-cells=N)");
     for (const LayerTrack& t : scene.layers) {
         for (const LayerKey& k : t.keys)

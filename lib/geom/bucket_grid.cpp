@@ -7,10 +7,16 @@ namespace ib {
 
 BucketGrid::BucketGrid(double cell, double max_index) : cell_(cell > 0 ? cell : 1.0), max_index_(max_index) {}
 
-bool BucketGrid::insert_box(const Vec2& lo, const Vec2& hi, uint32_t id, int64_t max_cells) {
-    const GridCell a = cell_of(lo), b = cell_of(hi);
+bool BucketGrid::box_cells(const Vec2& lo, const Vec2& hi, GridCell& a, GridCell& b, int64_t max_cells) const {
+    a = cell_of(lo);
+    b = cell_of(hi);
     const int64_t columns = b.x - a.x + 1, rows = b.y - a.y + 1;
-    if (columns > max_cells || rows > max_cells || columns * rows > max_cells) return false;
+    return columns <= max_cells && rows <= max_cells && columns * rows <= max_cells;
+}
+
+bool BucketGrid::insert_box(const Vec2& lo, const Vec2& hi, uint32_t id, int64_t max_cells) {
+    GridCell a, b;
+    if (!box_cells(lo, hi, a, b, max_cells)) return false;
     for (int64_t y = a.y; y <= b.y; ++y)
         for (int64_t x = a.x; x <= b.x; ++x) insert(GridCell{x, y}, id);
     return true;

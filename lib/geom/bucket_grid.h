@@ -41,7 +41,11 @@ public:
     void insert(GridCell c, uint32_t id) { cells_[c].push_back(id); }
     // Files `id` in every cell the box touches, unless that is more than
     // `max_cells` cells (then nothing: the caller finds it otherwise).
-    bool insert_box(const Vec2& lo, const Vec2& hi, uint32_t id, int64_t max_cells = 4096);
+    bool insert_box(const Vec2& lo, const Vec2& hi, uint32_t id, int64_t max_cells = kMaxBoxCells);
+    static constexpr int64_t kMaxBoxCells = 4096;
+    // The cells [a, b] (corners) that insert_box would file a box in; false
+    // when they are more than max_cells.
+    bool box_cells(const Vec2& lo, const Vec2& hi, GridCell& a, GridCell& b, int64_t max_cells = kMaxBoxCells) const;
 
     // The ids filed in cell c (null when none).
     const std::vector<uint32_t>* at(GridCell c) const {
@@ -54,12 +58,20 @@ public:
     // row, until f returns false. False when f stopped it.
     template <class F>
     bool for_each_in_ring(GridCell c, int64_t r, F&& f) const {
+        return for_each_ring_cell(c, r, [&](int64_t x, int64_t y) {
+            const std::vector<uint32_t>* ids = at({x, y});
+            return !ids || f(*ids);
+        });
+    }
+    // visit(x, y) for every cell of that ring in that order, until it
+    // returns false (then false): the ring walk, for other cell stores.
+    template <class F>
+    static bool for_each_ring_cell(GridCell c, int64_t r, F&& visit) {
         for (int64_t y = c.y - r; y <= c.y + r; ++y) {
             const bool edge_row = y == c.y - r || y == c.y + r;
             const int64_t step = edge_row || r == 0 ? 1 : 2 * r;
             for (int64_t x = c.x - r; x <= c.x + r; x += step)
-                if (const std::vector<uint32_t>* ids = at({x, y}))
-                    if (!f(*ids)) return false;
+                if (!visit(x, y)) return false;
         }
         return true;
     }

@@ -39,19 +39,16 @@ SegmentIndex::SegmentIndex(const std::vector<const std::vector<Vec2>*>& polyline
 
 // A segment goes into every cell its bounding box touches; a query then
 // looks at its own cell and the rings around it out to the radius. An
-// absurdly long segment (over kMaxCells cells) is not indexed.
+// absurdly long segment (over BucketGrid::kMaxBoxCells cells) is not indexed.
 bool SegmentIndex::cells_of(size_t s, GridCell& lo, GridCell& hi) const {
     const Vec2 a = segments_[s].a, b = a + segments_[s].ab;
-    lo = buckets_.cell_of(glm::min(a, b));
-    hi = buckets_.cell_of(glm::max(a, b));
-    const int64_t columns = hi.x - lo.x + 1, rows = hi.y - lo.y + 1;
-    return columns <= kMaxCells && rows <= kMaxCells && columns * rows <= kMaxCells;
+    return buckets_.box_cells(glm::min(a, b), glm::max(a, b), lo, hi);
 }
 
 void SegmentIndex::file_in_buckets() {
     for (size_t s = 0; s < segments_.size(); ++s) {
         const Vec2 a = segments_[s].a, b = a + segments_[s].ab;
-        buckets_.insert_box(glm::min(a, b), glm::max(a, b), uint32_t(s), kMaxCells);
+        buckets_.insert_box(glm::min(a, b), glm::max(a, b), uint32_t(s));
     }
 }
 

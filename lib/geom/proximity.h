@@ -52,7 +52,6 @@ private:
     // segment within `within`.
     // `found`, if given, is set to the segment whose distance is returned (-1: none).
     double nearest(const Vec2& p, bool any, double within, long* found = nullptr) const;
-    static constexpr int64_t kMaxCells = 4096;  // of one segment's box; longer ones are not indexed
     bool cells_of(size_t s, GridCell& lo, GridCell& hi) const;
     bool index_densely();
     void file_in_buckets();
@@ -83,18 +82,11 @@ bool SegmentIndex::for_each_in_ring(GridCell c, int64_t r, F&& f) const {
         const uint32_t* begin() const { return first; }
         const uint32_t* end() const { return last; }
     };
-    for (int64_t y = c.y - r; y <= c.y + r; ++y) {
-        if (y < window_.y || y >= window_.y + rows_) continue;
-        const bool edge_row = y == c.y - r || y == c.y + r;
-        const int64_t step = edge_row || r == 0 ? 1 : 2 * r;
-        const uint32_t* row = start_.data() + (y - window_.y) * columns_;
-        for (int64_t x = c.x - r; x <= c.x + r; x += step) {
-            if (x < window_.x || x >= window_.x + columns_) continue;
-            const uint32_t b = row[x - window_.x], e = row[x - window_.x + 1];
-            if (b != e && !f(Span{ids_.data() + b, ids_.data() + e})) return false;
-        }
-    }
-    return true;
+    return BucketGrid::for_each_ring_cell(c, r, [&](int64_t x, int64_t y) {
+        if (x < window_.x || y < window_.y || x >= window_.x + columns_ || y >= window_.y + rows_) return true;
+        const size_t k = size_t((y - window_.y) * columns_ + (x - window_.x));
+        return start_[k] == start_[k + 1] || f(Span{ids_.data() + start_[k], ids_.data() + start_[k + 1]});
+    });
 }
 
 // Distance from p to the segment ab.
