@@ -28,6 +28,23 @@ static const CLI::Validator kFinite(
     },
     "FINITE");
 
+// --format's list, split here rather than by CLI11, which drops empty items
+// ("svg,,png" would pass as "svg,png").
+static const CLI::Validator kFormatList(
+    [](std::string& text) {
+        size_t start = 0;
+        for (;;) {
+            const size_t comma = text.find(',', start);
+            const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+            if (item != "svg" && item != "json" && item != "png" && item != "html")
+                return item.empty() ? "an empty item in \"" + text + "\""
+                                    : "\"" + item + "\" is not one of svg, json, png, html";
+            if (comma == std::string::npos) return std::string();
+            start = comma + 1;
+        }
+    },
+    "LIST");
+
 bool parse(int argc, char** argv, Options& o, int& exit_code) {
     CLI::App app{"inbetween: synthesizes rough inbetween frames between rough key drawings\n"
                  "(Chen et al., Efficient Interpolation of Rough Line Drawings, PG 2023).",
@@ -79,8 +96,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output, "Output folder (default out)");
     app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png, html (a flipbook page of the shot) (default svg)")
-        ->delimiter(',')
-        ->check(CLI::IsMember({"svg", "json", "png", "html"}));
+        ->check(kFormatList);
     app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(kFinite)->check(CLI::Range(0.01, 16.0));
     app.add_option("--background", o.background, "PNG background: white (default) or transparent")
         ->check(CLI::IsMember({"white", "transparent"}));
@@ -197,9 +213,14 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         out.directory_refused.reset();
     }
     if (out.directory_refused) throw *out.directory_refused;
-    if (!o.formats.empty()) {  // each one of CLI11's IsMember
+    if (!o.formats.empty()) {  // each list checked by kFormatList
         out.svg = out.json = false;
-        for (const std::string& f : o.formats) enable_output_format(out, f);
+        for (const std::string& list : o.formats)
+            for (size_t start = 0; start <= list.size();) {
+                const size_t comma = std::min(list.find(',', start), list.size());
+                enable_output_format(out, list.substr(start, comma - start));
+                start = comma + 1;
+            }
     }
     if (o.scale > 0) out.scale = o.scale;
     if (o.sheet) out.sheet = true;

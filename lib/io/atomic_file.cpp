@@ -156,8 +156,7 @@ void OutputSet::commit() {
         if (fd < 0 || !write_all(fd, s.content)) {
             const int err = errno;
             if (fd >= 0) ::close(fd);
-            rollback();
-            throw output_error(s.path, std::string("cannot write: ") + std::strerror(err));
+            fail_commit(s, err);
         }
         ::close(fd);
         written_.push_back(s.path);
@@ -167,9 +166,8 @@ void OutputSet::commit() {
         if (!s.in_place) {
             if (::rename(s.temporary.c_str(), s.target.c_str()) != 0) {
                 const int err = errno;
-                staged_.erase(staged_.begin(), staged_.begin() + long(i));
-                rollback();
-                throw output_error(s.path, std::string("cannot write: ") + std::strerror(err));
+                staged_.erase(staged_.begin(), staged_.begin() + long(i));  // those landed: keep them
+                fail_commit(staged_.front(), err);
             }
             s.temporary.clear();
             written_.push_back(s.path);
@@ -177,6 +175,15 @@ void OutputSet::commit() {
     }
     staged_.clear();
     committed_ = true;
+}
+
+// The error is built before rollback() clears staged_: `s` is an element of
+// it, and a message read from it afterwards was freed memory (garbage bytes on
+// stderr, issue 42). Everything the error needs is copied first.
+void OutputSet::fail_commit(const Staged& s, int err) {
+    Error error = output_error(s.path, std::string("cannot write: ") + std::strerror(err));
+    rollback();
+    throw error;
 }
 
 void OutputSet::rollback() {

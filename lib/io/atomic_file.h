@@ -55,6 +55,9 @@ private:
         bool in_place = false;  // a FIFO or device: `content` written at commit
         std::string content;
     };
+    // Throws the Output error for `s` (an element of staged_) after rollback().
+    [[noreturn]] void fail_commit(const Staged& s, int err);
+
     std::vector<Staged> staged_;
     std::vector<std::string> written_;
     std::string host_;  // this machine's name in temporaries' names

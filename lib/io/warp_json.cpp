@@ -105,6 +105,8 @@ LatticeFile parse_lattice_json(const std::string& text, const std::string& filen
     if (root.has("still_first_strokes")) file.still_strokes[0] = read_ids(root.get("still_first_strokes"));
     if (root.has("still_second_strokes")) file.still_strokes[1] = read_ids(root.get("still_second_strokes"));
     const JsonValue units = root.get("units");
+    // An empty list would register nothing: the run would go ahead unregistered, silently.
+    if (units.array_size() == 0) units.fail("has no units (a lattice file needs at least one lattice)");
     for (size_t u = 0; u < units.array_size(); ++u) {
         JsonObject o(units.at(u));
         LatticeUnitFile f;

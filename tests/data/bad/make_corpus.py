@@ -187,6 +187,8 @@ lattice_case("lattice_no_area.json", {"format": "inbetween-lattice", "version": 
     {"first": LINE4, "second": LINE4, "quads": [[0, 1, 2, 3]]}]}, 3, "has no area")
 lattice_case("lattice_no_quads.json", {"format": "inbetween-lattice", "version": 1, "units": [
     {"first": SQUARE, "second": SQUARE, "quads": []}]}, 3, "/units/0/quads: a unit needs at least one quad")
+lattice_case("lattice_no_units.json", {"format": "inbetween-lattice", "version": 1, "units": []}, 3,
+             "/units: has no units")
 lattice_case("lattice_no_vertices.json", {"format": "inbetween-lattice", "version": 1, "units": [
     {"first": [], "second": [], "quads": []}]}, 3, "/units/0/quads")
 case("json_id_2_31.json", json.dumps(drawing([{"id": 2147483648, "points": [[1, 1], [5, 5]]}])), 3,
@@ -293,6 +295,15 @@ FRITE_GROUP = ('<postgroups size="1"><group type="1" id="0" size="1"><strokes>0 
                '<quad key="99999999999999999999"/></lattice></group></postgroups>')
 case("frite_quad_key_overflow.xml", FRITE.replace("</strokes></vectorkeyframe>", "</strokes>" + FRITE_GROUP +
                                                   "</vectorkeyframe>", 1), 3, "key", partner=False)
+# Output errors raised while the staged files are rolled back: the message is
+# the file and the system's reason, never freed memory (issue 42; the corpus
+# also runs under ASan, tests/sanitizer/run.sh).
+cases.append(("good.json", "@good -n 1 --name " + "a" * 300, 4, "_0000.svg: cannot write: File name too long"))
+cases.append(("good.json", "@good -n 1 --name " + "a" * 250, 4, "a_0000.svg: cannot write: File name too long"))
+cases.append(("good.json", "@good -n 1 --metrics /dev/full", 4, "/dev/full: cannot write: No space left on device"))
+# Silent accepts no more: an empty --format item.
+cases.append(("good.json", "@good --format svg,,png", 2, "an empty item"))
+cases.append(("good.json", "@good --format svg,", 2, "an empty item"))
 cases.append(("/dev/zero", "@good", 3, "input limit"))
 cases.append(("missing_file.json", "@good", 3, "missing_file.json"))
 cases.append((".", "@good", 3, "directory"))
