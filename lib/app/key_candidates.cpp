@@ -6,6 +6,7 @@
 #include "core/job_pool.h"
 #include "core/rng.h"
 #include "geom/resample.h"
+#include "geom/visibility.h"
 
 namespace ib {
 
@@ -15,7 +16,14 @@ std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, doub
         if (!(arc_length(s) > 0)) continue;
         Stroke p = s;
         subdivide_long_segments(p, max_segment);
-        out.push_back(std::move(p));
+        if (!has_visibility(p)) {
+            p.visibility.clear();
+            out.push_back(std::move(p));
+            continue;
+        }
+        // Pieces each visible in one run (geom/visibility.h): a candidate
+        // is then cut to one polyline at any t.
+        for (Stroke& piece : split_for_visibility(p)) out.push_back(std::move(piece));
     }
     return out;
 }
@@ -28,9 +36,13 @@ std::vector<Candidate> candidates_of_key(const Scene& scene, size_t l, size_t k,
     const std::optional<SegmentIndex> key_ink =
         std::isfinite(cp.max_ink_offset) ? std::optional<SegmentIndex>(key_ink_index(prepared)) : std::nullopt;
     std::vector<Candidate> out;
+    uint64_t piece = 0;  // a stroke split for visibility: the pieces after its first
     for (size_t i = 0; i < prepared.size(); ++i) {
         const Stroke& s = prepared[i];
-        const uint64_t seed = hash_key({scene.seed, 0x63616e64u /* "cand" */, l, k, uint64_t(int64_t(s.id))});
+        piece = i > 0 && prepared[i - 1].id == s.id ? piece + 1 : 0;
+        const uint64_t seed = piece == 0
+                                  ? hash_key({scene.seed, 0x63616e64u /* "cand" */, l, k, uint64_t(int64_t(s.id))})
+                                  : hash_key({scene.seed, 0x63616e64u, l, k, uint64_t(int64_t(s.id)), piece});
         std::vector<Candidate> c =
             generate_candidates({s, int(i), key_ink ? &*key_ink : nullptr}, grid, params.density, cp, seed);
         out.insert(out.end(), std::make_move_iterator(c.begin()), std::make_move_iterator(c.end()));

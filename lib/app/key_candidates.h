@@ -12,7 +12,9 @@
 namespace ib {
 
 // The key strokes synthesis works with: zero-length strokes dropped, long
-// segments subdivided to `max_segment` px.
+// segments subdivided to `max_segment` px, strokes with visibility split
+// into pieces visible in one run each (split_for_visibility; the pieces
+// keep the stroke's id).
 std::vector<Stroke> prepare_key_strokes(const std::vector<Stroke>& strokes, double max_segment);
 
 // Per layer and key (empty for keys no job needs).

@@ -1,5 +1,9 @@
 #include "app/output_frame_queue.h"
 
+#include <algorithm>
+
+#include "geom/visibility.h"
+
 namespace ib {
 
 OutputFrameQueue::OutputFrameQueue(const Scene& scene, const FrameRange& range, const KeyCandidates& keys,
@@ -78,7 +82,10 @@ LayerFrame OutputFrameQueue::layer_frame(size_t l, long f, LayerFrameInfo& info,
         lf = key_frame(l, src.key);
         info.is_key = true;
         info.t = src.key == 0 ? 0.0 : 1.0;
-        layer.strokes = track.keys[src.key].strokes;
+        // As the key shows at t = 0 of its own interval (stroke visibility).
+        const std::vector<Stroke>& strokes = track.keys[src.key].strokes;
+        layer.strokes = std::any_of(strokes.begin(), strokes.end(), has_visibility) ? visible_strokes(strokes, 0.0)
+                                                                                    : strokes;
     } else if (src.state != LayerState::None) {
         auto it = pending_[l].find(f);
         lf = std::move(it->second);

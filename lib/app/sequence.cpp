@@ -1,5 +1,6 @@
 #include "app/sequence.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
@@ -11,6 +12,7 @@
 #include "core/error.h"
 #include "core/job_pool.h"
 #include "core/rng.h"
+#include "geom/visibility.h"
 #include "metrics/interval_metrics.h"
 #ifdef INBETWEEN_HAVE_GL
 #include "density/gl/gl_density.h"
@@ -46,10 +48,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 // Frite's end marker: key `key` (of interval `interval`) held through the
-// interval, its own strokes following the lattice; frame k of `times` to `deliver`.
+// interval, its own strokes following the lattice and shown as visible at
+// each t (stroke visibility); frame k of `times` to `deliver`.
 void held_key_frames(const LayerKey& key, size_t interval, const IntervalWarp& reg, const std::vector<double>& times,
                      const std::function<void(size_t, LayerFrame&&)>& deliver) {
     const std::vector<Embedding> emb = embed_key_strokes(reg, KeySide::First, key.strokes, key.source);
+    const bool visibility = std::any_of(key.strokes.begin(), key.strokes.end(), has_visibility);
     std::vector<std::vector<Vec2>> warped;
     for (size_t k = 0; k < times.size(); ++k) {
         warp_embedded(*reg.warp->at(times[k]), emb, warped);
@@ -59,6 +63,7 @@ void held_key_frames(const LayerKey& key, size_t interval, const IntervalWarp& r
         lf.synthesis.t = times[k];
         lf.synthesis.strokes = key.strokes;
         for (size_t s = 0; s < key.strokes.size(); ++s) lf.synthesis.strokes[s].points = warped[s];
+        if (visibility) lf.synthesis.strokes = visible_strokes(lf.synthesis.strokes, times[k]);
         deliver(k, std::move(lf));
     }
 }

@@ -53,9 +53,19 @@ std::vector<Vec2> resample_uniform(const std::vector<Vec2>& points, size_t n) {
     return out;
 }
 
+// A threshold for a point inserted at share u between thresholds a and b:
+// interpolated between two of one kind (appearing, disappearing), else the
+// nearer one's (geom/visibility.h).
+static double inserted_threshold(double a, double b, double u) {
+    const auto kind = [](double tau) { return tau > 0 ? 1 : (tau == 0 ? 0 : (tau >= -1 ? -1 : -2)); };
+    if (kind(a) == kind(b)) return a + u * (b - a);
+    return u < 0.5 ? a : b;
+}
+
 void subdivide_long_segments(Stroke& s, double max_segment) {
+    const bool thresholds = s.visibility.size() == s.points.size() && !s.visibility.empty();
     std::vector<Vec2> pts;
-    std::vector<double> pres;
+    std::vector<double> pres, vis;
     for (size_t i = 0; i < s.points.size(); ++i) {
         if (!pts.empty()) {
             const Vec2 a = pts.back(), b = s.points[i];
@@ -63,17 +73,21 @@ void subdivide_long_segments(Stroke& s, double max_segment) {
             if (d == 0) continue;
             const int n = int(std::ceil(d / max_segment - 1e-9));
             const double pa = pres.back(), pb = s.pressure[i];
+            const double va = thresholds ? vis.back() : 0.0;
             for (int k = 1; k < n; ++k) {
                 const double u = double(k) / n;
                 pts.push_back(a + u * (b - a));
                 pres.push_back(pa + u * (pb - pa));
+                if (thresholds) vis.push_back(inserted_threshold(va, s.visibility[i], u));
             }
         }
         pts.push_back(s.points[i]);
         pres.push_back(s.pressure[i]);
+        if (thresholds) vis.push_back(s.visibility[i]);
     }
     s.points = std::move(pts);
     s.pressure = std::move(pres);
+    if (thresholds) s.visibility = std::move(vis);
 }
 
 }  // namespace ib

@@ -40,6 +40,9 @@ struct Stroke {
     double thickness = 1.0;        // base width in px
     Color color;
     Provenance from;               // set on synthesized strokes only
+    // Per point: when it is visible in the interval from this key (threshold τ,
+    // geom/visibility.h). Empty: always visible.
+    std::vector<double> visibility;
 
     size_t size() const { return points.size(); }
     double width(size_t i) const { return pressure.empty() ? thickness : thickness * pressure[i]; }

@@ -5,6 +5,7 @@
 
 #include "core/number_format.h"
 #include "core/text.h"
+#include "geom/visibility.h"
 #include "io/color_parse.h"
 #include "io/json_value.h"
 #include "io/text_file.h"
@@ -37,6 +38,12 @@ static Stroke parse_stroke(const JsonValue& v, int default_id) {
         for (size_t i = 0; i < n; ++i) s.pressure.push_back(pr.at(i).number_in(0.0, 1e6));
     } else {
         s.pressure.assign(n, 1.0);
+    }
+    if (o.has("visibility")) {  // geom/visibility.h
+        const JsonValue v = o.get("visibility");
+        if (v.array_size() != n)
+            v.fail("visibility has " + std::to_string(v.array_size()) + " values for " + std::to_string(n) + " points");
+        for (size_t i = 0; i < n; ++i) s.visibility.push_back(v.at(i).number_in(kHiddenThreshold, kMaxThreshold));
     }
     if (o.has("thickness")) s.thickness = o.get("thickness").number_in(0.0, kMaxStrokeWidth);
     if (o.has("color")) {
@@ -156,6 +163,13 @@ std::string drawing_to_json(const Drawing& d, const FrameInfo* info) {
             for (size_t i = 0; i < s.pressure.size(); ++i) {
                 if (i) o += ", ";
                 o += format_shortest(s.pressure[i]);
+            }
+            if (!s.visibility.empty()) {
+                o += "],\n       \"visibility\": [";
+                for (size_t i = 0; i < s.visibility.size(); ++i) {
+                    if (i) o += ", ";
+                    o += format_shortest(s.visibility[i]);
+                }
             }
             o += "]}";
         }

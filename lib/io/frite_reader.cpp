@@ -11,7 +11,9 @@
 #include <tinyxml2.h>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "core/text.h"
+#include "geom/visibility.h"
 #include "io/text_file.h"
 #include "io/xml_error.h"
 
@@ -101,6 +103,7 @@ struct FriteContext {
     std::set<std::string> ignored;
     bool partial = false;  // a stroke split over groups
     int invisible = 0;
+    size_t stale_thresholds = 0;  // <strokevisibility> entries naming no point
 };
 
 // One <vectorkeyframe>: its strokes, groups with their lattices and
@@ -111,6 +114,7 @@ public:
 
     FriteKey keyframe(const XMLElement* k) {
         FriteKey key;
+        std::map<PointKey, double> visibility;
         key.frame = c_.values.integer(k, "frame");
         if (key.frame < 0 || key.frame > 99999999)
             throw input_error(c_.at(k), "keyframe " + std::to_string(key.frame) + ": frame numbers must be in [0, 99999999]");
@@ -126,6 +130,8 @@ public:
                     list.push_back(group(g));
             } else if (name == "spacing") {
                 key.spacing = spacing(e);
+            } else if (name == "strokevisibility") {
+                visibility = thresholds(e);
             } else if (name == "corresp") {
                 const std::vector<double> v = c_.values.numbers(e);
                 if (v.size() % 2) throw input_error(c_.at(e), "<corresp> needs pairs of group ids");
@@ -135,10 +141,62 @@ public:
             }
         }
         for (auto* list : {&key.post, &key.pre}) resolve_shared_strokes(*list);
+        apply_thresholds(visibility, key.strokes);
         return key;
     }
 
 private:
+    using PointKey = std::pair<int, size_t>;  // stroke id, point index
+
+    // <strokevisibility>: pairs "key τ", key = Cantor pairing of (stroke id,
+    // point index), as Frite's visibility tool writes them (geom/visibility.h).
+    std::map<PointKey, double> thresholds(const XMLElement* e) {
+        const std::vector<double> v = c_.values.numbers(e);
+        if (v.size() % 2) throw input_error(c_.at(e), "<strokevisibility> needs pairs of point key and threshold");
+        std::map<PointKey, double> out;
+        for (size_t i = 0; i + 1 < v.size(); i += 2) {
+            const double key = v[i], tau = v[i + 1];
+            if (!(key >= 0 && key <= 9007199254740992.0 && key == std::floor(key)))
+                throw input_error(c_.at(e), "<strokevisibility>: point key " + format_shortest(key) + " is not an integer in range");
+            const auto [stroke, point] = cantor_unpair(uint64_t(key));
+            if (!(tau >= kHiddenThreshold && tau <= kMaxThreshold))
+                throw input_error(c_.at(e), "<strokevisibility>: threshold " + format_shortest(tau) + " of stroke " +
+                                                std::to_string(stroke) + " point " + std::to_string(point) +
+                                                " is outside [-2, 1]");
+            if (stroke <= uint64_t(INT32_MAX)) out[{int(stroke), size_t(point)}] = tau;
+        }
+        return out;
+    }
+
+    // Each stroke's thresholds, one per point (0 where none is given);
+    // entries naming no point of the keyframe are left (Frite keeps those of
+    // strokes since erased).
+    void apply_thresholds(const std::map<PointKey, double>& visibility, std::vector<Stroke>& strokes) {
+        if (visibility.empty()) return;
+        size_t used = 0;
+        for (Stroke& st : strokes) {
+            auto it = visibility.lower_bound({st.id, 0});
+            if (it == visibility.end() || it->first.first != st.id) continue;
+            st.visibility.assign(st.points.size(), 0.0);
+            for (; it != visibility.end() && it->first.first == st.id; ++it)
+                if (it->first.second < st.points.size()) {
+                    st.visibility[it->first.second] = it->second;
+                    ++used;
+                }
+            if (!has_visibility(st)) st.visibility.clear();
+        }
+        c_.stale_thresholds += visibility.size() - used;
+    }
+
+    // Frite's pairing of a stroke id and a point index into one key.
+    static std::pair<uint64_t, uint64_t> cantor_unpair(uint64_t z) {
+        uint64_t w = uint64_t((std::sqrt(8.0 * double(z) + 1) - 1) / 2);
+        while (w * (w + 1) / 2 > z) --w;
+        while ((w + 1) * (w + 2) / 2 <= z) ++w;
+        const uint64_t y = z - w * (w + 1) / 2;
+        return {w - y, y};
+    }
+
     Spacing spacing(const XMLElement* s) {
         const XMLElement* pts = s->FirstChildElement("interp_points");
         if (!pts) return Spacing::linear();
@@ -308,6 +366,9 @@ public:
         }
         if (c_.partial)
             c_.warnings.add(c_.file + ": some groups hold only part of a stroke; each stroke follows the group holding most of it");
+        if (c_.stale_thresholds)
+            c_.warnings.note(c_.file + ": " + std::to_string(c_.stale_thresholds) +
+                             " visibility thresholds name points no stroke of their keyframe has (left out)");
         if (c_.invisible)
             c_.warnings.add(c_.file + ": " + std::to_string(c_.invisible) + " invisible strokes ignored");
         if (!c_.ignored.empty())

@@ -1,13 +1,24 @@
 #include "metrics/interval_metrics.h"
 
+#include "geom/visibility.h"
 #include "metrics/density_error.h"
 
 namespace ib {
 
+// A key as its frame shows it: each stroke's part visible at t = 0 of the
+// key's own interval (stroke visibility; a hidden stroke is not there).
 std::vector<TrackedStroke> tracked_key_strokes(const std::vector<Stroke>& prepared, KeySide side) {
     std::vector<TrackedStroke> out;
-    for (size_t i = 0; i < prepared.size(); ++i)
-        out.push_back({side, int(i), prepared[i].points, {}, arc_length(prepared[i])});
+    for (size_t i = 0; i < prepared.size(); ++i) {
+        if (prepared[i].visibility.empty()) {
+            out.push_back({side, int(i), prepared[i].points, {}, arc_length(prepared[i])});
+            continue;
+        }
+        std::vector<Vec2> shown = cut_to_run(prepared[i].points, visible_run(prepared[i].visibility, 0.0));
+        if (shown.size() < 2) continue;
+        const double length = arc_length(shown);
+        out.push_back({side, int(i), std::move(shown), {}, length});
+    }
     return out;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "density/density_map.h"
+#include "geom/visibility.h"
 #include "synth/frame_synthesis.h"
 #include "synth/interval_layout.h"
 
@@ -23,8 +24,12 @@ public:
     // first inbetween): the reference flow is the warp's motion of a
     // candidate between them (the key fade is the stroke's own motion, not
     // the contour's).
-    FrameAssembler(const IntervalLayout& layout, const FrameWarp& now, const FrameWarp& before)
-        : layout_(layout), now_(now), before_(before) {}
+    // `runs`: per side and key stroke, what is visible at this frame
+    // (PreparedFrame::runs; empty: everything), cutting the key stroke's
+    // pressure and the flow as the candidate's points are cut.
+    FrameAssembler(const IntervalLayout& layout, const FrameWarp& now, const FrameWarp& before,
+                   const std::vector<VisibleRun> (&runs)[2])
+        : layout_(layout), now_(now), before_(before), runs_(runs) {}
 
     // Appends candidate g's stroke with points `points` (as warped, or as
     // perturbed by β when `kept`) to `out`: thickness per point A*/D* (the
@@ -36,6 +41,7 @@ private:
     const IntervalLayout& layout_;
     const FrameWarp& now_;
     const FrameWarp& before_;
+    const std::vector<VisibleRun> (&runs_)[2];
 };
 
 }  // namespace ib

@@ -13,6 +13,17 @@ void measure_diagnostics(const IntervalLayout& layout, const SynthesisParams& pa
     if (params.ink_diagnostics) measure_ink(layout, pf, out);
 }
 
+namespace {
+
+// The lengths of the key strokes a frame shows (a stroke hidden by its
+// visibility has none, and is not one of them).
+std::vector<double> shown_lengths(std::vector<double> lengths) {
+    lengths.erase(std::remove(lengths.begin(), lengths.end(), 0.0), lengths.end());
+    return lengths;
+}
+
+}  // namespace
+
 void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
     const double t = pf.t;
     std::vector<const std::vector<Vec2>*> lines;
@@ -41,7 +52,8 @@ void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, Fra
     }
     out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
     out.median_length = median_of(lengths);
-    out.key_median_length = (1 - t) * median_of(pf.warped_key_length[0]) + t * median_of(pf.warped_key_length[1]);
+    out.key_median_length = (1 - t) * median_of(shown_lengths(pf.warped_key_length[0])) +
+                            t * median_of(shown_lengths(pf.warped_key_length[1]));
 }
 
 void measure_ink(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
@@ -49,12 +61,7 @@ void measure_ink(const IntervalLayout& layout, const PreparedFrame& pf, FrameSyn
     std::vector<const Stroke*> drawn[3];
     std::vector<const std::vector<Vec2>*> lines[3];
     for (int k = 0; k < 2; ++k) {
-        const std::vector<Stroke>& key = layout.key_strokes(k);
-        for (size_t i = 0; i < key.size(); ++i) {
-            Stroke s = key[i];
-            s.points = pf.warped_keys[k][i];
-            keys[k].push_back(std::move(s));
-        }
+        for (size_t i = 0; i < layout.key_strokes(k).size(); ++i) keys[k].push_back(key_stroke_at(layout, pf, k, i));
         for (const Stroke& s : keys[k]) {
             drawn[k].push_back(&s);
             lines[k].push_back(&s.points);

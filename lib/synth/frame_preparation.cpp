@@ -7,6 +7,14 @@
 
 namespace ib {
 
+Stroke key_stroke_at(const IntervalLayout& layout, const PreparedFrame& pf, int side, size_t i) {
+    Stroke s = layout.key_strokes(side)[i];
+    s.points = pf.warped_keys[side][i];
+    if (!pf.runs[side].empty()) s.pressure = cut_to_run(s.pressure, pf.runs[side][i]);
+    s.visibility.clear();
+    return s;
+}
+
 FramePreparation::FramePreparation(const IntervalLayout& layout, const SynthesisParams& params,
                                    SynthesisProfile* profile, size_t frames)
     : layout_(layout), params_(params), profile_(profile), consensus_weight_(consensus_weights(layout, params.rule)) {
@@ -29,8 +37,9 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
     PhaseTimer timer(profile_);
     pf.t = t;
     pf.warp = layout_.warp().at(t);
+    for (int k = 0; k < 2; ++k) warp_embedded(*pf.warp, layout_.key(k).stroke_embeddings, pf.warped_keys[k]);
+    cut_keys_to_visible(pf);
     for (int k = 0; k < 2; ++k) {
-        warp_embedded(*pf.warp, layout_.key(k).stroke_embeddings, pf.warped_keys[k]);
         pf.warped_key_length[k].resize(pf.warped_keys[k].size());
         for (size_t i = 0; i < pf.warped_keys[k].size(); ++i)
             pf.warped_key_length[k][i] = arc_length(pf.warped_keys[k][i]);
@@ -38,7 +47,7 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
     warp_candidates(pf, candidates);
     timer.charge(&SynthesisProfile::warping);
     pf.key_ink.clear();
-    if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys, ink_canvas);
+    if (ink_budget_) pf.key_ink = ink_budget_->key_ink(t, pf.warped_keys, ink_canvas, pf.runs);
     timer.charge(&SynthesisProfile::key_ink);
     pf.parts.clear();
     if (!stamper) return;
@@ -46,6 +55,20 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
     for (size_t p = 0; p < pf.parts.size(); ++p) {
         stamp_part(p, pf, *stamper, pf.parts[p].targets);
         stamper->read(pf.parts[p].target, pf.parts[p].attribute);
+    }
+}
+
+// Stroke visibility at t: each key stroke's run, and the warped key strokes
+// cut to it (nothing to do, and no runs, for an interval without).
+void FramePreparation::cut_keys_to_visible(PreparedFrame& pf) const {
+    for (int k = 0; k < 2; ++k) {
+        pf.runs[k].clear();
+        if (!layout_.has_visibility()) continue;
+        pf.runs[k].resize(pf.warped_keys[k].size());
+        for (size_t i = 0; i < pf.runs[k].size(); ++i) {
+            pf.runs[k][i] = visible_run(layout_.thresholds(k, i), pf.t);
+            if (!pf.runs[k][i].whole) pf.warped_keys[k][i] = cut_to_run(pf.warped_keys[k][i], pf.runs[k][i]);
+        }
     }
 }
 
@@ -69,6 +92,9 @@ void FramePreparation::warp_candidate(PreparedFrame& pf, size_t g) const {
     FrameCandidate& fc = pf.cands[g];
     const int side = int(fc.side);
     pf.warp->apply(layout_.embedding_of(g), fc.points);
+    // Cut as its key stroke is (and before the fade, which pairs its points
+    // with the cut key stroke's: the cut interpolates both alike).
+    if (!pf.runs[side].empty()) fc.points = cut_to_run(fc.points, pf.runs[side][size_t(fc.key_stroke)]);
     const double a = fade(side, pf.t);
     if (a < 1) {
         const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
@@ -88,7 +114,8 @@ void FramePreparation::stamp_part(size_t p, const PreparedFrame& pf, DensityEngi
         const double weight = k == 0 ? 1 - pf.t : pf.t;
         for (size_t i : part.strokes[k]) {
             targets.key_length[k] += pf.warped_key_length[k][i];
-            if (weight > 0) engine.stamp(pf.warped_keys[k][i], weight, layout_.key_strokes(k)[i].thickness);
+            if (weight > 0 && pf.warped_keys[k][i].size() >= 2)  // a hidden stroke has no points
+                engine.stamp(pf.warped_keys[k][i], weight, layout_.key_strokes(k)[i].thickness);
         }
     }
 }

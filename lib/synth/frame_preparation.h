@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "density/density_engine.h"
+#include "geom/visibility.h"
 #include "synth/ink_budget.h"
 #include "synth/interval_layout.h"
 #include "synth/profile_timer.h"
@@ -26,8 +27,13 @@ struct PreparedFrame {
     // The warp at t: where it alone places the candidates (the reference
     // flow of the strokes emitted, Sec. 4.2).
     std::shared_ptr<const FrameWarp> warp;
+    // The key strokes at t: warped, and cut to what is visible (`runs`).
     std::vector<std::vector<Vec2>> warped_keys[2];
     std::vector<double> warped_key_length[2];  // L of each warped key stroke
+    // Per side and key stroke, what is visible at t (geom/visibility.h);
+    // empty when no stroke of the interval has visibility. A candidate is
+    // cut to its key stroke's run (they share point indices).
+    std::vector<VisibleRun> runs[2];
     struct PartTarget {
         DensityMap target, attribute;
         SelectionTargets targets;
@@ -35,6 +41,10 @@ struct PreparedFrame {
     std::vector<PartTarget> parts;  // empty: stamped on the frame's engine in stage 4
     std::vector<double> key_ink;    // per part: I* (the ink budget; empty without)
 };
+
+// Key stroke `i` of `side` as frame `pf` shows it: warped, and cut with its
+// pressure to what is visible.
+Stroke key_stroke_at(const IntervalLayout& layout, const PreparedFrame& pf, int side, size_t i);
 
 class FramePreparation {
 public:
@@ -71,6 +81,7 @@ public:
 
 private:
     double fade(int side, double t) const;
+    void cut_keys_to_visible(PreparedFrame& pf) const;
     void warp_candidates(PreparedFrame& pf, Candidates which) const;
 
     const IntervalLayout& layout_;

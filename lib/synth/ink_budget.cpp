@@ -36,6 +36,7 @@ InkBudget::InkBudget(const IntervalLayout& layout, size_t frames) : layout_(layo
     }
     // Keys whose strokes stay put: their points at t are their embedded ones.
     static_ink_.resize(layout.parts().size());
+    if (layout.has_visibility()) return;  // what is visible, so its ink, changes with t: rendered per frame
     std::vector<std::vector<Vec2>> rest;
     InkCanvas canvas;
     for (int k = 0; k < 2; ++k) {
@@ -80,14 +81,23 @@ void InkBudget::sample_key_ink(InkCanvas& canvas) {
 }
 
 double InkBudget::render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points,
-                             InkCanvas& canvas) const {
+                             InkCanvas& canvas, const std::vector<VisibleRun>* runs) const {
     canvas.reset(scale_[part], kInkTolerance);
-    for (size_t i : layout_.parts()[part].strokes[side]) canvas.add(layout_.key_strokes(side)[i], points[i]);
+    for (size_t i : layout_.parts()[part].strokes[side]) {
+        const Stroke& key = layout_.key_strokes(side)[i];
+        if (!runs || runs[side].empty() || runs[side][i].whole) {
+            canvas.add(key, points[i]);
+        } else if (points[i].size() >= 2) {
+            Stroke shown = key;  // its pressure cut as its points were
+            shown.pressure = cut_to_run(key.pressure, runs[side][i]);
+            canvas.add(shown, points[i]);
+        }
+    }
     return canvas.ink();
 }
 
 std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2],
-                                       InkCanvas& scratch) const {
+                                       InkCanvas& scratch, const std::vector<VisibleRun>* runs) const {
     const std::vector<Part>& parts = layout_.parts();
     std::vector<double> ink(parts.size(), 0.0);
     const SampledInk none;
@@ -106,7 +116,7 @@ std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<V
                 const double u = x - j;
                 key = (1 - u) * sampled.at[size_t(j)] + u * sampled.at[size_t(j) + 1];
             } else {
-                key = render_key(p, k, warped_keys[k], scratch);
+                key = render_key(p, k, warped_keys[k], scratch, runs);
             }
             ink[p] += weight * key;
         }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "geom/ink.h"
+#include "geom/visibility.h"
 #include "synth/interval_layout.h"
 
 namespace ib {
@@ -36,9 +37,12 @@ public:
     // A part's key whose strokes all stay put (in no warp unit: no lattice,
     // or outside it) renders the same ink at every t: measured once, here.
     // `scratch` is the caller's canvas, reset for each render: its memory is
-    // reused from frame to frame (one per thread).
-    std::vector<double> key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2],
-                                InkCanvas& scratch) const;
+    // reused from frame to frame (one per thread). With stroke visibility,
+    // `runs` (PreparedFrame::runs, per side) says what `warped_keys` were
+    // cut to; such an interval's ink is rendered at every frame (what is
+    // visible changes with t).
+    std::vector<double> key_ink(double t, const std::vector<std::vector<Vec2>> warped_keys[2], InkCanvas& scratch,
+                                const std::vector<VisibleRun>* runs = nullptr) const;
 
     // Stage 7b: the widths of strokes[first..] scaled by one factor so that
     // their rendered ink comes within 3% of `target` (at most two
@@ -46,7 +50,8 @@ public:
     void match(size_t part, double target, std::vector<Stroke>& strokes, size_t first, InkCanvas& scratch) const;
 
 private:
-    double render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points, InkCanvas& canvas) const;
+    double render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points, InkCanvas& canvas,
+                      const std::vector<VisibleRun>* runs = nullptr) const;
     void sample_key_ink(InkCanvas& canvas);
 
     const IntervalLayout& layout_;

@@ -67,7 +67,7 @@ private:
                             double selected[2]);
     void synthesize_part(int fi, PreparedFrame& pf, PartFrame& part, std::vector<char>& eligible,
                          std::vector<char>& shown, FrameSynthesis& out);
-    void warp_considered(PreparedFrame& pf, const PartFrame& part, const std::vector<char>& eligible,
+    void warp_considered(PreparedFrame& pf, const PartFrame& part, std::vector<char>& eligible,
                          FrameSynthesis& out) const;
 
     const IntervalLayout& layout_;
@@ -115,6 +115,7 @@ void IntervalSynthesis::keep_strokes(PreparedFrame& pf, int fi, PartFrame& part,
     for (size_t g : layout_.parts()[part.index].candidates) {
         if (strategy_.kept(g, fi)) {
             preparation_.warp_candidate(pf, g);
+            if (pf.cands[g].points.size() < 2) continue;  // hidden at t (stroke visibility): let go
             std::vector<Vec2> pts = strategy_.perturbed(g, fi, pf.cands[g].points, ink_offset_for(params_));
             const int side = layout_.side_of(g);
             const double length = arc_length(pts);
@@ -149,7 +150,8 @@ std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFr
         std::fill(d.value.begin(), d.value.end(), 0.0);
         for (int k = 0; k < 2; ++k)
             for (size_t i : p.strokes[k])
-                stamp_polyline_direct(pf.warped_keys[k][i], params_.density, k == 0 ? 1 - pf.t : pf.t, d);
+                if (pf.warped_keys[k][i].size() >= 2)
+                    stamp_polyline_direct(pf.warped_keys[k][i], params_.density, k == 0 ? 1 - pf.t : pf.t, d);
         for (const auto& kp : part.kept_points) stamp_polyline_direct(kp, params_.density, -1.0, d);
     };
     return select_part(params_, {pf.cands, eligible, part.targets}, engine_, selected, profile_, rebuild);
@@ -160,7 +162,7 @@ std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFr
 // Stage 3 for what the part may keep or pick (its kept strokes are warped
 // already): the other candidates are never read at this frame. The longest
 // and shortest of them are the frame's.
-void IntervalSynthesis::warp_considered(PreparedFrame& pf, const PartFrame& part, const std::vector<char>& eligible,
+void IntervalSynthesis::warp_considered(PreparedFrame& pf, const PartFrame& part, std::vector<char>& eligible,
                                         FrameSynthesis& out) const {
     auto consider = [&](size_t g) {
         out.max_candidate_length = std::max(out.max_candidate_length, pf.cands[g].length);
@@ -169,6 +171,10 @@ void IntervalSynthesis::warp_considered(PreparedFrame& pf, const PartFrame& part
     for (size_t g : layout_.parts()[part.index].candidates) {
         if (!eligible[g]) continue;
         preparation_.warp_candidate(pf, g);
+        if (pf.cands[g].points.size() < 2) {
+            eligible[g] = 0;  // hidden at t (stroke visibility)
+            continue;
+        }
         consider(g);
     }
     for (size_t g : part.kept_ids) consider(g);
@@ -187,7 +193,7 @@ void IntervalSynthesis::synthesize_part(int fi, PreparedFrame& pf, PartFrame& pa
     timer.charge(&SynthesisProfile::warping);
     const std::vector<int> picks = select(pf, part, eligible, part.selected);
     timer = PhaseTimer(profile_);
-    const FrameAssembler assembler(layout_, *pf.warp, *previous_warp_);
+    const FrameAssembler assembler(layout_, *pf.warp, *previous_warp_, pf.runs);
     const size_t first = out.strokes.size();
     for (size_t k = 0; k < part.kept_ids.size(); ++k)
         assembler.emit(part.maps, part.kept_ids[k], part.kept_points[k], true, out);

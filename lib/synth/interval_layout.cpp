@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "geom/visibility.h"
 #include "synth/key_embedding.h"
 
 namespace ib {
@@ -40,6 +41,18 @@ std::vector<Part> make_parts(const EmbeddedKey keys[2]) {
     return parts;
 }
 
+// The thresholds a key's strokes are read with in this interval (see
+// IntervalLayout::thresholds): the first key's own; the second key's as
+// shown at its frame, hidden (kHiddenThreshold) or always visible (0).
+std::vector<double> interval_thresholds(const Stroke& s, KeySide side) {
+    if (!has_visibility(s)) return {};
+    if (side == KeySide::First) return s.visibility;
+    std::vector<double> at_key(s.visibility.size());
+    for (size_t i = 0; i < at_key.size(); ++i) at_key[i] = visible_at(s.visibility[i], 0.0) ? 0.0 : kHiddenThreshold;
+    if (std::all_of(at_key.begin(), at_key.end(), [](double tau) { return tau == 0; })) return {};
+    return at_key;
+}
+
 }  // namespace
 
 IntervalLayout::IntervalLayout(const KeyLayerInput& first, const KeyLayerInput& second,
@@ -52,6 +65,10 @@ IntervalLayout::IntervalLayout(const KeyLayerInput& first, const KeyLayerInput& 
     for (int k = 0; k < 2; ++k) {
         siblings_[k].resize(key_strokes(k).size());
         for (const Candidate& c : *keys_[k].key.candidates) siblings_[k][size_t(c.key_stroke_index)].push_back(g++);
+        for (const Stroke& s : key_strokes(k)) {
+            thresholds_[k].push_back(interval_thresholds(s, KeySide(k)));
+            has_visibility_ = has_visibility_ || !thresholds_[k].back().empty();
+        }
     }
 }
 

@@ -64,6 +64,12 @@ public:
         return keys_[side_of(g)].candidate_embeddings[g < n0_ ? g : g - n0_];
     }
     CandidateRef ref(size_t g) const;
+    // Stroke visibility (geom/visibility.h): the thresholds key stroke `i`
+    // of `side` is read with at the interval's t; empty: always visible.
+    // Key 1's strokes use their own; key 2's are shown as at key 2's frame
+    // (t = 0 of its own interval): what is hidden there stays hidden.
+    const std::vector<double>& thresholds(int side, size_t i) const { return thresholds_[side][i]; }
+    bool has_visibility() const { return has_visibility_; }
     // The candidates of g's key stroke, g among them (global ids).
     const std::vector<size_t>& siblings(size_t g) const {
         return siblings_[side_of(g)][size_t(candidate(g).key_stroke_index)];
@@ -86,6 +92,8 @@ private:
     std::vector<Part> parts_;
     size_t n0_ = 0;
     std::vector<std::vector<size_t>> siblings_[2];  // per side and key stroke
+    std::vector<std::vector<double>> thresholds_[2];  // per side and key stroke
+    bool has_visibility_ = false;
 };
 
 }  // namespace ib

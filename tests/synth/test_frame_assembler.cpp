@@ -14,7 +14,8 @@ TEST_CASE("the frame assembler reads thickness from A*/D* and the flow from the 
     std::fill(target.value.begin(), target.value.end(), 2.0);
     std::fill(attribute.value.begin(), attribute.value.end(), 6.0);  // thickness 3 where D* = 2
     const auto now = in.warp.at(0.5), before = in.warp.at(0.25);
-    const FrameAssembler assembler(layout, *now, *before);
+    const std::vector<VisibleRun> runs[2];
+    const FrameAssembler assembler(layout, *now, *before, runs);
     FrameSynthesis out;
     std::vector<Vec2> points;
     now->apply(layout.embedding_of(7), points);
