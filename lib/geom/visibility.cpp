@@ -10,6 +10,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// split_for_visibility's shortest piece, in points (about 12 px of a key
+// stroke subdivided to 4 px); a piece that short keeps a point or two that
+// could be hidden while its neighbours show (its run spans them).
+constexpr size_t kMinPiecePoints = 4;
+
 // A threshold as the time span [appear, disappear) in which its point shows.
 double appear_time(double tau) { return tau > 0 ? tau : (tau >= -1 ? 0.0 : kInf); }
 double disappear_time(double tau) { return tau >= 0 ? kInf : (tau >= -1 ? -tau : -kInf); }
@@ -101,7 +106,9 @@ std::vector<Stroke> split_for_visibility(const Stroke& s) {
     for (size_t i = 1; i < s.size(); ++i) {
         const bool fits = appear.add(appear_time(s.visibility[i - 1]), appear_time(s.visibility[i])) &&
                           disappear_negated.add(-disappear_time(s.visibility[i - 1]), -disappear_time(s.visibility[i]));
-        if (fits) continue;
+        // A piece of fewer than kMinPiecePoints points is extended instead:
+        // a run of a few points would be a speck, and its candidates specks.
+        if (fits || i - start < kMinPiecePoints) continue;
         pieces.push_back(piece_of(s, start, i - 1));
         start = i - 1;
         appear = ValleyShape();

@@ -58,7 +58,9 @@ std::vector<T> cut_to_run(const std::vector<T>& values, const VisibleRun& run) {
 }
 
 // `s` split into pieces each visible in one run at every t (neighbouring
-// pieces share their end point); a stroke without visibility is one piece.
+// pieces share their end point), none shorter than a few points (such a
+// piece may show a hidden point between visible ones); a stroke without
+// visibility is one piece.
 std::vector<Stroke> split_for_visibility(const Stroke& s);
 
 // What of `s` is visible at t: its visible runs as strokes (points, pressure

@@ -24,6 +24,21 @@ std::vector<double> shown_lengths(std::vector<double> lengths) {
 
 }  // namespace
 
+// The frame's blend of the two keys: the parts' own times, weighted by
+// their key strokes' length at t (the interval's t when all parts share it).
+static double blend_time(const IntervalLayout& layout, const PreparedFrame& pf) {
+    double weighted = 0, total = 0;
+    for (size_t p = 0; p < layout.parts().size(); ++p) {
+        double length = 0;
+        for (int k = 0; k < 2; ++k)
+            for (size_t i : layout.parts()[p].strokes[k]) length += pf.warped_key_length[k][i];
+        weighted += layout.part_time(p, pf.t) * length;
+        total += length;
+    }
+    const double t = total > 0 ? weighted / total : pf.t;
+    return layout.parts().size() == 1 ? layout.part_time(0, pf.t) : t;
+}
+
 void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
     const double t = pf.t;
     std::vector<const std::vector<Vec2>*> lines;
@@ -34,19 +49,28 @@ void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, Fra
     }
     const SegmentIndex index(lines, kCoverageRadius);
     double all_near = 0, all_total = 0;
-    for (const Part& part : layout.parts()) {
+    for (size_t pi = 0; pi < layout.parts().size(); ++pi) {
+        const Part& part = layout.parts()[pi];
+        const double tp = layout.part_time(pi, t);
         double near = 0, total = 0;
+        size_t shown[2] = {0, 0};  // key points the frame shows, per side
         for (int k = 0; k < 2; ++k) {
-            const double w = k == 0 ? 1 - t : t;
+            const double w = k == 0 ? 1 - tp : tp;
             for (size_t i : part.strokes[k]) {
                 long hint = -1;  // the segment the stroke's previous point was near
+                shown[k] += pf.warped_keys[k][i].size();
                 for (const Vec2& p : pf.warped_keys[k][i]) {
                     total += w;
                     if (index.near(p, hint)) near += w;
                 }
             }
         }
-        out.part_coverage.push_back(total > 0 ? near / total : 1.0);
+        // A part one of whose keys shows nothing at t, by its visibility (it
+        // appears or disappears) is the other key faded in or out by the
+        // blend: only its share is drawn, by design; it is not judged (1).
+        const bool one_sided = layout.has_visibility() && !part.strokes[0].empty() && !part.strokes[1].empty() &&
+                               (shown[0] == 0 || shown[1] == 0);
+        out.part_coverage.push_back(total > 0 && !one_sided ? near / total : 1.0);
         all_near += near;
         all_total += total;
     }
@@ -76,7 +100,7 @@ void measure_ink(const IntervalLayout& layout, const PreparedFrame& pf, FrameSyn
     all.insert(all.end(), drawn[1].begin(), drawn[1].end());
     all.insert(all.end(), drawn[2].begin(), drawn[2].end());
     const double scale = ink_scale_for(all, 2e7);
-    const double t = pf.t;
+    const double t = blend_time(layout, pf);
     const double key_ink = (1 - t) * rendered_ink(drawn[0], scale) + t * rendered_ink(drawn[1], scale);
     out.ink_ratio = key_ink > 0 ? rendered_ink(drawn[2], scale) / key_ink : 1.0;
 

@@ -7,10 +7,24 @@
 
 namespace ib {
 
+namespace {
+
+// A visible part shorter than this (px) is not shown: the first sliver of
+// a growing stroke would be a dot.
+constexpr double kMinShownLength = 2.0;
+
+std::vector<Vec2> cut_shown(const std::vector<Vec2>& points, const VisibleRun& run) {
+    std::vector<Vec2> cut = cut_to_run(points, run);
+    if (arc_length(cut) < kMinShownLength) cut.clear();
+    return cut;
+}
+
+}  // namespace
+
 Stroke key_stroke_at(const IntervalLayout& layout, const PreparedFrame& pf, int side, size_t i) {
     Stroke s = layout.key_strokes(side)[i];
     s.points = pf.warped_keys[side][i];
-    if (!pf.runs[side].empty()) s.pressure = cut_to_run(s.pressure, pf.runs[side][i]);
+    if (!pf.runs[side].empty()) s.pressure = s.points.empty() ? std::vector<double>() : cut_to_run(s.pressure, pf.runs[side][i]);
     s.visibility.clear();
     return s;
 }
@@ -67,7 +81,7 @@ void FramePreparation::cut_keys_to_visible(PreparedFrame& pf) const {
         pf.runs[k].resize(pf.warped_keys[k].size());
         for (size_t i = 0; i < pf.runs[k].size(); ++i) {
             pf.runs[k][i] = visible_run(layout_.thresholds(k, i), pf.t);
-            if (!pf.runs[k][i].whole) pf.warped_keys[k][i] = cut_to_run(pf.warped_keys[k][i], pf.runs[k][i]);
+            if (!pf.runs[k][i].whole) pf.warped_keys[k][i] = cut_shown(pf.warped_keys[k][i], pf.runs[k][i]);
         }
     }
 }
@@ -94,8 +108,9 @@ void FramePreparation::warp_candidate(PreparedFrame& pf, size_t g) const {
     pf.warp->apply(layout_.embedding_of(g), fc.points);
     // Cut as its key stroke is (and before the fade, which pairs its points
     // with the cut key stroke's: the cut interpolates both alike).
-    if (!pf.runs[side].empty()) fc.points = cut_to_run(fc.points, pf.runs[side][size_t(fc.key_stroke)]);
-    const double a = fade(side, pf.t);
+    if (!pf.runs[side].empty() && !pf.runs[side][size_t(fc.key_stroke)].whole)
+        fc.points = cut_shown(fc.points, pf.runs[side][size_t(fc.key_stroke)]);
+    const double a = fade(side, layout_.warp().unit_time(layout_.embedding_of(g).unit, pf.t));  // its part's time
     if (a < 1) {
         const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
         for (size_t i = 0; i < fc.points.size() && i < key.size(); ++i)
@@ -109,9 +124,9 @@ void FramePreparation::stamp_part(size_t p, const PreparedFrame& pf, DensityEngi
                                   SelectionTargets& targets) const {
     const Part& part = layout_.parts()[p];
     engine.clear();
-    targets.t = pf.t;
+    targets.t = layout_.part_time(p, pf.t);
     for (int k = 0; k < 2; ++k) {
-        const double weight = k == 0 ? 1 - pf.t : pf.t;
+        const double weight = k == 0 ? 1 - targets.t : targets.t;
         for (size_t i : part.strokes[k]) {
             targets.key_length[k] += pf.warped_key_length[k][i];
             if (weight > 0 && pf.warped_keys[k][i].size() >= 2)  // a hidden stroke has no points

@@ -103,7 +103,8 @@ std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<V
     const SampledInk none;
     for (size_t p = 0; p < parts.size(); ++p)
         for (int k = 0; k < 2; ++k) {
-            const double weight = k == 0 ? 1 - t : t;
+            const double tp = layout_.part_time(p, t);  // the part's blend (its own time)
+            const double weight = k == 0 ? 1 - tp : tp;
             if (!(weight > 0)) continue;
             const std::optional<double>& fixed = static_ink_[p][size_t(k)];
             const SampledInk& sampled = sampled_ink_.empty() ? none : sampled_ink_[p][size_t(k)];

@@ -148,10 +148,11 @@ std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFr
     const Part& p = layout_.parts()[part.index];
     auto rebuild = [&](DensityMap& d) {
         std::fill(d.value.begin(), d.value.end(), 0.0);
+        const double tp = part.targets.t;  // the part's own time
         for (int k = 0; k < 2; ++k)
             for (size_t i : p.strokes[k])
                 if (pf.warped_keys[k][i].size() >= 2)
-                    stamp_polyline_direct(pf.warped_keys[k][i], params_.density, k == 0 ? 1 - pf.t : pf.t, d);
+                    stamp_polyline_direct(pf.warped_keys[k][i], params_.density, k == 0 ? 1 - tp : tp, d);
         for (const auto& kp : part.kept_points) stamp_polyline_direct(kp, params_.density, -1.0, d);
     };
     return select_part(params_, {pf.cands, eligible, part.targets}, engine_, selected, profile_, rebuild);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "geom/bucket_grid.h"
 #include "geom/visibility.h"
 #include "synth/key_embedding.h"
 
@@ -53,6 +54,59 @@ std::vector<double> interval_thresholds(const Stroke& s, KeySide side) {
     return at_key;
 }
 
+// Key 2's points within this distance (px) of a point of key 1 carried to
+// t = 1 take its appearing threshold (transfer_appearances).
+constexpr double kAppearanceReach = 4.0;
+
+// Frite's visibility tool copies what is new in key 2 into key 1 as
+// appearing strokes; key 2's own strokes there must appear with them, or
+// they would fade in (at the blend's weight t) before key 1's copies grow.
+// Each point of key 2 nearest (within kAppearanceReach) to a point of key 1
+// that appears, with key 1 carried to t = 1, takes that point's threshold.
+void transfer_appearances(const EmbeddedKey keys[2], const Warp& warp, std::vector<std::vector<double>> thresholds[2]) {
+    const std::vector<Stroke>& first = *keys[0].key.strokes;
+    const bool appears = std::any_of(first.begin(), first.end(), [](const Stroke& s) {
+        return std::any_of(s.visibility.begin(), s.visibility.end(), [](double tau) { return tau > 0; });
+    });
+    if (!appears) return;
+    const std::shared_ptr<const FrameWarp> at_second = warp.at(1.0);
+    BucketGrid grid(kAppearanceReach);
+    std::vector<std::pair<Vec2, double>> points;  // key 1 at t = 1, with each point's threshold (0: none)
+    std::vector<Vec2> warped;
+    for (size_t i = 0; i < first.size(); ++i) {
+        at_second->apply(keys[0].stroke_embeddings[i], warped);
+        for (size_t j = 0; j < warped.size(); ++j) {
+            grid.insert(warped[j], uint32_t(points.size()));
+            points.emplace_back(warped[j], j < first[i].visibility.size() ? first[i].visibility[j] : 0.0);
+        }
+    }
+    const std::vector<Stroke>& second = *keys[1].key.strokes;
+    for (size_t i = 0; i < second.size(); ++i) {
+        std::vector<double>& tau = thresholds[1][i];
+        bool any = false;
+        std::vector<double> moved = tau.empty() ? std::vector<double>(second[i].size(), 0.0) : tau;
+        for (size_t j = 0; j < moved.size(); ++j) {
+            if (moved[j] != 0) continue;  // hidden at key 2's frame: stays hidden
+            double best = kAppearanceReach * kAppearanceReach, found = 0;
+            grid.for_each_within(grid.cell_of(second[i].points[j]), 1, [&](const std::vector<uint32_t>& ids) {
+                for (uint32_t id : ids) {
+                    const Vec2 d = points[id].first - second[i].points[j];
+                    if (glm::dot(d, d) < best) {
+                        best = glm::dot(d, d);
+                        found = points[id].second;
+                    }
+                }
+                return true;
+            });
+            if (found > 0) {
+                moved[j] = found;
+                any = true;
+            }
+        }
+        if (any) tau = std::move(moved);
+    }
+}
+
 }  // namespace
 
 IntervalLayout::IntervalLayout(const KeyLayerInput& first, const KeyLayerInput& second,
@@ -65,11 +119,11 @@ IntervalLayout::IntervalLayout(const KeyLayerInput& first, const KeyLayerInput& 
     for (int k = 0; k < 2; ++k) {
         siblings_[k].resize(key_strokes(k).size());
         for (const Candidate& c : *keys_[k].key.candidates) siblings_[k][size_t(c.key_stroke_index)].push_back(g++);
-        for (const Stroke& s : key_strokes(k)) {
-            thresholds_[k].push_back(interval_thresholds(s, KeySide(k)));
-            has_visibility_ = has_visibility_ || !thresholds_[k].back().empty();
-        }
+        for (const Stroke& s : key_strokes(k)) thresholds_[k].push_back(interval_thresholds(s, KeySide(k)));
     }
+    transfer_appearances(keys_, warp_, thresholds_);
+    for (int k = 0; k < 2; ++k)
+        for (const std::vector<double>& tau : thresholds_[k]) has_visibility_ = has_visibility_ || !tau.empty();
 }
 
 CandidateRef IntervalLayout::ref(size_t g) const {

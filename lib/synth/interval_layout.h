@@ -51,6 +51,10 @@ public:
     const EmbeddedKey& key(int side) const { return keys_[side]; }
     const std::vector<Stroke>& key_strokes(int side) const { return *keys_[side].key.strokes; }
     const std::vector<Part>& parts() const { return parts_; }
+    // Part p's own time at the interval's t (its unit's timing): what its
+    // blend of the two keys reads, as its warp does (docs/method.md, "Each
+    // part's own time").
+    double part_time(size_t p, double t) const { return warp_.unit_time(parts_[p].unit, t); }
 
     size_t candidate_count() const { return n0_ + keys_[1].key.candidates->size(); }
     int side_of(size_t g) const { return g < n0_ ? 0 : 1; }
@@ -67,7 +71,9 @@ public:
     // Stroke visibility (geom/visibility.h): the thresholds key stroke `i`
     // of `side` is read with at the interval's t; empty: always visible.
     // Key 1's strokes use their own; key 2's are shown as at key 2's frame
-    // (t = 0 of its own interval): what is hidden there stays hidden.
+    // (t = 0 of its own interval): what is hidden there stays hidden; and
+    // where key 1 grows into key 2 (its appearing points carried to t = 1
+    // land on key 2's), key 2's points appear with key 1's.
     const std::vector<double>& thresholds(int side, size_t i) const { return thresholds_[side][i]; }
     bool has_visibility() const { return has_visibility_; }
     // The candidates of g's key stroke, g among them (global ids).

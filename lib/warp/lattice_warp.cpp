@@ -151,6 +151,10 @@ int LatticeWarp::nearest_unit(KeySide side, const std::vector<Vec2>& points) con
 
 const LatticeUnit& LatticeWarp::unit(size_t i) const { return units_[i]->unit; }
 
+double LatticeWarp::unit_time(int unit, double t) const {
+    return unit >= 0 && size_t(unit) < units_.size() ? units_[size_t(unit)]->unit.spacing(t) : t;
+}
+
 std::vector<Vec2> LatticeWarp::vertices_at(size_t i, double t) const {
     const Prepared& p = *units_[i];
     // Factored on first use, so that a lattice over the size limit is

@@ -31,6 +31,7 @@ public:
     std::unique_ptr<FrameWarp> at(double t) const override;
     // The unit with a lattice vertex closest to any of the points.
     int nearest_unit(KeySide side, const std::vector<Vec2>& points) const override;
+    double unit_time(int unit, double t) const override;
 
     size_t unit_count() const { return units_.size(); }
     const LatticeUnit& unit(size_t i) const;

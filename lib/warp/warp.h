@@ -51,6 +51,13 @@ public:
     // strokes that lie in none (they then follow it, extrapolated); -1 when
     // the warp has no units.
     virtual int nearest_unit(KeySide, const std::vector<Vec2>&) const { return -1; }
+    // Where unit `unit` is in its motion when the interval is at t: its own
+    // timing on top of the interval's (a Frite group's spacing); t for a
+    // warp without units or points in none.
+    virtual double unit_time(int unit, double t) const {
+        (void)unit;
+        return t;
+    }
 };
 
 // Key drawings already registered (paper Fig. 6, 7): every point stays put.
