@@ -91,4 +91,30 @@ inline Stroke arc_stroke(int id, Vec2 c, double r, double a0, double a1, int n, 
     return s;
 }
 
+
+// Frite's point key: the Cantor pairing of (stroke id, point index).
+inline long frite_point_key(long stroke, long point) { return (stroke + point) * (stroke + point + 1) / 2 + point; }
+
+// A Frite document of two keys (frames 0 and 10, no groups): on the first,
+// stroke 0 always shows, stroke 1 appears at t = 0.5 and stroke 2
+// disappears at t = 0.5, as its <strokevisibility> says (`extra` is
+// appended inside that element); the second holds strokes 0 and 1 (what
+// appeared stays). Strokes are lines at y = -30, 0, 30 from the centre.
+inline std::string frite_visibility_document(const std::string& extra = "") {
+    std::string strokes, second, visibility;
+    for (int id = 0; id < 3; ++id) {
+        std::string s = "<stroke id=\"" + std::to_string(id) + "\" size=\"10\" thickness=\"2\">";
+        for (int i = 0; i < 10; ++i) s += std::to_string(-40 + 8 * i) + " " + std::to_string(-30 + 30 * id) + " 0 1 ";
+        s += "</stroke>";
+        strokes += s;
+        if (id < 2) second += s;
+        for (int i = 0; id > 0 && i < 10; ++i)
+            visibility += std::to_string(frite_point_key(id, i)) + (id == 1 ? " 0.5 " : " -0.5 ");
+    }
+    return "<!DOCTYPE FriteDocument>\n<document><editor width=\"200\" height=\"100\"><layer name=\"l\" id=\"1\">"
+           "<vectorkeyframe frame=\"0\"><strokes size=\"3\">" + strokes + "</strokes><strokevisibility>" + visibility +
+           extra + "</strokevisibility></vectorkeyframe><vectorkeyframe frame=\"10\"><strokes size=\"2\">" + second +
+           "</strokes></vectorkeyframe></layer></editor></document>";
+}
+
 }  // namespace ib::test

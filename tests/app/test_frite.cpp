@@ -5,12 +5,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "app/frite_scene.h"
 #include "app/outputs.h"
 #include "app/scene_writer.h"
 #include "app/sequence.h"
 #include "density/grid.h"
+#include "geom/ink.h"
+#include "geom/visibility.h"
 #include "io/atomic_file.h"
 #include "app/auto_register.h"
 #include "warp/registration.h"
@@ -323,4 +326,170 @@ TEST_CASE("a Frite document of keys only is registered from its strokes, not cro
     register_intervals(kept, RegisterMode::Auto, w);
     CHECK(kept.layers[0].intervals[0].lattice == stored);
     CHECK_FALSE(kept.layers[0].intervals[0].registration);
+}
+
+namespace {
+
+// The document under ../shared/data/frite, or "" when it is absent.
+std::string frite_document(const std::string& relative) {
+    const fs::path p = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite" / relative;
+    std::error_code ec;
+    return fs::is_regular_file(p, ec) ? p.string() : std::string();
+}
+
+double frame_ink(const Layer& layer) {
+    std::vector<const Stroke*> strokes;
+    for (const Stroke& s : layer.strokes) strokes.push_back(&s);
+    return rendered_ink(strokes);
+}
+
+// Whether some point of key stroke `id` of `strokes` is visible at t.
+bool stroke_shows(const std::vector<Stroke>& strokes, int id, double t) {
+    for (const Stroke& s : strokes)
+        if (s.id == id)
+            for (size_t i = 0; i < s.size(); ++i)
+                if (s.visibility.empty() || visible_at(s.visibility[i], t)) return true;
+    return false;
+}
+
+}  // namespace
+
+TEST_CASE("growing-roots: the roots grow out of the stem", "[app][frite][shared][visibility]") {
+    const std::string path = frite_document("growing-roots/growing_roots.xml");
+    if (path.empty()) {
+        test::skip("../shared/data/frite is absent");
+        return;
+    }
+    Warnings w;
+    const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+    RunOptions o;
+    o.threads = 2;
+    const SequenceResult r = run_sequence(scene, o);
+    // Layer 1: key 2 (121 strokes with thresholds) held to frame 49.
+    const LayerKey& key = scene.layers[0].keys[1];
+    REQUIRE(key.frame == 2);
+    std::vector<const Stroke*> full;
+    for (const Stroke& s : key.strokes) full.push_back(&s);
+    const double full_ink = rendered_ink(full);
+    double previous = 0, last = 0;
+    for (const OutputFrame& f : r.frames) {
+        if (f.info.frame < 2 || f.info.frame > 49) continue;
+        INFO("frame " << f.info.frame);
+        const Layer& layer = f.drawing.layers[0];
+        const double ink = frame_ink(layer);
+        if (f.info.frame == 2) {
+            // Only what is visible at t = 0: the stem's few strokes.
+            size_t shown_points = 0, points = 0;
+            for (const Stroke& s : key.strokes)
+                for (size_t i = 0; i < s.size(); ++i) {
+                    ++points;
+                    shown_points += visible_at(s.visibility.empty() ? 0.0 : s.visibility[i], 0.0);
+                }
+            size_t drawn = 0;
+            for (const Stroke& s : layer.strokes) drawn += s.size();
+            CHECK(drawn <= shown_points);
+            CHECK(double(shown_points) < 0.1 * double(points));
+            CHECK(ink < 0.15 * full_ink);
+        } else {
+            CHECK(ink >= 0.95 * previous);  // rises, frame after frame
+        }
+        previous = ink;
+        last = ink;
+    }
+    // The last frame (t = 47/48) shows the full roots.
+    CHECK(last >= 0.95 * full_ink);
+}
+
+TEST_CASE("hand: strokes appear and disappear where the document says", "[app][frite][shared][visibility]") {
+    const std::string path = frite_document("hand/animated.xml");
+    if (path.empty()) {
+        test::skip("../shared/data/frite is absent");
+        return;
+    }
+    Warnings w;
+    const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+    const std::vector<Stroke>& first = scene.layers[0].keys[0].strokes;
+    const std::vector<Stroke>& second = scene.layers[0].keys[1].strokes;
+    // Key 1's strokes that only appear, and that only disappear, during the interval.
+    std::set<int> appearing, disappearing;
+    for (const Stroke& s : first) {
+        if (s.visibility.empty()) continue;
+        if (std::all_of(s.visibility.begin(), s.visibility.end(), [](double v) { return v > 0; })) appearing.insert(s.id);
+        if (std::all_of(s.visibility.begin(), s.visibility.end(), [](double v) { return v < 0 && v >= -1; }))
+            disappearing.insert(s.id);
+    }
+    REQUIRE(appearing.size() > 10);
+    REQUIRE(disappearing.size() > 10);
+    RunOptions o;
+    o.threads = 2;
+    const SequenceResult r = run_sequence(scene, o);
+    std::vector<size_t> shown_appearing, shown_disappearing;
+    for (const OutputFrame& f : r.frames) {
+        const LayerFrame& lf = f.layers[0];
+        if (lf.state == LayerState::Key && f.info.frame == scene.layers[0].keys[0].frame) {
+            // The key's frame: only what is visible at t = 0.
+            for (const Stroke& s : f.drawing.layers[0].strokes) CHECK(appearing.count(s.id) == 0);
+            continue;
+        }
+        if (lf.state != LayerState::Inbetween) continue;
+        const double t = lf.synthesis.t;
+        INFO("frame " << f.info.frame << " t " << t);
+        size_t a = 0, d = 0;
+        for (const Stroke& s : lf.synthesis.strokes) {
+            if (s.from.key == 0) {
+                // Drawn only from key strokes that show at t (forward)...
+                CHECK(stroke_shows(first, s.from.key_stroke, t));
+                a += appearing.count(s.from.key_stroke);
+                d += disappearing.count(s.from.key_stroke);
+            } else {
+                // ... and from key 2's strokes as its frame shows them (backward).
+                CHECK(stroke_shows(second, s.from.key_stroke, 0.0));
+            }
+        }
+        shown_appearing.push_back(a);
+        shown_disappearing.push_back(d);
+    }
+    REQUIRE(shown_appearing.size() == 3);
+    // Appearing strokes come in, disappearing ones go, as the interval runs.
+    CHECK(shown_appearing.front() < shown_appearing.back());
+    CHECK(shown_disappearing.front() > shown_disappearing.back());
+}
+
+TEST_CASE("a synthetic Frite document: a stroke appears, another disappears", "[app][frite][visibility]") {
+    Warnings w;
+    const Scene scene = scene_from_frite(parse_frite(test::frite_visibility_document(), "doc.xml", w), "doc.xml", w);
+    RunOptions o;
+    const SequenceResult r = run_sequence(scene, o);
+    REQUIRE(r.frames.size() == 11);
+    // The first key's frame shows strokes 0 and 2 (stroke 1 has not appeared).
+    std::set<int> at_key;
+    for (const Stroke& s : r.frames[0].drawing.layers[0].strokes) at_key.insert(s.id);
+    CHECK(at_key == std::set<int>{0, 2});
+    // Ink drawn along each of the three lines (canvas y = 20, 50, 80).
+    auto ink_along = [](const std::vector<Stroke>& strokes, double y) {
+        double length = 0;
+        for (const Stroke& s : strokes)
+            for (size_t i = 0; i + 1 < s.size(); ++i)
+                if (std::fabs(s.points[i].y - y) < 8 && std::fabs(s.points[i + 1].y - y) < 8)
+                    length += glm::distance(s.points[i], s.points[i + 1]);
+        return length;
+    };
+    for (const OutputFrame& f : r.frames) {
+        const LayerFrame& lf = f.layers[0];
+        if (lf.state != LayerState::Inbetween) continue;
+        const double t = lf.synthesis.t;
+        INFO("t " << t);
+        const std::vector<Stroke>& drawn = lf.synthesis.strokes;
+        CHECK(ink_along(drawn, 20) > 40);  // always there
+        // The appearing line is absent before its threshold and there after
+        // it (from both keys: key 2's copy appears with key 1's); the
+        // disappearing one the other way round.
+        if (t < 0.5) {
+            CHECK(ink_along(drawn, 50) == 0);
+        } else {
+            CHECK(ink_along(drawn, 50) > 40);
+            CHECK(ink_along(drawn, 80) == 0);
+        }
+        if (t < 0.35) CHECK(ink_along(drawn, 80) > 40);
+    }
 }

@@ -65,3 +65,38 @@ TEST_CASE("Frite: malformed documents name the file and line", "[io][frite]") {
     CHECK_THAT(error_of(with("thickness=\"2.5\"", "thickness=\"nan\"")), Catch::Contains("thickness"));
     CHECK_THAT(error_of(doc.substr(0, 120)), Catch::StartsWith("doc.xml:"));
 }
+
+
+TEST_CASE("Frite: <strokevisibility> gives each point its threshold", "[io][frite][visibility]") {
+    Warnings w;
+    // One entry names a point the stroke does not have, one a stroke that is gone (Frite keeps both).
+    const FriteDocument d =
+        parse_frite(test::frite_visibility_document(std::to_string(test::frite_point_key(1, 40)) + " 0.3 " + std::to_string(test::frite_point_key(9, 0)) + " 0.3"),
+                    "doc.xml", w);
+    const std::vector<Stroke>& s = d.layers[0].keys[0].strokes;
+    REQUIRE(s.size() == 3);
+    CHECK(s[0].visibility.empty());
+    REQUIRE(s[1].visibility.size() == 10);
+    REQUIRE(s[2].visibility.size() == 10);
+    for (int i = 0; i < 10; ++i) {
+        CHECK(s[1].visibility[size_t(i)] == 0.5);
+        CHECK(s[2].visibility[size_t(i)] == -0.5);
+    }
+    CHECK(d.layers[0].keys[1].strokes[0].visibility.empty());
+    bool noted = false;
+    for (const std::string& n : w.notes()) noted = noted || n.find("2 visibility thresholds name points") != std::string::npos;
+    CHECK(noted);
+    for (const std::string& n : w.notes()) CHECK(n.find("ignoring <strokevisibility>") == std::string::npos);
+}
+
+TEST_CASE("Frite: bad visibility thresholds name the line", "[io][frite][visibility]") {
+    const std::string nan_case = error_of(test::frite_visibility_document(std::to_string(test::frite_point_key(1, 0)) + " nan"));
+    CHECK(nan_case.find("doc.xml:2") == 0);
+    CHECK(nan_case.find("not a number") != std::string::npos);
+    const std::string high = error_of(test::frite_visibility_document(std::to_string(test::frite_point_key(1, 0)) + " 1.5"));
+    CHECK(high.find("threshold 1.5 of stroke 1 point 0 is outside [-2, 1]") != std::string::npos);
+    CHECK(error_of(test::frite_visibility_document(std::to_string(test::frite_point_key(1, 0)) + " -3")).find("outside [-2, 1]") !=
+          std::string::npos);
+    CHECK(error_of(test::frite_visibility_document("7")).find("pairs") != std::string::npos);
+    CHECK(error_of(test::frite_visibility_document("2.5 0.1")).find("not an integer") != std::string::npos);
+}

@@ -146,6 +146,17 @@ cases.append(("frite_ok.xml", "", 0, ""))
 case("frite_truncated.xml", FRITE[:80], 3, "", partner=False)
 case("frite_nan_thickness.xml", FRITE.replace('thickness="2"', 'thickness="nan"', 1), 3, "thickness", partner=False)
 case("frite_size_mismatch.xml", FRITE.replace('size="3"', 'size="4"', 1), 3, "numbers for size", partner=False)
+# Stroke visibility thresholds (key 1 = stroke 0, point 1 in Frite's Cantor pairing).
+FRITE_VISIBILITY = '</strokes><strokevisibility size="1">{}</strokevisibility></vectorkeyframe>'
+for name, text, fragment in [("frite_visibility_nan.xml", "1 nan", "not a number"),
+                             ("frite_visibility_high.xml", "1 1.5", "outside [-2, 1]"),
+                             ("frite_visibility_low.xml", "1 -7", "outside [-2, 1]"),
+                             ("frite_visibility_odd.xml", "1 0.5 2", "pairs"),
+                             ("frite_visibility_key.xml", "-1 0.5", "not an integer")]:
+    case(name, FRITE.replace("</strokes></vectorkeyframe>", FRITE_VISIBILITY.format(text), 1), 3, fragment,
+         partner=False)
+case("frite_visibility_ok.xml", FRITE.replace("</strokes></vectorkeyframe>", FRITE_VISIBILITY.format("1 0.5 4 -0.5"), 1),
+     0, "", partner=False)
 case("frite_far.xml", FRITE.replace("10 10 0 1", "1e300 10 0 1", 1), 3, "1e7", partner=False)
 case("frite_huge_canvas.xml", FRITE.replace('height="100"', 'height="1e18"', 1), 3, "larger than 1e6", partner=False)
 case("frite_negative_frame.xml", FRITE.replace('frame="0"', 'frame="-10"', 1), 3, "frame numbers", partner=False)
