@@ -10,7 +10,7 @@ endfunction()
 ib_module(core SOURCES core/error.cpp core/number_format.cpp core/text.cpp core/shared_library.cpp core/job_pool.cpp
   DEPS ${CMAKE_DL_LIBS} Threads::Threads)
 ib_module(geom SOURCES geom/stroke.cpp geom/affine.cpp geom/resample.cpp geom/bucket_grid.cpp geom/proximity.cpp geom/ink.cpp geom/outline_centre_line.cpp geom/visibility.cpp DEPS ib_core glm::glm)
-ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/spacing.cpp warp/lattice_warp.cpp warp/registration.cpp
+ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/spacing.cpp warp/motion_path.cpp warp/lattice_warp.cpp warp/registration.cpp
   DEPS ib_geom Eigen3::Eigen)
 ib_module(io SOURCES
   io/text_file.cpp io/json_value.cpp io/color_parse.cpp

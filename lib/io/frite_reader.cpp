@@ -115,6 +115,7 @@ public:
     FriteKey keyframe(const XMLElement* k) {
         FriteKey key;
         std::map<PointKey, double> visibility;
+        const XMLElement* trajectories = nullptr;
         key.frame = c_.values.integer(k, "frame");
         if (key.frame < 0 || key.frame > 99999999)
             throw input_error(c_.at(k), "keyframe " + std::to_string(key.frame) + ": frame numbers must be in [0, 99999999]");
@@ -132,6 +133,8 @@ public:
                 key.spacing = spacing(e);
             } else if (name == "strokevisibility") {
                 visibility = thresholds(e);
+            } else if (name == "trajs") {
+                trajectories = e;
             } else if (name == "corresp") {
                 const std::vector<double> v = c_.values.numbers(e);
                 if (v.size() % 2) throw input_error(c_.at(e), "<corresp> needs pairs of group ids");
@@ -142,6 +145,7 @@ public:
         }
         for (auto* list : {&key.post, &key.pre}) resolve_shared_strokes(*list);
         apply_thresholds(visibility, key.strokes);
+        if (trajectories) read_trajectories(trajectories, key.post);
         return key;
     }
 
@@ -186,6 +190,66 @@ private:
             if (!has_visibility(st)) st.visibility.clear();
         }
         c_.stale_thresholds += visibility.size() - used;
+    }
+
+    // <trajs>: each hard-constrained <traj> becomes a motion path of its
+    // group's unit (warp/motion_path.h). Soft ones (hardConstraint="0") only
+    // draw a curve in Frite's editor.
+    void read_trajectories(const XMLElement* e, std::vector<FriteGroup>& groups) {
+        std::map<long, long> parent_of;
+        for (const XMLElement* tr = e->FirstChildElement("traj"); tr; tr = tr->NextSiblingElement("traj")) {
+            const long id = c_.values.integer(tr, "id");
+            if (const std::optional<long> parent = c_.values.optional_integer(tr, "parentId")) parent_of[id] = *parent;
+            if (c_.values.optional_integer(tr, "hardConstraint").value_or(0) == 0) continue;
+            const long group_id = c_.values.integer(tr, "groupID");
+            auto g = std::find_if(groups.begin(), groups.end(), [&](const FriteGroup& x) { return x.id == group_id; });
+            if (g == groups.end() || !g->has_lattice)
+                throw input_error(c_.at(tr), "trajectory " + std::to_string(id) + ": group " + std::to_string(group_id) +
+                                                 " has no lattice in this keyframe");
+            g->unit.paths.push_back(motion_path(tr, id, *g));
+        }
+        refuse_parent_cycles(e, parent_of);
+    }
+
+    MotionPath motion_path(const XMLElement* tr, long id, const FriteGroup& g) {
+        MotionPath m;
+        const long quad_key = c_.values.integer(tr, "quadKey");
+        const auto q = g.quad_index.find(quad_key);
+        const std::string which = "trajectory " + std::to_string(id);
+        if (q == g.quad_index.end())
+            throw input_error(c_.at(tr), which + ": quad " + std::to_string(quad_key) + " is not in group " +
+                                             std::to_string(g.id) + "'s lattice");
+        m.quad = q->second;
+        m.u = c_.values.number(tr, "u");
+        m.v = c_.values.number(tr, "v");
+        const XMLElement* b = tr->FirstChildElement("bezier2D");
+        const std::vector<double> p = b ? c_.values.numbers(b) : std::vector<double>();
+        if (p.size() != 8) throw input_error(c_.at(b ? b : tr), which + " needs a <bezier2D> of 4 control points");
+        for (size_t i = 0; i < 4; ++i) m.bezier[i] = Vec2(p[2 * i], p[2 * i + 1]) + c_.centre;
+        if (const XMLElement* o = tr->FirstChildElement("localOffset"))
+            if (const XMLElement* knots = o->FirstChildElement("interp_points")) {
+                const std::vector<double> k = c_.values.numbers(knots);
+                for (size_t i = 0; i + 1 < k.size(); i += 2) m.offset.emplace_back(k[i], k[i + 1]);
+                if (std::all_of(m.offset.begin(), m.offset.end(), [](const Vec2& x) { return x.y == 0; })) m.offset.clear();
+            }
+        const std::string err = check_motion_path(m, g.unit.lattice.quads.size());
+        if (!err.empty()) throw input_error(c_.at(tr), which + ": " + err);
+        return m;
+    }
+
+    // A trajectory's parent (whose curve it shares in Frite's editor) must
+    // not lead back to it.
+    void refuse_parent_cycles(const XMLElement* e, const std::map<long, long>& parent_of) {
+        for (const auto& [start, first_parent] : parent_of) {
+            long at = first_parent;
+            for (size_t steps = 0; steps <= parent_of.size(); ++steps) {
+                if (at == start)
+                    throw input_error(c_.at(e), "trajectory " + std::to_string(start) + " is its own ancestor (a cycle of parents)");
+                const auto next = parent_of.find(at);
+                if (next == parent_of.end()) break;
+                at = next->second;
+            }
+        }
     }
 
     // Frite's pairing of a stroke id and a point index into one key.
@@ -286,7 +350,7 @@ private:
             const std::string name = e->Name();
             if (name == "strokes") continue;
             if (name == "lattice") {
-                grp.has_lattice = lattice(e, grp.unit.lattice);
+                grp.has_lattice = lattice(e, grp.unit.lattice, grp.quad_index);
             } else if (name == "spacing") {
                 grp.unit.spacing = spacing(e);
             } else {
@@ -300,7 +364,7 @@ private:
     // quadKey_k names the quad it is corner k of, with k = 2 top-left,
     // 3 top-right, 0 bottom-right, 1 bottom-left (checked against the grid
     // positions in the shared Frite documents).
-    bool lattice(const XMLElement* e, Lattice& l) {
+    bool lattice(const XMLElement* e, Lattice& l, std::map<long, int>& quad_index) {
         l.cell = c_.values.number(e, "cellSize");
         std::map<long, std::array<int, 4>> corners_of;  // quad key -> TL TR BR BL vertex
         for (const XMLElement* q = e->FirstChildElement("quad"); q; q = q->NextSiblingElement("quad"))
@@ -323,6 +387,7 @@ private:
                 c_.warnings.add(c_.at(e).str() + ": lattice quad " + std::to_string(key) + " lacks corners; skipped");
                 continue;
             }
+            quad_index[key] = int(l.quads.size());
             l.quads.push_back({q[0], q[1], q[2], q[3]});
         }
         for (const XMLElement* x = e->FirstChildElement(); x; x = x->NextSiblingElement()) {

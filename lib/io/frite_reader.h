@@ -18,7 +18,8 @@ struct FriteGroup {
     std::vector<int> stroke_ids;  // strokes it holds (each stroke in one group of a list, see below)
     std::map<int, int> points_held;  // stroke id -> number of its points in this group
     bool has_lattice = false;
-    LatticeUnit unit;             // lattice: REF_POS (this key) -> TARGET_POS (next key); group spacing
+    LatticeUnit unit;             // lattice: REF_POS (this key) -> TARGET_POS (next key); group spacing; motion paths
+    std::map<long, int> quad_index;  // Frite quad key -> index in unit.lattice.quads
 };
 
 struct FriteKey {

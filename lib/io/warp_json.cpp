@@ -50,6 +50,50 @@ std::string spacing_json(const Spacing& s) {
     return o + "]}";
 }
 
+// [[x, y], ...] of a vector or array of points.
+template <class Points>
+static std::string points_json(const Points& pts) {
+    std::string s = "[";
+    for (size_t i = 0; i < pts.size(); ++i)
+        s += (i ? ", [" : "[") + format_shortest(pts[i].x) + ", " + format_shortest(pts[i].y) + "]";
+    return s + "]";
+}
+
+// A unit's "paths": lattice points that follow curves (warp/motion_path.h).
+static std::vector<MotionPath> read_paths(const JsonValue& v, size_t quads) {
+    std::vector<MotionPath> paths;
+    for (size_t i = 0; i < v.array_size(); ++i) {
+        JsonObject o(v.at(i));
+        MotionPath m;
+        m.quad = int(o.get("quad").integer_in(0, long(quads) - 1));
+        m.u = o.get("u").number_in(0, 1);
+        m.v = o.get("v").number_in(0, 1);
+        const JsonValue b = o.get("bezier");
+        const std::vector<Vec2> control = read_points(b);
+        if (control.size() != 4) b.fail("expected 4 control points");
+        std::copy(control.begin(), control.end(), m.bezier.begin());
+        if (o.has("offset")) m.offset = read_points(o.get("offset"));
+        const std::string problem = check_motion_path(m, quads);
+        if (!problem.empty()) v.at(i).fail(problem);
+        o.finish();
+        paths.push_back(std::move(m));
+    }
+    return paths;
+}
+
+static std::string paths_json(const std::vector<MotionPath>& paths) {
+    std::string s = "[";
+    for (size_t i = 0; i < paths.size(); ++i) {
+        const MotionPath& m = paths[i];
+        s += i ? ",\n       {" : "\n       {";
+        s += "\"quad\": " + std::to_string(m.quad) + ", \"u\": " + format_shortest(m.u) + ", \"v\": " + format_shortest(m.v) +
+             ", \"bezier\": " + points_json(m.bezier);
+        if (!m.offset.empty()) s += ", \"offset\": " + points_json(m.offset);
+        s += "}";
+    }
+    return s + "]";
+}
+
 static std::vector<int> read_ids(const JsonValue& v) {
     std::vector<int> ids;
     for (size_t i = 0; i < v.array_size(); ++i) ids.push_back(int(v.at(i).integer()));
@@ -134,6 +178,7 @@ LatticeFile parse_lattice_json(const std::string& text, const std::string& filen
             l.quads.push_back(quad);
         }
         if (l.quads.empty()) quads.fail("a unit needs at least one quad");
+        if (o.has("paths")) f.unit.paths = read_paths(o.get("paths"), l.quads.size());
         if (o.has("spacing")) f.unit.spacing = parse_spacing(o.get("spacing"));
         o.finish();
         out.push_back(std::move(f));
@@ -150,12 +195,6 @@ std::string write_lattice_json(const LatticeFile& file) {
     if (!file.still_strokes[0].empty()) o += "  \"still_first_strokes\": " + ids_json(file.still_strokes[0]) + ",\n";
     if (!file.still_strokes[1].empty()) o += "  \"still_second_strokes\": " + ids_json(file.still_strokes[1]) + ",\n";
     o += "  \"units\": [";
-    auto points = [](const std::vector<Vec2>& pts) {
-        std::string s = "[";
-        for (size_t i = 0; i < pts.size(); ++i)
-            s += (i ? ", [" : "[") + format_shortest(pts[i].x) + ", " + format_shortest(pts[i].y) + "]";
-        return s + "]";
-    };
     for (size_t u = 0; u < units.size(); ++u) {
         const LatticeUnitFile& f = units[u];
         const Lattice& l = f.unit.lattice;
@@ -170,7 +209,9 @@ std::string write_lattice_json(const LatticeFile& file) {
             o += (i ? ", [" : "[") + std::to_string(q[0]) + ", " + std::to_string(q[1]) + ", " + std::to_string(q[2]) +
                  ", " + std::to_string(q[3]) + "]";
         }
-        o += "],\n     \"first\": " + points(l.first) + ",\n     \"second\": " + points(l.second) + "}";
+        o += "],\n     \"first\": " + points_json(l.first) + ",\n     \"second\": " + points_json(l.second);
+        if (!f.unit.paths.empty()) o += ",\n     \"paths\": " + paths_json(f.unit.paths);
+        o += "}";
     }
     o += units.empty() ? "]\n}\n" : "\n  ]\n}\n";
     return o;

@@ -28,6 +28,11 @@ struct ArapData {
     std::vector<int> reduced;            // vertex -> unknown index, -1 for pinned
     std::vector<Vec2> centroid_first, centroid_second;  // per part
     std::vector<int> part_size;
+    // Held points: their corners and bilinear weights; parts holding one.
+    std::vector<std::array<int, 4>> held_vertices;
+    std::vector<std::array<double, 4>> held_weights;
+    std::vector<char> part_held;
+    double penalty = 0;
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
     bool has_unknowns = false;
 };
@@ -112,8 +117,8 @@ void unwrap_angles(ArapData& d) {
     for (const auto& T : d.triangles) d.angles.push_back(T.theta);
 }
 
-// Connected parts (over quads), one pinned vertex each, and each part's
-// vertex centroid in both configurations.
+// Connected parts (over quads), one pinned vertex each (unless it holds a
+// constrained point), and each part's vertex centroid in both configurations.
 void find_parts(const Lattice& lattice, ArapData& d) {
     d.component.assign(d.n, -1);
     std::vector<std::vector<int>> nbr(d.n);
@@ -125,7 +130,6 @@ void find_parts(const Lattice& lattice, ArapData& d) {
     for (size_t v = 0; v < d.n; ++v) {
         if (d.component[v] >= 0) continue;
         d.component[v] = parts;
-        d.pinned.push_back(int(v));
         std::queue<int> queue;
         queue.push(int(v));
         while (!queue.empty()) {
@@ -152,6 +156,25 @@ void find_parts(const Lattice& lattice, ArapData& d) {
         d.centroid_first[size_t(c)] /= double(d.part_size[size_t(c)]);
         d.centroid_second[size_t(c)] /= double(d.part_size[size_t(c)]);
     }
+    d.part_held.assign(size_t(parts), 0);
+    for (const auto& q : d.held_vertices) d.part_held[size_t(d.component[size_t(q[0])])] = 1;
+    std::vector<char> pinned(size_t(parts), 0);
+    for (size_t v = 0; v < d.n; ++v) {
+        const size_t c = size_t(d.component[v]);
+        if (d.part_held[c] || pinned[c]) continue;
+        pinned[c] = 1;
+        d.pinned.push_back(int(v));
+    }
+}
+
+// Each held point as its quad's corners and bilinear weights.
+void hold_points(const Lattice& lattice, const std::vector<LatticeCoords>& held, ArapData& d) {
+    for (const LatticeCoords& h : held) {
+        IB_CHECK(h.quad >= 0 && size_t(h.quad) < lattice.quads.size());
+        const Quad& q = lattice.quads[size_t(h.quad)];
+        d.held_vertices.push_back({q[0], q[1], q[2], q[3]});
+        d.held_weights.push_back({(1 - h.u) * (1 - h.v), h.u * (1 - h.v), h.u * h.v, (1 - h.u) * h.v});
+    }
 }
 
 // L = sum_T area G G^T over the unknowns (pinned vertices held at 0), factored.
@@ -172,6 +195,19 @@ void factor_system(ArapData& d) {
                 if (a >= 0 && b >= 0) trips.emplace_back(a, b, K(i, j));
             }
     }
+    // Held points: penalty * (w . V - target)^2, a million times the mean stiffness.
+    if (!d.held_vertices.empty()) {
+        double stiffness = 0;
+        for (const auto& T : d.triangles) stiffness += T.area * (T.G * T.G.transpose()).trace();
+        d.penalty = 1e6 * std::max(stiffness / double(d.n), 1e-9);
+        for (size_t h = 0; h < d.held_vertices.size(); ++h)
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) {
+                    const int a = d.reduced[size_t(d.held_vertices[h][size_t(i)])];
+                    const int b = d.reduced[size_t(d.held_vertices[h][size_t(j)])];
+                    trips.emplace_back(a, b, d.penalty * d.held_weights[h][size_t(i)] * d.held_weights[h][size_t(j)]);
+                }
+    }
     // A vertex used by no non-degenerate triangle would make L singular.
     for (int i = 0; i < m; ++i) trips.emplace_back(i, i, 1e-12);
     Eigen::SparseMatrix<double> L(m, m);
@@ -183,19 +219,21 @@ void factor_system(ArapData& d) {
 
 }  // namespace
 
-std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice) {
+std::shared_ptr<const ArapData> arap_precompute(const Lattice& lattice, const std::vector<LatticeCoords>& held) {
     auto data = std::make_shared<ArapData>();
     ArapData& d = *data;
     d.n = lattice.vertex_count();
     IB_CHECK(lattice.second.size() == d.n);
     make_triangles(lattice, d);
     unwrap_angles(d);
+    hold_points(lattice, held, d);
     find_parts(lattice, d);
     factor_system(d);
     return data;
 }
 
-std::vector<Vec2> arap_solve(const ArapData& d, double t) {
+std::vector<Vec2> arap_solve(const ArapData& d, double t, const std::vector<Vec2>& targets) {
+    IB_CHECK(targets.size() == d.held_vertices.size());
     std::vector<Vec2> out(d.n, Vec2(0, 0));
     if (d.has_unknowns) {
         const Eigen::Index m = d.solver.rows();
@@ -217,17 +255,25 @@ std::vector<Vec2> arap_solve(const ArapData& d, double t) {
                 by[k] += ry[i];
             }
         }
+        for (size_t h = 0; h < targets.size(); ++h)
+            for (int i = 0; i < 4; ++i) {
+                const int k = d.reduced[size_t(d.held_vertices[h][size_t(i)])];
+                bx[k] += d.penalty * d.held_weights[h][size_t(i)] * targets[h].x;
+                by[k] += d.penalty * d.held_weights[h][size_t(i)] * targets[h].y;
+            }
         const Eigen::VectorXd x = d.solver.solve(bx), y = d.solver.solve(by);
         for (size_t v = 0; v < d.n; ++v) {
             const int k = d.reduced[v];
             if (k >= 0) out[v] = Vec2(x[k], y[k]);
         }
     }
-    // Each part's centroid moves linearly between the keys.
+    // Each part's centroid moves linearly between the keys (a part holding
+    // a constrained point is placed by it).
     std::vector<Vec2> c(d.part_size.size(), Vec2(0, 0));
     for (size_t v = 0; v < d.n; ++v) c[size_t(d.component[v])] += out[v];
     for (size_t v = 0; v < d.n; ++v) {
         const size_t p = size_t(d.component[v]);
+        if (d.part_held[p]) continue;
         const Vec2 target = (1 - t) * d.centroid_first[p] + t * d.centroid_second[p];
         out[v] += target - c[p] / double(d.part_size[p]);
     }

@@ -159,8 +159,15 @@ std::vector<Vec2> LatticeWarp::vertices_at(size_t i, double t) const {
     const Prepared& p = *units_[i];
     // Factored on first use, so that a lattice over the size limit is
     // refused (app/limits) before its system costs time and memory.
-    std::call_once(p.arap_once, [&] { p.arap = arap_precompute(p.unit.lattice); });
-    return arap_solve(*p.arap, p.unit.spacing(t));
+    std::call_once(p.arap_once, [&] {
+        std::vector<LatticeCoords> held;
+        for (const MotionPath& m : p.unit.paths) held.push_back({m.quad, m.u, m.v});
+        p.arap = arap_precompute(p.unit.lattice, held);
+    });
+    const double s = p.unit.spacing(t);
+    std::vector<Vec2> targets;  // each path's point at the unit's time
+    for (const MotionPath& m : p.unit.paths) targets.push_back(m.at(s, t));
+    return arap_solve(*p.arap, s, targets);
 }
 
 std::unique_ptr<FrameWarp> LatticeWarp::at(double t) const {

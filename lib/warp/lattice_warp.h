@@ -10,6 +10,7 @@
 
 #include "warp/arap.h"
 #include "warp/lattice.h"
+#include "warp/motion_path.h"
 #include "warp/spacing.h"
 #include "warp/warp.h"
 
@@ -18,6 +19,9 @@ namespace ib {
 struct LatticeUnit {
     Lattice lattice;
     Spacing spacing;  // the unit's own timing on top of the interval's (Frite groups)
+    // Lattice points that follow paths: hard constraints of its ARAP
+    // interpolation (Frite's trajectories, warp/motion_path.h).
+    std::vector<MotionPath> paths;
 };
 
 class LatticeWarp final : public Warp {

@@ -14,6 +14,7 @@
 #include "density/grid.h"
 #include "geom/ink.h"
 #include "geom/visibility.h"
+#include "warp/motion_path.h"
 #include "io/atomic_file.h"
 #include "app/auto_register.h"
 #include "warp/registration.h"
@@ -492,4 +493,48 @@ TEST_CASE("a synthetic Frite document: a stroke appears, another disappears", "[
         }
         if (t < 0.35) CHECK(ink_along(drawn, 80) > 40);
     }
+}
+
+TEST_CASE("Frite trajectories: each lattice point stays on its path at every frame", "[app][frite][shared][paths]") {
+    const std::vector<std::string> docs = {frite_document("richards-williams-front-walk/animated.xml"),
+                                           frite_document("cacarosa/animated.xml"), frite_document("floursack/animated.xml")};
+    if (docs[0].empty()) {
+        test::skip("../shared/data/frite is absent");
+        return;
+    }
+    size_t paths = 0;
+    double worst = 0, worst_start = 0, worst_end = 0;
+    for (const std::string& path : docs) {
+        Warnings w;
+        const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+        for (const LayerTrack& track : scene.layers)
+            for (size_t i = 0; i < track.intervals.size(); ++i) {
+                const IntervalSpec& iv = track.intervals[i];
+                if (!iv.lattice) continue;
+                const long frames = track.keys[i + 1].frame - track.keys[i].frame;
+                for (size_t u = 0; u < iv.lattice->unit_count(); ++u) {
+                    const LatticeUnit& unit = iv.lattice->unit(u);
+                    for (const MotionPath& m : unit.paths) {
+                        ++paths;
+                        const Quad& q = unit.lattice.quads[size_t(m.quad)];
+                        // The path starts where the point is on the first key.
+                        worst_start = std::max(worst_start, glm::distance(bilinear(unit.lattice.first, q, m.u, m.v), m.bezier[0]));
+                        worst_end = std::max(worst_end, glm::distance(bilinear(unit.lattice.second, q, m.u, m.v), m.bezier[3]));
+                        for (long f = 0; f <= frames; ++f) {
+                            const double t = iv.spacing(double(f) / double(frames));
+                            const Vec2 at = bilinear(iv.lattice->vertices_at(u, t), q, m.u, m.v);
+                            const double off = glm::distance(at, m.at(unit.spacing(t), t));
+                            INFO(path << " interval " << i << " unit " << u << " frame " << f);
+                            CHECK(off < 0.5);
+                            worst = std::max(worst, off);
+                        }
+                    }
+                }
+            }
+    }
+    std::printf("trajectories: %zu paths, largest distance from the path %.2e px; its ends from the point on the keys "
+                "%.2f, %.2f px\n", paths, worst, worst_start, worst_end);
+    CHECK(worst_start < 0.01);  // the paths start and end where the points are on the keys
+    CHECK(worst_end < 0.01);
+    CHECK(paths == 63);  // walk 50, cacarosa 5, floursack 8
 }

@@ -157,6 +157,33 @@ for name, text, fragment in [("frite_visibility_nan.xml", "1 nan", "not a number
          partner=False)
 case("frite_visibility_ok.xml", FRITE.replace("</strokes></vectorkeyframe>", FRITE_VISIBILITY.format("1 0.5 4 -0.5"), 1),
      0, "", partner=False)
+# Motion paths (<trajs>) on a group with a one-quad lattice.
+NO_QUAD = 2147483647
+def frite_corner(key, x, y, slot):
+    slots = " ".join(f'quadKey_{k}="{0 if k == slot else NO_QUAD}"' for k in range(4))
+    return (f'<corner key="{key}" coord_REF_POS_x="{x}" coord_REF_POS_y="{y}" coord_TARGET_POS_x="{x + 10}" '
+            f'coord_TARGET_POS_y="{y}" {slots}/>')
+FRITE_LATTICE_GROUP = ('<postgroups size="1"><group id="0"><strokes><stroke id="0">0 2</stroke></strokes>'
+                       '<lattice cellSize="100" nbCols="1" nbRows="1"><quad key="0"/>' +
+                       frite_corner(0, -50, -50, 2) + frite_corner(1, 50, -50, 3) + frite_corner(2, 50, 50, 0) +
+                       frite_corner(3, -50, 50, 1) + '</lattice></group></postgroups>')
+def frite_traj(tid=1, quad=0, group=0, bezier="0 0 3 -10 7 -10 10 0", parent=None):
+    p = f' parentId="{parent}"' if parent is not None else ""
+    return (f'<traj id="{tid}" hardConstraint="1" groupID="{group}" quadKey="{quad}" u="0.5" v="0.5"{p}>'
+            f'<bezier2D>{bezier}</bezier2D><localOffset><interp_points size="2">0 0 1 0</interp_points>'
+            '</localOffset></traj>')
+def frite_with_trajs(*trajs):
+    return FRITE.replace("</strokes></vectorkeyframe>", "</strokes>" + FRITE_LATTICE_GROUP + "<trajs>" + "".join(trajs) +
+                         "</trajs></vectorkeyframe>", 1)
+case("frite_traj_ok.xml", frite_with_trajs(frite_traj()), 0, "", partner=False)
+case("frite_traj_quad.xml", frite_with_trajs(frite_traj(quad=7)), 3, "quad 7 is not in group 0", partner=False)
+case("frite_traj_group.xml", frite_with_trajs(frite_traj(group=5)), 3, "group 5 has no lattice", partner=False)
+case("frite_traj_nan.xml", frite_with_trajs(frite_traj(bezier="0 0 nan -10 7 -10 10 0")), 3, "not a number",
+     partner=False)
+case("frite_traj_short.xml", frite_with_trajs(frite_traj(bezier="0 0 3 -10 7 -10")), 3, "4 control points",
+     partner=False)
+case("frite_traj_cycle.xml", frite_with_trajs(frite_traj(1, parent=2), frite_traj(2, parent=1)), 3,
+     "cycle of parents", partner=False)
 case("frite_far.xml", FRITE.replace("10 10 0 1", "1e300 10 0 1", 1), 3, "1e7", partner=False)
 case("frite_huge_canvas.xml", FRITE.replace('height="100"', 'height="1e18"', 1), 3, "larger than 1e6", partner=False)
 case("frite_negative_frame.xml", FRITE.replace('frame="0"', 'frame="-10"', 1), 3, "frame numbers", partner=False)
@@ -198,6 +225,18 @@ lattice_case("lattice_no_area.json", {"format": "inbetween-lattice", "version": 
     {"first": LINE4, "second": LINE4, "quads": [[0, 1, 2, 3]]}]}, 3, "has no area")
 lattice_case("lattice_no_quads.json", {"format": "inbetween-lattice", "version": 1, "units": [
     {"first": SQUARE, "second": SQUARE, "quads": []}]}, 3, "/units/0/quads: a unit needs at least one quad")
+PATH_UNIT = {"first": SQUARE, "second": SQUARE, "quads": [[0, 1, 2, 3]]}
+for name, path, fragment in [
+        ("lattice_path_quad.json", {"quad": 3, "u": 0.5, "v": 0.5, "bezier": [[0, 0], [1, 1], [2, 2], [3, 3]]},
+         "/units/0/paths/0/quad"),
+        ("lattice_path_uv.json", {"quad": 0, "u": 1.5, "v": 0.5, "bezier": [[0, 0], [1, 1], [2, 2], [3, 3]]},
+         "/units/0/paths/0/u"),
+        ("lattice_path_bezier.json", {"quad": 0, "u": 0.5, "v": 0.5, "bezier": [[0, 0], [1, 1]]},
+         "expected 4 control points"),
+        ("lattice_path_offset.json", {"quad": 0, "u": 0.5, "v": 0.5, "bezier": [[0, 0], [1, 1], [2, 2], [3, 3]],
+                                      "offset": [[0.5, 0], [0.2, 0]]}, "rising t")]:
+    lattice_case(name, {"format": "inbetween-lattice", "version": 1, "units": [dict(PATH_UNIT, paths=[path])]}, 3,
+                 fragment)
 lattice_case("lattice_no_units.json", {"format": "inbetween-lattice", "version": 1, "units": []}, 3,
              "/units: has no units")
 lattice_case("lattice_no_vertices.json", {"format": "inbetween-lattice", "version": 1, "units": [
