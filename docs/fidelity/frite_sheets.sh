@@ -14,11 +14,12 @@ after="${2:-$root/build}"
 frite="${3:-$root/../shared/data/frite}"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-docs=(hand/keys.xml hand/animated.xml spiral/spiral.xml growing-roots/growing_roots.xml cacarosa/animated.xml
-      floursack/animated.xml study/Lukas/animated.xml richards-williams-front-walk/animated.xml
-      munchzoom/animated.xml)
-for doc in "${docs[@]}"; do
-  name=$(echo "$doc" | sed 's|/animated.xml||; s|\.xml$||; s|[/.]|_|g; s|richards-williams-front-walk|walk|')
+docs=(hand_keys:hand/keys.xml hand:hand/animated.xml spiral:spiral/spiral.xml
+      growing_roots:growing-roots/growing_roots.xml cacarosa:cacarosa/animated.xml floursack:floursack/animated.xml
+      lukas:study/Lukas/animated.xml walk:richards-williams-front-walk/animated.xml munchzoom:munchzoom/animated.xml)
+for entry in "${docs[@]}"; do
+  name=${entry%%:*}
+  doc=${entry#*:}
   for side in before after; do
     build=$before
     [ "$side" = after ] && build=$after
