@@ -538,3 +538,29 @@ TEST_CASE("Frite trajectories: each lattice point stays on its path at every fra
     CHECK(worst_end < 0.01);
     CHECK(paths == 63);  // walk 50, cacarosa 5, floursack 8
 }
+
+TEST_CASE("the flour sack keeps its keys' ink through the impact", "[app][frite][shared][paths]") {
+    const std::string path = frite_document("floursack/animated.xml");
+    if (path.empty()) {
+        test::skip("../shared/data/frite is absent");
+        return;
+    }
+    Warnings w;
+    const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+    RunOptions o;
+    o.threads = 2;
+    o.metrics = true;
+    const SequenceResult r = run_sequence(scene, o);
+    size_t measured = 0;
+    for (const OutputFrame& f : r.frames) {
+        const LayerFrame& lf = f.layers[0];
+        if (f.info.frame < 3 || f.info.frame > 14 || lf.state != LayerState::Inbetween) continue;
+        INFO("frame " << f.info.frame);
+        // Frame 10 (t = 1/6 of 9 -> 15) rendered 18% below its keys before
+        // visibility, paths and the parts' own time.
+        CHECK(lf.synthesis.ink_ratio >= 0.92);
+        CHECK(lf.synthesis.ink_ratio <= 1.08);
+        ++measured;
+    }
+    CHECK(measured == 11);  // frames 3-8 and 10-14 (9 is a key)
+}
