@@ -10,8 +10,10 @@
 #include <tinyxml2.h>
 
 #include "core/error.h"
+#include "core/number_format.h"
 #include "core/text.h"
 #include "geom/outline_centre_line.h"
+#include "geom/visibility.h"
 #include "io/color_parse.h"
 #include "io/svg_length.h"
 #include "io/svg_path.h"
@@ -339,6 +341,21 @@ public:
         set_checked_widths(e, s, widths);
     }
 
+    // data-visibility="τ0 τ1 ...": stroke visibility thresholds, one per
+    // point (geom/visibility.h); a shape drawn as one stroke only.
+    void apply_point_visibility(const tinyxml2::XMLElement* e, Stroke& s) const {
+        const char* v = e->Attribute("data-visibility");
+        if (!v) return;
+        const Parsed<std::vector<double>> parsed = parse_number_list(v);
+        if (!parsed || parsed->size() != s.size())
+            throw input_error(c_.at(e), "data-visibility needs one threshold per point (" + std::to_string(s.size()) +
+                                            " points after flattening)");
+        for (double tau : *parsed)
+            if (!(tau >= kHiddenThreshold && tau <= kMaxThreshold))
+                throw input_error(c_.at(e), "data-visibility threshold " + format_shortest(tau) + " is outside [-2, 1]");
+        s.visibility = *parsed;
+    }
+
     // set_widths, refusing widths beyond kMaxStrokeWidth (after transforms).
     void set_checked_widths(const tinyxml2::XMLElement* e, Stroke& s, const std::vector<double>& widths) const {
         set_widths(s, widths);
@@ -507,7 +524,12 @@ private:
         const size_t before = layer.strokes.size();
         if (!st.stroke_none) strokes_.add_strokes(e, std::move(polys), m, st, layer);
         else if (st.fill && !polys.empty()) strokes_.add_outline_strokes(e, std::move(polys), m, st, layer);
-        if (layer.strokes.size() == before + 1) strokes_.apply_point_widths(e, m, layer.strokes.back());
+        if (layer.strokes.size() == before + 1) {
+            strokes_.apply_point_widths(e, m, layer.strokes.back());
+            strokes_.apply_point_visibility(e, layer.strokes.back());
+        } else if (layer.strokes.size() > before + 1 && e->Attribute("data-visibility")) {
+            throw input_error(c_.at(e), "data-visibility on a shape of several strokes (give each its own element)");
+        }
     }
 
     // <g data-id> of a frame: one stroke written as runs of paths of one
@@ -528,6 +550,7 @@ private:
         if (!(arc_length(s) > 0)) return;
         strokes_.set_checked_widths(g, s, widths);
         strokes_.apply_point_widths(g, m, s);
+        strokes_.apply_point_visibility(g, s);
         layer.strokes.push_back(std::move(s));
     }
 

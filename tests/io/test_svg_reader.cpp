@@ -257,3 +257,19 @@ TEST_CASE("malformed path data draws the path up to the error, with a warning", 
     REQUIRE(w.list().size() == 1);
     CHECK(w.list()[0] == "k.svg:2: malformed path data at byte 13: expected 2 numbers after lineto; drawn up to there");
 }
+
+TEST_CASE("data-visibility gives a shape's points their visibility thresholds", "[io][svg][visibility]") {
+    const Drawing d = read(R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100">
+<polyline points="20,50 60,50 100,50" stroke="black" fill="none" data-visibility="0 0.5 -0.25"/>
+<line x1="0" y1="0" x2="10" y2="0" stroke="black"/></svg>)");
+    REQUIRE(d.layers[0].strokes.size() == 2);
+    CHECK(d.layers[0].strokes[0].visibility == std::vector<double>{0, 0.5, -0.25});
+    CHECK(d.layers[0].strokes[1].visibility.empty());
+    const std::string svg = R"(<svg xmlns="http://www.w3.org/2000/svg" width="200" height="100">
+<polyline points="20,50 60,50 100,50" stroke="black" fill="none" data-visibility="VALUES"/></svg>)";
+    auto with = [&](const std::string& values) { return std::string(svg).replace(svg.find("VALUES"), 6, values); };
+    CHECK(error_of(with("0 0.5")).find("one threshold per point (3 points") != std::string::npos);
+    CHECK(error_of(with("0 0.5 3")).find("threshold 3 is outside [-2, 1]") != std::string::npos);
+    CHECK(error_of(with("0 nan 0")).find("one threshold per point") != std::string::npos);
+    CHECK(error_of(with("0 0 0")) == "no error");
+}
