@@ -507,6 +507,7 @@ TEST_CASE("Frite trajectories: each lattice point stays on its path at every fra
     for (const std::string& path : docs) {
         Warnings w;
         const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+        for (const std::string& n : w.notes()) CHECK(n.find("ignoring <trajs>") == std::string::npos);
         for (const LayerTrack& track : scene.layers)
             for (size_t i = 0; i < track.intervals.size(); ++i) {
                 const IntervalSpec& iv = track.intervals[i];
