@@ -338,6 +338,27 @@ std::string frite_document(const std::string& relative) {
     return fs::is_regular_file(p, ec) ? p.string() : std::string();
 }
 
+// The shared document's scene, or false (the test marked skipped) when
+// ../shared is absent.
+bool shared_frite_scene(const std::string& relative, Scene& scene) {
+    const std::string path = frite_document(relative);
+    if (path.empty()) {
+        test::skip("../shared/data/frite is absent");
+        return false;
+    }
+    Warnings w;
+    scene = scene_from_frite(read_frite(path, w), path, w);
+    return true;
+}
+
+// A run on both threads, with the metrics when asked.
+SequenceResult run_on_two_threads(const Scene& scene, bool metrics = false) {
+    RunOptions o;
+    o.threads = 2;
+    o.metrics = metrics;
+    return run_sequence(scene, o);
+}
+
 double frame_ink(const Layer& layer) {
     std::vector<const Stroke*> strokes;
     for (const Stroke& s : layer.strokes) strokes.push_back(&s);
@@ -356,16 +377,9 @@ bool stroke_shows(const std::vector<Stroke>& strokes, int id, double t) {
 }  // namespace
 
 TEST_CASE("growing-roots: the roots grow out of the stem", "[app][frite][shared][visibility]") {
-    const std::string path = frite_document("growing-roots/growing_roots.xml");
-    if (path.empty()) {
-        test::skip("../shared/data/frite is absent");
-        return;
-    }
-    Warnings w;
-    const Scene scene = scene_from_frite(read_frite(path, w), path, w);
-    RunOptions o;
-    o.threads = 2;
-    const SequenceResult r = run_sequence(scene, o);
+    Scene scene;
+    if (!shared_frite_scene("growing-roots/growing_roots.xml", scene)) return;
+    const SequenceResult r = run_on_two_threads(scene);
     // Layer 1: key 2 (121 strokes with thresholds) held to frame 49.
     const LayerKey& key = scene.layers[0].keys[1];
     REQUIRE(key.frame == 2);
@@ -402,13 +416,8 @@ TEST_CASE("growing-roots: the roots grow out of the stem", "[app][frite][shared]
 }
 
 TEST_CASE("hand: strokes appear and disappear where the document says", "[app][frite][shared][visibility]") {
-    const std::string path = frite_document("hand/animated.xml");
-    if (path.empty()) {
-        test::skip("../shared/data/frite is absent");
-        return;
-    }
-    Warnings w;
-    const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+    Scene scene;
+    if (!shared_frite_scene("hand/animated.xml", scene)) return;
     const std::vector<Stroke>& first = scene.layers[0].keys[0].strokes;
     const std::vector<Stroke>& second = scene.layers[0].keys[1].strokes;
     // Key 1's strokes that only appear, and that only disappear, during the interval.
@@ -421,9 +430,7 @@ TEST_CASE("hand: strokes appear and disappear where the document says", "[app][f
     }
     REQUIRE(appearing.size() > 10);
     REQUIRE(disappearing.size() > 10);
-    RunOptions o;
-    o.threads = 2;
-    const SequenceResult r = run_sequence(scene, o);
+    const SequenceResult r = run_on_two_threads(scene);
     std::vector<size_t> shown_appearing, shown_disappearing;
     for (const OutputFrame& f : r.frames) {
         const LayerFrame& lf = f.layers[0];
@@ -541,17 +548,9 @@ TEST_CASE("Frite trajectories: each lattice point stays on its path at every fra
 }
 
 TEST_CASE("the flour sack keeps its keys' ink through the impact", "[app][frite][shared][paths]") {
-    const std::string path = frite_document("floursack/animated.xml");
-    if (path.empty()) {
-        test::skip("../shared/data/frite is absent");
-        return;
-    }
-    Warnings w;
-    const Scene scene = scene_from_frite(read_frite(path, w), path, w);
-    RunOptions o;
-    o.threads = 2;
-    o.metrics = true;
-    const SequenceResult r = run_sequence(scene, o);
+    Scene scene;
+    if (!shared_frite_scene("floursack/animated.xml", scene)) return;
+    const SequenceResult r = run_on_two_threads(scene, true);
     size_t measured = 0;
     for (const OutputFrame& f : r.frames) {
         const LayerFrame& lf = f.layers[0];
