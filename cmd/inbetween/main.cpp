@@ -208,7 +208,7 @@ int register_command(const ib::cli::Options& options) {
         const std::string problem = ib::registration_problem(r.stiff_fit, cell);
         if (!problem.empty()) warnings.add(problem);
         ib::LatticeFile file;
-        file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear()}, {}, {}});
+        file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear(), {}}, {}, {}});
         const std::string path = options.output.empty() ? "lattice.json" : options.output;
         const std::vector<std::pair<std::string, std::string>> files = {{path, ib::write_lattice_json(file)}};
         ib::refuse_overwriting_inputs(files, options.register_keys);

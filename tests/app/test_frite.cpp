@@ -127,7 +127,7 @@ double stored_residual(const LayerTrack& t, size_t i, const IntervalInk& ink) {
 }
 
 double fitted_residual(const IntervalInk& ink, const Registration& r) {
-    const LatticeWarp warp({LatticeUnit{r.lattice, Spacing::linear()}});
+    const LatticeWarp warp({LatticeUnit{r.lattice, Spacing::linear(), {}}});
     const auto frame = warp.at(1.0);
     std::vector<Vec2> from;
     for (const Stroke& s : ink.registered) {

@@ -43,6 +43,8 @@ inline void check_drawing(const Drawing& d, size_t input_bytes, double points_pe
             require(std::isfinite(s.thickness) && s.thickness >= 0, "bad thickness");
             require(s.pressure.empty() || s.pressure.size() == s.points.size(), "pressure size");
             for (double p : s.pressure) require(std::isfinite(p), "non-finite pressure");
+            require(s.visibility.empty() || s.visibility.size() == s.points.size(), "visibility size");
+            for (double tau : s.visibility) require(tau >= -2 && tau <= 1, "visibility threshold out of range");
             for (const Vec2& p : s.points) require(finite_in_range(p.x) && finite_in_range(p.y), "coordinate");
         }
     require(double(point_count(d)) <= points_per_byte * double(input_bytes + 1), "points out of proportion");

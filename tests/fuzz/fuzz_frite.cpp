@@ -16,6 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     size_t points = 0;
     for (const FriteLayer& layer : doc.layers)
         for (const FriteKey& key : layer.keys) {
+            for (const FriteGroup& g : key.post)
+                for (const MotionPath& m : g.unit.paths)
+                    fuzz::require(check_motion_path(m, g.unit.lattice.quads.size()).empty(), "an unusable motion path");
             Drawing d;
             d.width = doc.width;
             d.height = doc.height;

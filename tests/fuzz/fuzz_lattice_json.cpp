@@ -19,6 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         fuzz::fail(std::string("a written lattice does not read back: ") + e.what());
     }
     fuzz::require(back.units.size() == file.units.size(), "round trip: unit count");
+    for (size_t u = 0; u < file.units.size(); ++u)
+        fuzz::require(back.units[u].unit.paths.size() == file.units[u].unit.paths.size(), "round trip: path count");
     fuzz::require(write_lattice_json(back) == written, "write(read(write(l))) != write(l)");
     return 0;
 }

@@ -50,7 +50,7 @@ Errors register_and_measure(const Deformation& deform, const Deformation& half, 
     const std::vector<Stroke> key1 = rough_shape(1, 48, 3, none);
     const std::vector<Stroke> key2 = rough_shape(2, 40, 3, deform);  // other strokes, other count
     const Registration r = register_keys(key1, key2, params);
-    LatticeWarp warp({LatticeUnit{r.lattice, {}}});
+    LatticeWarp warp({LatticeUnit{r.lattice, {}, {}}});
     Errors e;
     e.fit = r.fit;
     e.stiff_fit = r.stiff_fit;
@@ -192,7 +192,7 @@ TEST_CASE("a straight or symmetric drawing registers with the least motion, not 
     const std::vector<Stroke> key1 = {line({60, 60}, {400, 400})};
     const std::vector<Stroke> key2 = {line({100, 60}, {400, 480})};  // moved and turned a little
     const Registration r = register_keys(key1, key2);
-    LatticeWarp warp({LatticeUnit{r.lattice, {}}});
+    LatticeWarp warp({LatticeUnit{r.lattice, {}, {}}});
     const Embedding emb = warp.embed(KeySide::First, key1[0].points, 0);
     std::vector<Vec2> moved;
     warp.at(1.0)->apply(emb, moved);

@@ -1,0 +1,2 @@
+<!DOCTYPE FriteDocument>
+<document><editor width="100" height="100"><layer name="l" id="1"><vectorkeyframe frame="0"><strokes size="1"><stroke id="0" size="3" thickness="2">10 10 0 1 20 20 0 1 30 10 0 1</stroke></strokes><strokevisibility size="1">1 0.5 4 -0.5</strokevisibility></vectorkeyframe><vectorkeyframe frame="4"><strokes size="1"><stroke id="0" size="3" thickness="2">10 10 0 1 20 20 0 1 30 10 0 1</stroke></strokes></vectorkeyframe></layer></editor></document>
