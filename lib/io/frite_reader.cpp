@@ -135,6 +135,11 @@ public:
                 visibility = thresholds(e);
             } else if (name == "trajs") {
                 trajectories = e;
+            } else if (name == "rigidTransform") {
+                if (!identity_rigid_transform(e))
+                    c_.warnings.add(c_.at(e).str() + ": keyframe " + std::to_string(key.frame) +
+                                    " has a rigid transform (translation, rotation or scaling curves); it is not applied");
+                c_.ignore(e);
             } else if (name == "corresp") {
                 const std::vector<double> v = c_.values.numbers(e);
                 if (v.size() % 2) throw input_error(c_.at(e), "<corresp> needs pairs of group ids");
@@ -250,6 +255,24 @@ private:
                 at = next->second;
             }
         }
+    }
+
+    // A keyframe's global rigid motion that moves nothing: translation and
+    // rotation curves at 0, scaling curves at 1 (every shared document's).
+    bool identity_rigid_transform(const XMLElement* e) const {
+        auto flat = [&](const XMLElement* curve, double value) {
+            const XMLElement* knots = curve ? curve->FirstChildElement("interp_points") : nullptr;
+            if (!knots) return true;
+            const std::vector<double> v = c_.values.numbers(knots);
+            for (size_t i = 1; i < v.size(); i += 2)
+                if (v[i] != value) return false;
+            return true;
+        };
+        auto flat_xy = [&](const char* name, double value) {
+            const XMLElement* pair = e->FirstChildElement(name);
+            return !pair || (flat(pair->FirstChildElement("X"), value) && flat(pair->FirstChildElement("Y"), value));
+        };
+        return flat_xy("translation", 0.0) && flat(e->FirstChildElement("rotation"), 0.0) && flat_xy("scaling", 1.0);
     }
 
     // Frite's pairing of a stroke id and a point index into one key.

@@ -100,3 +100,22 @@ TEST_CASE("Frite: bad visibility thresholds name the line", "[io][frite][visibil
     CHECK(error_of(test::frite_visibility_document("7")).find("pairs") != std::string::npos);
     CHECK(error_of(test::frite_visibility_document("2.5 0.1")).find("not an integer") != std::string::npos);
 }
+
+TEST_CASE("Frite: a rigid transform that moves the key is named, not applied", "[io][frite]") {
+    auto with_translation = [](const std::string& x) {
+        std::string doc = test::frite_visibility_document();
+        const std::string rigid = "<rigidTransform><translation><X><interp_points size=\"2\">0 0 1 " + x +
+                                  "</interp_points></X></translation></rigidTransform></vectorkeyframe>";
+        return doc.replace(doc.find("</vectorkeyframe>"), 17, rigid);
+    };
+    Warnings still, moved;
+    parse_frite(with_translation("0"), "doc.xml", still);
+    parse_frite(with_translation("25"), "doc.xml", moved);
+    auto mentions = [](const Warnings& w) {
+        for (const std::string& s : w.list())
+            if (s.find("keyframe 0 has a rigid transform") != std::string::npos) return true;
+        return false;
+    };
+    CHECK_FALSE(mentions(still));
+    CHECK(mentions(moved));
+}
