@@ -105,7 +105,7 @@ void register_intervals(Scene& scene, const RegistrationRequest& request, Warnin
             record.fit = r.fit;
             record.used = r.fit.mean < kRegistrationGain * r.identity_fit.mean;
             if (record.used) {
-                spec.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{r.lattice, Spacing::linear()}});
+                spec.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{r.lattice, Spacing::linear(), {}}});
                 // Every stroke follows the fitted lattice (a still lattice's
                 // groups are dropped); key-2 ink beyond it follows its nearest quad.
                 spec.stroke_unit[0].clear();

@@ -108,31 +108,14 @@ static std::string ids_json(const std::vector<int>& v) {
 
 namespace {
 
-// Twice the signed area of a, b, c, d in order (positive: clockwise on the
-// page, y down, as top-left, top-right, bottom-right, bottom-left run).
-double twice_area(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-    auto cross = [](const Vec2& p, const Vec2& q) { return p.x * q.y - p.y * q.x; };
-    return cross(a, b) + cross(b, c) + cross(c, d) + cross(d, a);
-}
-
-// Whether segments pq and rs cross at a point inside both.
-bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s) {
-    auto side = [](const Vec2& a, const Vec2& b, const Vec2& c) {
-        return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-    };
-    const double d1 = side(p, q, r), d2 = side(p, q, s), d3 = side(r, s, p), d4 = side(r, s, q);
-    return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
-}
-
 // Why a quad of `v` cannot carry strokes (empty when it can): a vertex used
 // twice, edges that cross (a bow-tie), no area, or turned over.
 std::string quad_problem(const std::vector<Vec2>& v, const Quad& q, double cell) {
     for (size_t i = 0; i < 4; ++i)
         for (size_t j = i + 1; j < 4; ++j)
             if (q[i] == q[j]) return "uses vertex " + std::to_string(q[i]) + " twice";
-    const Vec2 &a = v[size_t(q[0])], &b = v[size_t(q[1])], &c = v[size_t(q[2])], &d = v[size_t(q[3])];
-    if (segments_cross(a, b, c, d) || segments_cross(b, c, d, a)) return "is a bow-tie (its edges cross)";
-    const double area = 0.5 * twice_area(a, b, c, d);
+    if (quad_is_bowtie(v, q)) return "is a bow-tie (its edges cross)";
+    const double area = 0.5 * quad_twice_area(v, q);
     if (std::fabs(area) <= 1e-6 * cell * cell) return "has no area";
     if (area < 0) return "is turned over (expected top-left, top-right, bottom-right, bottom-left, y down)";
     return "";

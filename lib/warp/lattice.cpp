@@ -177,4 +177,24 @@ Lattice covering_lattice(const std::vector<Vec2>& points, double cell, int margi
     return l;
 }
 
+double quad_twice_area(const std::vector<Vec2>& P, const Quad& q) {
+    auto cross = [](const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; };
+    const Vec2 &a = P[size_t(q[0])], &b = P[size_t(q[1])], &c = P[size_t(q[2])], &d = P[size_t(q[3])];
+    return cross(a, b) + cross(b, c) + cross(c, d) + cross(d, a);
+}
+
+bool quad_is_bowtie(const std::vector<Vec2>& P, const Quad& q) {
+    // Whether segments pq and rs cross at a point inside both.
+    auto cross = [](const Vec2& p, const Vec2& q2, const Vec2& r, const Vec2& s) {
+        auto side = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+            return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+        };
+        const double d1 = side(p, q2, r), d2 = side(p, q2, s), d3 = side(r, s, p), d4 = side(r, s, q2);
+        return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+    };
+    const Vec2 &a = P[size_t(q[0])], &b = P[size_t(q[1])], &c = P[size_t(q[2])], &d = P[size_t(q[3])];
+    return cross(a, b, c, d) || cross(b, c, d, a);
+}
+
+
 }  // namespace ib

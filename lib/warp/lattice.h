@@ -71,6 +71,12 @@ private:
     BucketGrid buckets_;  // the quads' bounding boxes
 };
 
+// Twice the signed area of quad q in configuration P (positive: its corners
+// top-left, top-right, bottom-right, bottom-left run clockwise on the page, y down).
+double quad_twice_area(const std::vector<Vec2>& P, const Quad& q);
+// Whether quad q is a bow-tie in P: two opposite edges cross.
+bool quad_is_bowtie(const std::vector<Vec2>& P, const Quad& q);
+
 // A lattice of ℓ-sized quads over every cell touched by the points (dilated
 // by `margin` cells), with identical first and second configurations.
 Lattice covering_lattice(const std::vector<Vec2>& points, double cell, int margin);

@@ -182,7 +182,7 @@ TEST_CASE("a lattice that never moves registers nothing: its keys are fitted, a 
     for (const Lattice* given : {&still, static_cast<const Lattice*>(&moving)}) {
         Scene scene = assemble_scene(s, w);
         IntervalSpec& iv = scene.layers[0].intervals[0];
-        iv.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{*given, Spacing::linear()}});
+        iv.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{*given, Spacing::linear(), {}}});
         for (const Stroke& st : a.layers[0].strokes) iv.stroke_unit[0][st.id] = 0;
         const auto before = iv.lattice;
         register_intervals(scene, RegisterMode::Auto, w);

@@ -117,7 +117,7 @@ TEST_CASE("a failing job's error is the first one by job order, whatever the thr
             t.keys.push_back(k);
         }
         IntervalSpec iv;
-        iv.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{small, Spacing::linear()}});
+        iv.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{small, Spacing::linear(), {}}});
         iv.require_unit = true;
         t.intervals.push_back(iv);
         scene.layers.push_back(t);
