@@ -54,13 +54,16 @@ Vec2 MotionPath::at(double s, double t) const {
 }
 
 std::string check_motion_path(const MotionPath& path, size_t quads) {
+    // isfinite before any comparison: a NaN compared raises FE_INVALID (the
+    // Debug build traps it).
     for (const Vec2& p : path.bezier)
-        if (!(std::fabs(p.x) <= kMaxCoordinate && std::fabs(p.y) <= kMaxCoordinate))
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::fabs(p.x) > kMaxCoordinate || std::fabs(p.y) > kMaxCoordinate)
             return "control points must be finite, within ±1e7 px";
     if (path.quad < 0 || size_t(path.quad) >= quads) return "its quad is not in the lattice";
-    if (!(path.u >= 0 && path.u <= 1 && path.v >= 0 && path.v <= 1)) return "u and v must be in [0, 1]";
+    if (!std::isfinite(path.u) || !std::isfinite(path.v) || path.u < 0 || path.u > 1 || path.v < 0 || path.v > 1)
+        return "u and v must be in [0, 1]";
     for (size_t i = 0; i < path.offset.size(); ++i) {
-        if (!(std::isfinite(path.offset[i].x) && std::isfinite(path.offset[i].y) && std::fabs(path.offset[i].y) <= 1))
+        if (!std::isfinite(path.offset[i].x) || !std::isfinite(path.offset[i].y) || std::fabs(path.offset[i].y) > 1)
             return "offset knots must be finite, offsets within [-1, 1]";
         if (i > 0 && !(path.offset[i].x > path.offset[i - 1].x)) return "offset knots must have rising t";
     }
