@@ -95,6 +95,17 @@ VisibleRun visible_run(const std::vector<double>& tau, double t) {
     return run_between(tau, first, last, t);
 }
 
+Stroke shown_stroke(const Stroke& s, std::vector<Vec2> points, const VisibleRun& run) {
+    Stroke out;
+    out.id = s.id;
+    out.thickness = s.thickness;
+    out.color = s.color;
+    out.from = s.from;
+    out.points = std::move(points);
+    if (!out.points.empty()) out.pressure = cut_to_run(s.pressure, run);
+    return out;
+}
+
 // Greedy: a piece grows while its appear times stay valley-shaped and its
 // disappear times peak-shaped; then the visible points at any t, those with
 // appear ≤ t < disappear, are the intersection of two runs: one run.

@@ -57,6 +57,10 @@ std::vector<T> cut_to_run(const std::vector<T>& values, const VisibleRun& run) {
     return out;
 }
 
+// `s` drawn along `points` (its own points, warped and cut to `run`), with
+// its pressure cut alike; no thresholds (shown as it is).
+Stroke shown_stroke(const Stroke& s, std::vector<Vec2> points, const VisibleRun& run);
+
 // `s` split into pieces each visible in one run at every t (neighbouring
 // pieces share their end point), none shorter than a few points (such a
 // piece may show a hidden point between visible ones); a stroke without

@@ -24,19 +24,21 @@ std::vector<double> shown_lengths(std::vector<double> lengths) {
 
 }  // namespace
 
-// The frame's blend of the two keys: the parts' own times, weighted by
-// their key strokes' length at t (the interval's t when all parts share it).
+// The frame's blend of the two keys: the parts' common time when they share
+// one, else their own times weighted by their key strokes' length at t.
 static double blend_time(const IntervalLayout& layout, const PreparedFrame& pf) {
+    const std::vector<double>& times = pf.part_t;
+    if (times.empty()) return pf.t;
+    if (std::all_of(times.begin(), times.end(), [&](double tp) { return tp == times.front(); })) return times.front();
     double weighted = 0, total = 0;
-    for (size_t p = 0; p < layout.parts().size(); ++p) {
+    for (size_t p = 0; p < times.size(); ++p) {
         double length = 0;
         for (int k = 0; k < 2; ++k)
             for (size_t i : layout.parts()[p].strokes[k]) length += pf.warped_key_length[k][i];
-        weighted += layout.part_time(p, pf.t) * length;
+        weighted += times[p] * length;
         total += length;
     }
-    const double t = total > 0 ? weighted / total : pf.t;
-    return layout.parts().size() == 1 ? layout.part_time(0, pf.t) : t;
+    return total > 0 ? weighted / total : pf.t;
 }
 
 void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
@@ -51,7 +53,7 @@ void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, Fra
     double all_near = 0, all_total = 0;
     for (size_t pi = 0; pi < layout.parts().size(); ++pi) {
         const Part& part = layout.parts()[pi];
-        const double tp = layout.part_time(pi, t);
+        const double tp = pf.part_t[pi];
         double near = 0, total = 0;
         size_t shown[2] = {0, 0};  // key points the frame shows, per side
         for (int k = 0; k < 2; ++k) {

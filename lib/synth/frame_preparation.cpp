@@ -22,11 +22,8 @@ std::vector<Vec2> cut_shown(const std::vector<Vec2>& points, const VisibleRun& r
 }  // namespace
 
 Stroke key_stroke_at(const IntervalLayout& layout, const PreparedFrame& pf, int side, size_t i) {
-    Stroke s = layout.key_strokes(side)[i];
-    s.points = pf.warped_keys[side][i];
-    if (!pf.runs[side].empty()) s.pressure = s.points.empty() ? std::vector<double>() : cut_to_run(s.pressure, pf.runs[side][i]);
-    s.visibility.clear();
-    return s;
+    return shown_stroke(layout.key_strokes(side)[i], pf.warped_keys[side][i],
+                        pf.runs[side].empty() ? VisibleRun{} : pf.runs[side][i]);
 }
 
 FramePreparation::FramePreparation(const IntervalLayout& layout, const SynthesisParams& params,
@@ -51,6 +48,8 @@ void FramePreparation::prepare(double t, PreparedFrame& pf, CpuDensityEngine* st
     PhaseTimer timer(profile_);
     pf.t = t;
     pf.warp = layout_.warp().at(t);
+    pf.part_t.resize(layout_.parts().size());
+    for (size_t p = 0; p < pf.part_t.size(); ++p) pf.part_t[p] = layout_.part_time(p, t);
     for (int k = 0; k < 2; ++k) warp_embedded(*pf.warp, layout_.key(k).stroke_embeddings, pf.warped_keys[k]);
     cut_keys_to_visible(pf);
     for (int k = 0; k < 2; ++k) {
@@ -110,7 +109,7 @@ void FramePreparation::warp_candidate(PreparedFrame& pf, size_t g) const {
     // with the cut key stroke's: the cut interpolates both alike).
     if (!pf.runs[side].empty() && !pf.runs[side][size_t(fc.key_stroke)].whole)
         fc.points = cut_shown(fc.points, pf.runs[side][size_t(fc.key_stroke)]);
-    const double a = fade(side, layout_.warp().unit_time(layout_.embedding_of(g).unit, pf.t));  // its part's time
+    const double a = fade(side, pf.part_t[layout_.part_of(g)]);  // at its part's own time
     if (a < 1) {
         const std::vector<Vec2>& key = pf.warped_keys[side][size_t(fc.key_stroke)];
         for (size_t i = 0; i < fc.points.size() && i < key.size(); ++i)
@@ -124,7 +123,7 @@ void FramePreparation::stamp_part(size_t p, const PreparedFrame& pf, DensityEngi
                                   SelectionTargets& targets) const {
     const Part& part = layout_.parts()[p];
     engine.clear();
-    targets.t = layout_.part_time(p, pf.t);
+    targets.t = pf.part_t[p];
     for (int k = 0; k < 2; ++k) {
         const double weight = k == 0 ? 1 - targets.t : targets.t;
         for (size_t i : part.strokes[k]) {

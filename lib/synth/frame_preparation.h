@@ -34,6 +34,7 @@ struct PreparedFrame {
     // empty when no stroke of the interval has visibility. A candidate is
     // cut to its key stroke's run (they share point indices).
     std::vector<VisibleRun> runs[2];
+    std::vector<double> part_t;  // each part's own time at t (IntervalLayout::part_time)
     struct PartTarget {
         DensityMap target, attribute;
         SelectionTargets targets;

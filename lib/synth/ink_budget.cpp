@@ -88,9 +88,7 @@ double InkBudget::render_key(size_t part, int side, const std::vector<std::vecto
         if (!runs || runs[side].empty() || runs[side][i].whole) {
             canvas.add(key, points[i]);
         } else if (points[i].size() >= 2) {
-            Stroke shown = key;  // its pressure cut as its points were
-            shown.pressure = cut_to_run(key.pressure, runs[side][i]);
-            canvas.add(shown, points[i]);
+            canvas.add(shown_stroke(key, points[i], runs[side][i]));  // its pressure cut as its points were
         }
     }
     return canvas.ink();

@@ -115,6 +115,9 @@ IntervalLayout::IntervalLayout(const KeyLayerInput& first, const KeyLayerInput& 
     keys_[0] = embed_key(first, KeySide::First, registration);
     keys_[1] = embed_key(second, KeySide::Second, registration);
     parts_ = make_parts(keys_);
+    part_of_candidate_.resize(candidate_count());
+    for (size_t p = 0; p < parts_.size(); ++p)
+        for (size_t g : parts_[p].candidates) part_of_candidate_[g] = p;
     size_t g = 0;
     for (int k = 0; k < 2; ++k) {
         siblings_[k].resize(key_strokes(k).size());

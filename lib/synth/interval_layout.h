@@ -55,6 +55,8 @@ public:
     // blend of the two keys reads, as its warp does (docs/method.md, "Each
     // part's own time").
     double part_time(size_t p, double t) const { return warp_.unit_time(parts_[p].unit, t); }
+    // The part candidate g belongs to (index into parts()).
+    size_t part_of(size_t g) const { return part_of_candidate_[g]; }
 
     size_t candidate_count() const { return n0_ + keys_[1].key.candidates->size(); }
     int side_of(size_t g) const { return g < n0_ ? 0 : 1; }
@@ -98,6 +100,7 @@ private:
     std::vector<Part> parts_;
     size_t n0_ = 0;
     std::vector<std::vector<size_t>> siblings_[2];  // per side and key stroke
+    std::vector<size_t> part_of_candidate_;             // by global id
     std::vector<std::vector<double>> thresholds_[2];  // per side and key stroke
     bool has_visibility_ = false;
 };
