@@ -21,12 +21,12 @@ ib_module(density SOURCES density/grid.cpp density/density_map.cpp density/densi
 ib_module(synth SOURCES
   synth/candidates.cpp synth/synthesis_params.cpp synth/selection_rule.cpp synth/selection.cpp synth/naive_selection.cpp synth/part_selection.cpp synth/strategy.cpp synth/key_embedding.cpp
   synth/interval_layout.cpp synth/consensus.cpp synth/ink_budget.cpp synth/frame_preparation.cpp synth/frame_assembler.cpp
-  synth/frame_diagnostics.cpp synth/interval.cpp
+  synth/frame_diagnostics.cpp synth/frame_review.cpp synth/interval.cpp
   DEPS ib_density ib_warp)
 ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
   metrics/report.cpp metrics/plot.cpp metrics/interval_metrics.cpp DEPS ib_synth)
 ib_module(app SOURCES app/scene.cpp app/output_options.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/run_plan.cpp app/key_candidates.cpp
-  app/output_frame_queue.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp app/check.cpp app/flipbook.cpp DEPS ib_metrics ib_io Threads::Threads)
+  app/output_frame_queue.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/review.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp app/check.cpp app/flipbook.cpp DEPS ib_metrics ib_io Threads::Threads)
 
 # Optional: GL context (OSMesa and/or EGL), shaders, raster outputs.
 if(INBETWEEN_WITH_GL)

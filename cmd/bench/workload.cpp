@@ -83,6 +83,7 @@ const std::vector<Row>& stage_rows() {
         {"ink budget", &ib::SynthesisProfile::ink_budget},
         {"output strokes, flow, histories", &ib::SynthesisProfile::assembly},
         {"key coverage diagnostics", &ib::SynthesisProfile::diagnostics},
+        {"review signals", &ib::SynthesisProfile::review},
         {"other", &ib::SynthesisProfile::other},
     };
     return rows;

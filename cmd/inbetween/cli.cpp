@@ -173,6 +173,8 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_flag("-v,--verbose", o.verbose, "Also list what inputs hold that inbetween knowingly does not use");
     app.add_flag("--progress", o.progress, "Show per-frame progress on stderr even when it is not a terminal");
     app.add_flag("--stats", o.stats, "Print candidate counts and timings on stderr");
+    app.add_flag("--strict", o.strict,
+                 "Exit with code 6 when the review flags any frame (the frames are written; docs/metrics.md)");
     try {
         app.parse(argc, argv);
         o.convert = convert->parsed();

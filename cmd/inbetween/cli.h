@@ -17,6 +17,7 @@ enum ExitCode {
     kInput = 3,
     kOutput = 4,
     kLimit = 5,
+    kReview = 6,  // --strict: the run flagged a frame for review (its files are written)
     kInternal = 70,  // a bug (sysexits' EX_SOFTWARE)
 };
 
@@ -26,6 +27,7 @@ struct Options {
     bool verbose = false;  // also the notes: what was read and knowingly left unused
     bool progress = false;  // progress also when stderr is not a terminal
     bool stats = false;
+    bool strict = false;  // exit kReview when the review flags a frame
     int threads = 1;
     // Set only when given on the command line (they override a scene file).
     long inbetweens = -1;

@@ -20,6 +20,7 @@
 #include "app/farm.h"
 #include "app/frite_scene.h"
 #include "app/metrics_rows.h"
+#include "app/review.h"
 #include "app/outputs.h"
 #include "app/scene_writer.h"
 #include "app/sequence.h"
@@ -269,6 +270,12 @@ struct RunResult {
     ib::SequenceStats stats;
     std::vector<ib::MetricsRow> rows;
     std::vector<std::string> written;
+    // The inbetween frames written, and the review's verdict on each.
+    std::vector<long> reviewed;
+    std::vector<ib::Review> reviews;
+    bool flagged() const {
+        return std::any_of(reviews.begin(), reviews.end(), [](const ib::Review& r) { return r.flagged(); });
+    }
 };
 RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path) {
     const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO));
@@ -287,6 +294,10 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
         [&](ib::OutputFrame&& frame) {
             files.add(frame);
             if (run_options.metrics) ib::append_metrics_rows(frame, result.rows);
+            if (frame.reviewed) {
+                result.reviewed.push_back(frame.info.frame);
+                result.reviews.push_back(frame.review);
+            }
         });
     files.finish();
     std::string report;
@@ -306,7 +317,9 @@ int run(const ib::cli::Options& options) {
         const ib::Scene scene = ib::cli::make_scene(options, warnings);
         const RunResult r = run_scene(options, scene, options.metrics);
         if (options.stats) print_run_stats(options, scene, r.stats, r.written.size());
-        return int(ib::cli::kOk);
+        if (!options.quiet && !r.reviewed.empty())
+            std::cerr << "inbetween: " << ib::review_summary(r.reviewed, r.reviews) << "\n";
+        return int(options.strict && r.flagged() ? ib::cli::kReview : ib::cli::kOk);
     });
 }
 

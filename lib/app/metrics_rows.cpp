@@ -51,6 +51,8 @@ void append_metrics_rows(const OutputFrame& f, std::vector<MetricsRow>& rows) {
         r.ink_distance = lf.synthesis.ink_distance;
         r.looseness = lf.synthesis.looseness;
         r.synthesis_ms = lf.synthesis.seconds * 1e3;
+        r.review = lf.review.flagged();
+        r.review_reasons = lf.review.text();
         rows.push_back(r);
     }
 }

@@ -66,11 +66,15 @@ OutputFrame OutputFrameQueue::take_next() {
         layer.name = scene_.layers[l].name;
         LayerFrame lf = layer_frame(l, f, info, layer);
         any_inbetween = any_inbetween || lf.state == LayerState::Inbetween;
+        if (lf.state == LayerState::Inbetween) of.review.merge(lf.review);
         of.info.layers.push_back(info);
         of.drawing.layers.push_back(std::move(layer));
         of.layers.push_back(std::move(lf));
     }
     if (any_inbetween) ++inbetween_frames_;
+    of.reviewed = any_inbetween;
+    of.info.review = of.review.flagged();
+    of.info.review_reasons = of.review.text();
     return of;
 }
 

@@ -9,6 +9,7 @@
 
 #include "app/frame_range.h"
 #include "app/key_candidates.h"
+#include "app/review.h"
 #include "app/scene.h"
 #include "io/frame_info.h"
 #include "metrics/temporal_metrics.h"
@@ -33,6 +34,7 @@ struct LayerFrame {
     double E_d = 0;
     double key_median_length = 0;  // Key with metrics: median length of its strokes
     std::optional<RegistrationFit> registration;  // with metrics: the interval's automatic registration, as used
+    Review review;  // Inbetween: its reasons (app/review.h)
 };
 
 // One output frame.
@@ -40,6 +42,8 @@ struct OutputFrame {
     FrameInfo info;
     Drawing drawing;                // a layer per scene layer
     std::vector<LayerFrame> layers;
+    bool reviewed = false;  // some layer shows an inbetween
+    Review review;          // its layers' reasons, merged (also in info)
 };
 
 // Not thread-safe: a threaded run guards it with a lock of its own.

@@ -229,9 +229,17 @@ private:
             {int(i + 1), track.keys[i + 1].source, &keys_.prepared[l][i + 1], &keys_.candidates[l][i + 1]}, reg,
             grid_};
         const uint64_t seed = hash_key({scene_.seed, 0x696e7476u /* "intv" */, l, i});
+        PopTracker popping(keys_.prepared[l][i]);
+        auto reviewed = [&](FrameSynthesis&& f) {
+            const double before = popping.previous_step();
+            const double step = popping.step(f);
+            LayerFrame lf = inbetween_frame(i, std::move(f));
+            lf.review = review_frame(lf.synthesis.review, spec.registration, step, before);
+            return lf;
+        };
         if (!options_.metrics) {
             synthesize_(interval, times, seed, [&](size_t index, FrameSynthesis&& f) {
-                deliver(j, f0 + 1 + long(index), inbetween_frame(i, std::move(f)));
+                deliver(j, f0 + 1 + long(index), reviewed(std::move(f)));
             });
             return;
         }
@@ -242,7 +250,7 @@ private:
             measure_interval(keys_.prepared[l][i], keys_.prepared[l][i + 1], frames, grid_, scene_.params.density);
         into_key_[j] = measured.into_second_key;
         for (size_t k = 0; k < frames.size(); ++k) {
-            LayerFrame lf = inbetween_frame(i, std::move(frames[k]));
+            LayerFrame lf = reviewed(std::move(frames[k]));
             lf.has_metrics = true;
             lf.metrics = measured.frames[k];
             lf.E_d = measured.density_errors[k];

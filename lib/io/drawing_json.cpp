@@ -75,6 +75,10 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
         canvas.finish();
     }
     if (root.has("frame")) root.get("frame").integer();
+    if (root.has("review")) {  // written frames: informative only
+        const JsonValue reasons = root.get("review");
+        for (size_t i = 0; i < reasons.array_size(); ++i) reasons.at(i).string();
+    }
     const JsonValue layers = root.get("layers");
     for (size_t li = 0; li < layers.array_size(); ++li) {
         JsonObject lo(layers.at(li));
@@ -132,6 +136,17 @@ std::string drawing_to_json(const Drawing& d, const FrameInfo* info) {
     o += kFormat;
     o += "\",\n  \"version\": " + std::to_string(kVersion) + ",\n";
     if (info) o += "  \"frame\": " + std::to_string(info->frame) + ",\n";
+    if (info && info->review) {
+        o += "  \"review\": [";
+        size_t start = 0;
+        for (bool first = true; start <= info->review_reasons.size(); first = false) {
+            const size_t end = std::min(info->review_reasons.find(';', start), info->review_reasons.size());
+            if (!first) o += ", ";
+            append_json_string(o, info->review_reasons.substr(start, end - start));
+            start = end + 1;
+        }
+        o += "],\n";
+    }
     o += "  \"canvas\": {\"width\": " + format_shortest(d.width) + ", \"height\": " + format_shortest(d.height) + "},\n";
     o += "  \"layers\": [";
     for (size_t li = 0; li < d.layers.size(); ++li) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace ib {
@@ -16,6 +17,10 @@ struct LayerFrameInfo {
 struct FrameInfo {
     long frame = 0;
     std::vector<LayerFrameInfo> layers;  // one per drawing layer (missing: t = 0, not a key)
+    // The review's verdict (app/review.h): flagged, and its reasons
+    // ("ghosting=14 px;lattice_fold=4 quads").
+    bool review = false;
+    std::string review_reasons;
     LayerFrameInfo layer(size_t i) const { return i < layers.size() ? layers[i] : LayerFrameInfo{}; }
 };
 

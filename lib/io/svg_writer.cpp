@@ -99,7 +99,9 @@ std::string drawing_to_svg(const Drawing& d, const FrameInfo& info) {
     std::string o;
     o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     o += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +
-         "\" data-frame=\"" + std::to_string(info.frame) + "\">\n";
+         "\" data-frame=\"" + std::to_string(info.frame) + "\"";
+    if (info.review) o += " data-review=\"1\" data-review-reasons=\"" + xml_escaped(info.review_reasons) + "\"";
+    o += ">\n";
     for (size_t li = 0; li < d.layers.size(); ++li) {
         const Layer& l = d.layers[li];
         const LayerFrameInfo lf = info.layer(li);

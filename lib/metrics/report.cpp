@@ -20,7 +20,8 @@ static std::string csv_field(const std::string& s) {
 std::string metrics_csv(const std::vector<MetricsRow>& rows, bool timings) {
     std::string o =
         "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
-        "key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min";
+        "key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min,review,"
+        "review_reasons";
     o += timings ? ",synthesis_ms\n" : "\n";
     auto num = [](double v) { return format_fixed(v, 6); };
     for (const MetricsRow& r : rows) {
@@ -37,6 +38,7 @@ std::string metrics_csv(const std::vector<MetricsRow>& rows, bool timings) {
         // Appended after the earlier columns, so that scripts reading them by
         // position keep reading the same values.
         o += r.key ? "," : "," + num(r.part_coverage_min);
+        o += r.key ? ",0," : std::string(r.review ? ",1," : ",0,") + csv_field(r.review_reasons);
         if (timings) o += "," + format_fixed(r.synthesis_ms, 3);
         o += "\n";
     }

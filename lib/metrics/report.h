@@ -37,6 +37,9 @@ struct MetricsRow {
     // the residual of the fitted lattice if used, else of the keys in place.
     bool has_registration = false;
     double registration_mean = 0, registration_p95 = 0;
+    // The review (app/review.h): flagged, and its reasons joined by ';'.
+    bool review = false;
+    std::string review_reasons;
     double synthesis_ms = 0;
 };
 

@@ -18,6 +18,37 @@ struct CandidateRef {
     bool operator==(const CandidateRef& o) const { return side == o.side && index == o.index; }
 };
 
+// What the review (app/review.h; docs/metrics.md, "Review") reads of a
+// frame, measured in every run (SynthesisParams::review) at little cost.
+struct ReviewSignals {
+    bool measured = false;
+    // Ghosting: the 75th percentile of the distance from each key's ink at
+    // t to the other key's (both ways, every 8th point, capped at
+    // kInkDistanceCap), px: a quarter of the keys' ink may be drawn in one
+    // key only (detail added or left out) without counting.
+    double ghosting = 0;
+    // The least share of a part's key points at t (every 8th, weighted by
+    // 1 - t and t) within kCoverageRadius of the frame's strokes.
+    double coverage = 1;
+    // The lattice at t: inked quads (holding a key point) turned over
+    // against both keys, and the largest area ratio of an inked quad to its
+    // keys' interpolated area (>= 1, either way).
+    int folded_quads = 0;
+    double stretch = 1;
+    // Strokes with a point turning back (> 150 degrees) where their key
+    // stroke turns less than 60 degrees.
+    int tangles = 0;
+    // Share of the frame's points off the canvas, less the keys' share at t.
+    double off_canvas = 0;
+    // Rendered ink over I* summed over parts (the ink budget), else L(Ŝ) over
+    // the keys' interpolated length; the sums behind it.
+    double ink_drawn = 0, ink_target = 0;
+    double ink_ratio() const { return ink_target > 0 ? ink_drawn / ink_target : 1.0; }
+    double density_error = 0;  // E_d (Sec. 4.3, Eq. 12)
+    double keys_length = 0;    // the parts' key strokes at t, blended at their times, px
+    bool visibility = false;   // the interval's strokes appear or vanish by their visibility
+};
+
 // What one synthesized frame holds, with the figures tests and reports need.
 struct FrameSynthesis {
     double t = 0;
@@ -48,6 +79,7 @@ struct FrameSynthesis {
     double ink_ratio = 1;
     double ink_distance = 0;
     double looseness = 0;
+    ReviewSignals review;
     double seconds = 0;                  // wall time of this frame's synthesis (not written unless asked)
 };
 

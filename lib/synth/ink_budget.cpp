@@ -122,22 +122,24 @@ std::vector<double> InkBudget::key_ink(double t, const std::vector<std::vector<V
     return ink;
 }
 
-void InkBudget::match(size_t part, double target, std::vector<Stroke>& strokes, size_t first,
-                      InkCanvas& scratch) const {
-    if (!(target > 0) || first == strokes.size()) return;
+double InkBudget::match(size_t part, double target, std::vector<Stroke>& strokes, size_t first,
+                        InkCanvas& scratch) const {
+    if (!(target > 0) || first == strokes.size()) return 0;
     auto ink_at = [&](double factor) {
         scratch.reset(scale_[part], kInkTolerance);
         for (size_t i = first; i < strokes.size(); ++i) scratch.add(strokes[i], factor);
         return scratch.ink();
     };
-    double factor = 1, ink = ink_at(1);
+    double factor = 1, measured_factor = 1, ink = ink_at(1);
     for (int round = 1; ink > 0 && std::fabs(ink / target - 1) > kInkSlack; ++round) {
         factor = std::clamp(factor * target / ink, 1 / kInkGrowth, kInkGrowth);
         if (round == kInkRounds) break;  // the last correction is not measured
         ink = ink_at(factor);
+        measured_factor = factor;
     }
     if (factor != 1)
         for (size_t i = first; i < strokes.size(); ++i) strokes[i].thickness *= factor;
+    return ink * factor / measured_factor;  // ink grows about as the widths do
 }
 
 }  // namespace ib

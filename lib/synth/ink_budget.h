@@ -46,8 +46,10 @@ public:
 
     // Stage 7b: the widths of strokes[first..] scaled by one factor so that
     // their rendered ink comes within 3% of `target` (at most two
-    // corrections, the factor within [1/1.1, 1.1]).
-    void match(size_t part, double target, std::vector<Stroke>& strokes, size_t first, InkCanvas& scratch) const;
+    // corrections, the factor within [1/1.1, 1.1]). Returns their rendered
+    // ink after it (estimated from the last one measured; 0 when there is
+    // no target or no stroke).
+    double match(size_t part, double target, std::vector<Stroke>& strokes, size_t first, InkCanvas& scratch) const;
 
 private:
     double render_key(size_t part, int side, const std::vector<std::vector<Vec2>>& points, InkCanvas& canvas,

@@ -8,6 +8,7 @@
 #include "synth/frame_assembler.h"
 #include "synth/frame_diagnostics.h"
 #include "synth/frame_preparation.h"
+#include "synth/frame_review.h"
 #include "synth/ink_budget.h"
 #include "synth/interval_layout.h"
 #include "synth/naive_selection.h"
@@ -201,7 +202,8 @@ void IntervalSynthesis::synthesize_part(int fi, PreparedFrame& pf, PartFrame& pa
     for (int pick : picks) assembler.emit(part.maps, size_t(pick), pf.cands[size_t(pick)].points, false, out);
     timer.charge(&SynthesisProfile::assembly);
     if (const InkBudget* ink_budget = preparation_.ink_budget()) {
-        ink_budget->match(part.index, pf.key_ink[part.index], out.strokes, first, ink_canvas_);
+        out.review.ink_drawn += ink_budget->match(part.index, pf.key_ink[part.index], out.strokes, first, ink_canvas_);
+        out.review.ink_target += pf.key_ink[part.index];
         timer.charge(&SynthesisProfile::ink_budget);
     }
     for (size_t g : part.kept_ids) shown[g] = 1;
@@ -241,8 +243,8 @@ FrameSynthesis IntervalSynthesis::frame(int fi, PreparedFrame& pf) {
 // and 4, with its own engine for the stamps). Each stage does the same work
 // on the same data as on one thread, so the frames are the same; a frame is
 // handed on once measured, in order.
-void synthesize_ahead(const FramePreparation& preparation, IntervalSynthesis& synthesis, const GridSpec& grid,
-                      const std::vector<double>& times, const FrameConsumer& consume) {
+void synthesize_ahead(const FramePreparation& preparation, IntervalSynthesis& synthesis, const ReviewMeter* review,
+                      const GridSpec& grid, const std::vector<double>& times, const FrameConsumer& consume) {
     const IntervalLayout& layout = preparation.layout();
     const SynthesisParams& params = preparation.params();
     PreparedFrame slots[2];
@@ -253,7 +255,10 @@ void synthesize_ahead(const FramePreparation& preparation, IntervalSynthesis& sy
     auto started = std::chrono::steady_clock::now();
     for (size_t f = 0; f <= times.size(); ++f) {
         std::future<void> helper = std::async(std::launch::async, [&, f] {
-            if (f > 0) measure_diagnostics(layout, params, slots[(f - 1) % 2], made);
+            if (f > 0) {
+                measure_diagnostics(layout, params, slots[(f - 1) % 2], made);
+                if (review) review->measure(slots[(f - 1) % 2], made);
+            }
             if (f + 1 < times.size()) {
                 preparation.prepare(times[f + 1], slots[(f + 1) % 2], &stamper, helper_canvas);
                 helper_canvas.release();
@@ -287,8 +292,14 @@ void synthesize_interval(const IntervalInput& interval, const std::vector<double
     const IntervalLayout layout(interval.first, interval.second, interval.registration);  // stages 1, 2
     const FramePreparation preparation(layout, params, profile, times.size());       // stages 3, 4
     IntervalSynthesis synthesis(preparation, params, seed, engine, own_engine.get(), profile);  // stages 4-8
+    std::unique_ptr<const ReviewMeter> review;  // stages 2 and 9
+    if (params.review) {
+        PhaseTimer timer(profile);
+        review = std::make_unique<const ReviewMeter>(layout, interval.grid, times.size());
+        timer.charge(&SynthesisProfile::review);
+    }
     if (resources.threads > 1 && own_engine && !profile && times.size() > 1) {
-        synthesize_ahead(preparation, synthesis, interval.grid, times, consume);
+        synthesize_ahead(preparation, synthesis, review.get(), interval.grid, times, consume);
         return;
     }
     PreparedFrame pf;
@@ -299,6 +310,8 @@ void synthesize_interval(const IntervalInput& interval, const std::vector<double
         PhaseTimer timer(profile);
         measure_diagnostics(layout, params, pf, frame);
         timer.charge(&SynthesisProfile::diagnostics);
+        if (review) review->measure(pf, frame);
+        timer.charge(&SynthesisProfile::review);
         frame.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         consume(f, std::move(frame));
     }

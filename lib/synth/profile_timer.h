@@ -20,6 +20,7 @@ struct SynthesisProfile {
     double ink_budget = 0;        // the ink budget's rendered ink (LengthBudget::Ink)
     double assembly = 0;          // output strokes, thickness lookups, reference flow, histories
     double diagnostics = 0;       // key coverage (overall, per part) and median lengths
+    double review = 0;            // the review's signals (synth/frame_review.h)
     double other = 0;             // the rest: frame bookkeeping between the stages
     size_t frames = 0, picks = 0;
 };

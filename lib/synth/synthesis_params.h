@@ -42,6 +42,9 @@ struct SynthesisParams {
     // part_coverage, median lengths; stage 9). Only the metrics report reads
     // them, so a run without one skips them; frames are the same without.
     bool diagnostics = true;
+    // Measure the review's signals (FrameSynthesis::review, stage 9: every
+    // run's frames are reviewed, app/review.h); frames are the same without.
+    bool review = true;
 };
 
 // The paper's literal method (`--paper`, PaperRules): its criterion and

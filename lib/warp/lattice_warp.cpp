@@ -33,6 +33,11 @@ public:
     LatticeFrame(std::vector<const Lattice*> lattices, std::vector<std::vector<Vec2>> vertices)
         : lattices_(std::move(lattices)), vertices_(std::move(vertices)) {}
 
+    UnitShape unit_shape(int unit) const override {
+        if (unit < 0 || size_t(unit) >= lattices_.size()) return {};
+        return {lattices_[size_t(unit)], &vertices_[size_t(unit)]};
+    }
+
     void apply(const Embedding& e, std::vector<Vec2>& out) const override {
         out.resize(e.coords.size());
         if (e.unit < 0) {

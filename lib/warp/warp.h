@@ -12,6 +12,8 @@
 
 namespace ib {
 
+struct Lattice;
+
 enum class KeySide { First = 0, Second = 1 };
 
 // Where points sit in a warp's parameter domain (for a lattice: a unit, a
@@ -38,6 +40,17 @@ public:
     virtual ~FrameWarp() = default;
     // Positions at this frame's time of embedded points.
     virtual void apply(const Embedding& e, std::vector<Vec2>& out) const = 0;
+    // Unit `unit`'s lattice and its vertices at this frame's time (what the
+    // review checks for folds, app/review.h); null for a warp without
+    // lattices or a unit it does not have.
+    struct UnitShape {
+        const Lattice* lattice = nullptr;
+        const std::vector<Vec2>* vertices = nullptr;
+    };
+    virtual UnitShape unit_shape(int unit) const {
+        (void)unit;
+        return {};
+    }
 };
 
 class Warp {

@@ -24,7 +24,7 @@ check "version" test "$out" = "inbetween 0.1.0"
 run 0 "$k1" "$k2" -n 5 -o "$work/a" --threads 1
 check "7 frames written" test "$(ls "$work/a" | wc -l)" -eq 7
 check "zero-padded names" test -f "$work/a/frame_0006.svg"
-check "quiet stderr" test -z "$err"
+check "stderr: the review's summary line only" test "$err" = "inbetween: 0 of 5 frames need review"
 check "frames are SVG" grep -q "<svg" "$work/a/frame_0003.svg"
 
 # Same seed, other thread count: byte-identical. Other seed: different.
@@ -61,6 +61,25 @@ check "no 'no lattice' warning once registered" bash -c "! grep -q 'no lattice' 
 run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_none" --register none
 check "--register none warns that the keys are not registered" grep -q "no lattice" "$work/stderr"
 check "--register none inbetweens in place" bash -c "! cmp -s '$work/reg_auto/frame_0002.svg' '$work/reg_none/frame_0002.svg'"
+
+# The review (docs/metrics.md): keys left 150 px apart are flagged, frame by
+# frame, in the summary, the frames, the report and --strict's exit code.
+check "review summary names the flagged frames" grep -q "inbetween: 4 of 4 frames need review: 1, 2, 3, 4 (ghosting)" "$work/stderr"
+check "a flagged SVG frame carries its reasons" grep -q 'data-review="1" data-review-reasons="ghosting=32 px"' "$work/reg_none/frame_0002.svg"
+check "an unflagged SVG frame carries no flag" bash -c "! grep -q 'data-review' '$work/reg_auto/frame_0002.svg'"
+run 6 "$k1" "$work/moved.json" -n 4 -o "$work/strict" --register none --strict --format json --metrics "$work/strict.csv"
+check "--strict: exit 6, the frames written" test -f "$work/strict/frame_0002.json"
+check "a flagged JSON frame lists its reasons" python3 -c "
+import json, sys
+r = json.load(open(sys.argv[1]))['review']
+assert r == ['ghosting=32 px'], r" "$work/strict/frame_0002.json"
+check "report: review columns" python3 -c "
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r['review'] for r in rows] == ['1'] * 4 + ['0'], rows
+assert rows[0]['review_reasons'] == 'ghosting=32 px', rows[0]" "$work/strict.csv"
+run 0 "$k1" "$work/moved.json" -n 4 -o "$work/lenient" --register none -q
+check "without --strict a flagged run succeeds, and -q keeps it silent" test -z "$err"
 run 0 register "$k1" "$work/moved.json" -o "$work/fitted.json"
 check "register writes a lattice file" grep -q '"inbetween-lattice"' "$work/fitted.json"
 run 0 "$k1" "$work/moved.json" -n 4 -o "$work/reg_file" --lattice "$work/fitted.json"
@@ -185,7 +204,7 @@ run 2 "$k1" "$k2" --timing bouncy
 
 # Metrics report: valid CSV, reproducible, read-only for the frames.
 run 0 "$k1" "$k2" -n 5 -o "$work/r" --metrics "$work/r.csv" --threads 1
-check "report header" test "$(head -1 "$work/r.csv")" = "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min"
+check "report header" test "$(head -1 "$work/r.csv")" = "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min,review,review_reasons"
 check "one row per inbetween, one for the key" test "$(wc -l <"$work/r.csv")" -eq 7
 check "key row last" test "$(tail -1 "$work/r.csv" | cut -d, -f1,4)" = "6,key"
 check "metrics do not change frames" diff -r "$work/a" "$work/r"

@@ -107,19 +107,23 @@ TEST_CASE("the CSV report is RFC 4180 with stable numbers", "[metrics]") {
     r.E_f = 1.0 / 3;
     const std::string header =
         "frame,layer,layer_name,kind,interval,t,strokes,length,L_star,E_f,E_p,E_s,E_m,E_d,key_coverage,median_length,"
-        "key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min\n";
+        "key_median_length,ink_ratio,ink_distance,looseness,registration_mean,registration_p95,part_coverage_min,review,"
+        "review_reasons\n";
     r.has_ink = true;
     r.ink_ratio = 1.125;
     r.ink_distance = 0.75;
     r.looseness = 0.5;
-    CHECK(metrics_csv({r}, false) == header + "3,0,\"arm, left\",inbetween,0,0,0,0,0,0.333333,0,0,0,0,1,0,0,1.125,0.75,0.5,,,1\n");
+    CHECK(metrics_csv({r}, false) == header + "3,0,\"arm, left\",inbetween,0,0,0,0,0,0.333333,0,0,0,0,1,0,0,1.125,0.75,0.5,,,1,0,\n");
     r.has_registration = true;  // an interval that automatic registration fitted
     r.registration_mean = 1.5;
     r.registration_p95 = 4.25;
     r.part_coverage_min = 0.5;
-    CHECK(metrics_csv({r}, false) == header + "3,0,\"arm, left\",inbetween,0,0,0,0,0,0.333333,0,0,0,0,1,0,0,1.125,0.75,0.5,1.5,4.25,0.5\n");
+    CHECK(metrics_csv({r}, false) == header + "3,0,\"arm, left\",inbetween,0,0,0,0,0,0.333333,0,0,0,0,1,0,0,1.125,0.75,0.5,1.5,4.25,0.5,0,\n");
+    r.review = true;  // reasons hold ';' and spaces, never a comma
+    r.review_reasons = "ghosting=14 px;lattice_fold=4 quads";
+    CHECK_THAT(metrics_csv({r}, false), Catch::EndsWith(",0.5,1,ghosting=14 px;lattice_fold=4 quads\n"));
     r.key = true;  // a key row leaves the coverages empty
-    CHECK_THAT(metrics_csv({r}, false), Catch::EndsWith(",1.5,4.25,\n"));
+    CHECK_THAT(metrics_csv({r}, false), Catch::EndsWith(",1.5,4.25,,0,\n"));
     CHECK_THAT(metrics_csv({r}, true), Catch::Contains(",synthesis_ms\n"));
     const Summary s = summarize({4, 1, 3, 2, 100});
     CHECK(s.mean == Approx(22));

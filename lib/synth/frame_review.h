@@ -1,0 +1,55 @@
+// Stage 9, every run: the signals the review reads of a synthesized frame
+// (FrameSynthesis::review; app/review.h turns them into reasons, with the
+// thresholds of docs/metrics.md, "Review"). Cheap by design: ink distances
+// are asked of every 8th key point against polylines thinned to every 2nd
+// point. Read-only: frames are the same without.
+#pragma once
+
+#include "density/grid.h"
+#include "synth/frame_preparation.h"
+#include "synth/frame_synthesis.h"
+#include "synth/interval_layout.h"
+
+namespace ib {
+
+// One interval's review (stages 2 and 9). Ghosting is measured on the keys
+// warped to t = j / kGhostSamples, j = 0..kGhostSamples, once per interval,
+// and read linearly between (an interval of few frames, or with stroke
+// visibility, is measured at every frame instead).
+class ReviewMeter {
+public:
+    ReviewMeter(const IntervalLayout& layout, const GridSpec& grid, size_t frames);
+    static constexpr int kGhostSamples = 2;
+
+    // Every ReviewSignals field of `out`, synthesized from `pf`.
+    void measure(const PreparedFrame& pf, FrameSynthesis& out) const;
+
+private:
+    double ghosting_at(const PreparedFrame& pf) const;
+
+    const IntervalLayout& layout_;
+    const GridSpec& grid_;
+    std::vector<double> ghost_samples_;  // empty: measured at every frame
+};
+
+// The 75th percentile of the distances from every `stride`-th point of each
+// key's ink at t (pf.warped_keys) to the other key's ink (capped at
+// kInkDistanceCap); 0 when either key shows no ink.
+double ghosting_distance(const PreparedFrame& pf, size_t stride);
+
+// Per part: the share of its key points at t (every `stride`-th, weighted by
+// 1 - t and t) within kCoverageRadius of `strokes`; 1 for a part one of
+// whose keys shows nothing at t by its visibility.
+std::vector<double> review_part_coverage(const IntervalLayout& layout, const PreparedFrame& pf,
+                                         const std::vector<Stroke>& strokes, size_t stride);
+
+// Inked quads (holding a key point) of the lattice at t that are turned over
+// or bow-ties while both keys' are not, and the largest area ratio of an
+// inked quad against its keys' area interpolated at its part's time.
+void lattice_shape_at(const IntervalLayout& layout, const PreparedFrame& pf, int& folded, double& stretch);
+
+// Strokes of `out` with a point turning back by more than 150 degrees where
+// their key stroke turns by less than 60.
+int tangled_strokes(const IntervalLayout& layout, const FrameSynthesis& out);
+
+}  // namespace ib
