@@ -279,6 +279,7 @@ MetricsBounds parse_metrics_bounds(const std::string& text, const std::string& p
     if (o.has("frames")) b.frames = o.get("frames").integer_in(0, 100000000);
     if (o.has("inbetween_rows")) b.inbetween_rows = o.get("inbetween_rows").integer_in(0, 100000000);
     if (o.has("key_rows")) b.key_rows = o.get("key_rows").integer_in(0, 100000000);
+    if (o.has("review_max")) b.review_max = o.get("review_max").integer_in(0, 100000000);
     if (o.has("E_d_max")) b.E_d_max = o.get("E_d_max").number_in(0, 1e9);
     if (o.has("E_f_mean_max")) b.E_f_mean_max = o.get("E_f_mean_max").number_in(0, 1e9);
     if (o.has("key_coverage_min")) b.key_coverage_min = o.get("key_coverage_min").number_in(0, 1);
@@ -321,6 +322,20 @@ std::vector<BoundCheck> check_bounds(const MetricsBounds& b, const std::vector<M
         }
     }
     if (!inbetween.empty()) e_f /= double(inbetween.size());
+    if (b.review_max) {
+        std::set<long> flagged;  // frames, whichever of their layers the review flagged
+        for (const MetricsRow* r : inbetween)
+            if (r->review) flagged.insert(r->frame);
+        std::string detail = std::to_string(flagged.size()) + " frames flagged for review, at most " +
+                             std::to_string(*b.review_max);
+        if (!flagged.empty()) {
+            detail += " (";
+            for (auto it = flagged.begin(); it != flagged.end(); ++it)
+                detail += (it == flagged.begin() ? "" : ", ") + std::to_string(*it);
+            detail += ")";
+        }
+        add("review_max", long(flagged.size()) <= *b.review_max, detail);
+    }
     // The run's values to 6 decimals (the metrics CSV's), the bounds as given.
     const auto num = [](double v) { return format_fixed(v, 6); };
     const auto bound = [](double v) { return format_shortest(v); };
@@ -445,6 +460,7 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
         f.frame = frame;
         f.key = std::find(key_frames.begin(), key_frames.end(), frame) != key_frames.end();
         if (e.made) f.svg = read_text_file((fs::path(made_dir) / e.name).string());
+        f.review = review_reasons_of_svg(f.svg);
         if (e.approved) f.approved_svg = read_text_file((fs::path(approved_dir) / e.name).string());
         f.verdict = e.verdict;
         f.detail = e.detail;
@@ -464,6 +480,22 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
     for (FlipbookPlot* p : {&e_d, &e_f, &coverage, &ink})
         if (!p->points.empty()) book.plots.push_back(std::move(*p));
     return flipbook_html(book);
+}
+
+std::string review_reasons_of_svg(const std::string& svg) {
+    const std::string attribute = " data-review-reasons=\"";
+    const size_t root = svg.find("<svg");
+    const size_t end = svg.find('>', root == std::string::npos ? 0 : root);
+    const size_t at = svg.find(attribute, root == std::string::npos ? 0 : root);
+    if (root == std::string::npos || at == std::string::npos || at > end) return "";
+    const size_t from = at + attribute.size(), to = svg.find('"', from);
+    std::string value = svg.substr(from, to == std::string::npos ? std::string::npos : to - from);
+    // The writer escapes &, <, > and " (io/svg_writer.cpp); reasons hold none of them.
+    for (const auto& [entity, c] : {std::pair<const char*, char>{"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'},
+                                    {"&amp;", '&'}})
+        for (size_t p = value.find(entity); p != std::string::npos; p = value.find(entity, p + 1))
+            value.replace(p, std::strlen(entity), 1, c);
+    return value;
 }
 
 void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {

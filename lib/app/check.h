@@ -65,6 +65,7 @@ FolderCheck compare_folders(const std::string& approved_dir, const std::string& 
 // are not checked.
 struct MetricsBounds {
     std::optional<long> frames, inbetween_rows, key_rows;
+    std::optional<long> review_max;  // the most frames the review may flag (docs/metrics.md, "Review")
     std::optional<double> E_d_max, E_f_mean_max, key_coverage_min, part_coverage_min;
     std::optional<std::pair<double, double>> ink_ratio_range;
 };
@@ -85,6 +86,10 @@ std::string check_summary(const FolderCheck& folders, const std::vector<BoundChe
 // suite "frames" with one test case per file and a suite "bounds" with one
 // per bound; differences are failures carrying the numbers.
 std::string check_junit_xml(const FolderCheck& folders, const std::vector<BoundCheck>& bounds);
+
+// The review's reasons a frame SVG carries on its root (data-review-reasons,
+// docs/formats.md), or "" when it is not flagged.
+std::string review_reasons_of_svg(const std::string& svg);
 
 // The check as a flipbook page (app/flipbook.h): every frame SVG of either
 // folder in frame order (the run's in scene.output.directory), approved and

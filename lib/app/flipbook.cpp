@@ -31,7 +31,8 @@ std::string book_json(const Flipbook& b) {
         const FlipbookFrame& f = b.frames[i];
         s += std::string(i ? "," : "") + "{\"frame\":" + std::to_string(f.frame) + ",\"key\":" + (f.key ? "true" : "false") +
              ",\"svg\":" + script_string(f.svg) + ",\"approved\":" + script_string(f.approved_svg) +
-             ",\"verdict\":" + script_string(f.verdict) + ",\"detail\":" + script_string(f.detail) + "}";
+             ",\"verdict\":" + script_string(f.verdict) + ",\"detail\":" + script_string(f.detail) +
+             ",\"review\":" + script_string(f.review) + "}";
     }
     s += "],\"plots\":[";
     for (size_t i = 0; i < b.plots.size(); ++i) {
@@ -72,6 +73,11 @@ body[data-onion="on"] .onion { display: block; }
 .tick.within { background: #fc6; }
 .tick.differs, .tick.missing, .tick.extra { background: #e33; color: #fff; }
 .tick.current { outline: 2px solid #000; }
+.tick.review { box-shadow: inset 0 -6px 0 #e80; }
+#review { margin-top: 8px; font-family: monospace; }
+#review h2 { font-size: 13px; margin: 0 0 2px; }
+#review a { display: inline-block; margin-right: 12px; color: #a40; cursor: pointer; text-decoration: underline; }
+#review-detail { color: #a40; font-family: monospace; min-height: 1.2em; }
 #label { margin-left: 12px; font-family: monospace; }
 #detail { color: #b00; font-family: monospace; min-height: 1.2em; }
 #plots svg { border: 1px solid #ccc; margin: 8px 8px 0 0; background: #fff; }
@@ -124,6 +130,7 @@ const char* const kScript = R"JS(
     $("label").textContent = "frame " + f.frame + (f.key ? " (key)" : "") + "  " + (index + 1) + "/" + frames.length +
                              (f.verdict ? "  " + f.verdict : "");
     $("detail").textContent = f.detail;
+    $("review-detail").textContent = f.review ? "needs review: " + f.review.split(";").join(", ") : "";
     document.body.dataset.frame = String(f.frame);
     document.body.dataset.index = String(index);
     drawCursors();
@@ -146,11 +153,30 @@ const char* const kScript = R"JS(
     const t = $("timeline");
     frames.forEach((f, k) => {
       const d = document.createElement("div");
-      d.className = "tick" + (f.key ? " key" : "") + (f.verdict && f.verdict !== "identical" ? " " + f.verdict : "");
-      d.title = "frame " + f.frame + (f.key ? " (key)" : "") + (f.detail ? ": " + f.detail : "");
+      d.className = "tick" + (f.key ? " key" : "") + (f.verdict && f.verdict !== "identical" ? " " + f.verdict : "") +
+                    (f.review ? " review" : "");
+      d.title = "frame " + f.frame + (f.key ? " (key)" : "") + (f.detail ? ": " + f.detail : "") +
+                (f.review ? (f.detail ? "; " : ": ") + "needs review: " + f.review : "");
       d.textContent = f.key ? "K" : "";
       d.onclick = () => { pause(); show(k); };
       t.appendChild(d);
+    });
+  }
+  // The frames the review flagged, each a link to it.
+  function reviewList() {
+    const flagged = frames.map((f, k) => [f, k]).filter(([f]) => f.review);
+    const r = $("review");
+    if (!flagged.length) return;
+    const h = document.createElement("h2");
+    h.textContent = "needs review: " + flagged.length + " of " + frames.filter(f => !f.key).length + " frames";
+    r.appendChild(h);
+    flagged.forEach(([f, k]) => {
+      const a = document.createElement("a");
+      a.className = "review-frame";
+      a.dataset.index = String(k);
+      a.textContent = "frame " + f.frame + ": " + f.review.split(";").join(", ");
+      a.onclick = () => { pause(); show(k); };
+      r.appendChild(a);
     });
   }
   // Each metric over the frames; dashed lines at its bounds; the shown frame.
@@ -208,12 +234,15 @@ const char* const kScript = R"JS(
     if (e.key === " ") { timer ? pause() : play(); e.preventDefault(); }
   });
   timeline();
+  reviewList();
   plots();
   toggleOnion(false);
   pause();
-  // The address can ask for a state: #frame=N (an index), #step=N, #onion, #autoplay.
+  // The address can ask for a state: #frame=N (an index), #step=N, #onion,
+  // #autoplay, #review=N (click the list's N-th frame).
   const want = new URLSearchParams(location.hash.slice(1));
   show(Number(want.get("frame") || 0));
+  if (want.has("review")) { const a = document.querySelectorAll(".review-frame")[Number(want.get("review"))]; if (a) a.onclick(); }
   for (let k = 0; k < Number(want.get("step") || 0); ++k) $("next").onclick();
   if (want.has("onion")) toggleOnion(true);
   if (want.has("autoplay")) play();
@@ -232,7 +261,8 @@ std::string flipbook_html(const Flipbook& book) {
            "<button id=\"next\" title=\"next frame (right arrow)\">step &#9654;</button> "
            "<input id=\"slider\" type=\"range\" min=\"0\" value=\"0\"> "
            "<label><input id=\"onion\" type=\"checkbox\"> onion skin</label><span id=\"label\"></span></div>\n"
-           "<div id=\"timeline\"></div><div id=\"detail\"></div><div id=\"views\"></div><div id=\"plots\"></div>\n"
+           "<div id=\"timeline\"></div><div id=\"review\"></div><div id=\"detail\"></div><div id=\"review-detail\"></div>"
+           "<div id=\"views\"></div><div id=\"plots\"></div>\n"
            "<script type=\"application/json\" id=\"book\">" +
            book_json(book) + "</script>\n<script>" + kScript + "</script>\n</body></html>\n";
 }

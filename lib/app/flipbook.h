@@ -1,6 +1,7 @@
 // A shot as one self-contained HTML page (no network, no external script):
 // a flipbook of its frames (play, pause, step, a slider, onion skin of the
-// neighbouring frames, keys marked on the timeline), for `--format html`;
+// neighbouring frames, keys and frames that need review marked on the
+// timeline, a "needs review" list that jumps to each), for `--format html`;
 // and, for `inbetween check --report`, approved and new frames side by side
 // with an overlay of the two (approved red, new blue), the verdict of each
 // frame on the timeline, and the run's metrics plotted with their bounds
@@ -20,6 +21,7 @@ struct FlipbookFrame {
     std::string approved_svg;  // `check`: the approved frame (empty: none)
     std::string verdict;       // `check`: identical, within, differs, missing, extra; empty for a run
     std::string detail;        // `check`: what differs
+    std::string review;        // the review's reasons for the (new) frame; empty: not flagged
 };
 
 // One metric over the frames, with the bounds a check holds it to.

@@ -114,6 +114,30 @@ TEST_CASE("check: bounds on the run's metrics report their numbers", "[app][chec
     CHECK_THROWS_AS(parse_metrics_bounds(R"({"ink_ratio_range": [2, 1]})", "bounds.json"), Error);
 }
 
+TEST_CASE("check: review_max bounds the frames the review flags, counting a frame once", "[app][check][review]") {
+    const MetricsBounds b = parse_metrics_bounds(R"({"review_max": 1})", "bounds.json");
+    std::vector<MetricsRow> rows = {row(0, 0, 1, 1), row(0, 0, 1, 1), row(0, 0, 1, 1), row(0, 0, 1, 1, true)};
+    rows[0].frame = 3, rows[1].frame = 3, rows[2].frame = 4;
+    rows[0].review = rows[1].review = true;  // two layers of frame 3
+    std::vector<BoundCheck> c = check_bounds(b, rows, 4);
+    REQUIRE(c.size() == 1);
+    CHECK(c[0].ok);
+    CHECK(c[0].detail == "1 frames flagged for review, at most 1 (3)");
+    rows[2].review = true;
+    c = check_bounds(b, rows, 4);
+    CHECK_FALSE(c[0].ok);
+    CHECK(c[0].detail == "2 frames flagged for review, at most 1 (3, 4)");
+    CHECK_THROWS_AS(parse_metrics_bounds(R"({"review_max": -1})", "bounds.json"), Error);
+}
+
+TEST_CASE("check reads the review's reasons from a frame SVG's root", "[app][check][review]") {
+    CHECK(review_reasons_of_svg("<svg data-frame=\"3\" data-review=\"1\" data-review-reasons=\"ghosting=14 px;tangle=5 "
+                                "strokes\">\n<g/></svg>") == "ghosting=14 px;tangle=5 strokes");
+    CHECK(review_reasons_of_svg("<svg data-frame=\"3\">\n<g data-review-reasons=\"x\"/></svg>").empty());
+    CHECK(review_reasons_of_svg("").empty());
+    CHECK(review_reasons_of_svg("<svg data-review-reasons=\"a&amp;b\">") == "a&b");
+}
+
 TEST_CASE("check: JUnit XML escapes names and counts failures", "[app][check]") {
     FolderCheck f;
     f.files.push_back({"a<b>.svg", Verdict::Differs, "stroke 0 moved 2 px & more"});

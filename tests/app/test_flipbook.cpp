@@ -10,7 +10,8 @@ TEST_CASE("the flipbook page holds every frame, its verdicts and plots, as data 
     book.title = "walk <take 2> </script><b>bold</b>";
     book.summary = "1 of 2 frames differ";
     book.frames = {{0, true, "<svg id=\"f0\"/>", "", "identical", ""},
-                   {1, false, "<svg id=\"f1\"/>", "<svg id=\"a1\"/>", "differs", "stroke 3 moved 2.5 px"}};
+                   {1, false, "<svg id=\"f1\"/>", "<svg id=\"a1\"/>", "differs", "stroke 3 moved 2.5 px",
+                    "ghosting=14 px;lattice_fold=4 quads"}};
     book.plots = {{"E_d", {{1, 0.004}}, std::nullopt, 0.05}};
     const std::string html = flipbook_html(book);
     CHECK(html == flipbook_html(book));
@@ -23,4 +24,8 @@ TEST_CASE("the flipbook page holds every frame, its verdicts and plots, as data 
     CHECK(html.find("stroke 3 moved 2.5 px") != std::string::npos);
     CHECK(html.find("differs") != std::string::npos);
     CHECK(html.find("E_d") != std::string::npos);
+    // The review's reasons travel with their frame; the page marks and lists it.
+    CHECK(html.find("\"review\":\"ghosting=14 px;lattice_fold=4 quads\"") != std::string::npos);
+    CHECK(html.find("\"review\":\"\"") != std::string::npos);
+    CHECK(html.find("id=\"review\"") != std::string::npos);
 }

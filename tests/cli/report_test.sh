@@ -50,5 +50,32 @@ check "the report plots the metrics with their bounds" test "$(grep -o 'class="b
 check "the report shows approved, new and their overlay" test "$(dom "$report#frame=12" | grep -o '<h2>[a-z]*' | sort -u | wc -l)" -eq 3
 shot "$report#frame=12" "$shots/check_report.png"
 check "report screenshot saved" test -s "$shots/check_report.png"
+
+# The review: keys left 150 px apart, unregistered, flag every inbetween; the
+# flipbook and the check's page mark them and list them, and the list jumps.
+python3 -c "
+import json, sys
+d = json.load(open(sys.argv[1]))
+for l in d['layers']:
+    for s in l['strokes']: s['points'] = [[x + 150, y + 40] for x, y in s['points']]
+json.dump(d, open(sys.argv[2], 'w'))" "$src/samples/01_style/key2.json" "$work/moved.json"
+"$bin" "$src/samples/01_style/key1.json" "$work/moved.json" -n 4 --register none --format svg,html -q -o "$work/flagged" || exit 1
+page="file://$work/flagged/frame.html"
+d=$(dom "$page")
+check "flipbook: every flagged inbetween marked on the timeline" test "$(grep -o 'class="tick review' <<<"$d" | wc -l)" -eq 4
+check "flipbook: the keys are not marked" test "$(grep -o 'class="tick key' <<<"$d" | wc -l)" -eq 2
+check "flipbook: a needs-review list of the four frames" test "$(grep -o 'class="review-frame"' <<<"$d" | wc -l)" -eq 4
+check "flipbook: the list says why" grep -q 'frame 2: ghosting=32 px' <<<"$d"
+b=$(body "$page#review=2")
+check "flipbook: the list's third entry jumps to frame 3" grep -q 'data-frame="3"' <<<"$b"
+check "flipbook: the shown frame's reasons" grep -q 'needs review: ghosting=32 px' <<<"$(dom "$page#review=2")"
+shot "$page#review=1" "$shots/flipbook_review.png"
+"$bin" check "$src/samples/01_style/key1.json" "$work/moved.json" -n 4 --register none --golden "$work/gold2" --update -q >/dev/null || exit 1
+"$bin" check "$src/samples/01_style/key1.json" "$work/moved.json" -n 4 --register none --golden "$work/gold2" --report "$work/report2" -q >/dev/null
+report="file://$work/report2/index.html"
+d=$(dom "$report")
+check "check's page: the flagged frames marked" test "$(grep -o 'class="tick review' <<<"$d" | wc -l)" -eq 4
+check "check's page: and listed" test "$(grep -o 'class="review-frame"' <<<"$d" | wc -l)" -eq 4
+shot "$report#review=0" "$shots/check_review.png"
 echo "report_test: $passed passed, $failed failed (screenshots in $shots)"
 [ "$failed" -eq 0 ]
