@@ -34,7 +34,7 @@ struct Review {
 struct ReviewThresholds {
     double ghosting_px = 10;       // the keys at t lie further apart than this (p75)
     double registration_px = 8;    // the interval's registration residual (mean) above this
-    int folded_quads = 1;          // inked lattice quads turned over at t, at least
+    int folded_quads = 2;          // inked lattice quads turned over at t, at least
     double stretch = 4;            // an inked quad's area this many times its keys' (or 1/this)
     double coverage = 0.35;        // a part's key ink covered less than this
     double ink_low = 0.6, ink_high = 1.6;  // rendered ink over the keys' outside this

@@ -185,15 +185,19 @@ void lattice_shape_at(const IntervalLayout& layout, const PreparedFrame& pf, int
         for (size_t q = 0; q < inked.size(); ++q) {
             if (!inked[q]) continue;
             const Quad& quad = lattice.quads[q];
+            // Key 1's configuration is the rest shape (the lattice reader
+            // refuses its folds). A quad turned over in key 2's tangles the
+            // key-2 strokes embedded in it at every t they are warped to.
             const double a1 = quad_twice_area(lattice.first, quad), a2 = quad_twice_area(lattice.second, quad);
-            if (!(a1 > 0 && a2 > 0) || quad_is_bowtie(lattice.first, quad) || quad_is_bowtie(lattice.second, quad))
-                continue;  // a key's own fold is the lattice's, not the interpolation's
+            if (!(a1 > 0) || quad_is_bowtie(lattice.first, quad)) continue;
             const double at = quad_twice_area(*shape.vertices, quad);
-            if (!(at > 0) || quad_is_bowtie(*shape.vertices, quad)) {
+            if (!(at > 0) || quad_is_bowtie(*shape.vertices, quad) || !(a2 > 0) || quad_is_bowtie(lattice.second, quad)) {
                 ++folded;
                 continue;
             }
-            const double ratio = at / ((1 - tp) * a1 + tp * a2);
+            const double blended = (1 - tp) * a1 + tp * a2;
+            if (!(blended > 0)) continue;
+            const double ratio = at / blended;
             stretch = std::max(stretch, std::max(ratio, 1 / ratio));
         }
     }

@@ -44,8 +44,8 @@ std::vector<double> review_part_coverage(const IntervalLayout& layout, const Pre
                                          const std::vector<Stroke>& strokes, size_t stride);
 
 // Inked quads (holding a key point) of the lattice at t that are turned over
-// or bow-ties while both keys' are not, and the largest area ratio of an
-// inked quad against its keys' area interpolated at its part's time.
+// or bow-ties, at t or in key 2, while key 1's is not, and the largest area ratio of an inked
+// quad against its keys' area interpolated at its part's time.
 void lattice_shape_at(const IntervalLayout& layout, const PreparedFrame& pf, int& folded, double& stretch);
 
 // Strokes of `out` with a point turning back by more than 150 degrees where

@@ -30,8 +30,8 @@ struct ReviewSignals {
     // The least share of a part's key points at t (every 8th, weighted by
     // 1 - t and t) within kCoverageRadius of the frame's strokes.
     double coverage = 1;
-    // The lattice at t: inked quads (holding a key point) turned over
-    // against both keys, and the largest area ratio of an inked quad to its
+    // The lattice at t: inked quads (holding a key point) turned over, at t
+    // or in key 2, where key 1's is not, and the largest area ratio of an inked quad to its
     // keys' interpolated area (>= 1, either way).
     int folded_quads = 0;
     double stretch = 1;

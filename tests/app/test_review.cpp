@@ -2,6 +2,7 @@
 // summary, and its calibration on the labelled set of tests/data/review.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -93,6 +94,20 @@ void apply_edit(const json& edit, Scene& scene) {
         }
         for (IntervalSpec& spec : track.intervals) {
             if (edit.value("drop_lattices", false)) spec.lattice.reset();
+            if (edit.contains("fold_second_lattice") && spec.lattice) {
+                // The key-2 column of lattice points nearest x is carried past
+                // the next column: the quads between them turn over.
+                const double x = edit["fold_second_lattice"].get<double>();
+                std::vector<LatticeUnit> units;
+                for (size_t u = 0; u < spec.lattice->unit_count(); ++u) {
+                    LatticeUnit unit = spec.lattice->unit(u);
+                    const double cell = unit.lattice.cell;
+                    for (size_t v = 0; v < unit.lattice.first.size(); ++v)
+                        if (std::fabs(unit.lattice.first[v].x - x) < 0.5 * cell) unit.lattice.second[v].x += 1.6 * cell;
+                    units.push_back(std::move(unit));
+                }
+                spec.lattice = std::make_shared<const LatticeWarp>(std::move(units));
+            }
             if (edit.value("mirror_second_lattice", false) && spec.lattice) {
                 std::vector<LatticeUnit> units;
                 for (size_t u = 0; u < spec.lattice->unit_count(); ++u) {
