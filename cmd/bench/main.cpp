@@ -245,6 +245,16 @@ int main(int argc, char** argv) {
         // --metrics (SynthesisParams::diagnostics off) costs this much.
         std::printf("\n%-40s", "Total without diagnostics (no --metrics)");
         for (double t : run_totals) std::printf(" %14.3f", t);
+        // The review runs in every run (docs/metrics.md, "Review"): its cost
+        // against the frame without it.
+        const size_t review_row = size_t(std::find_if(std::begin(rows), std::end(rows), [](const bench::Row& r) {
+                                             return r.field == &ib::SynthesisProfile::review;
+                                         }) - std::begin(rows));
+        std::printf("\n%-40s", "review signals: + share of a frame");
+        for (size_t k = 0; k < table.size(); ++k) {
+            const double review = review_row < rows.size() ? table[k][review_row] : 0.0;
+            std::printf(" %13.1f%%", 100 * review / std::max(1e-12, run_totals[k] - review));
+        }
         std::printf("\n-- per frame, ms (CPU backend, batched selection: Algorithm 2, gamma 1/2, omega 1/4) --\n");
         for (size_t k = 0; k < std::size(rows); ++k) {
             std::printf("%-40s", rows[k].label);

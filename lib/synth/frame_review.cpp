@@ -165,25 +165,38 @@ std::vector<double> review_part_coverage(const IntervalLayout& layout, const Pre
     return shares;
 }
 
-void lattice_shape_at(const IntervalLayout& layout, const PreparedFrame& pf, int& folded, double& stretch) {
-    folded = 0;
-    stretch = 1;
+std::vector<std::vector<size_t>> inked_quads(const IntervalLayout& layout) {
+    std::vector<std::vector<size_t>> out(layout.parts().size());
     for (size_t pi = 0; pi < layout.parts().size(); ++pi) {
         const Part& part = layout.parts()[pi];
-        const FrameWarp::UnitShape shape = pf.warp->unit_shape(part.unit);
-        if (!shape.lattice) continue;
-        const Lattice& lattice = *shape.lattice;
-        std::vector<char> inked(lattice.quads.size(), 0);
+        std::vector<char> inked;
         for (int k = 0; k < 2; ++k)
             for (size_t i : part.strokes[k]) {
                 const Embedding& e = layout.key(k).stroke_embeddings[i];
                 if (e.unit != part.unit) continue;
-                for (int q : e.cell)
-                    if (q >= 0 && size_t(q) < inked.size()) inked[size_t(q)] = 1;
+                for (int q : e.cell) {
+                    if (q < 0) continue;
+                    if (size_t(q) >= inked.size()) inked.resize(size_t(q) + 1, 0);
+                    inked[size_t(q)] = 1;
+                }
             }
+        for (size_t q = 0; q < inked.size(); ++q)
+            if (inked[q]) out[pi].push_back(q);
+    }
+    return out;
+}
+
+void lattice_shape_at(const IntervalLayout& layout, const PreparedFrame& pf,
+                      const std::vector<std::vector<size_t>>& inked, int& folded, double& stretch) {
+    folded = 0;
+    stretch = 1;
+    for (size_t pi = 0; pi < layout.parts().size() && pi < inked.size(); ++pi) {
+        const FrameWarp::UnitShape shape = pf.warp->unit_shape(layout.parts()[pi].unit);
+        if (!shape.lattice) continue;
+        const Lattice& lattice = *shape.lattice;
         const double tp = pf.part_t[pi];
-        for (size_t q = 0; q < inked.size(); ++q) {
-            if (!inked[q]) continue;
+        for (size_t q : inked[pi]) {
+            if (q >= lattice.quads.size()) continue;
             const Quad& quad = lattice.quads[q];
             // Key 1's configuration is the rest shape (the lattice reader
             // refuses its folds). A quad turned over in key 2's tangles the
@@ -223,7 +236,7 @@ int tangled_strokes(const IntervalLayout& layout, const FrameSynthesis& out) {
 }
 
 ReviewMeter::ReviewMeter(const IntervalLayout& layout, const GridSpec& grid, size_t frames)
-    : layout_(layout), grid_(grid) {
+    : layout_(layout), grid_(grid), inked_(inked_quads(layout)) {
     if (layout.has_visibility() || frames <= size_t(kGhostSamples) + 1) return;
     PreparedFrame sample;
     for (int j = 0; j <= kGhostSamples; ++j) {
@@ -247,7 +260,7 @@ void ReviewMeter::measure(const PreparedFrame& pf, FrameSynthesis& out) const {
     r.ghosting = ghosting_at(pf);
     const std::vector<double> coverage = review_part_coverage(layout_, pf, out.strokes, kCoverageStride);
     r.coverage = coverage.empty() ? 1.0 : *std::min_element(coverage.begin(), coverage.end());
-    lattice_shape_at(layout_, pf, r.folded_quads, r.stretch);
+    lattice_shape_at(layout_, pf, inked_, r.folded_quads, r.stretch);
     r.tangles = tangled_strokes(layout_, out);
     r.off_canvas = off_canvas_share(pf, out, grid_);
     if (!(r.ink_target > 0)) length_ratio(out, r);

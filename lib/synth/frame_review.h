@@ -30,6 +30,7 @@ private:
     const IntervalLayout& layout_;
     const GridSpec& grid_;
     std::vector<double> ghost_samples_;  // empty: measured at every frame
+    std::vector<std::vector<size_t>> inked_;  // per part: its inked quads (inked_quads)
 };
 
 // The 75th percentile of the distances from every `stride`-th point of each
@@ -43,10 +44,15 @@ double ghosting_distance(const PreparedFrame& pf, size_t stride);
 std::vector<double> review_part_coverage(const IntervalLayout& layout, const PreparedFrame& pf,
                                          const std::vector<Stroke>& strokes, size_t stride);
 
-// Inked quads (holding a key point) of the lattice at t that are turned over
+// Per part: the quads of its unit's lattice that hold a point of its key
+// strokes (either key, each in its own configuration).
+std::vector<std::vector<size_t>> inked_quads(const IntervalLayout& layout);
+
+// Inked quads (`inked`, per part) of the lattice at t that are turned over
 // or bow-ties, at t or in key 2, while key 1's is not, and the largest area ratio of an inked
 // quad against its keys' area interpolated at its part's time.
-void lattice_shape_at(const IntervalLayout& layout, const PreparedFrame& pf, int& folded, double& stretch);
+void lattice_shape_at(const IntervalLayout& layout, const PreparedFrame& pf,
+                      const std::vector<std::vector<size_t>>& inked, int& folded, double& stretch);
 
 // Strokes of `out` with a point turning back by more than 150 degrees where
 // their key stroke turns by less than 60.
