@@ -104,20 +104,41 @@ std::string reason_names(const Review& r) {
 }  // namespace
 
 std::string review_summary(const std::vector<long>& frames, const std::vector<Review>& reviews) {
+    // Runs of flagged frames with the same reasons; three or more
+    // consecutive frames read as a range (1-24).
+    struct Run {
+        std::vector<long> frames;
+        std::string names;
+    };
+    std::vector<Run> runs;
     size_t flagged = 0;
-    std::string list;
     for (size_t i = 0; i < frames.size() && i < reviews.size(); ++i) {
         if (!reviews[i].flagged()) continue;
         ++flagged;
         const std::string names = reason_names(reviews[i]);
-        size_t next = i + 1;
-        while (next < reviews.size() && !reviews[next].flagged()) ++next;
-        const bool last_of_run = next >= reviews.size() || reason_names(reviews[next]) != names;
-        list += (list.empty() ? "" : ", ") + std::to_string(frames[i]);
-        if (last_of_run) list += " (" + names + ")";
+        if (runs.empty() || runs.back().names != names) runs.push_back({{}, names});
+        runs.back().frames.push_back(frames[i]);
     }
     const std::string count = std::to_string(flagged) + " of " + std::to_string(frames.size()) + " frames";
     if (flagged == 0) return count + " need review";
+    constexpr size_t kMostRuns = 12;  // the rest are counted (the report lists every frame)
+    std::string list;
+    size_t listed = 0;
+    for (size_t r = 0; r < runs.size() && r < kMostRuns; ++r) {
+        const std::vector<long>& f = runs[r].frames;
+        std::string part;
+        for (size_t i = 0; i < f.size();) {
+            size_t j = i;
+            while (j + 1 < f.size() && f[j + 1] == f[j] + 1) ++j;
+            if (j - i >= 2) part += (part.empty() ? "" : ", ") + std::to_string(f[i]) + "-" + std::to_string(f[j]);
+            else
+                for (size_t k = i; k <= j; ++k) part += (part.empty() ? "" : ", ") + std::to_string(f[k]);
+            i = j + 1;
+        }
+        list += (list.empty() ? "" : ", ") + part + " (" + runs[r].names + ")";
+        listed += f.size();
+    }
+    if (listed < flagged) list += ", and " + std::to_string(flagged - listed) + " more";
     return count + (flagged == 1 ? " needs" : " need") + " review: " + list;
 }
 

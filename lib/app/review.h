@@ -78,7 +78,9 @@ Review review_frame(const ReviewSignals& signals, const std::optional<IntervalRe
 
 // "3 of 46 frames need review: 10 (lattice_fold), 11, 12 (ghosting)":
 // flagged frames in order, each run of frames with the same reasons followed
-// by their names. `frames` and `reviews` are the inbetweens the run wrote.
+// by their names; three or more consecutive frames as a range (14-20); past
+// 12 runs, the rest counted ("and 40 more"). `frames` and `reviews` are the
+// inbetweens the run wrote.
 std::string review_summary(const std::vector<long>& frames, const std::vector<Review>& reviews);
 
 }  // namespace ib

@@ -52,6 +52,18 @@ TEST_CASE("the review's summary groups runs of frames by their reasons", "[app][
           "3 of 5 frames need review: 10 (lattice_fold), 11, 12 (ghosting)");
     CHECK(review_summary({1, 2}, {Review{}, Review{}}) == "0 of 2 frames need review");
     CHECK(review_summary({1, 2}, {Review{}, fold}) == "1 of 2 frames needs review: 2 (lattice_fold)");
+    // Three or more consecutive frames read as a range; past 12 runs, a count.
+    CHECK(review_summary({1, 2, 3, 4, 6, 7}, std::vector<Review>(6, ghost)) ==
+          "6 of 6 frames need review: 1-4, 6, 7 (ghosting)");
+    std::vector<long> many;
+    std::vector<Review> alternating;
+    for (long f = 1; f <= 30; ++f) {
+        many.push_back(f);
+        alternating.push_back(f % 2 ? fold : ghost);
+    }
+    const std::string line = review_summary(many, alternating);
+    CHECK(line.rfind("30 of 30 frames need review: 1 (lattice_fold), 2 (ghosting), ", 0) == 0);
+    CHECK_THAT(line, Catch::EndsWith("12 (ghosting), and 18 more"));
     Review both = fold;
     both.merge(ghost);
     both.merge(fold);

@@ -64,7 +64,7 @@ check "--register none inbetweens in place" bash -c "! cmp -s '$work/reg_auto/fr
 
 # The review (docs/metrics.md): keys left 150 px apart are flagged, frame by
 # frame, in the summary, the frames, the report and --strict's exit code.
-check "review summary names the flagged frames" grep -q "inbetween: 4 of 4 frames need review: 1, 2, 3, 4 (ghosting)" "$work/stderr"
+check "review summary names the flagged frames" grep -q "inbetween: 4 of 4 frames need review: 1-4 (ghosting)" "$work/stderr"
 check "a flagged SVG frame carries its reasons" grep -q 'data-review="1" data-review-reasons="ghosting=32 px"' "$work/reg_none/frame_0002.svg"
 check "an unflagged SVG frame carries no flag" bash -c "! grep -q 'data-review' '$work/reg_auto/frame_0002.svg'"
 run 6 "$k1" "$work/moved.json" -n 4 -o "$work/strict" --register none --strict --format json --metrics "$work/strict.csv"
