@@ -78,6 +78,9 @@ import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert [r['review'] for r in rows] == ['1'] * 4 + ['0'], rows
 assert rows[0]['review_reasons'] == 'ghosting=32 px', rows[0]" "$work/strict.csv"
+run 0 "$k1" "$work/moved.json" -n 4 -o "$work/flag_j2" --register none --threads 2 --frames 2-3
+check "flags are the same whatever the threads or the frame range" cmp -s "$work/reg_none/frame_0002.svg" "$work/flag_j2/frame_0002.svg"
+check "the summary counts the frames written" grep -q "inbetween: 2 of 2 frames need review: 2, 3 (ghosting)" "$work/stderr"
 run 0 "$k1" "$work/moved.json" -n 4 -o "$work/lenient" --register none -q
 check "without --strict a flagged run succeeds, and -q keeps it silent" test -z "$err"
 run 0 register "$k1" "$work/moved.json" -o "$work/fitted.json"
