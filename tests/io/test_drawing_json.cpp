@@ -27,7 +27,9 @@ TEST_CASE("a drawing round-trips through JSON exactly", "[io][json]") {
     l.strokes.push_back(test::line_stroke(9, {0, 0}, {1e-7, 3}, 2));
     d.layers.push_back(l);
     d.layers.push_back(Layer{"empty", {}});
-    FrameInfo info{12, {{0.25, false}, {0.25, false}}};
+    FrameInfo info;
+    info.frame = 12;
+    info.layers = {{0.25, false}, {0.25, false}};
     const std::string text = drawing_to_json(d, &info);
     const Drawing back = parse_drawing_json(text, "rt.json");
     REQUIRE(back.layers.size() == 2);
