@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "geom/proximity.h"
-#include "warp/lattice.h"
 #include "synth/key_embedding.h"
+#include "warp/lattice.h"
 
 namespace ib {
 
@@ -13,9 +13,9 @@ namespace {
 
 // Every 8th key point is asked; the ink it is asked against is thinned to
 // every 2nd point (the coverage's, measured at every frame, to every 4th;
-// ends kept). Key points lie 4 px apart
-// (Scene::max_segment), so thinned polylines stay within a fraction of a
-// pixel of smooth strokes, far inside the thresholds of docs/metrics.md.
+// ends kept). Key points lie 4 px apart (Scene::max_segment), so thinned
+// polylines stay within a fraction of a pixel of smooth strokes, far inside
+// the thresholds of docs/metrics.md.
 constexpr size_t kQueryStride = 8;
 constexpr size_t kLineStride = 2;
 constexpr size_t kCoverageStride = 8;
@@ -92,11 +92,7 @@ void length_ratio(const FrameSynthesis& out, ReviewSignals& r) {
     r.ink_drawn = total_length(out.strokes);
 }
 
-// E_d (Eq. 12) read from lengths: a stroke's density integrates to its
-// length times one constant wherever its stamps lie on the grid (the grid
-// holds the canvas and the stamps' support around it), so |I[D*] - sum
-// I[D_Ŝ]| / I[D*] is the frame's length against its parts' keys blended
-// at their times (docs/metrics.md, "Review").
+// The length of the key strokes at t, each part's two keys blended at its time.
 double blended_key_length(const IntervalLayout& layout, const PreparedFrame& pf) {
     double blended = 0;
     for (size_t p = 0; p < layout.parts().size(); ++p)
@@ -107,6 +103,11 @@ double blended_key_length(const IntervalLayout& layout, const PreparedFrame& pf)
     return blended;
 }
 
+// E_d (Eq. 12) read from lengths: a stroke's density integrates to its
+// length times one constant wherever its stamps lie on the grid (the grid
+// holds the canvas and the stamps' support around it), so |I[D*] - sum
+// I[D_Ŝ]| / I[D*] is the frame's length against `blended`, its keys'
+// (docs/metrics.md, "Review").
 double length_density_error(double blended, const FrameSynthesis& out) {
     const double drawn = total_length(out.strokes);
     if (!(blended > 0)) return drawn > 0 ? 1.0 : 0.0;
