@@ -12,7 +12,7 @@ add_executable(inbetween_tests
   density/test_density_map.cpp density/test_density_engine.cpp
   synth/test_candidates.cpp synth/test_selection.cpp synth/test_naive_selection.cpp synth/test_part_selection.cpp
   synth/test_strategy.cpp synth/test_interval_layout.cpp synth/test_consensus.cpp synth/test_frame_preparation.cpp
-  synth/test_ink_budget.cpp synth/test_frame_assembler.cpp synth/test_frame_diagnostics.cpp synth/test_interval.cpp synth/test_synthesis_params.cpp synth/test_key_embedding.cpp
+  synth/test_ink_budget.cpp synth/test_frame_assembler.cpp synth/test_frame_diagnostics.cpp synth/test_frame_review.cpp synth/test_interval.cpp synth/test_synthesis_params.cpp synth/test_key_embedding.cpp
   warp/test_arap.cpp warp/test_lattice.cpp warp/test_spacing.cpp warp/test_registration.cpp warp/test_stroke_binding.cpp warp/test_motion_path.cpp
   metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp metrics/test_interval_metrics.cpp metrics/test_stroke_matching.cpp metrics/test_plot.cpp
   app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp app/test_check.cpp app/test_review.cpp
