@@ -64,6 +64,10 @@ static double inserted_threshold(double a, double b, double u) {
 
 void subdivide_long_segments(Stroke& s, double max_segment) {
     const bool thresholds = s.visibility.size() == s.points.size() && !s.visibility.empty();
+    // Empty pressure is 1 everywhere (Stroke::pressure), and stays empty (as
+    // does one of another length than the points).
+    const bool pressures = s.pressure.size() == s.points.size();
+    const auto pressure = [&](size_t i) { return pressures ? s.pressure[i] : 1.0; };
     std::vector<Vec2> pts;
     std::vector<double> pres, vis;
     for (size_t i = 0; i < s.points.size(); ++i) {
@@ -72,7 +76,7 @@ void subdivide_long_segments(Stroke& s, double max_segment) {
             const double d = glm::distance(a, b);
             if (d == 0) continue;
             const int n = int(std::ceil(d / max_segment - 1e-9));
-            const double pa = pres.back(), pb = s.pressure[i];
+            const double pa = pres.back(), pb = pressure(i);
             const double va = thresholds ? vis.back() : 0.0;
             for (int k = 1; k < n; ++k) {
                 const double u = double(k) / n;
@@ -82,11 +86,12 @@ void subdivide_long_segments(Stroke& s, double max_segment) {
             }
         }
         pts.push_back(s.points[i]);
-        pres.push_back(s.pressure[i]);
+        pres.push_back(pressure(i));
         if (thresholds) vis.push_back(s.visibility[i]);
     }
     s.points = std::move(pts);
-    s.pressure = std::move(pres);
+    if (pressures) s.pressure = std::move(pres);
+    else s.pressure.clear();
     if (thresholds) s.visibility = std::move(vis);
 }
 

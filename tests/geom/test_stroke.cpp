@@ -60,6 +60,13 @@ TEST_CASE("subdividing long segments keeps points and interpolates pressure", "[
     CHECK(s.points.back() == Vec2(10, 0));
     CHECK(s.pressure[1] == Approx(1.0 / 3));
     for (size_t i = 1; i < s.size(); ++i) CHECK(glm::distance(s.points[i - 1], s.points[i]) <= 4.0);
+    // No pressure is 1 everywhere, and stays none.
+    Stroke plain = test::line_stroke(0, {0, 0}, {10, 0}, 2);
+    plain.pressure.clear();
+    subdivide_long_segments(plain, 4.0);
+    CHECK(plain.points.size() == 4);
+    CHECK(plain.pressure.empty());
+    CHECK(plain.width(2) == plain.thickness);
 }
 
 TEST_CASE("bounding boxes overlap test", "[geom]") {
