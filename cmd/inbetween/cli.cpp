@@ -330,7 +330,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     if (o.inputs.size() == 1 && is_frite_file(o.inputs[0])) {
         if (o.inbetweens >= 0 || !o.lattices.empty() || !o.timing.empty())
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
-        Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0], warnings);
+        Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0]);
         apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
         select_interval(o, scene);
         register_unregistered(o, scene, warnings);

@@ -101,7 +101,7 @@ int convert(const ib::cli::Options& options) {
         const std::string& in = options.convert_input;
         const std::string& out = options.convert_output;
         if (ib::is_frite_file(in)) {
-            const ib::Scene scene = ib::scene_from_frite(ib::read_frite(in, warnings), in, warnings);
+            const ib::Scene scene = ib::scene_from_frite(ib::read_frite(in, warnings), in);
             const auto files = ib::scene_files(scene, out);
             ib::refuse_overwriting_inputs(files, {in});
             ib::write_outputs(out, files);

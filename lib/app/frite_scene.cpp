@@ -15,7 +15,7 @@ bool is_frite_file(const std::string& path) {
     return looks_like_frite(read_text_file(path));
 }
 
-Scene scene_from_frite(const FriteDocument& doc, const std::string& path, Warnings& warnings) {
+Scene scene_from_frite(const FriteDocument& doc, const std::string& path) {
     Scene scene;
     scene.width = doc.width;
     scene.height = doc.height;
@@ -74,7 +74,6 @@ Scene scene_from_frite(const FriteDocument& doc, const std::string& path, Warnin
     if (!any) throw input_error({path}, "the Frite document has no keyframes");
     scene.first_frame = first;
     scene.last_frame = std::max(first, last);
-    (void)warnings;
     return scene;
 }
 

@@ -12,7 +12,7 @@
 
 namespace ib {
 
-Scene scene_from_frite(const FriteDocument& doc, const std::string& path, Warnings& warnings);
+Scene scene_from_frite(const FriteDocument& doc, const std::string& path);
 
 // True when the file is a Frite document (.xml with a Frite root).
 bool is_frite_file(const std::string& path);

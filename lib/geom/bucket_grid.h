@@ -28,7 +28,6 @@ public:
     // cells (NaN to cell 0), so absurd coordinates land in the outermost cells.
     explicit BucketGrid(double cell, double max_index = 1e15);
 
-    double cell_size() const { return cell_; }
     int64_t index_of(double v) const {
         const double i = std::floor(v / cell_);
         if (std::isnan(i)) return 0;

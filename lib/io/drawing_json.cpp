@@ -8,7 +8,6 @@
 #include "geom/visibility.h"
 #include "io/color_parse.h"
 #include "io/json_value.h"
-#include "io/text_file.h"
 
 namespace ib {
 
@@ -100,7 +99,6 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
     return d;
 }
 
-Drawing read_drawing_json(const std::string& path) { return parse_drawing_json(read_text_file(path), path); }
 
 static void append_json_string(std::string& out, const std::string& text) {
     out += '"';

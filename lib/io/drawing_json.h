@@ -12,7 +12,6 @@ namespace ib {
 
 // Reads a drawing from JSON text; `filename` is used in error locations.
 Drawing parse_drawing_json(const std::string& text, const std::string& filename);
-Drawing read_drawing_json(const std::string& path);
 
 
 std::string drawing_to_json(const Drawing& d, const FrameInfo* info = nullptr);

@@ -107,12 +107,6 @@ JsonValue JsonObject::get(const std::string& key) {
     return JsonValue(*it, v_.file_, ptr);
 }
 
-double JsonObject::number_or(const std::string& key, double fallback) {
-    return has(key) ? get(key).number() : fallback;
-}
-long JsonObject::integer_or(const std::string& key, long fallback) {
-    return has(key) ? get(key).integer() : fallback;
-}
 bool JsonObject::boolean_or(const std::string& key, bool fallback) {
     return has(key) ? get(key).boolean() : fallback;
 }

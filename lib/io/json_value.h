@@ -56,9 +56,7 @@ public:
 
     bool has(const std::string& key) const;
     JsonValue get(const std::string& key);  // required key
-    // Optional key: nullptr-like check via has(); get_or variants for scalars.
-    double number_or(const std::string& key, double fallback);
-    long integer_or(const std::string& key, long fallback);
+    // Optional keys: has(), or the fallback when absent.
     bool boolean_or(const std::string& key, bool fallback);
     std::string string_or(const std::string& key, const std::string& fallback);
 

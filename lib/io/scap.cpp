@@ -6,7 +6,6 @@
 
 #include "core/error.h"
 #include "core/number_format.h"
-#include "io/text_file.h"
 
 namespace ib {
 namespace {
@@ -128,10 +127,6 @@ Drawing parse_drawing_scap(const std::string& text, const std::string& filename,
     Drawing d = ScapParser(text, filename).parse();
     if (d.layers[0].strokes.empty()) warnings.add(filename + ": the sketch has no strokes");
     return d;
-}
-
-Drawing read_drawing_scap(const std::string& path, Warnings& warnings) {
-    return parse_drawing_scap(read_text_file(path), path, warnings);
 }
 
 std::string drawing_to_scap(const Drawing& d) {

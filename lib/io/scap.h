@@ -15,7 +15,6 @@ namespace ib {
 // file means "not recorded" (the published sketches) and reads as 1; lines
 // starting with `#` outside a block after the header are comments.
 Drawing parse_drawing_scap(const std::string& text, const std::string& filename, Warnings& warnings);
-Drawing read_drawing_scap(const std::string& path, Warnings& warnings);
 
 // Every layer's strokes in order (the format has no layers or colours: the
 // cluster id written is the layer index); widths as thickness x pressure.

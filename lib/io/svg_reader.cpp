@@ -19,7 +19,6 @@
 #include "io/svg_path.h"
 #include "io/svg_shapes.h"
 #include "io/svg_transform.h"
-#include "io/text_file.h"
 #include "io/xml_error.h"
 
 namespace ib {
@@ -603,10 +602,6 @@ private:
 Drawing parse_drawing_svg(const std::string& text, const std::string& filename, const SvgReadOptions& options,
                           Warnings& warnings) {
     return Reader(filename, options, warnings).read(text);
-}
-
-Drawing read_drawing_svg(const std::string& path, const SvgReadOptions& options, Warnings& warnings) {
-    return parse_drawing_svg(read_text_file(path), path, options, warnings);
 }
 
 }  // namespace ib

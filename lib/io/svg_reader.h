@@ -16,6 +16,5 @@ struct SvgReadOptions {
 
 Drawing parse_drawing_svg(const std::string& text, const std::string& filename, const SvgReadOptions& options,
                           Warnings& warnings);
-Drawing read_drawing_svg(const std::string& path, const SvgReadOptions& options, Warnings& warnings);
 
 }  // namespace ib

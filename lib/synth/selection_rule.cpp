@@ -3,8 +3,6 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "core/number_format.h"
-
 namespace ib {
 
 std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name) {
@@ -39,7 +37,5 @@ std::optional<double> parse_ink_offset(const std::string& text) {
     if (*end != '\0' || !std::isfinite(v) || v < 0 || v > 1000) return std::nullopt;
     return v;
 }
-
-std::string format_ink_offset(double px) { return std::isfinite(px) ? format_shortest(px) : "off"; }
 
 }  // namespace ib

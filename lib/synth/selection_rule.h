@@ -53,8 +53,6 @@ struct PaperRules {
 // The ink filter's distance (CandidateParams::max_ink_offset): px in
 // [0, 1000], or "off" (infinity).
 std::optional<double> parse_ink_offset(const std::string& text);
-// "off" or the distance, shortest form.
-std::string format_ink_offset(double px);
 
 // "paper" | "share"; "paper" | "balanced" | "ink".
 std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name);

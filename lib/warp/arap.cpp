@@ -22,7 +22,6 @@ struct ArapData {
     };
     size_t n = 0;
     std::vector<Triangle> triangles;
-    std::vector<double> angles;
     std::vector<int> component;          // connected part of each vertex
     std::vector<int> pinned;             // one vertex per part, removed from the system
     std::vector<int> reduced;            // vertex -> unknown index, -1 for pinned
@@ -114,7 +113,6 @@ void unwrap_angles(ArapData& d) {
                 }
         }
     }
-    for (const auto& T : d.triangles) d.angles.push_back(T.theta);
 }
 
 // Connected parts (over quads), one pinned vertex each (unless it holds a

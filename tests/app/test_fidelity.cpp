@@ -140,7 +140,7 @@ TEST_CASE("every Frite document keeps its groups, stroke lengths and density", "
     }
     for (const std::string& path : docs) {
         Warnings w;
-        const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+        const Scene scene = scene_from_frite(read_frite(path, w), path);
         const std::string name = fs::path(path).parent_path().filename().string();
         // munchzoom is a clean line drawing whose keys differ in detail: no
         // frame can hold both keys' lines within 8 px; the flour sack's

@@ -151,7 +151,7 @@ TEST_CASE("Frite documents: key-1 strokes warped to t = 1 land on key-2 strokes"
     size_t registered = 0;
     for (const std::string& f : files) {
         Warnings w;
-        const Scene scene = scene_from_frite(read_frite(f, w), f, w);
+        const Scene scene = scene_from_frite(read_frite(f, w), f);
         const WarpDistance warped = warp_distance(scene, false, false);
         if (warped.points == 0) continue;  // nothing registered (keys only)
         const WarpDistance still = warp_distance(scene, false, true);
@@ -190,7 +190,7 @@ TEST_CASE("Frite documents run end to end", "[app][frite][shared]") {
     for (const std::string& f : files) {
         INFO(f);
         Warnings w;
-        Scene scene = scene_from_frite(read_frite(f, w), f, w);
+        Scene scene = scene_from_frite(read_frite(f, w), f);
         scene.params.candidates.per_stroke = 6;  // keep the suite fast
         RunOptions o;
         o.threads = 2;
@@ -224,7 +224,7 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
         return;
     }
     Warnings w;
-    Scene direct = scene_from_frite(read_frite(doc.string(), w), doc.string(), w);
+    Scene direct = scene_from_frite(read_frite(doc.string(), w), doc.string());
     direct.params.candidates.per_stroke = 6;
     const fs::path folder = test::temp_folder("convert") / "scene";
     write_outputs(folder.string(), scene_files(direct, folder.string()));
@@ -262,7 +262,7 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
     double sum_in_place = 0, sum_chosen = 0, sum_stored = 0;
     for (const std::string& f : files) {
         Warnings w;
-        const Scene scene = scene_from_frite(read_frite(f, w), f, w);
+        const Scene scene = scene_from_frite(read_frite(f, w), f);
         for (size_t l = 0; l < scene.layers.size(); ++l) {
             const LayerTrack& t = scene.layers[l];
             for (size_t i = 0; i < t.intervals.size(); ++i) {
@@ -313,7 +313,7 @@ TEST_CASE("a Frite document of keys only is registered from its strokes, not cro
         return;
     }
     Warnings w;
-    Scene scene = scene_from_frite(read_frite(doc.string(), w), doc.string(), w);
+    Scene scene = scene_from_frite(read_frite(doc.string(), w), doc.string());
     register_intervals(scene, RegisterMode::Auto, w);
     const IntervalSpec& iv = scene.layers[0].intervals[0];
     REQUIRE(iv.registration);
@@ -322,7 +322,7 @@ TEST_CASE("a Frite document of keys only is registered from its strokes, not cro
     CHECK(iv.registration->fit.mean < 0.2 * iv.registration->in_place.mean);  // measured 2.4 vs 20.0
     // The moving registrations of the other documents are left as they are.
     const fs::path animated = fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite" / "hand" / "animated.xml";
-    Scene kept = scene_from_frite(read_frite(animated.string(), w), animated.string(), w);
+    Scene kept = scene_from_frite(read_frite(animated.string(), w), animated.string());
     const auto stored = kept.layers[0].intervals[0].lattice;
     register_intervals(kept, RegisterMode::Auto, w);
     CHECK(kept.layers[0].intervals[0].lattice == stored);
@@ -347,7 +347,7 @@ bool shared_frite_scene(const std::string& relative, Scene& scene) {
         return false;
     }
     Warnings w;
-    scene = scene_from_frite(read_frite(path, w), path, w);
+    scene = scene_from_frite(read_frite(path, w), path);
     return true;
 }
 
@@ -465,7 +465,7 @@ TEST_CASE("hand: strokes appear and disappear where the document says", "[app][f
 
 TEST_CASE("a synthetic Frite document: a stroke appears, another disappears", "[app][frite][visibility]") {
     Warnings w;
-    const Scene scene = scene_from_frite(parse_frite(test::frite_visibility_document(), "doc.xml", w), "doc.xml", w);
+    const Scene scene = scene_from_frite(parse_frite(test::frite_visibility_document(), "doc.xml", w), "doc.xml");
     RunOptions o;
     const SequenceResult r = run_sequence(scene, o);
     REQUIRE(r.frames.size() == 11);
@@ -513,7 +513,7 @@ TEST_CASE("Frite trajectories: each lattice point stays on its path at every fra
     double worst = 0, worst_start = 0, worst_end = 0;
     for (const std::string& path : docs) {
         Warnings w;
-        const Scene scene = scene_from_frite(read_frite(path, w), path, w);
+        const Scene scene = scene_from_frite(read_frite(path, w), path);
         for (const std::string& n : w.notes()) CHECK(n.find("ignoring <trajs>") == std::string::npos);
         for (const LayerTrack& track : scene.layers)
             for (size_t i = 0; i < track.intervals.size(); ++i) {

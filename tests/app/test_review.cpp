@@ -158,7 +158,7 @@ TEST_CASE("the review flags the labelled set's bad frames and spares its good on
                 ++skipped;
                 continue;
             }
-            scene = scene_from_frite(read_frite(path, w), path, w);
+            scene = scene_from_frite(read_frite(path, w), path);
         } else {
             scene = load_scene_file(test::source_path(c["scene"].get<std::string>()), w);
         }
