@@ -18,6 +18,7 @@ namespace ib {
 // visibility, is measured at every frame instead).
 class ReviewMeter {
 public:
+    // `layout` must outlive it.
     ReviewMeter(const IntervalLayout& layout, const GridSpec& grid, size_t frames);
     static constexpr int kGhostSamples = 2;
 
@@ -28,7 +29,7 @@ private:
     double ghosting_at(const PreparedFrame& pf) const;
 
     const IntervalLayout& layout_;
-    const GridSpec& grid_;
+    const GridSpec grid_;  // a copy: small, and no lifetime to keep
     std::vector<double> ghost_samples_;  // empty: measured at every frame
     std::vector<std::vector<size_t>> inked_;  // per part: its inked quads (inked_quads)
 };
