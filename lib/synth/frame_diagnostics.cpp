@@ -41,15 +41,9 @@ static double blend_time(const IntervalLayout& layout, const PreparedFrame& pf) 
     return total > 0 ? weighted / total : pf.t;
 }
 
-void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
-    const double t = pf.t;
-    std::vector<const std::vector<Vec2>*> lines;
-    std::vector<double> lengths;
-    for (const Stroke& s : out.strokes) {
-        lines.push_back(&s.points);
-        lengths.push_back(arc_length(s));
-    }
-    const SegmentIndex index(lines, kCoverageRadius);
+std::vector<double> part_coverage(const IntervalLayout& layout, const PreparedFrame& pf, const SegmentIndex& index,
+                                  size_t stride, double* overall) {
+    std::vector<double> shares;
     double all_near = 0, all_total = 0;
     for (size_t pi = 0; pi < layout.parts().size(); ++pi) {
         const Part& part = layout.parts()[pi];
@@ -59,11 +53,12 @@ void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, Fra
         for (int k = 0; k < 2; ++k) {
             const double w = k == 0 ? 1 - tp : tp;
             for (size_t i : part.strokes[k]) {
+                const std::vector<Vec2>& points = pf.warped_keys[k][i];
                 long hint = -1;  // the segment the stroke's previous point was near
-                shown[k] += pf.warped_keys[k][i].size();
-                for (const Vec2& p : pf.warped_keys[k][i]) {
+                shown[k] += points.size();
+                for (size_t j = 0; j < points.size(); j += stride) {
                     total += w;
-                    if (index.near(p, hint)) near += w;
+                    if (index.near(points[j], hint)) near += w;
                 }
             }
         }
@@ -72,11 +67,23 @@ void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, Fra
         // blend: only its share is drawn, by design; it is not judged (1).
         const bool one_sided = layout.has_visibility() && !part.strokes[0].empty() && !part.strokes[1].empty() &&
                                (shown[0] == 0 || shown[1] == 0);
-        out.part_coverage.push_back(total > 0 && !one_sided ? near / total : 1.0);
+        shares.push_back(total > 0 && !one_sided ? near / total : 1.0);
         all_near += near;
         all_total += total;
     }
-    out.key_coverage = all_total > 0 ? all_near / all_total : 1.0;
+    if (overall) *overall = all_total > 0 ? all_near / all_total : 1.0;
+    return shares;
+}
+
+void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out) {
+    const double t = pf.t;
+    std::vector<const std::vector<Vec2>*> lines;
+    std::vector<double> lengths;
+    for (const Stroke& s : out.strokes) {
+        lines.push_back(&s.points);
+        lengths.push_back(arc_length(s));
+    }
+    out.part_coverage = part_coverage(layout, pf, SegmentIndex(lines, kCoverageRadius), 1, &out.key_coverage);
     out.median_length = median_of(lengths);
     out.key_median_length = (1 - t) * median_of(shown_lengths(pf.warped_key_length[0])) +
                             t * median_of(shown_lengths(pf.warped_key_length[1]));

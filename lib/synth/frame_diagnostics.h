@@ -14,6 +14,15 @@ namespace ib {
 void measure_diagnostics(const IntervalLayout& layout, const SynthesisParams& params, const PreparedFrame& pf,
                          FrameSynthesis& out);
 
+class SegmentIndex;
+
+// Per part: the share of its key points at t (every `stride`-th, weighted by
+// 1 - t and t) that `index` (the frame's strokes) finds within its radius;
+// 1 for a part one of whose keys shows nothing at t by its visibility. With
+// `overall`, the same share over all parts.
+std::vector<double> part_coverage(const IntervalLayout& layout, const PreparedFrame& pf, const SegmentIndex& index,
+                                  size_t stride, double* overall = nullptr);
+
 // Key coverage (weighted by 1 - t and t) overall and per part, and the
 // frame's median stroke length against the keys'.
 void measure_coverage(const IntervalLayout& layout, const PreparedFrame& pf, FrameSynthesis& out);

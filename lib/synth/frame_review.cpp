@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "geom/proximity.h"
+#include "synth/frame_diagnostics.h"
 #include "synth/key_embedding.h"
 #include "warp/lattice.h"
 
@@ -140,30 +141,7 @@ std::vector<double> review_part_coverage(const IntervalLayout& layout, const Pre
     std::vector<std::vector<Vec2>> lines;
     lines.reserve(strokes.size());
     for (const Stroke& s : strokes) lines.push_back(thinned(s.points, kCoverageLineStride));
-    const SegmentIndex index(pointers(lines), kCoverageRadius);
-    std::vector<double> shares;
-    for (size_t pi = 0; pi < layout.parts().size(); ++pi) {
-        const Part& part = layout.parts()[pi];
-        const double tp = pf.part_t[pi];
-        double near = 0, total = 0;
-        size_t shown[2] = {0, 0};
-        for (int k = 0; k < 2; ++k) {
-            const double w = k == 0 ? 1 - tp : tp;
-            for (size_t i : part.strokes[k]) {
-                const std::vector<Vec2>& l = pf.warped_keys[k][i];
-                shown[k] += l.size();
-                long hint = -1;
-                for (size_t j = 0; j < l.size(); j += stride) {
-                    total += w;
-                    if (index.near(l[j], hint)) near += w;
-                }
-            }
-        }
-        const bool one_sided = layout.has_visibility() && !part.strokes[0].empty() && !part.strokes[1].empty() &&
-                               (shown[0] == 0 || shown[1] == 0);
-        shares.push_back(total > 0 && !one_sided ? near / total : 1.0);
-    }
-    return shares;
+    return part_coverage(layout, pf, SegmentIndex(pointers(lines), kCoverageRadius), stride);
 }
 
 std::vector<std::vector<size_t>> inked_quads(const IntervalLayout& layout) {

@@ -39,9 +39,8 @@ private:
 // kInkDistanceCap); 0 when either key shows no ink.
 double ghosting_distance(const PreparedFrame& pf, size_t stride);
 
-// Per part: the share of its key points at t (every `stride`-th, weighted by
-// 1 - t and t) within kCoverageRadius of `strokes`; 1 for a part one of
-// whose keys shows nothing at t by its visibility.
+// part_coverage (synth/frame_diagnostics.h) against `strokes` thinned to
+// every 4th point, asking every `stride`-th key point.
 std::vector<double> review_part_coverage(const IntervalLayout& layout, const PreparedFrame& pf,
                                          const std::vector<Stroke>& strokes, size_t stride);
 
