@@ -3,6 +3,7 @@
 #include "app/flipbook.h"
 #include "app/outputs.h"
 #include "app/scene.h"
+#include "io/svg_reader.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -460,7 +461,7 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
         f.frame = frame;
         f.key = std::find(key_frames.begin(), key_frames.end(), frame) != key_frames.end();
         if (e.made) f.svg = read_text_file((fs::path(made_dir) / e.name).string());
-        f.review = review_reasons_of_svg(f.svg);
+        f.review = svg_review_reasons(f.svg);
         if (e.approved) f.approved_svg = read_text_file((fs::path(approved_dir) / e.name).string());
         f.verdict = e.verdict;
         f.detail = e.detail;
@@ -480,22 +481,6 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
     for (FlipbookPlot* p : {&e_d, &e_f, &coverage, &ink})
         if (!p->points.empty()) book.plots.push_back(std::move(*p));
     return flipbook_html(book);
-}
-
-std::string review_reasons_of_svg(const std::string& svg) {
-    const std::string attribute = " data-review-reasons=\"";
-    const size_t root = svg.find("<svg");
-    const size_t end = svg.find('>', root == std::string::npos ? 0 : root);
-    const size_t at = svg.find(attribute, root == std::string::npos ? 0 : root);
-    if (root == std::string::npos || at == std::string::npos || at > end) return "";
-    const size_t from = at + attribute.size(), to = svg.find('"', from);
-    std::string value = svg.substr(from, to == std::string::npos ? std::string::npos : to - from);
-    // The writer escapes &, <, > and " (io/svg_writer.cpp); reasons hold none of them.
-    for (const auto& [entity, c] : {std::pair<const char*, char>{"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'},
-                                    {"&amp;", '&'}})
-        for (size_t p = value.find(entity); p != std::string::npos; p = value.find(entity, p + 1))
-            value.replace(p, std::strlen(entity), 1, c);
-    return value;
 }
 
 void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {

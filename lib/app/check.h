@@ -87,10 +87,6 @@ std::string check_summary(const FolderCheck& folders, const std::vector<BoundChe
 // per bound; differences are failures carrying the numbers.
 std::string check_junit_xml(const FolderCheck& folders, const std::vector<BoundCheck>& bounds);
 
-// The review's reasons a frame SVG carries on its root (data-review-reasons,
-// docs/formats.md), or "" when it is not flagged.
-std::string review_reasons_of_svg(const std::string& svg);
-
 // The check as a flipbook page (app/flipbook.h): every frame SVG of either
 // folder in frame order (the run's in scene.output.directory), approved and
 // new, its verdict, the scene's keys marked, and the run's metrics with the bounds.

@@ -73,8 +73,7 @@ OutputFrame OutputFrameQueue::take_next() {
     }
     if (any_inbetween) ++inbetween_frames_;
     of.reviewed = any_inbetween;
-    of.info.review = of.review.flagged();
-    of.info.review_reasons = of.review.text();
+    for (const ReviewReason& r : of.review.reasons) of.info.review_reasons.push_back(r.text());
     return of;
 }
 

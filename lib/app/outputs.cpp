@@ -162,7 +162,7 @@ void FrameFiles::add(const OutputFrame& f) {
         std::string svg = drawing_to_svg(f.drawing, f.info);
         if (o.html)
             book_.frames.push_back(
-                {f.info.frame, shows_key(f.info), o.svg ? svg : std::move(svg), "", "", "", f.info.review_reasons});
+                {f.info.frame, shows_key(f.info), o.svg ? svg : std::move(svg), "", "", "", f.review.text()});
         if (o.svg) sink_((dir / frame_file_name(o, f.info.frame, max_frame, "svg")).string(), std::move(svg));
     }
     if (o.json)

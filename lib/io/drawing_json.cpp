@@ -99,7 +99,6 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
     return d;
 }
 
-
 static void append_json_string(std::string& out, const std::string& text) {
     out += '"';
     for (char c : printable_utf8(text, true)) {
@@ -134,14 +133,11 @@ std::string drawing_to_json(const Drawing& d, const FrameInfo* info) {
     o += kFormat;
     o += "\",\n  \"version\": " + std::to_string(kVersion) + ",\n";
     if (info) o += "  \"frame\": " + std::to_string(info->frame) + ",\n";
-    if (info && info->review) {
+    if (info && !info->review_reasons.empty()) {
         o += "  \"review\": [";
-        size_t start = 0;
-        for (bool first = true; start <= info->review_reasons.size(); first = false) {
-            const size_t end = std::min(info->review_reasons.find(';', start), info->review_reasons.size());
-            if (!first) o += ", ";
-            append_json_string(o, info->review_reasons.substr(start, end - start));
-            start = end + 1;
+        for (size_t i = 0; i < info->review_reasons.size(); ++i) {
+            if (i) o += ", ";
+            append_json_string(o, info->review_reasons[i]);
         }
         o += "],\n";
     }

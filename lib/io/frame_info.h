@@ -17,10 +17,9 @@ struct LayerFrameInfo {
 struct FrameInfo {
     long frame = 0;
     std::vector<LayerFrameInfo> layers;  // one per drawing layer (missing: t = 0, not a key)
-    // The review's verdict (app/review.h): flagged, and its reasons
-    // ("ghosting=14 px;lattice_fold=4 quads").
-    bool review = false;
-    std::string review_reasons;
+    // The review's reasons (app/review.h), e.g. "ghosting=14 px"; empty
+    // when it flagged nothing.
+    std::vector<std::string> review_reasons;
     LayerFrameInfo layer(size_t i) const { return i < layers.size() ? layers[i] : LayerFrameInfo{}; }
 };
 

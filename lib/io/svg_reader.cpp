@@ -604,4 +604,11 @@ Drawing parse_drawing_svg(const std::string& text, const std::string& filename, 
     return Reader(filename, options, warnings).read(text);
 }
 
+std::string svg_review_reasons(const std::string& text) {
+    tinyxml2::XMLDocument doc;
+    if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS || !doc.RootElement()) return "";
+    const char* reasons = doc.RootElement()->Attribute("data-review-reasons");
+    return reasons ? reasons : "";
+}
+
 }  // namespace ib

@@ -17,4 +17,9 @@ struct SvgReadOptions {
 Drawing parse_drawing_svg(const std::string& text, const std::string& filename, const SvgReadOptions& options,
                           Warnings& warnings);
 
+// The review's reasons a written frame carries on its root <svg>
+// (data-review-reasons, docs/formats.md), as written; "" when it has none or
+// the text is not XML.
+std::string svg_review_reasons(const std::string& text);
+
 }  // namespace ib

@@ -100,7 +100,11 @@ std::string drawing_to_svg(const Drawing& d, const FrameInfo& info) {
     o += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     o += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:inkscape=\"http://www.inkscape.org/namespaces/inkscape\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +
          "\" data-frame=\"" + std::to_string(info.frame) + "\"";
-    if (info.review) o += " data-review=\"1\" data-review-reasons=\"" + xml_escaped(info.review_reasons) + "\"";
+    if (!info.review_reasons.empty()) {
+        std::string reasons;
+        for (const std::string& r : info.review_reasons) reasons += (reasons.empty() ? "" : ";") + r;
+        o += " data-review=\"1\" data-review-reasons=\"" + xml_escaped(reasons) + "\"";
+    }
     o += ">\n";
     for (size_t li = 0; li < d.layers.size(); ++li) {
         const Layer& l = d.layers[li];

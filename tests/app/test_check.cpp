@@ -130,14 +130,6 @@ TEST_CASE("check: review_max bounds the frames the review flags, counting a fram
     CHECK_THROWS_AS(parse_metrics_bounds(R"({"review_max": -1})", "bounds.json"), Error);
 }
 
-TEST_CASE("check reads the review's reasons from a frame SVG's root", "[app][check][review]") {
-    CHECK(review_reasons_of_svg("<svg data-frame=\"3\" data-review=\"1\" data-review-reasons=\"ghosting=14 px;tangle=5 "
-                                "strokes\">\n<g/></svg>") == "ghosting=14 px;tangle=5 strokes");
-    CHECK(review_reasons_of_svg("<svg data-frame=\"3\">\n<g data-review-reasons=\"x\"/></svg>").empty());
-    CHECK(review_reasons_of_svg("").empty());
-    CHECK(review_reasons_of_svg("<svg data-review-reasons=\"a&amp;b\">") == "a&b");
-}
-
 TEST_CASE("check: JUnit XML escapes names and counts failures", "[app][check]") {
     FolderCheck f;
     f.files.push_back({"a<b>.svg", Verdict::Differs, "stroke 0 moved 2 px & more"});

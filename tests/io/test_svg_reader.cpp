@@ -273,3 +273,12 @@ TEST_CASE("data-visibility gives a shape's points their visibility thresholds", 
     CHECK(error_of(with("0 nan 0")).find("one threshold per point") != std::string::npos);
     CHECK(error_of(with("0 0 0")) == "no error");
 }
+
+TEST_CASE("a written frame's review reasons read from its root <svg>", "[io][svg][review]") {
+    CHECK(svg_review_reasons("<svg data-frame=\"3\" data-review=\"1\" data-review-reasons=\"ghosting=14 px;tangle=5 "
+                                "strokes\">\n<g/></svg>") == "ghosting=14 px;tangle=5 strokes");
+    CHECK(svg_review_reasons("<svg data-frame=\"3\">\n<g data-review-reasons=\"x\"/></svg>").empty());
+    CHECK(svg_review_reasons("").empty());
+    CHECK(svg_review_reasons("not xml <").empty());
+    CHECK(svg_review_reasons("<svg data-review-reasons=\"a&amp;b\"/>") == "a&b");
+}
