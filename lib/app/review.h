@@ -25,8 +25,8 @@ struct Review {
     std::vector<ReviewReason> reasons;
     bool flagged() const { return !reasons.empty(); }
     std::string text() const;  // reasons joined by ';' ("" when none)
-    // Adds `other`'s reasons; one of the same name keeps the larger value
-    // (layers of one frame).
+    // Adds `other`'s reasons (another layer of the frame); a reason both
+    // have keeps the worse value, the one further from 1.
     void merge(const Review& other);
 };
 
