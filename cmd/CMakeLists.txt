@@ -1,4 +1,4 @@
-add_executable(inbetween inbetween/main.cpp inbetween/cli.cpp)
+add_executable(inbetween inbetween/main.cpp inbetween/cli.cpp inbetween/event_log.cpp)
 target_link_libraries(inbetween PRIVATE ib_app CLI11::CLI11)
 set_target_properties(inbetween PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 install(TARGETS inbetween RUNTIME DESTINATION bin)

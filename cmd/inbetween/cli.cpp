@@ -1,7 +1,7 @@
 #include "cli.h"
 
-#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <thread>
 
@@ -12,10 +12,13 @@
 #include "app/farm.h"
 #include "app/frite_scene.h"
 #include "app/sequence.h"
+#include "event_log.h"
 #include "core/error.h"
 #include "io/frite_reader.h"
 
 namespace ib::cli {
+
+namespace fs = std::filesystem;
 
 static const char* kVersion = "inbetween 0.1.0";
 
@@ -94,7 +97,9 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     reg->fallthrough();
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
-    app.add_option("-o,--output", o.output, "Output folder (default out)");
+    app.add_option("-o,--output", o.output,
+                   "Output folder (default out), or a frame pattern in one: shot/frame.####.png, frame.%04d.svg, "
+                   "frame.@@@@.png (its extension picks the format when --format is absent)");
     app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png, html (a flipbook page of the shot) (default svg)")
         ->check(kFormatList);
     app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(kFinite)->check(CLI::Range(0.01, 16.0));
@@ -107,7 +112,11 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->check(CLI::Range(1, 100));
     app.add_option("--name", o.name, "File name prefix: frames are NAME_NNNN.ext (default frame)");
     app.add_option("--frames", o.frames,
-                   "Only make and write frames in this range: A-B, A- or A (the same bytes as in a whole run)");
+                   "Only make and write these frames: comma-separated A, A-B, A-BxN (every Nth) or A- "
+                   "(the same bytes as in a whole run)");
+    app.add_option("--frame-offset", o.frame_offset,
+                   "Number the frames from the first key's frame + N (e.g. 1001); --frames counts in these numbers")
+        ->check(CLI::Range(0L, 99999999L));
     app.add_option("--interval", o.interval,
                    "Only make and write farm job K: key interval K's frames (inbetween plan lists them)")
         ->check(CLI::Range(0L, 100000000L))
@@ -173,6 +182,10 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     app.add_flag("-v,--verbose", o.verbose, "Also list what inputs hold that inbetween knowingly does not use");
     app.add_flag("--progress", o.progress, "Show per-frame progress on stderr even when it is not a terminal");
     app.add_flag("--stats", o.stats, "Print candidate counts and timings on stderr");
+    app.add_option("--log", o.log,
+                   "What stderr carries: text (default: lines for a person) or json (one JSON event per line, "
+                   "docs/cli.md)")
+        ->check(CLI::IsMember({"text", "json"}));
     app.add_flag("--strict", o.strict,
                  "Exit with code 6 when the review flags any frame (the frames are written; docs/metrics.md)");
     try {
@@ -192,28 +205,48 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         exit_code = kOk;
         return false;
     } catch (const CLI::ParseError& e) {
-        std::cerr << "inbetween: " << e.what() << " (see inbetween --help)\n";
         exit_code = kUsage;
+        // The command line did not parse: --log json counts if it is there.
+        bool json = false;
+        for (int i = 1; i < argc; ++i)
+            json |= std::string(argv[i]) == "--log=json" || (i + 1 < argc && std::string(argv[i]) == "--log" &&
+                                                               std::string(argv[i + 1]) == "json");
+        EventLog log(json, false, false);
+        log.failure("usage", std::string(e.what()) + " (see inbetween --help)", kUsage);
+        log.summary(kUsage, 0);
         return false;
     }
     return true;
 }
 
-static long parse_frame_number(const std::string& s, const std::string& whole) {
-    long v = 0;
-    auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size() || v < 0)
-        throw Error(ErrorKind::Usage, "--frames: expected A-B, A- or A with frame numbers >= 0, got \"" + whole + "\"");
-    return v;
+// -o: a folder, or a frame pattern in a folder ("shot/frame.####.png"),
+// whose extension picks the format when --format is absent.
+static void apply_output_path(const Options& o, OutputOptions& out) {
+    out.directory_refused.reset();
+    const fs::path path = o.output;
+    const std::string file = path.filename().string();
+    if (!has_frame_pattern(file)) {
+        out.directory = o.output;
+        return;
+    }
+    const Parsed<FrameNaming> naming = parse_frame_pattern(file);
+    if (!naming) throw Error(ErrorKind::Usage, "-o: " + naming.error().message);
+    const std::string problem = file_prefix_problem(file);
+    if (!problem.empty()) throw Error(ErrorKind::Usage, "-o: " + problem);
+    if (!o.name.empty()) throw Error(ErrorKind::Usage, "--name: -o names the frames with a pattern already");
+    out.directory = path.has_parent_path() ? path.parent_path().string() : ".";
+    out.pattern = *naming;
+    out.name = naming->shot_name();
+    if (o.formats.empty() && !naming->extension.empty()) {
+        out.svg = out.json = out.png = false;
+        enable_output_format(out, naming->extension);
+    }
 }
 
 // Options that apply to the scene whatever it was built from.
 static void apply_output_and_synthesis_options(const Options& o, OutputOptions& out, SynthesisParams& params,
                                                uint64_t& seed) {
-    if (!o.output.empty()) {
-        out.directory = o.output;
-        out.directory_refused.reset();
-    }
+    if (!o.output.empty()) apply_output_path(o, out);
     if (out.directory_refused) throw *out.directory_refused;
     if (!o.formats.empty()) {  // each list checked by kFormatList
         out.svg = out.json = false;
@@ -235,15 +268,9 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         out.name = o.name;
     }
     if (!o.frames.empty()) {
-        const size_t dash = o.frames.find('-');
-        if (dash == std::string::npos) {
-            out.first_frame = out.last_frame = parse_frame_number(o.frames, o.frames);
-        } else {
-            out.first_frame = parse_frame_number(o.frames.substr(0, dash), o.frames);
-            const std::string rest = o.frames.substr(dash + 1);
-            out.last_frame = rest.empty() ? LONG_MAX : parse_frame_number(rest, o.frames);
-            if (out.last_frame < out.first_frame) throw Error(ErrorKind::Usage, "--frames: empty range \"" + o.frames + "\"");
-        }
+        const Parsed<FrameSet> frames = parse_frame_list(o.frames);
+        if (!frames) throw Error(ErrorKind::Usage, "--frames: " + frames.error().message);
+        out.frames = *frames;
     }
     Strategy& st = params.strategy;
     if (!o.strategy.empty()) {
@@ -308,8 +335,7 @@ static void register_unregistered(const Options& o, Scene& scene, Warnings& warn
     for (const std::string& l : o.limits) set_limit(limits, l);
     check_limits(scene, limits);
     RegistrationRequest request(register_mode(o));
-    request.first_frame = scene.output.first_frame;
-    request.last_frame = scene.output.last_frame;
+    request.frames = scene.output.frames;
     request.max_lattice_quads = limits.lattice_quads;
     register_intervals(scene, request, warnings);
 }
@@ -322,8 +348,7 @@ static void select_interval(const Options& o, Scene& scene) {
         throw Error(ErrorKind::Usage, "--interval " + std::to_string(o.interval) + ": the scene has " +
                                           std::to_string(jobs.size()) + " intervals (0 to " +
                                           std::to_string(jobs.size() - 1) + ")");
-    scene.output.first_frame = jobs[size_t(o.interval)].first_frame;
-    scene.output.last_frame = jobs[size_t(o.interval)].last_frame;
+    scene.output.frames = FrameSet({jobs[size_t(o.interval)].first_frame, jobs[size_t(o.interval)].last_frame});
 }
 
 Scene make_scene(const Options& o, Warnings& warnings) {
@@ -331,6 +356,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
         if (o.inbetweens >= 0 || !o.lattices.empty() || !o.timing.empty())
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
         Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0]);
+        shift_frames(scene, o.frame_offset);
         apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
         select_interval(o, scene);
         register_unregistered(o, scene, warnings);
@@ -370,6 +396,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
         set_timing(scene, *s);
     }
     if (!o.lattices.empty()) set_lattices(scene, o.lattices);
+    shift_frames(scene, o.frame_offset);
     apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
     select_interval(o, scene);
     register_unregistered(o, scene, warnings);

@@ -27,7 +27,8 @@ struct Options {
     bool verbose = false;  // also the notes: what was read and knowingly left unused
     bool progress = false;  // progress also when stderr is not a terminal
     bool stats = false;
-    bool strict = false;  // exit kReview when the review flags a frame
+    bool strict = false;
+    std::string log = "text";  // --log text | json (NDJSON events on stderr)  // exit kReview when the review flags a frame
     int threads = 1;
     // Set only when given on the command line (they override a scene file).
     long inbetweens = -1;
@@ -35,6 +36,7 @@ struct Options {
     std::vector<std::string> formats;
     std::string name;
     std::string frames;
+    long frame_offset = 0;  // added to every key frame
     long interval = -1;  // --interval K: farm job K's frames
     bool plan = false;   // `inbetween plan INPUTS`: print the farm jobs
     bool stdout_closed = false;  // not an option: main() found fd 1 closed at start

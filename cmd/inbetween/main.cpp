@@ -25,6 +25,7 @@
 #include "app/scene_writer.h"
 #include "app/sequence.h"
 #include "cli.h"
+#include "event_log.h"
 #include "core/error.h"
 #include "io/atomic_file.h"
 #include "io/drawing_file.h"
@@ -47,30 +48,46 @@ int exit_code_for(ib::ErrorKind kind) {
     return ib::cli::kInternal;
 }
 
-// Runs `body(warnings)` with the error handling every command shares: an
-// ib::Error becomes its one line and exit code; warnings (and with --verbose
-// the notes) are printed after a success (unless --quiet), never after a failure.
-template <class Body>
-int guarded(const ib::cli::Options& options, Body&& body) {
+// What a command's body works with: its warnings, the log, and how many
+// files it wrote (for the log's summary).
+struct Command {
     ib::Warnings warnings;
+    ib::cli::EventLog log;
+    size_t files_written = 0;
+};
+
+// The inputs a command names, for the log's start event.
+std::vector<std::string> command_inputs(const ib::cli::Options& options) {
+    if (options.convert) return {options.convert_input};
+    if (options.register_command) return options.register_keys;
+    return options.inputs;
+}
+
+// Runs `body(command)` with the error handling every command shares: an
+// ib::Error becomes its one line (or error event) and exit code; warnings
+// (and with --verbose the notes) are logged after a success, never after a
+// failure; with --log json the command's start and summary events frame it.
+template <class Body>
+int guarded(const ib::cli::Options& options, const char* name, Body&& body) {
+    Command command{{}, ib::cli::EventLog(options.log == "json", options.quiet, options.verbose)};
+    ib::cli::EventLog& log = command.log;
+    log.start(name, command_inputs(options), options.threads);
+    int code = ib::cli::kInternal;
     try {
-        const int code = body(warnings);
-        if (!options.quiet) {
-            for (const std::string& w : warnings.list()) std::cerr << "inbetween: warning: " << w << "\n";
-            if (options.verbose)
-                for (const std::string& n : warnings.notes()) std::cerr << "inbetween: note: " << n << "\n";
-        }
-        return code;
+        code = body(command);
+        log.warnings(command.warnings);
     } catch (const ib::Error& e) {
-        std::cerr << "inbetween: " << e.what() << "\n";
-        return exit_code_for(e.kind());
+        code = exit_code_for(e.kind());
+        log.error(e, code);
     } catch (const std::bad_alloc&) {
-        std::cerr << "inbetween: out of memory (a resource limit: use smaller inputs, fewer frames or --candidates)\n";
-        return ib::cli::kLimit;
+        code = ib::cli::kLimit;
+        log.failure("limit", "out of memory (a resource limit: use smaller inputs, fewer frames or --candidates)", code);
     } catch (const std::exception& e) {
-        std::cerr << "inbetween: internal error: " << e.what() << "\n";
-        return ib::cli::kInternal;
+        code = ib::cli::kInternal;
+        log.failure("internal", std::string("internal error: ") + e.what(), code);
     }
+    log.summary(code, command.files_written);
+    return code;
 }
 
 // Text for stdout, checked: a closed stdout, a full disk or a broken pipe
@@ -97,14 +114,15 @@ ib::RunOptions run_options_for(const ib::cli::Options& options) {
 // `inbetween convert INPUT OUTPUT`: a Frite document to a scene folder, or
 // a drawing to another drawing format (docs/cli.md).
 int convert(const ib::cli::Options& options) {
-    return guarded(options, [&](ib::Warnings& warnings) {
+    return guarded(options, "convert", [&](Command& command) {
+        ib::Warnings& warnings = command.warnings;
         const std::string& in = options.convert_input;
         const std::string& out = options.convert_output;
         if (ib::is_frite_file(in)) {
             const ib::Scene scene = ib::scene_from_frite(ib::read_frite(in, warnings), in);
             const auto files = ib::scene_files(scene, out);
             ib::refuse_overwriting_inputs(files, {in});
-            ib::write_outputs(out, files);
+            command.files_written = ib::write_outputs(out, files).size();
             return int(ib::cli::kOk);
         }
         if (!ib::drawing_format_for(in))
@@ -118,17 +136,18 @@ int convert(const ib::cli::Options& options) {
             throw ib::Error(ib::ErrorKind::Usage, ib::FileLoc{out}, "output is the input file; name another file");
         const ib::Drawing drawing = ib::read_drawing_file(in, warnings);
         if (*format == ib::DrawingFormat::Scap && drawing.layers.size() > 1)
-            warnings.add(out + ": .scap has no layers; the " + std::to_string(drawing.layers.size()) +
+            warnings.add("scap-layers", out + ": .scap has no layers; the " + std::to_string(drawing.layers.size()) +
                          " layers' strokes are written in order, the layer index as cluster id");
         ib::write_file_atomic(out, ib::drawing_file_text(drawing, *format));
+        command.files_written = 1;
         return int(ib::cli::kOk);
     });
 }
 
 // `inbetween evaluate INPUTS --strategies ...`.
 int evaluate(const ib::cli::Options& options) {
-    return guarded(options, [&](ib::Warnings& warnings) {
-        const ib::Scene scene = ib::cli::make_scene(options, warnings);
+    return guarded(options, "evaluate", [&](Command& command) {
+        const ib::Scene scene = ib::cli::make_scene(options, command.warnings);
         const auto strategies = ib::parse_strategy_list(options.strategies);
         const ib::RunOptions run_options = run_options_for(options);
         const auto runs = ib::evaluate_strategies(scene, strategies, run_options);
@@ -155,7 +174,7 @@ int evaluate(const ib::cli::Options& options) {
         inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
         ib::refuse_overwriting_inputs(files, inputs);
         const std::string folder = std::filesystem::path(plot).parent_path().string();
-        ib::write_outputs(folder.empty() ? "." : folder, files);
+        command.files_written = ib::write_outputs(folder.empty() ? "." : folder, files).size();
         write_stdout(options, ib::summary_table(runs));
         return int(ib::cli::kOk);
     });
@@ -163,8 +182,8 @@ int evaluate(const ib::cli::Options& options) {
 
 // `inbetween plan INPUTS`: the farm jobs on stdout.
 int plan(const ib::cli::Options& options) {
-    return guarded(options, [&](ib::Warnings& warnings) {
-        const ib::Scene scene = ib::cli::make_scene(options, warnings);
+    return guarded(options, "plan", [&](Command& command) {
+        const ib::Scene scene = ib::cli::make_scene(options, command.warnings);
         write_stdout(options, ib::farm_plan_text(ib::farm_jobs(scene)));
         return int(ib::cli::kOk);
     });
@@ -185,7 +204,8 @@ const std::vector<ib::Stroke>& layer_strokes(const ib::Drawing& d, const std::st
 
 // `inbetween register KEY1 KEY2 -o LATTICE [--layer NAME]`.
 int register_command(const ib::cli::Options& options) {
-    return guarded(options, [&](ib::Warnings& warnings) {
+    return guarded(options, "register", [&](Command& command) {
+        ib::Warnings& warnings = command.warnings;
         ib::LayerTrack track;
         track.name = options.register_layer;
         track.keys.resize(2);
@@ -207,14 +227,18 @@ int register_command(const ib::cli::Options& options) {
         const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
         const ib::Registration r = ib::register_layer_interval(track, 0, cell, limits.lattice_quads);
         const std::string problem = ib::registration_problem(r.stiff_fit, cell);
-        if (!problem.empty()) warnings.add(problem);
+        if (!problem.empty()) warnings.add("registration-poor", problem);
         ib::LatticeFile file;
         file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear(), {}}, {}, {}});
         const std::string path = options.output.empty() ? "lattice.json" : options.output;
-        const std::vector<std::pair<std::string, std::string>> files = {{path, ib::write_lattice_json(file)}};
-        ib::refuse_overwriting_inputs(files, options.register_keys);
-        const std::string folder = std::filesystem::path(path).parent_path().string();
-        ib::write_outputs(folder.empty() ? "." : folder, files);
+        if (path == "-") {  // -o -: the lattice on stdout, for a pipe
+            write_stdout(options, ib::write_lattice_json(file));
+        } else {
+            const std::vector<std::pair<std::string, std::string>> files = {{path, ib::write_lattice_json(file)}};
+            ib::refuse_overwriting_inputs(files, options.register_keys);
+            const std::string folder = std::filesystem::path(path).parent_path().string();
+            command.files_written = ib::write_outputs(folder.empty() ? "." : folder, files).size();
+        }
         if (options.stats)
             std::fprintf(stderr, "inbetween: registration %.2f px mean, %.2f px p95 (in place %.2f, %.2f); %zu quads\n",
                          r.fit.mean, r.fit.p95, r.identity_fit.mean, r.identity_fit.p95, r.lattice.quads.size());
@@ -263,6 +287,13 @@ void print_run_stats(const ib::cli::Options& options, const ib::Scene& scene, co
     print_registration_stats(scene);
 }
 
+// The time a frame's layers took to synthesize.
+double frame_seconds(const ib::OutputFrame& frame) {
+    double s = 0;
+    for (const ib::LayerFrame& l : frame.layers) s += l.synthesis.seconds;
+    return s;
+}
+
 // A run's frames into `scene.output.directory` as they are made; the files
 // land together once the run has succeeded, the report with them
 // (`metrics_path`: a file, "-" for stdout, empty for none).
@@ -277,8 +308,9 @@ struct RunResult {
         return std::any_of(reviews.begin(), reviews.end(), [](const ib::Review& r) { return r.flagged(); });
     }
 };
-RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path) {
-    const bool show_progress = options.progress || (!options.quiet && ::isatty(STDERR_FILENO));
+RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path,
+                    ib::cli::EventLog& log) {
+    const bool show_progress = !log.json() && (options.progress || (!options.quiet && ::isatty(STDERR_FILENO)));
     ib::RunOptions run_options = run_options_for(options);
     if (show_progress) run_options.progress = progress_printer();
     run_options.metrics = !metrics_path.empty();
@@ -286,13 +318,19 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
     inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
     inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
     ib::OutputFolder folder(scene.output.directory, inputs);
-    folder.own_frames(scene.output.name, scene.output.first_frame, scene.output.last_frame);
-    ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
+    folder.own_frames(ib::frame_naming(scene.output), scene.output.frames);
+    std::vector<std::string> frame_paths;  // the files of the frame being written
+    ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) {
+        folder.write(path, content);
+        frame_paths.push_back(path);
+    });
     RunResult result;
     result.stats = ib::run_sequence(
         scene, run_options,
         [&](ib::OutputFrame&& frame) {
+            frame_paths.clear();
             files.add(frame);
+            if (!frame_paths.empty()) log.frame(frame.info.frame, frame_paths, frame_seconds(frame) * 1e3, frame.info.review_reasons);
             if (run_options.metrics) ib::append_metrics_rows(frame, result.rows);
             if (frame.reviewed) {
                 result.reviewed.push_back(frame.info.frame);
@@ -312,13 +350,23 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
     return result;
 }
 
+// The review's verdict: the summary line, or a review event listing the flagged frames.
+void log_review(ib::cli::EventLog& log, const RunResult& r) {
+    std::vector<std::vector<std::string>> reasons;
+    for (const ib::Review& review : r.reviews) {
+        reasons.emplace_back();
+        for (const ib::ReviewReason& reason : review.reasons) reasons.back().push_back(reason.text());
+    }
+    log.review(ib::review_summary(r.reviewed, r.reviews), r.reviewed, reasons);
+}
+
 int run(const ib::cli::Options& options) {
-    return guarded(options, [&](ib::Warnings& warnings) {
-        const ib::Scene scene = ib::cli::make_scene(options, warnings);
-        const RunResult r = run_scene(options, scene, options.metrics);
+    return guarded(options, "run", [&](Command& command) {
+        const ib::Scene scene = ib::cli::make_scene(options, command.warnings);
+        const RunResult r = run_scene(options, scene, options.metrics, command.log);
+        command.files_written = r.written.size();
         if (options.stats) print_run_stats(options, scene, r.stats, r.written.size());
-        if (!options.quiet && !r.reviewed.empty())
-            std::cerr << "inbetween: " << ib::review_summary(r.reviewed, r.reviews) << "\n";
+        if (!r.reviewed.empty()) log_review(command.log, r);
         return int(options.strict && r.flagged() ? ib::cli::kReview : ib::cli::kOk);
     });
 }
@@ -375,8 +423,8 @@ std::vector<std::pair<std::string, std::string>> folder_files(const std::string&
 // (docs/check.md). Exit 0 when everything matches, 1 when something differs
 // or a bound is broken.
 int check_command(const ib::cli::Options& options) {
-    return guarded(options, [&](ib::Warnings& warnings) {
-        ib::Scene scene = ib::cli::make_scene(options, warnings);
+    return guarded(options, "check", [&](Command& command) {
+        ib::Scene scene = ib::cli::make_scene(options, command.warnings);
         const TemporaryFolder tmp;
         scene.output.directory = (std::filesystem::path(tmp.path()) / "run").string();
         std::error_code ec;
@@ -389,7 +437,7 @@ int check_command(const ib::cli::Options& options) {
         const std::string metrics = need_rows ? (std::filesystem::path(scene.output.directory) / "metrics.csv").string() : "";
         ib::MetricsBounds bounds;
         if (!options.bounds.empty()) bounds = ib::parse_metrics_bounds(ib::read_text_file(options.bounds), options.bounds);
-        const RunResult r = run_scene(options, scene, metrics);
+        const RunResult r = run_scene(options, scene, metrics, command.log);
         if (!keep_metrics && !metrics.empty()) std::filesystem::remove(metrics, ec);
         if (options.update) {
             auto files = folder_files(scene.output.directory);

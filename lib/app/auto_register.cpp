@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/limits.h"
+#include "app/run_plan.h"
 #include "app/scene.h"
 #include "core/number_format.h"
 #include "warp/lattice_warp.h"
@@ -40,7 +41,7 @@ void warn_if_unregistered(const LayerTrack& track, size_t i, double cell, Warnin
     if (a.empty() || b.empty()) return;
     const double shift = std::max(glm::length(a.lo - b.lo), glm::length(a.hi - b.hi));
     if (shift > 2 * cell)
-        warnings.add(interval_name(track, i) + ": no lattice, and the keys' bounding boxes differ by " +
+        warnings.add("unregistered", interval_name(track, i) + ": no lattice, and the keys' bounding boxes differ by " +
                      std::to_string(int(shift)) + " px; they are inbetweened as if registered (give a lattice)");
 }
 
@@ -77,17 +78,14 @@ Registration register_layer_interval(const LayerTrack& track, size_t interval, d
 
 void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings) {
     const RegisterMode mode = request.mode;
-    const long first_frame = request.first_frame, last_frame = request.last_frame;
     const double cell = scene.params.density.lattice_cell;
     for (LayerTrack& track : scene.layers)
         for (size_t i = 0; i < track.intervals.size(); ++i) {
             IntervalSpec& spec = track.intervals[i];
             if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
             // Needed when the run makes one of its inbetweens, or its second
-            // key (whose metrics row measures the pop into it): as SequenceRun picks.
-            const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
-            const bool inbetween_in_range = f1 - f0 > 1 && f0 + 1 <= last_frame && f1 - 1 >= first_frame;
-            if (!inbetween_in_range && !(f1 >= first_frame && f1 <= last_frame)) continue;
+            // key (whose metrics row measures the pop into it).
+            if (!interval_needed(request.frames, track.keys[i].frame, track.keys[i + 1].frame, true)) continue;
             if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
             if (mode == RegisterMode::None) {
                 warn_if_unregistered(track, i, cell, warnings);
@@ -114,7 +112,7 @@ void register_intervals(Scene& scene, const RegistrationRequest& request, Warnin
                 spec.allow_outside = true;
             }
             const std::string problem = registration_problem(record.used ? r.stiff_fit : r.identity_fit, cell);
-            if (!problem.empty()) warnings.add(interval_name(track, i) + ": " + problem);
+            if (!problem.empty()) warnings.add("registration-poor", interval_name(track, i) + ": " + problem);
         }
 }
 

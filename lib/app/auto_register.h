@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 
+#include "app/frame_range.h"
 #include "core/diagnostics.h"
 #include "warp/registration.h"
 
@@ -40,14 +41,13 @@ constexpr double kInPlaceCells = 0.125;
 constexpr double kRegistrationGain = 0.8;
 
 // What register_intervals does: with `mode`, the intervals with an
-// inbetween or their second key in [first_frame, last_frame] (a farm job's
-// range; each interval's fit depends on its keys alone, so a job's frames are
+// inbetween or their second key in `frames` (a farm job's range, --frames; each interval's fit depends on its keys alone, so a job's frames are
 // those of the whole run), refusing a lattice of more than max_lattice_quads
 // before fitting it.
 struct RegistrationRequest {
     RegistrationRequest(RegisterMode m = RegisterMode::Auto) : mode(m) {}
     RegisterMode mode;
-    long first_frame = LONG_MIN, last_frame = LONG_MAX;
+    FrameSet frames;
     long max_lattice_quads = LONG_MAX;
 };
 

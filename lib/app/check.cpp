@@ -444,7 +444,7 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
     std::vector<std::pair<long, Entry>> entries;
     const auto add = [&](const std::string& name, const std::string& verdict, const std::string& detail, bool approved,
                          bool made) {
-        const std::optional<long> frame = frame_number_of_file(name, scene.output.name);
+        const std::optional<long> frame = frame_naming(scene.output).frame_of(name);
         if (frame && lower_extension(name) == ".svg") entries.push_back({*frame, Entry{name, verdict, detail, approved, made}});
     };
     for (const FileCheck& f : folders.files)

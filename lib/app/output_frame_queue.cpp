@@ -6,15 +6,15 @@
 
 namespace ib {
 
-OutputFrameQueue::OutputFrameQueue(const Scene& scene, const FrameRange& range, const KeyCandidates& keys,
+OutputFrameQueue::OutputFrameQueue(const Scene& scene, const FrameSet& frames, const KeyCandidates& keys,
                                    bool metrics)
-    : scene_(scene), range_(range), keys_(keys), metrics_(metrics), pending_(scene.layers.size()),
-      ended_(scene.layers.size()), next_(range.first) {
+    : scene_(scene), frames_(frames), keys_(keys), metrics_(metrics), pending_(scene.layers.size()),
+      ended_(scene.layers.size()), next_(frames.next_at_or_after(LONG_MIN)) {
     for (size_t l = 0; l < scene.layers.size(); ++l) ended_[l].resize(scene.layers[l].intervals.size());
 }
 
 void OutputFrameQueue::add(size_t l, long f, LayerFrame&& part) {
-    if (!range_.contains(f)) return;
+    if (!frames_.contains(f)) return;
     pending_[l].emplace(f, std::move(part));
     ++held_;
 }
@@ -42,9 +42,9 @@ bool OutputFrameQueue::key_waits_for_metrics(size_t l, size_t k) const {
 bool OutputFrameQueue::next_ready() const {
     if (complete()) return false;
     for (size_t l = 0; l < scene_.layers.size(); ++l) {
-        const Source src = layer_source(l, next_);
+        const Source src = layer_source(l, *next_);
         if (src.state == LayerState::Inbetween || src.state == LayerState::Hold) {
-            if (!pending_[l].count(next_)) return false;
+            if (!pending_[l].count(*next_)) return false;
         } else if (src.state == LayerState::Key && key_waits_for_metrics(l, src.key)) {
             if (!ended_[l][src.key - 1].done) return false;
         }
@@ -54,7 +54,9 @@ bool OutputFrameQueue::next_ready() const {
 
 // Each layer shows a key, an inbetween, a held key or nothing.
 OutputFrame OutputFrameQueue::take_next() {
-    const long f = next_++;
+    const long f = *next_;
+    next_ = f == LONG_MAX ? std::nullopt : frames_.next_at_or_after(f + 1);
+    ++taken_;
     OutputFrame of;
     of.info.frame = f;
     of.drawing.width = scene_.width;

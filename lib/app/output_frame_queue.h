@@ -49,12 +49,12 @@ struct OutputFrame {
 // Not thread-safe: a threaded run guards it with a lock of its own.
 class OutputFrameQueue {
 public:
-    // The frames of `range`; key frames read their keys' prepared strokes
+    // The frames of `frames`, in order; key frames read their keys' prepared strokes
     // from `keys`. With metrics, a key that ends a synthesized interval waits
     // for that interval's pop into it (interval_done). Both must outlive it.
-    OutputFrameQueue(const Scene& scene, const FrameRange& range, const KeyCandidates& keys, bool metrics);
+    OutputFrameQueue(const Scene& scene, const FrameSet& frames, const KeyCandidates& keys, bool metrics);
 
-    // Layer l's part of frame f, made by its interval (outside the range: dropped).
+    // Layer l's part of frame f, made by its interval (outside the set: dropped).
     void add(size_t l, long f, LayerFrame&& part);
     // Layer l's interval i has ended; with metrics, `into_key` is the pop into its second key.
     void interval_done(size_t l, size_t i, const std::optional<FrameMetrics>& into_key);
@@ -63,8 +63,8 @@ public:
     bool next_ready() const;
     // The next frame, assembled (next_ready() must hold).
     OutputFrame take_next();
-    long next_frame() const { return next_; }
-    bool complete() const { return next_ > range_.last; }
+    size_t taken() const { return taken_; }  // frames handed on
+    bool complete() const { return !next_; }
     size_t held() const { return held_; }  // layer parts waiting
     size_t inbetween_frames() const { return inbetween_frames_; }
 
@@ -84,13 +84,13 @@ private:
     LayerFrame key_frame(size_t l, size_t k) const;
 
     const Scene& scene_;
-    const FrameRange range_;
+    const FrameSet frames_;
     const KeyCandidates& keys_;
     const bool metrics_;
     std::vector<std::map<long, LayerFrame>> pending_;  // per layer
     std::vector<std::vector<Ended>> ended_;            // per layer and interval
-    long next_;
-    size_t held_ = 0, inbetween_frames_ = 0;
+    std::optional<long> next_;  // none: complete
+    size_t taken_ = 0, held_ = 0, inbetween_frames_ = 0;
 };
 
 }  // namespace ib

@@ -11,6 +11,10 @@ bool enable_output_format(OutputOptions& output, const std::string& name) {
     return true;
 }
 
+FrameNaming frame_naming(const OutputOptions& output) {
+    return output.pattern ? *output.pattern : FrameNaming::prefixed(output.name);
+}
+
 std::string file_prefix_problem(const std::string& name) {
     if (name.empty()) return "the file name prefix is empty";
     if (name == "." || name == "..") return "the file name prefix must not be \".\" or \"..\"";

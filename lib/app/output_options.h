@@ -3,10 +3,11 @@
 // range. A scene carries them (app/scene.h), apart from what it animates.
 #pragma once
 
-#include <climits>
 #include <optional>
 #include <string>
 
+#include "app/frame_naming.h"
+#include "app/frame_range.h"
 #include "core/error.h"
 
 namespace ib {
@@ -23,15 +24,20 @@ struct OutputOptions {
     bool sheet = false;              // NAME_sheet.png: onion-skin contact sheet of the frames
     int gif_fps = 0;                 // > 0: NAME.gif, the frames as an animated GIF
     std::string name = "frame";  // files are NAME_NNNN.ext
+    // -o's file pattern ("frame.####.png"), when given: frames are named by
+    // it, and `name` is its shot_name().
+    std::optional<FrameNaming> pattern;
     // A scene's output.directory that leaves the scene's folder: refused
     // (validate_output_directory) unless -o names the folder instead.
     std::optional<Error> directory_refused;
-    // Only frames in [first_frame, last_frame] are made and written; only
-    // the intervals they need are synthesized, and a frame is the same
-    // whatever the range (farm runs: docs/farm.md).
-    long first_frame = LONG_MIN;
-    long last_frame = LONG_MAX;
+    // Only these frames are made and written; only the intervals they need
+    // are synthesized, and a frame is the same whatever the set (--frames,
+    // farm runs: docs/farm.md).
+    FrameSet frames;
 };
+
+// How the frame files are named: the pattern, or NAME_NNNN.ext.
+FrameNaming frame_naming(const OutputOptions& output);
 
 // Turns on output format `name` ("svg", "json", "png" or "html"); false for another name.
 bool enable_output_format(OutputOptions& output, const std::string& name);

@@ -21,28 +21,10 @@ namespace ib {
 
 namespace fs = std::filesystem;
 
-std::optional<long> frame_number_of_file(const std::string& file, const std::string& name) {
-    if (file.size() <= name.size() + 1 || file.compare(0, name.size(), name) != 0 || file[name.size()] != '_')
-        return std::nullopt;
-    const size_t dot = file.rfind('.');
-    if (dot == std::string::npos || dot <= name.size() + 1) return std::nullopt;
-    const std::string ext = file.substr(dot + 1), digits = file.substr(name.size() + 1, dot - name.size() - 1);
-    if (ext != "svg" && ext != "json" && ext != "png") return std::nullopt;
-    if (digits.size() > 12 || digits.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
-    return std::stol(digits);
-}
-
 bool shows_key(const FrameInfo& info) {
     for (const LayerFrameInfo& l : info.layers)
         if (l.is_key) return true;
     return false;
-}
-
-std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, const std::string& extension) {
-    const int digits = std::max<int>(4, int(std::to_string(max_frame).size()));
-    std::string n = std::to_string(frame);
-    if (int(n.size()) < digits) n.insert(0, size_t(digits) - n.size(), '0');
-    return o.name + "_" + n + "." + extension;
 }
 
 #ifdef INBETWEEN_HAVE_GL
@@ -155,18 +137,19 @@ FrameFiles::~FrameFiles() = default;
 
 void FrameFiles::add(const OutputFrame& f) {
     const OutputOptions& o = scene_.output;
-    if (f.info.frame < o.first_frame || f.info.frame > o.last_frame) return;
+    if (!o.frames.contains(f.info.frame)) return;
     const fs::path dir = o.directory;
     const long max_frame = scene_.last_frame;
+    const FrameNaming naming = frame_naming(o);
     if (o.svg || o.html) {
         std::string svg = drawing_to_svg(f.drawing, f.info);
         if (o.html)
             book_.frames.push_back(
                 {f.info.frame, shows_key(f.info), o.svg ? svg : std::move(svg), "", "", "", f.review.text()});
-        if (o.svg) sink_((dir / frame_file_name(o, f.info.frame, max_frame, "svg")).string(), std::move(svg));
+        if (o.svg) sink_((dir / naming.file_name(f.info.frame, max_frame, "svg")).string(), std::move(svg));
     }
     if (o.json)
-        sink_((dir / frame_file_name(o, f.info.frame, max_frame, "json")).string(), drawing_to_json(f.drawing, &f.info));
+        sink_((dir / naming.file_name(f.info.frame, max_frame, "json")).string(), drawing_to_json(f.drawing, &f.info));
 #ifdef INBETWEEN_HAVE_GL
     if (!raster_) return;
     Raster& r = *raster_;
@@ -174,7 +157,7 @@ void FrameFiles::add(const OutputFrame& f) {
     if (o.png || r.gif) {
         const Image image = r.renderer->render(f.drawing, r.options);
         if (o.png) {
-            const std::string path = (dir / frame_file_name(o, f.info.frame, max_frame, "png")).string();
+            const std::string path = (dir / naming.file_name(f.info.frame, max_frame, "png")).string();
             sink_(path, r.codec.encode_png(image, path));
         }
         if (r.gif) r.gif->add(image);
@@ -233,8 +216,8 @@ void OutputFolder::write(const std::string& path, const std::string& content) {
     staged_.write(path, content);
 }
 
-void OutputFolder::own_frames(const std::string& name, long first, long last) {
-    owned_ = OwnedFrames{name, first, last};
+void OutputFolder::own_frames(const FrameNaming& naming, const FrameSet& frames) {
+    owned_ = OwnedFrames{naming, frames};
 }
 
 std::vector<std::string> OutputFolder::commit() {
@@ -256,8 +239,8 @@ void OutputFolder::remove_stale_frames() const {
     fs::directory_iterator it(directory_, ec);
     for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
         const std::string file = it->path().filename().string();
-        const std::optional<long> frame = frame_number_of_file(file, owned_->name);
-        if (!frame || *frame < owned_->first || *frame > owned_->last || written.count(file)) continue;
+        const std::optional<long> frame = owned_->naming.frame_of(file);
+        if (!frame || !owned_->frames.contains(*frame) || written.count(file)) continue;
         if (!it->is_regular_file(ec) || fs::is_symlink(it->symlink_status(ec))) continue;
         std::error_code rm;
         if (!fs::remove(it->path(), rm) && rm)

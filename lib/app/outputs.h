@@ -1,6 +1,6 @@
 // Turning a synthesized sequence into files: one SVG (and/or JSON, PNG) per
-// frame, named NAME_NNNN.ext with at least 4 digits, the GIF and the contact
-// sheet; files are staged as frames arrive and land all-or-nothing.
+// frame, named NAME_NNNN.ext or by -o's pattern (app/frame_naming.h), the
+// GIF and the contact sheet; files are staged as frames arrive and land all-or-nothing.
 #pragma once
 
 #include <functional>
@@ -20,13 +20,6 @@ namespace ib {
 
 // True when a frame shows a key in one of its layers.
 bool shows_key(const FrameInfo& info);
-
-// The frame number of a frame file NAME_DIGITS.svg/.json/.png (any digit
-// count), or nullopt for another name.
-std::optional<long> frame_number_of_file(const std::string& file, const std::string& name);
-
-// File name (without folder) of a frame: e.g. frame_0007.svg.
-std::string frame_file_name(const OutputOptions& o, long frame, long max_frame, const std::string& extension);
 
 // Receives each output file: (path, content).
 using FileSink = std::function<void(const std::string& path, std::string&& content)>;
@@ -86,12 +79,12 @@ public:
     OutputFolder& operator=(const OutputFolder&) = delete;
 
     void write(const std::string& path, const std::string& content);
-    // The run owns the frames named NAME_N.svg/.json/.png (any digit count)
-    // for N in [first, last] (its output range): commit() removes those of
-    // them it did not write, so a rerun with fewer frames or other formats
-    // leaves no stale frame, and jobs with their own ranges sharing the
-    // folder never touch each other's.
-    void own_frames(const std::string& name, long first, long last);
+    // The run owns the frame files named by `naming` (svg, json or png, any
+    // digit count) whose frames are in `frames` (its output set): commit()
+    // removes those of them it did not write, so a rerun with fewer frames
+    // or other formats leaves no stale frame, and jobs with their own ranges
+    // sharing the folder never touch each other's.
+    void own_frames(const FrameNaming& naming, const FrameSet& frames);
     // Lands the files, then removes this run's stale frames and temporaries
     // that killed runs on this machine left; returns the paths written.
     std::vector<std::string> commit();
@@ -101,8 +94,8 @@ private:
     std::string directory_;
     InputFiles inputs_;
     struct OwnedFrames {
-        std::string name;
-        long first = 0, last = -1;
+        FrameNaming naming;
+        FrameSet frames;
     };
     std::optional<OwnedFrames> owned_;
     bool existed_ = false, made_ = false, committed_ = false;

@@ -4,15 +4,18 @@
 
 namespace ib {
 
-RunPlan plan_run(const Scene& scene, const FrameRange& range, bool metrics) {
+bool interval_needed(const FrameSet& frames, long f0, long f1, bool metrics) {
+    return (f1 - f0 > 1 && frames.overlaps(f0 + 1, f1 - 1)) || (metrics && frames.contains(f1));
+}
+
+RunPlan plan_run(const Scene& scene, const FrameSet& frames, bool metrics) {
     RunPlan plan;
     for (size_t l = 0; l < scene.layers.size(); ++l) {
         const LayerTrack& track = scene.layers[l];
         std::vector<bool> key_needed(track.keys.size(), false);
         for (size_t i = 0; i < track.intervals.size(); ++i) {
             const long f0 = track.keys[i].frame, f1 = track.keys[i + 1].frame;
-            const bool needed = (f1 - f0 > 1 && range.overlaps(f0 + 1, f1 - 1)) || (metrics && range.contains(f1));
-            if (!needed) continue;
+            if (!interval_needed(frames, f0, f1, metrics)) continue;
             plan.intervals.push_back({l, i});
             if (!track.intervals[i].hold) key_needed[i] = key_needed[i + 1] = true;
         }

@@ -19,9 +19,13 @@ struct RunPlan {
     std::vector<RunJob> intervals;  // earliest first (frames complete, and leave memory, in order)
 };
 
-// An interval is needed when one of its inbetweens is in `range`, or (with
-// metrics) its second key, whose row measures the pop into it; its keys are
-// needed unless it holds its first key (Frite's end marker).
-RunPlan plan_run(const Scene& scene, const FrameRange& range, bool metrics);
+// Whether the interval between key frames f0 and f1 is needed for `frames`:
+// one of its inbetweens is in the set, or (with metrics) its second key,
+// whose row measures the pop into it.
+bool interval_needed(const FrameSet& frames, long f0, long f1, bool metrics);
+
+// The needed intervals, and their keys unless an interval holds its first
+// key (Frite's end marker).
+RunPlan plan_run(const Scene& scene, const FrameSet& frames, bool metrics);
 
 }  // namespace ib

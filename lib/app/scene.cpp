@@ -317,6 +317,14 @@ void respace_keys(Scene& scene, long inbetweens) {
     scene.last_frame = last;
 }
 
+void shift_frames(Scene& scene, long offset) {
+    if (offset == 0) return;
+    for (LayerTrack& t : scene.layers)
+        for (LayerKey& k : t.keys) k.frame += offset;
+    scene.first_frame += offset;
+    scene.last_frame += offset;
+}
+
 void set_timing(Scene& scene, const Spacing& spacing) {
     for (LayerTrack& t : scene.layers)
         for (IntervalSpec& iv : t.intervals) iv.spacing = spacing;
@@ -380,7 +388,7 @@ static std::vector<std::vector<int>> layer_pairing(const SceneSpec& spec, size_t
             if (l >= names.size()) continue;
             pairing[k][l] = int(l);
             if (k > 0 && l < first.size() && !names[l].empty() && !first[l].empty() && names[l] != first[l])
-                warnings.add(spec.key_paths[k] + ": layer " + std::to_string(l) + " is \"" + names[l] +
+                warnings.add("layer-names", spec.key_paths[k] + ": layer " + std::to_string(l) + " is \"" + names[l] +
                              "\" here and \"" + first[l] + "\" in the first key; paired by position");
         }
     }
@@ -401,7 +409,7 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
     scene.height = first.height;
     for (size_t k = 1; k < spec.keys.size(); ++k)
         if (spec.keys[k].width != first.width || spec.keys[k].height != first.height)
-            warnings.add(spec.key_paths[k] + ": canvas differs from the first key's; using " +
+            warnings.add("canvas-differs", spec.key_paths[k] + ": canvas differs from the first key's; using " +
                          std::to_string(int(first.width)) + "x" + std::to_string(int(first.height)));
     scene.params = spec.params;
     scene.max_segment = spec.max_segment;
@@ -461,8 +469,8 @@ void validate_scene(const Scene& scene) {
 
 namespace ib {
 
-FrameRange frames_to_make(const Scene& scene) {
-    return FrameRange{scene.first_frame, scene.last_frame}.intersect({scene.output.first_frame, scene.output.last_frame});
+FrameSet frames_to_make(const Scene& scene) {
+    return scene.output.frames.within({scene.first_frame, scene.last_frame});
 }
 
 IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {

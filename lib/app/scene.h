@@ -109,6 +109,7 @@ Scene parse_scene(const std::string& text, const std::string& path, Warnings& wa
 
 // Command-line overrides of a loaded scene.
 void respace_keys(Scene& scene, long inbetweens);        // keys at 0, n+1, 2(n+1), ... in every layer
+void shift_frames(Scene& scene, long offset);          // every key frame + offset (--frame-offset)
 void set_timing(Scene& scene, const Spacing& spacing);   // every interval
 void set_lattices(Scene& scene, const std::vector<std::string>& files);  // one for all, or one per interval
 
@@ -126,7 +127,7 @@ void load_interval_lattice(const std::string& path, IntervalSpec& spec);
 void validate_scene(const Scene& scene);
 
 // The frames a run makes: the scene's, within its output range.
-FrameRange frames_to_make(const Scene& scene);
+FrameSet frames_to_make(const Scene& scene);
 
 // How synthesis sees an interval's registration: its lattice (or `identity`
 // when it has none) and stroke bindings. `identity` must outlive it.

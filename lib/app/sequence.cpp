@@ -292,7 +292,7 @@ private:
             try {
                 sink_(std::move(frame));
                 if (options_.progress)
-                    options_.progress(size_t(queue_->next_frame() - range_.first), size_t(range_.count()));
+                    options_.progress(queue_->taken(), size_t(range_.count()));
             } catch (...) {
                 sink_error_ = std::current_exception();
                 cancelled_ = true;
@@ -308,7 +308,7 @@ private:
     const Scene& scene_;
     const RunOptions& options_;
     const FrameSink& sink_;
-    const FrameRange range_;
+    const FrameSet range_;
     const IdentityWarp identity_;
     const GridSpec grid_;
     const RunPlan plan_;

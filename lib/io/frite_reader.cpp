@@ -137,7 +137,7 @@ public:
                 trajectories = e;
             } else if (name == "rigidTransform") {
                 if (!identity_rigid_transform(e))
-                    c_.warnings.add(c_.at(e).str() + ": keyframe " + std::to_string(key.frame) +
+                    c_.warnings.add("frite-keyframe", c_.at(e).str() + ": keyframe " + std::to_string(key.frame) +
                                     " has a rigid transform (translation, rotation or scaling curves); it is not applied");
                 c_.ignore(e);
             } else if (name == "corresp") {
@@ -296,7 +296,7 @@ private:
         const std::string err = check_spacing_knots(knots, slopes);
         if (!err.empty() || knots.front() != Vec2(0, 0) || std::fabs(knots.back().x - 1) > 1e-6 ||
             std::fabs(knots.back().y - 1) > 1e-6) {
-            c_.warnings.add(c_.at(s).str() + ": spacing curve not usable (" + (err.empty() ? "must run from (0,0) to (1,1)" : err) +
+            c_.warnings.add("frite-spacing", c_.at(s).str() + ": spacing curve not usable (" + (err.empty() ? "must run from (0,0) to (1,1)" : err) +
                           "); using linear timing");
             return Spacing::linear();
         }
@@ -407,7 +407,7 @@ private:
         }
         for (const auto& [key, q] : corners_of) {
             if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[3] < 0) {
-                c_.warnings.add(c_.at(e).str() + ": lattice quad " + std::to_string(key) + " lacks corners; skipped");
+                c_.warnings.add("frite-quad", c_.at(e).str() + ": lattice quad " + std::to_string(key) + " lacks corners; skipped");
                 continue;
             }
             quad_index[key] = int(l.quads.size());
@@ -453,14 +453,14 @@ public:
             d.layers.push_back(layer(l));
         }
         if (c_.partial)
-            c_.warnings.add(c_.file + ": some groups hold only part of a stroke; each stroke follows the group holding most of it");
+            c_.warnings.add("frite-groups", c_.file + ": some groups hold only part of a stroke; each stroke follows the group holding most of it");
         if (c_.stale_thresholds)
             c_.warnings.note(c_.file + ": " + std::to_string(c_.stale_thresholds) +
                              " visibility thresholds name points no stroke of their keyframe has (left out)");
         if (c_.invisible)
-            c_.warnings.add(c_.file + ": " + std::to_string(c_.invisible) + " invisible strokes ignored");
+            c_.warnings.add("frite-invisible", c_.file + ": " + std::to_string(c_.invisible) + " invisible strokes ignored");
         if (!c_.ignored.empty())
-            c_.warnings.add(c_.file + ": " + std::to_string(c_.ignored.size()) +
+            c_.warnings.add("frite-ignored", c_.file + ": " + std::to_string(c_.ignored.size()) +
                           " kinds of Frite element not used by inbetween were skipped (--verbose lists them)");
         return d;
     }

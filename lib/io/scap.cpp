@@ -125,7 +125,7 @@ private:
 
 Drawing parse_drawing_scap(const std::string& text, const std::string& filename, Warnings& warnings) {
     Drawing d = ScapParser(text, filename).parse();
-    if (d.layers[0].strokes.empty()) warnings.add(filename + ": the sketch has no strokes");
+    if (d.layers[0].strokes.empty()) warnings.add("no-strokes", filename + ": the sketch has no strokes");
     return d;
 }
 

@@ -154,12 +154,12 @@ void apply_style(const ReadContext& c, const tinyxml2::XMLElement* e, Style& st)
     if (const std::string* v = prop("stroke-width")) {
         const auto w = parse_svg_length(*v, c.length_context("stroke-width", st.font_size));
         if (w && *w >= 0 && *w <= kMaxStrokeWidth) st.stroke_width = *w;
-        else c.warnings.add(c.at(e).str() + ": ignoring stroke-width \"" + *v + "\"");
+        else c.warnings.add("svg-attribute", c.at(e).str() + ": ignoring stroke-width \"" + *v + "\"");
     }
     if (const std::string* v = prop("stroke-opacity")) {
         const auto o = parse_svg_length(*v, {1.0, st.font_size, c.root_font_size});
         if (o && *o >= 0) st.stroke_opacity = std::min(*o, 1.0);
-        else c.warnings.add(c.at(e).str() + ": ignoring stroke-opacity \"" + *v + "\"");
+        else c.warnings.add("svg-attribute", c.at(e).str() + ": ignoring stroke-opacity \"" + *v + "\"");
     }
     if (const std::string* v = prop("display")) st.display = trim_blanks(*v) != "none";
     if (const std::string* v = prop("visibility")) {
@@ -180,7 +180,7 @@ public:
         if (!v) return std::nullopt;
         const auto x = parse_svg_length(v, c_.length_context(name, st.font_size));
         if (!x) {
-            c_.warnings.add(c_.at(e).str() + ": <" + local_name(e) + "> attribute " + name + "=\"" + v +
+            c_.warnings.add("svg-attribute", c_.at(e).str() + ": <" + local_name(e) + "> attribute " + name + "=\"" + v +
                           "\" is not a length; ignored");
             return std::nullopt;
         }
@@ -206,7 +206,7 @@ public:
         if (!v) return pts;
         const Parsed<std::vector<double>> nums = parse_number_list(v);
         if (!nums)  // SVG: render the points up to the error.
-            c_.warnings.add(c_.at(e).str() + ": malformed points list at byte " + std::to_string(nums.error().offset) +
+            c_.warnings.add("svg-points", c_.at(e).str() + ": malformed points list at byte " + std::to_string(nums.error().offset) +
                           "; using the points before it");
         for (size_t k = 0; k + 1 < nums->size(); k += 2) pts.emplace_back((*nums)[k], (*nums)[k + 1]);
         return pts;
@@ -223,7 +223,7 @@ public:
             const Parsed<std::vector<PathCommand>> path = parse_svg_path(d);
             // SVG's error rule: the path is drawn up to the error.
             if (!path)
-                c_.warnings.add(c_.at(e).str() + ": malformed path data at byte " + std::to_string(path.error().offset) +
+                c_.warnings.add("svg-path", c_.at(e).str() + ": malformed path data at byte " + std::to_string(path.error().offset) +
                                 ": " + path.error().message + "; drawn up to there");
             return flatten_path(path.value(), tol);
         }
@@ -257,7 +257,7 @@ public:
             return {ellipse_outline({length_or(e, "cx", st, 0), length_or(e, "cy", st, 0)}, rxv, ryv, tol)};
         }
         if (ignored_.insert(name).second)
-            c_.warnings.add(c_.at(e).str() + ": ignoring <" + name + "> elements (not a supported shape)");
+            c_.warnings.add("svg-unsupported", c_.at(e).str() + ": ignoring <" + name + "> elements (not a supported shape)");
         return {};
     }
 
@@ -307,7 +307,7 @@ public:
         const std::string how = "; export centre lines instead (Blender Grease Pencil: SVG export with \"Normalize\" "
                                 "on; Inkscape: a stroke and no fill)";
         if (has_hole(polys)) {
-            c_.warnings.add(c_.at(e).str() + skipped + "with a hole or many parts is a region, not a brush stroke" + how);
+            c_.warnings.add("svg-region", c_.at(e).str() + skipped + "with a hole or many parts is a region, not a brush stroke" + how);
             return;
         }
         for (auto& poly : polys) {
@@ -315,7 +315,7 @@ public:
             CentreLine c;
             std::string why;
             if (!outline_centre_line(poly, c, why)) {
-                c_.warnings.add(c_.at(e).str() + skipped + "is not a brush stroke: " + why + how);
+                c_.warnings.add("svg-region", c_.at(e).str() + skipped + "is not a brush stroke: " + why + how);
                 continue;
             }
             Stroke s = make_stroke(e, std::move(c.points), Affine{}, st, int(layer.strokes.size()));
@@ -398,8 +398,8 @@ Affine read_canvas(ReadContext& c, const tinyxml2::XMLElement* root, Drawing& d)
     const double pw = ws ? parse_svg_length(ws, px).value_or(0) : 0;  // 0: not a usable length
     const double ph = hs ? parse_svg_length(hs, px).value_or(0) : 0;
     const bool has_w = pw > 0, has_h = ph > 0;
-    if (ws && !has_w) c.warnings.add(c.at(root).str() + ": width \"" + ws + "\" is not a length; using the viewBox");
-    if (hs && !has_h) c.warnings.add(c.at(root).str() + ": height \"" + hs + "\" is not a length; using the viewBox");
+    if (ws && !has_w) c.warnings.add("svg-size", c.at(root).str() + ": width \"" + ws + "\" is not a length; using the viewBox");
+    if (hs && !has_h) c.warnings.add("svg-size", c.at(root).str() + ": height \"" + hs + "\" is not a length; using the viewBox");
     double vb[4] = {0, 0, 0, 0};
     bool has_vb = false;
     if (const char* v = root->Attribute("viewBox")) {
@@ -490,7 +490,7 @@ private:
         if (!t) return parent;
         const Parsed<Affine> m = parse_svg_transform(t);
         if (m) return parent * *m;
-        c_.warnings.add(c_.at(e).str() + ": ignoring malformed transform \"" + std::string(t) + "\" (at byte " +
+        c_.warnings.add("svg-transform", c_.at(e).str() + ": ignoring malformed transform \"" + std::string(t) + "\" (at byte " +
                         std::to_string(m.error().offset) + ": " + m.error().message + ")");
         return parent;
     }
@@ -560,11 +560,11 @@ private:
         if (!href) href = e->Attribute("xlink:href");
         auto target = href && href[0] == '#' ? ids_.find(href + 1) : ids_.end();
         if (target == ids_.end()) {
-            c_.warnings.add(c_.at(e).str() + ": <use> refers to no element of this file (" + (href ? href : "no href") + ")");
+            c_.warnings.add("svg-use", c_.at(e).str() + ": <use> refers to no element of this file (" + (href ? href : "no href") + ")");
             return;
         }
         if (active_uses_.count(target->second) || use_depth_ >= kMaxUseDepth) {
-            c_.warnings.add(c_.at(e).str() + ": <use> of \"" + href + "\" refers to itself or nests deeper than " +
+            c_.warnings.add("svg-use", c_.at(e).str() + ": <use> of \"" + href + "\" refers to itself or nests deeper than " +
                           std::to_string(kMaxUseDepth) + "; not drawn");
             return;
         }

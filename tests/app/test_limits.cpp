@@ -34,8 +34,7 @@ TEST_CASE("limits: the frame count is the output range's", "[app][limits]") {
     ResourceLimits limits;
     Scene s = scene_with_frames(0, 20000);
     CHECK(kind_of(s, limits) == ErrorKind::Limit);
-    s.output.first_frame = 5000;  // a farm job of a long scene
-    s.output.last_frame = 5100;
+    s.output.frames = FrameSet(FrameRange{5000, 5100});  // a farm job of a long scene
     CHECK_NOTHROW(check_limits(s, limits));
 }
 

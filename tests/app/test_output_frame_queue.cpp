@@ -21,7 +21,7 @@ TEST_CASE("output frames leave the queue in order once every layer has its part"
     KeyCandidates keys;
     keys.prepared = {{scene.layers[0].keys[0].strokes, scene.layers[0].keys[1].strokes},
                      {scene.layers[1].keys[0].strokes, scene.layers[1].keys[1].strokes}};
-    OutputFrameQueue queue(scene, {0, 3}, keys, true);
+    OutputFrameQueue queue(scene, FrameSet(FrameRange{0, 3}), keys, true);
     auto part = [](double t) {
         LayerFrame lf;
         lf.state = LayerState::Inbetween;

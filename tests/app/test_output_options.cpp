@@ -19,5 +19,6 @@ TEST_CASE("output formats turn on by name, and file prefixes must be plain names
         INFO(bad);
         CHECK_FALSE(file_prefix_problem(bad).empty());
     }
-    CHECK(o.first_frame == LONG_MIN);  // the whole scene unless a range is asked for
+    CHECK(o.frames.contains(LONG_MIN));  // the whole scene unless a range is asked for
+    CHECK(o.frames.contains(LONG_MAX));
 }

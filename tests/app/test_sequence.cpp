@@ -75,8 +75,7 @@ TEST_CASE("same seed: byte-identical outputs whatever the thread count", "[app][
 TEST_CASE("a frame range writes exactly those frames, unchanged", "[app][sequence]") {
     Scene s = sample_scene(8);
     const auto all = outputs(s, 2);
-    s.output.first_frame = 3;
-    s.output.last_frame = 5;
+    s.output.frames = FrameSet(FrameRange{3, 5});
     const auto some = outputs(s, 1);
     REQUIRE(some.size() == 6);  // 3 frames, svg + json
     for (const auto& file : some) CHECK(std::find(all.begin(), all.end(), file) != all.end());

@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# The conventions render pipelines rely on (docs/cli.md): frame-name
+# patterns in -o, --frame-offset, oiiotool frame lists, --log json events
+# and --changed-only reruns.
+# Usage: pipeline_test.sh INBETWEEN SOURCE_DIR
+set -u
+bin=$1
+src=$(cd "$2" && pwd)
+k1=$src/samples/01_style/key1.json
+k2=$src/samples/01_style/key2.json
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/../checks.sh"
+
+# The reference: the old naming, frames 0..6.
+run 0 "$k1" "$k2" -n 5 -o "$work/ref" --format svg,json -q
+
+# Patterns: '#' and '@' a digit each, %0Nd, the extension picks the format.
+run 0 "$k1" "$k2" -n 5 -o "$work/hash/frame.####.svg" -q
+check "####: frame.0000.svg .. frame.0006.svg" test "$(ls "$work/hash" | tr '\n' ' ')" = \
+  "frame.0000.svg frame.0001.svg frame.0002.svg frame.0003.svg frame.0004.svg frame.0005.svg frame.0006.svg "
+check "####: the same bytes as frame_0003.svg" cmp -s "$work/hash/frame.0003.svg" "$work/ref/frame_0003.svg"
+run 0 "$k1" "$k2" -n 5 -o "$work/at/shot_@@@.json" -q
+check "@@@ with .json: JSON frames only" test "$(ls "$work/at" | tr '\n' ' ')" = \
+  "shot_000.json shot_001.json shot_002.json shot_003.json shot_004.json shot_005.json shot_006.json "
+check "@@@: the same bytes as frame_0002.json" cmp -s "$work/at/shot_002.json" "$work/ref/frame_0002.json"
+run 0 "$k1" "$k2" -n 5 -o "$work/pf/f%03d_v2.png" --format svg,json -q
+check "%03d with --format: the formats given, the pattern's name" test -f "$work/pf/f004_v2.svg" -a -f "$work/pf/f004_v2.json" \
+  -a ! -e "$work/pf/f004_v2.png"
+run 0 "$k1" "$k2" -n 5 -o "$work/gif/take.####" --format svg --sheet --gif 12 -q 2>/dev/null || true
+if [ -f "$work/gif/take.gif" ]; then
+  check "the shot's own files are named after the pattern's prefix" test -f "$work/gif/take_sheet.png"
+fi
+run 2 "$k1" "$k2" -o "$work/two/a##b##.svg"
+check "two numbers in a pattern: refused, saying so" bash -c "grep -q 'two frame numbers' '$work/stderr'"
+run 2 "$k1" "$k2" -o "$work/exr/f.####.exr"
+check "a pattern of another format: refused" bash -c "grep -q 'not .exr' '$work/stderr'"
+run 2 "$k1" "$k2" -o "$work/nm/f.####.svg" --name other
+check "refused patterns write nothing" test ! -e "$work/two" -a ! -e "$work/exr" -a ! -e "$work/nm"
+
+# A rerun with the pattern over an older run of more frames leaves no stale frame.
+run 0 "$k1" "$k2" -n 2 -o "$work/hash/frame.####.svg" -q
+check "rerun with fewer frames: stale pattern frames removed" test "$(ls "$work/hash" | wc -l)" -eq 4
+
+# --frame-offset: VFX numbering from 1001; --frames counts in it.
+run 0 "$k1" "$k2" -n 5 -o "$work/vfx/shot.####.svg" --frame-offset 1001 -q
+check "offset 1001: frames 1001..1007" test "$(ls "$work/vfx" | head -1)" = "shot.1001.svg" -a \
+  "$(ls "$work/vfx" | tail -1)" = "shot.1007.svg"
+check "offset: the same drawing" bash -c "diff <(grep -v 'data-frame' '$work/vfx/shot.1004.svg') <(grep -v 'data-frame' '$work/ref/frame_0003.svg')"
+run 0 plan "$k1" "$k2" -n 5 --frame-offset 1001
+check "plan numbers the jobs' frames from the offset" test "$out" = "$(printf '0\t1001-1007')"
+
+# Frame lists: ranges, steps and single frames, as oiiotool reads them.
+run 0 "$k1" "$k2" -n 5 -o "$work/list/f.####.svg" --frame-offset 1001 --frames 1001-1002,1004-1007x2
+check "list: 1001, 1002, 1004, 1006" test "$(ls "$work/list" | tr '\n' ' ')" = "f.1001.svg f.1002.svg f.1004.svg f.1006.svg "
+check "list: the review counts the list's inbetweens" test "$err" = "inbetween: 0 of 3 frames need review"
+check "list frames are the whole run's" cmp -s "$work/list/f.1006.svg" "$work/vfx/shot.1006.svg"
+run 2 "$k1" "$k2" --frames 1-3,2-4
+check "overlapping list: refused" bash -c "grep -q 'overlap' '$work/stderr'"
+run 2 "$k1" "$k2" --frames 1-5x0
+check "step 0: refused" bash -c "grep -q 'step' '$work/stderr'"
+run 0 "$k1" "$k2" -n 5 -o "$work/old" --frames 2-3 -q
+check "the old A-B form still works" test "$(ls "$work/old" | tr '\n' ' ')" = "frame_0002.svg frame_0003.svg "
+
+# register -o -: the lattice on stdout.
+run 0 register "$k1" "$k2" -o - -q
+check "register -o -: a lattice on stdout" bash -c "printf '%s' \"\$1\" | grep -q inbetween-lattice" _ "$out"
+check "register -o -: no file named -" test ! -e ./-
+
+# --log json: one JSON object per line, each event documented.
+ndjson() {  # ndjson FILE EXPECTED_EVENTS...: every line parses, events in order
+  python3 - "$@" <<'PY'
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+events = [json.loads(l) for l in lines]
+names = [e["event"] for e in events]
+want = sys.argv[2:]
+compact = [n for i, n in enumerate(names) if i == 0 or names[i - 1] != n or n != "frame"]
+if compact != want:
+    sys.exit(f"events {compact}, expected {want}")
+for e in events:
+    keys = {"start": {"command", "inputs", "threads"}, "frame": {"frame", "files", "ms", "review"},
+            "warning": {"code", "text"}, "review": {"text", "frames"},
+            "error": {"kind", "file", "location", "text", "exit"}, "summary": {"exit", "files", "seconds"}}[e["event"]]
+    if set(e) - {"event"} != keys:
+        sys.exit(f"{e['event']}: fields {sorted(e)}")
+PY
+}
+run 0 "$k1" "$k2" -n 3 -o "$work/log" --log json
+check "--log json: start, frames, review, summary" ndjson "$work/stderr" start frame review summary
+check "--log json: a frame event names its file" bash -c "grep -q '\"frame\":2,\"files\":\[\"$work/log/frame_0002.svg\"\]' '$work/stderr'"
+check "--log json: the summary counts the files" bash -c "grep -q '\"event\":\"summary\",\"exit\":0,\"files\":5' '$work/stderr'"
+# A warning: keys whose canvases differ.
+python3 - "$k2" "$work/wide.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1])); d["canvas"]["width"] += 10
+json.dump(d, open(sys.argv[2], "w"))
+PY
+run 0 "$k1" "$work/wide.json" -n 2 -o "$work/logw" --log json
+check "--log json with a warning: a warning event with its code" ndjson "$work/stderr" start frame review warning summary
+check "--log json: the warning's code" bash -c "grep -q '\"code\":\"canvas-differs\"' '$work/stderr'"
+printf '{"format": "inbetween-drawing", "strokes": [' >"$work/broken.json"
+run 3 "$k1" "$work/broken.json" --log json -o "$work/logf"
+check "--log json, failing run: start, error, summary" ndjson "$work/stderr" start error summary
+check "--log json: the error names file and line:col" python3 -c "
+import json, sys
+e = [json.loads(l) for l in open('$work/stderr')][1]
+assert e['kind'] == 'input' and e['file'] == '$work/broken.json' and e['location'] == '1:45' and e['exit'] == 3, e"
+run 2 "$k1" "$k2" --log json --no-such-option
+check "--log json, a command line that does not parse: error, summary" ndjson "$work/stderr" error summary
+run 0 "$k1" "$k2" -n 2 -o "$work/logp" --log json --progress
+check "--log json: no progress bar, even with --progress" bash -c "! grep -q 'inbetween: frame' '$work/stderr'"
+
+echo "$passed passed, $failed failed"
+test "$failed" -eq 0
