@@ -15,12 +15,13 @@
 #include "event_log.h"
 #include "core/error.h"
 #include "io/frite_reader.h"
+#include "io/text_file.h"
 
 namespace ib::cli {
 
 namespace fs = std::filesystem;
 
-static const char* kVersion = "inbetween 0.1.0";
+const char* const kVersion = "inbetween 0.1.0";
 
 // CLI11's Range lets NaN through (every comparison with it is false).
 static const CLI::Validator kFinite(
@@ -121,6 +122,11 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                    "Only make and write farm job K: key interval K's frames (inbetween plan lists them)")
         ->check(CLI::Range(0L, 100000000L))
         ->excludes("--frames");
+    app.add_flag("--changed-only", o.changed_only,
+                 "Make again only the intervals whose keys, lattices, timing or options changed since the last run "
+                 "into this folder (a manifest there records them); leave every other frame file untouched")
+        ->excludes("--frames")
+        ->excludes("--interval");
     app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
     app.add_option("--delta-d", o.delta_d, "Δd: frames a disappearing stroke stays away")->check(CLI::Range(0, 10000));
     app.add_option("--delta-a", o.delta_a, "Δa: frames an appearing stroke is kept")->check(CLI::Range(0, 10000));
@@ -351,7 +357,32 @@ static void select_interval(const Options& o, Scene& scene) {
     scene.output.frames = FrameSet({jobs[size_t(o.interval)].first_frame, jobs[size_t(o.interval)].last_frame});
 }
 
-Scene make_scene(const Options& o, Warnings& warnings) {
+// --changed-only: the frames of the intervals whose inputs changed since the
+// manifest in the output folder (before registration: a fitted lattice is
+// made from the keys, which the manifest holds already).
+static void select_changed(const Options& o, Scene& scene, RerunManifest* manifest) {
+    if (!o.changed_only || !manifest) return;
+    const OutputOptions& out = scene.output;
+    if (out.html || out.sheet || out.gif_fps > 0 || !o.metrics.empty())
+        throw Error(ErrorKind::Usage, "--changed-only writes frame files only; --metrics, --sheet, --gif and the html "
+                                      "page need every frame (run without --changed-only)");
+    *manifest = scene_manifest(scene, farm_jobs(scene), std::string(kVersion) + ", --register " + o.register_mode);
+    std::optional<RerunManifest> before;
+    std::error_code ec;
+    const std::string path = manifest_path(out);
+    if (fs::is_regular_file(path, ec)) before = parse_manifest(read_text_file(path));
+    const FrameNaming naming = frame_naming(out);
+    const fs::path dir = out.directory;
+    scene.output.frames = changed_frames(*manifest, before, [&](long f) {
+        for (const char* ext : {"svg", "json", "png"}) {
+            const bool wanted = std::string(ext) == "svg" ? out.svg : std::string(ext) == "json" ? out.json : out.png;
+            if (wanted && !fs::is_regular_file(dir / naming.file_name(f, scene.last_frame, ext), ec)) return false;
+        }
+        return true;
+    });
+}
+
+Scene make_scene(const Options& o, Warnings& warnings, RerunManifest* manifest) {
     if (o.inputs.size() == 1 && is_frite_file(o.inputs[0])) {
         if (o.inbetweens >= 0 || !o.lattices.empty() || !o.timing.empty())
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
@@ -359,6 +390,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
         shift_frames(scene, o.frame_offset);
         apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
         select_interval(o, scene);
+        select_changed(o, scene, manifest);
         register_unregistered(o, scene, warnings);
         return scene;
     }
@@ -399,6 +431,7 @@ Scene make_scene(const Options& o, Warnings& warnings) {
     shift_frames(scene, o.frame_offset);
     apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
     select_interval(o, scene);
+    select_changed(o, scene, manifest);
     register_unregistered(o, scene, warnings);
     return scene;
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/auto_register.h"
+#include "app/rerun_manifest.h"
 #include "app/scene.h"
 
 namespace ib::cli {
@@ -38,6 +39,7 @@ struct Options {
     std::string frames;
     long frame_offset = 0;  // added to every key frame
     long interval = -1;  // --interval K: farm job K's frames
+    bool changed_only = false;  // --changed-only: make the intervals whose inputs changed since the last run
     bool plan = false;   // `inbetween plan INPUTS`: print the farm jobs
     bool stdout_closed = false;  // not an option: main() found fd 1 closed at start
     std::string register_mode = "auto";  // --register auto | none
@@ -96,8 +98,13 @@ bool parse(int argc, char** argv, Options& options, int& exit_code);
 // --register's mode (a Usage error for another name).
 RegisterMode register_mode(const Options& options);
 
+// The program's name and version, as --version prints it.
+extern const char* const kVersion;
+
 // Builds the scene from the options (loading the inputs: key drawings, a
-// scene file or a Frite document).
-Scene make_scene(const Options& options, Warnings& warnings);
+// scene file or a Frite document). With --changed-only, `manifest` receives
+// the scene's rerun manifest and the scene's output frames are those whose
+// inputs changed since the manifest in its output folder.
+Scene make_scene(const Options& options, Warnings& warnings, RerunManifest* manifest = nullptr);
 
 }  // namespace ib::cli

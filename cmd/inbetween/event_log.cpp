@@ -53,6 +53,22 @@ void EventLog::frame(long frame, const std::vector<std::string>& files, double m
     emit(line_of(e));
 }
 
+void EventLog::changed(const std::vector<size_t>& changed, size_t jobs) {
+    if (!json_) {
+        if (quiet_) return;
+        std::string list;
+        for (size_t i = 0; i < changed.size() && i < 12; ++i) list += (i ? ", " : ": ") + std::to_string(changed[i]);
+        if (changed.size() > 12) list += " and " + std::to_string(changed.size() - 12) + " more";
+        emit("inbetween: --changed-only: " + std::to_string(changed.size()) + " of " + std::to_string(jobs) +
+             " intervals to make again" + list + "\n");
+        return;
+    }
+    nlohmann::ordered_json e = event("changed");
+    e["jobs"] = jobs;
+    e["changed"] = changed;
+    emit(line_of(e));
+}
+
 void EventLog::warnings(const Warnings& w) {
     for (size_t i = 0; i < w.list().size(); ++i) {
         if (!json_) {

@@ -22,6 +22,8 @@ public:
     void start(const std::string& command, const std::vector<std::string>& inputs, int threads);
     // A frame's files are staged; they land with the run (JSON only).
     void frame(long frame, const std::vector<std::string>& files, double ms, const std::vector<std::string>& review);
+    // --changed-only: the farm jobs (intervals) made again, of `jobs`.
+    void changed(const std::vector<size_t>& changed, size_t jobs);
     // After a success: each warning (and with --verbose, each note).
     void warnings(const Warnings& w);
     // The run's review: one line for a person, or a "review" event.

@@ -1,6 +1,7 @@
 // inbetween: command line -> options -> scene -> frames -> files -> exit code.
 #include <algorithm>
 #include <cerrno>
+#include <climits>
 #include <cstdlib>
 #include <memory>
 #include <chrono>
@@ -308,8 +309,19 @@ struct RunResult {
         return std::any_of(reviews.begin(), reviews.end(), [](const ib::Review& r) { return r.flagged(); });
     }
 };
+// The frames whose stale files a run removes: its own, and with
+// --changed-only also those beyond the scene (it may have become shorter).
+ib::FrameSet owned_frames(const ib::Scene& scene, bool changed_only) {
+    if (!changed_only) return scene.output.frames;
+    std::vector<ib::FrameSpan> spans = scene.output.frames.spans();
+    if (scene.first_frame > LONG_MIN) spans.push_back({LONG_MIN, scene.first_frame - 1, 1});
+    if (scene.last_frame < LONG_MAX) spans.push_back({scene.last_frame + 1, LONG_MAX, 1});
+    return *ib::FrameSet::of_spans(spans);
+}
+
+// With --changed-only, `manifest` is written with the frames.
 RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path,
-                    ib::cli::EventLog& log) {
+                    ib::cli::EventLog& log, const ib::RerunManifest* manifest = nullptr) {
     const bool show_progress = !log.json() && (options.progress || (!options.quiet && ::isatty(STDERR_FILENO)));
     ib::RunOptions run_options = run_options_for(options);
     if (show_progress) run_options.progress = progress_printer();
@@ -318,7 +330,7 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
     inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
     inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
     ib::OutputFolder folder(scene.output.directory, inputs);
-    folder.own_frames(ib::frame_naming(scene.output), scene.output.frames);
+    folder.own_frames(ib::frame_naming(scene.output), owned_frames(scene, manifest != nullptr));
     std::vector<std::string> frame_paths;  // the files of the frame being written
     ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) {
         folder.write(path, content);
@@ -346,6 +358,7 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
     // stdout cannot be staged: written before the files land, so a
     // failure there leaves the folder as it was.
     if (metrics_path == "-") write_stdout(options, report);
+    if (manifest) folder.write(ib::manifest_path(scene.output), ib::manifest_json(*manifest));
     result.written = folder.commit();
     return result;
 }
@@ -360,10 +373,21 @@ void log_review(ib::cli::EventLog& log, const RunResult& r) {
     log.review(ib::review_summary(r.reviewed, r.reviews), r.reviewed, reasons);
 }
 
+// --changed-only: which intervals are made again.
+void log_changed(ib::cli::EventLog& log, const ib::RerunManifest& manifest, const ib::FrameSet& frames) {
+    std::vector<size_t> changed;
+    for (size_t j = 0; j < manifest.jobs.size(); ++j)
+        if (frames.overlaps(manifest.jobs[j].first_frame, manifest.jobs[j].last_frame)) changed.push_back(j);
+    log.changed(changed, manifest.jobs.size());
+}
+
 int run(const ib::cli::Options& options) {
     return guarded(options, "run", [&](Command& command) {
-        const ib::Scene scene = ib::cli::make_scene(options, command.warnings);
-        const RunResult r = run_scene(options, scene, options.metrics, command.log);
+        ib::RerunManifest manifest;
+        const ib::Scene scene = ib::cli::make_scene(options, command.warnings, &manifest);
+        if (options.changed_only) log_changed(command.log, manifest, scene.output.frames);
+        const RunResult r = run_scene(options, scene, options.metrics, command.log,
+                                      options.changed_only ? &manifest : nullptr);
         command.files_written = r.written.size();
         if (options.stats) print_run_stats(options, scene, r.stats, r.written.size());
         if (!r.reviewed.empty()) log_review(command.log, r);

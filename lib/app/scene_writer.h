@@ -11,6 +11,13 @@
 
 namespace ib {
 
+// The scene file's "parameters" object, one line.
+std::string scene_parameters_json(const Scene& scene);
+// A registered interval's lattice file (`iv.lattice` must be set).
+std::string interval_lattice_json(const IntervalSpec& iv);
+// Key `key` of `track` as a one-layer drawing file on the scene's canvas.
+std::string key_drawing_json(const Scene& scene, const LayerTrack& track, size_t key);
+
 // (path, content) pairs under `folder`, scene.json first.
 std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene, const std::string& folder);
 

@@ -111,5 +111,51 @@ check "--log json, a command line that does not parse: error, summary" ndjson "$
 run 0 "$k1" "$k2" -n 2 -o "$work/logp" --log json --progress
 check "--log json: no progress bar, even with --progress" bash -c "! grep -q 'inbetween: frame' '$work/stderr'"
 
+# --changed-only: edit key 5 of 9 keys, and only intervals 4-5 and 5-6 (jobs
+# 3 and 4: frames 13-16 and 17-20 at -n 3) are made again.
+mkdir -p "$work/nine"
+keys=()
+for i in 1 2 3 4 5 6 7 8 9; do
+  if [ $((i % 2)) = 1 ]; then cp "$k1" "$work/nine/key$i.json"; else cp "$k2" "$work/nine/key$i.json"; fi
+  keys+=("$work/nine/key$i.json")
+done
+run 0 "${keys[@]}" -n 3 -o "$work/co" --changed-only
+check "--changed-only, first run: every interval" bash -c "grep -q -- '--changed-only: 8 of 8 intervals' '$work/stderr'"
+check "--changed-only: 33 frames and a manifest" test "$(ls "$work/co" | wc -l)" -eq 33 -a -f "$work/co/.frame.manifest.json"
+stat -c '%n %y' "$work"/co/*.svg >"$work/mtimes_before"
+cp -r "$work/co" "$work/co_before"
+python3 - "$work/nine/key5.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["layers"][0]["strokes"][0]["points"][0][0] += 3
+json.dump(d, open(sys.argv[1], "w"))
+PY
+run 0 "${keys[@]}" -n 3 -o "$work/co" --changed-only
+check "--changed-only after editing key 5: intervals 3 and 4 (0-based) only" bash -c \
+  "grep -q -- '--changed-only: 2 of 8 intervals to make again: 3, 4$' '$work/stderr'"
+stat -c '%n %y' "$work"/co/*.svg >"$work/mtimes_after"
+touched=$(diff "$work/mtimes_before" "$work/mtimes_after" | grep '^>' | sed 's#.*/frame_\([0-9]*\)\.svg.*#\1#' | tr '\n' ' ')
+check "--changed-only: frames 13-20 rewritten, no other (got: $touched)" test "$touched" = "0013 0014 0015 0016 0017 0018 0019 0020 "
+untouched=0
+for f in "$work"/co/frame_00{00..12}.svg "$work"/co/frame_00{21..32}.svg; do
+  cmp -s "$f" "$work/co_before/$(basename "$f")" || untouched=1
+done
+check "--changed-only: every other frame keeps its bytes" test "$untouched" -eq 0
+run 0 "${keys[@]}" -n 3 -o "$work/co_full" -q
+check "--changed-only: the frames are a whole run's" diff -r -x .frame.manifest.json "$work/co_full" "$work/co"
+run 0 "${keys[@]}" -n 3 -o "$work/co" --changed-only --log json
+check "--changed-only, nothing changed: an empty changed event" bash -c "grep -q '\"event\":\"changed\",\"jobs\":8,\"changed\":\[\]' '$work/stderr'"
+rm "$work/co/frame_0002.svg"
+run 0 "${keys[@]}" -n 3 -o "$work/co" --changed-only --seed 1
+check "--changed-only: a deleted frame's interval is made again" bash -c "grep -q 'intervals to make again: 0$' '$work/stderr'"
+check "--changed-only: the deleted frame is back" cmp -s "$work/co/frame_0002.svg" "$work/co_full/frame_0002.svg"
+run 0 "${keys[@]}" -n 3 -o "$work/co" --changed-only --seed 2
+check "--changed-only with another seed: every interval" bash -c "grep -q -- '8 of 8 intervals' '$work/stderr'"
+run 0 "${keys[@]:0:5}" -n 3 -o "$work/co" --changed-only -q
+check "--changed-only, a shorter scene: the frames beyond it removed" test "$(ls "$work/co" | wc -l)" -eq 17
+run 2 "${keys[@]}" -n 3 -o "$work/co" --changed-only --sheet
+check "--changed-only with --sheet: refused, saying why" bash -c "grep -q 'need every frame' '$work/stderr'"
+run 2 "${keys[@]}" -n 3 -o "$work/co" --changed-only --frames 1-3
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0
