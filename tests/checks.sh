@@ -42,3 +42,17 @@ def shift(m):
 open(p, "w").write(s[:g0] + re.sub(r'd="([^"]*)"', shift, s[g0:g1]) + s[g1:])
 PY
 }
+
+# Reverses the order of an SVG frame's strokes (its <g data-id> groups):
+# the same drawing, another order.
+reverse_strokes() {  # reverse_strokes FRAME.svg
+  python3 - "$1" <<'PY'
+import re, sys
+p = sys.argv[1]
+s = open(p).read()
+groups = list(re.finditer(r'    <g data-id=.*?\n    </g>\n', s, re.S))
+assert len(groups) > 1, "fewer than two strokes"
+a, b = groups[0].start(), groups[-1].end()
+open(p, "w").write(s[:a] + "".join(g.group(0) for g in reversed(groups)) + s[b:])
+PY
+}

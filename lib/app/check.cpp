@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "core/number_format.h"
 #include "core/text.h"
+#include "geom/proximity.h"
 #include "io/atomic_file.h"
 #include "io/drawing_file.h"
 #include "io/json_value.h"
@@ -39,32 +40,60 @@ namespace {
 
 std::string px(double v) { return format_fixed(v, 2) + " px"; }
 
-// Distance from p to the polyline (a single point when it has one).
-double distance_to_polyline(const Vec2& p, const std::vector<Vec2>& line) {
-    double best = INFINITY;
-    for (size_t i = 0; i + 1 < line.size(); ++i) {
-        const Vec2 a = line[i], ab = line[i + 1] - a;
-        const double len2 = glm::dot(ab, ab);
-        const double s = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, glm::distance(p, a + s * ab));
-    }
-    if (line.size() == 1) best = glm::distance(p, line[0]);
-    return best;
-}
+// How far one layer's ink lies from another's, as a person sees it: the
+// nearest-ink distance of every half pixel along either drawing's centre
+// lines to the other's, whatever order or direction the strokes are in.
+struct InkDistance {
+    double max = 0;           // px (capped at kInkSearch)
+    double beyond_share = 0;  // share of both drawings' ink further than the tolerance
+};
 
-// How far two strokes' centre lines are apart: the largest distance of a
-// point of either to the other (symmetric Hausdorff over their points).
-double stroke_distance(const Stroke& a, const Stroke& b) {
-    if (a.points.size() == b.points.size()) {
-        double d = 0;  // same sampling: point to point
-        for (size_t i = 0; i < a.points.size(); ++i) d = std::max(d, glm::distance(a.points[i], b.points[i]));
-        return d;
-    }
-    double d = 0;
-    for (const Vec2& p : a.points) d = std::max(d, distance_to_polyline(p, b.points));
-    for (const Vec2& p : b.points) d = std::max(d, distance_to_polyline(p, a.points));
+constexpr double kInkSearch = 256;  // px: a distance further than this reads as "over 256 px"
+constexpr double kInkStep = 0.5;    // px between the points measured along a centre line
+
+InkDistance ink_distance(const std::vector<Stroke>& want, const std::vector<Stroke>& got, double tolerance) {
+    InkDistance d;
+    double length = 0, beyond = 0;
+    const auto one_way = [&](const std::vector<Stroke>& from, const std::vector<Stroke>& to) {
+        std::vector<const std::vector<Vec2>*> lines;
+        for (const Stroke& s : to) lines.push_back(&s.points);
+        const SegmentIndex other(lines, kInkSearch, 4.0);
+        const auto measure = [&](const Vec2& p, double weight) {
+            const double dist = other.distance(p);
+            length += weight;
+            if (dist > tolerance) beyond += weight;
+            d.max = std::max(d.max, dist);
+        };
+        for (const Stroke& s : from) {
+            if (s.points.empty()) continue;
+            for (size_t i = 0; i + 1 < s.points.size(); ++i) {
+                const Vec2 a = s.points[i], b = s.points[i + 1];
+                const double seg = glm::distance(a, b);
+                // At most 1024 points a segment: an absurd one costs no more.
+                const int n = int(std::clamp(std::ceil(seg / kInkStep), 1.0, 1024.0));
+                for (int k = 0; k < n; ++k) measure(a + (b - a) * (double(k) / n), seg / n);
+            }
+            measure(s.points.back(), s.points.size() == 1 ? 1.0 : 0.0);  // a lone point counts as 1 px
+        }
+    };
+    one_way(got, want);
+    one_way(want, got);
+    d.beyond_share = length > 0 ? beyond / length : 0;
     return d;
 }
+
+// The strokes' colours and widths, in order, as multisets are compared.
+std::vector<std::pair<std::string, double>> looks_of(const std::vector<Stroke>& strokes) {
+    std::vector<std::pair<std::string, double>> looks;
+    for (const Stroke& s : strokes)
+        looks.emplace_back(std::to_string(s.color.r) + "," + std::to_string(s.color.g) + "," + std::to_string(s.color.b) +
+                               "," + std::to_string(s.color.a),
+                           s.thickness);
+    std::sort(looks.begin(), looks.end());
+    return looks;
+}
+
+std::string distance_text(double d) { return d >= kInkSearch ? "over " + px(kInkSearch) : px(d); }
 
 Drawing read_frame(const std::string& path, bool approved) {
     Warnings ignored;
@@ -76,10 +105,12 @@ Drawing read_frame(const std::string& path, bool approved) {
     }
 }
 
-// Drawings: the first difference beyond tolerance, else the largest within.
+// Drawings, layer by layer: the same stroke count, the same colours and
+// widths (as multisets: stroke order does not matter), and ink within the
+// tolerance of the approved ink both ways.
 FileCheck compare_drawings(FileCheck c, const Drawing& want, const Drawing& got, const CheckTolerance& tol) {
+    c.verdict = Verdict::Differs;
     if (want.layers.size() != got.layers.size()) {
-        c.verdict = Verdict::Differs;
         c.detail = std::to_string(got.layers.size()) + " layers, approved " + std::to_string(want.layers.size());
         return c;
     }
@@ -88,36 +119,33 @@ FileCheck compare_drawings(FileCheck c, const Drawing& want, const Drawing& got,
         const auto &ws = want.layers[l].strokes, &gs = got.layers[l].strokes;
         const std::string layer = want.layers.size() > 1 ? "layer " + std::to_string(l) + ": " : "";
         if (ws.size() != gs.size()) {
-            c.verdict = Verdict::Differs;
             c.detail = layer + std::to_string(gs.size()) + " strokes, approved " + std::to_string(ws.size());
             return c;
         }
+        const InkDistance ink = ink_distance(ws, gs, tol.geometry);
+        if (ink.max > tol.geometry) {
+            c.detail = layer + format_fixed(100 * ink.beyond_share, 1) + "% of the ink moved more than " +
+                       px(tol.geometry) + " (up to " + distance_text(ink.max) + ")";
+            return c;
+        }
+        const auto want_looks = looks_of(ws), got_looks = looks_of(gs);
         for (size_t i = 0; i < ws.size(); ++i) {
-            const std::string stroke = layer + "stroke " + std::to_string(i);
-            if (!(ws[i].color == gs[i].color)) {
-                c.verdict = Verdict::Differs;
-                c.detail = stroke + ": colour changed";
+            if (want_looks[i].first != got_looks[i].first) {
+                c.detail = layer + "the strokes' colours changed";
                 return c;
             }
-            const double d = stroke_distance(ws[i], gs[i]);
-            const double w = std::fabs(gs[i].thickness - ws[i].thickness) / std::max(ws[i].thickness, 1e-9);
-            if (d > tol.geometry) {
-                c.verdict = Verdict::Differs;
-                c.detail = stroke + " moved " + px(d) + " (tolerance " + px(tol.geometry) + ")";
-                return c;
-            }
+            const double w = std::fabs(got_looks[i].second - want_looks[i].second) / std::max(want_looks[i].second, 1e-9);
             if (w > tol.width) {
-                c.verdict = Verdict::Differs;
-                c.detail = stroke + ": width " + format_fixed(gs[i].thickness, 3) + ", approved " +
-                           format_fixed(ws[i].thickness, 3);
+                c.detail = layer + "a stroke's width is " + format_fixed(got_looks[i].second, 3) + ", approved " +
+                           format_fixed(want_looks[i].second, 3);
                 return c;
             }
-            moved = std::max(moved, d);
             widened = std::max(widened, w);
         }
+        moved = std::max(moved, ink.max);
     }
     c.verdict = Verdict::WithinTolerance;
-    c.detail = "strokes moved up to " + px(moved) + ", widths changed up to " + format_fixed(100 * widened, 2) + "%";
+    c.detail = "the ink moved up to " + px(moved) + ", widths changed up to " + format_fixed(100 * widened, 2) + "%";
     return c;
 }
 

@@ -46,13 +46,36 @@ TEST_CASE("check: drawings compare stroke by stroke within a tolerance in px", "
           Verdict::Identical);
     const FileCheck moved = compare_file("f.json", (d / "a.json").string(), (d / "moved.json").string(), tol, {});
     CHECK(moved.verdict == Verdict::Differs);
-    CHECK_THAT(moved.detail, Catch::Contains("stroke 0 moved 1.5 px"));
+    CHECK_THAT(moved.detail, Catch::Contains("of the ink moved more than 0.5 px (up to 1.5 px)"));
     tol.geometry = 2;
     CHECK(compare_file("f.json", (d / "a.json").string(), (d / "moved.json").string(), tol, {}).verdict ==
           Verdict::WithinTolerance);
     const FileCheck wider = compare_file("f.json", (d / "a.json").string(), (d / "wider.json").string(), tol, {});
     CHECK(wider.verdict == Verdict::Differs);
-    CHECK_THAT(wider.detail, Catch::Contains("width 2.5"));
+    CHECK_THAT(wider.detail, Catch::Contains("width is 2.5, approved 2"));
+}
+
+TEST_CASE("check: a drawing with its strokes reordered and reversed is within tolerance", "[app][check]") {
+    const fs::path d = fresh_folder("order");
+    const auto drawing = [](const std::string& strokes) {
+        return R"({"format":"inbetween-drawing","version":1,"canvas":{"width":100,"height":100},"layers":[{"strokes":[)" +
+               strokes + "]}]}";
+    };
+    const std::string a = R"({"id":0,"thickness":2,"points":[[10,10],[50,50],[90,20]]})";
+    const std::string b = R"({"id":1,"thickness":3,"points":[[10,80],[40,70]]})";
+    const std::string b_reversed = R"({"id":1,"thickness":3,"points":[[40,70],[25,75],[10,80]]})";
+    const std::string b_moved = R"({"id":1,"thickness":3,"points":[[10,82],[40,72]]})";
+    write(d / "approved.json", drawing(a + "," + b));
+    write(d / "shuffled.json", drawing(b_reversed + "," + a));
+    write(d / "moved.json", drawing(b_moved + "," + a));
+    const CheckTolerance tol;
+    const FileCheck shuffled = compare_file("f.json", (d / "approved.json").string(), (d / "shuffled.json").string(), tol, {});
+    CHECK(shuffled.verdict == Verdict::WithinTolerance);
+    CHECK_THAT(shuffled.detail, Catch::Contains("the ink moved up to 0 px"));
+    const FileCheck moved = compare_file("f.json", (d / "approved.json").string(), (d / "moved.json").string(), tol, {});
+    CHECK(moved.verdict == Verdict::Differs);
+    // Stroke b is 31.6 px of the 138.2 px of ink each way: 22.9% moved, by 2 px at most.
+    CHECK(moved.detail == "22.9% of the ink moved more than 0.5 px (up to 2 px)");
 }
 
 TEST_CASE("check: metrics CSVs compare cell by cell with a relative tolerance", "[app][check]") {

@@ -27,7 +27,8 @@ check "unchanged: JUnit report written" test -f "$work/report/junit.xml"
 cp -r "$gold" "$work/gold_before"
 move_stroke "$gold/frame_0012.svg" 2
 run 1 check "$scene" --golden "$gold" --report "$work/report"
-check "a stroke moved 2 px: the frame is named" grep -q "frame_0012.svg differs: stroke 0 moved 2" "$work/stderr"
+check "a stroke moved 2 px: the frame is named, with the share of ink moved" \
+  grep -q "frame_0012.svg differs: [0-9.]*% of the ink moved more than 0.5 px (up to 2 px)" "$work/stderr"
 check "a stroke moved 2 px: summary" test "$out" = "check: 27 files, 26 identical, 0 within tolerance, 1 differ"
 python3 - "$work/report/junit.xml" <<'PY' || check "the JUnit report has the structure JUnit readers expect" false
 import sys, xml.etree.ElementTree as ET
@@ -47,10 +48,15 @@ for suite in root:
     total += len(cases); fails += f
 assert int(root.get("tests")) == total and int(root.get("failures")) == fails == 1
 failure = root.find(".//testcase[@name='frame_0012.svg']/failure")
-assert failure is not None and "moved 2" in failure.get("message"), "the differing frame is the failure"
+assert failure is not None and "(up to 2 px)" in failure.get("message"), "the differing frame is the failure"
 PY
 run 0 check "$scene" --golden "$gold" --tolerance 3
 check "a stroke moved 2 px passes with --tolerance 3" test "$out" = "check: 27 files, 26 identical, 1 within tolerance, 0 differ"
+cp "$work/gold_before/frame_0012.svg" "$gold/frame_0012.svg"
+reverse_strokes "$gold/frame_0012.svg"
+run 0 check "$scene" --golden "$gold"
+check "the same drawing in another stroke order: within tolerance" \
+  test "$out" = "check: 27 files, 26 identical, 1 within tolerance, 0 differ"
 
 echo '{"E_d_max": 0.00001, "key_coverage_min": 0.9999}' >"$work/tight.json"
 run 1 check "$scene" --golden "$work/gold_before" --bounds "$work/tight.json" 2>/dev/null
