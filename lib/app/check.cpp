@@ -439,6 +439,37 @@ namespace {
 
 
 // Per frame: the worst value of a metric over the frame's layers.
+// The rows of a metrics report (its plotted columns: frame, kind, E_d, E_f,
+// key_coverage, ink_ratio); cells that are not numbers read as NaN.
+std::vector<MetricsRow> metrics_rows_of_csv(const std::string& text) {
+    const auto cells = csv_cells(text);
+    std::vector<MetricsRow> rows;
+    if (cells.empty()) return rows;
+    const auto column = [&](const std::string& name) {
+        const auto it = std::find(cells[0].begin(), cells[0].end(), name);
+        return it == cells[0].end() ? std::string::npos : size_t(it - cells[0].begin());
+    };
+    const size_t frame = column("frame"), kind = column("kind"), e_d = column("E_d"), e_f = column("E_f"),
+                 coverage = column("key_coverage"), ink = column("ink_ratio");
+    const auto value = [&](const std::vector<std::string>& row, size_t k) {
+        const std::optional<double> v = k < row.size() ? number(row[k]) : std::nullopt;
+        return v ? *v : NAN;
+    };
+    for (size_t i = 1; i < cells.size(); ++i) {
+        const double f = value(cells[i], frame);
+        if (!std::isfinite(f)) continue;
+        MetricsRow r;
+        r.frame = long(f);
+        r.key = kind < cells[i].size() && cells[i][kind] == "key";
+        r.E_d = value(cells[i], e_d);
+        r.E_f = value(cells[i], e_f);
+        r.key_coverage = value(cells[i], coverage);
+        r.ink_ratio = value(cells[i], ink);
+        rows.push_back(r);
+    }
+    return rows;
+}
+
 FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& rows, double (*value)(const MetricsRow&),
                      bool lowest) {
     FlipbookPlot p;
@@ -495,13 +526,23 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
         f.detail = e.detail;
         book.frames.push_back(std::move(f));
     }
-    FlipbookPlot e_d = plot_of("E_d (max over layers)", rows, [](const MetricsRow& r) { return r.E_d; }, false);
+    // The approved report's series beside the run's, where it is approved.
+    std::vector<MetricsRow> approved;
+    std::error_code ec;
+    const fs::path approved_csv = fs::path(approved_dir) / "metrics.csv";
+    if (fs::is_regular_file(approved_csv, ec)) approved = metrics_rows_of_csv(read_text_file(approved_csv.string()));
+    const auto series = [&](const std::string& name, double (*value)(const MetricsRow&), bool lowest) {
+        FlipbookPlot p = plot_of(name, rows, value, lowest);
+        p.approved = plot_of(name, approved, value, lowest).points;
+        return p;
+    };
+    FlipbookPlot e_d = series("E_d (max over layers)", [](const MetricsRow& r) { return r.E_d; }, false);
     e_d.high = bounds.E_d_max;
-    FlipbookPlot e_f = plot_of("E_f (bound: on the mean)", rows, [](const MetricsRow& r) { return r.E_f; }, false);
+    FlipbookPlot e_f = series("E_f (bound: on the mean)", [](const MetricsRow& r) { return r.E_f; }, false);
     e_f.high = bounds.E_f_mean_max;
-    FlipbookPlot coverage = plot_of("key coverage", rows, [](const MetricsRow& r) { return r.key_coverage; }, true);
+    FlipbookPlot coverage = series("key coverage", [](const MetricsRow& r) { return r.key_coverage; }, true);
     coverage.low = bounds.key_coverage_min;
-    FlipbookPlot ink = plot_of("ink ratio", rows, [](const MetricsRow& r) { return r.ink_ratio; }, false);
+    FlipbookPlot ink = series("ink ratio", [](const MetricsRow& r) { return r.ink_ratio; }, false);
     if (bounds.ink_ratio_range) {
         ink.low = bounds.ink_ratio_range->first;
         ink.high = bounds.ink_ratio_range->second;

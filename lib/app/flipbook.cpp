@@ -1,5 +1,7 @@
 #include "app/flipbook.h"
 
+#include <cmath>
+
 #include "core/number_format.h"
 #include "io/drawing_json.h"
 
@@ -24,6 +26,15 @@ std::string script_string(const std::string& s) {
 
 std::string number_or_null(const std::optional<double>& v) { return v ? format_shortest(*v) : "null"; }
 
+// (frame, value) pairs as a JSON array; a value that is not finite as null.
+std::string series_json(const std::vector<std::pair<long, double>>& points) {
+    std::string s = "[";
+    for (size_t k = 0; k < points.size(); ++k)
+        s += std::string(k ? "," : "") + "[" + std::to_string(points[k].first) + "," +
+             number_or_null(std::isfinite(points[k].second) ? std::optional<double>(points[k].second) : std::nullopt) + "]";
+    return s + "]";
+}
+
 // The page's data: frames and plots, as JSON.
 std::string book_json(const Flipbook& b) {
     std::string s = "{\"title\":" + script_string(b.title) + ",\"summary\":" + script_string(b.summary) + ",\"frames\":[";
@@ -38,11 +49,8 @@ std::string book_json(const Flipbook& b) {
     for (size_t i = 0; i < b.plots.size(); ++i) {
         const FlipbookPlot& p = b.plots[i];
         s += std::string(i ? "," : "") + "{\"name\":" + script_string(p.name) + ",\"low\":" + number_or_null(p.low) +
-             ",\"high\":" + number_or_null(p.high) + ",\"points\":[";
-        for (size_t k = 0; k < p.points.size(); ++k)
-            s += std::string(k ? "," : "") + "[" + std::to_string(p.points[k].first) + "," +
-                 format_shortest(p.points[k].second) + "]";
-        s += "]}";
+             ",\"high\":" + number_or_null(p.high) + ",\"points\":";
+        s += series_json(p.points) + ",\"approved\":" + series_json(p.approved) + "}";
     }
     return s + "]}";
 }
@@ -185,7 +193,8 @@ const char* const kScript = R"JS(
     const W = 360, H = 140, M = 28;
     book.plots.forEach(p => {
       if (!p.points.length) return;
-      const xs = p.points.map(q => q[0]), ys = p.points.map(q => q[1]);
+      const approved = p.approved.filter(q => q[1] !== null);
+      const ys = p.points.concat(approved).map(q => q[1]).filter(y => y !== null);
       [p.low, p.high].forEach(b => { if (b !== null) ys.push(b); });
       const x0 = Math.min(...frames.map(f => f.frame)), x1 = Math.max(...frames.map(f => f.frame), x0 + 1);
       let y0 = Math.min(...ys), y1 = Math.max(...ys);
@@ -209,7 +218,14 @@ const char* const kScript = R"JS(
         if (b !== null) add("line", {x1: M, x2: W - M, y1: Y(b), y2: Y(b), stroke: "#d22", "stroke-dasharray": "4 3",
                                     class: "bound"});
       });
-      add("polyline", {fill: "none", stroke: "#225", points: p.points.map(q => X(q[0]) + "," + Y(q[1])).join(" ")});
+      if (approved.length) {
+        add("polyline", {fill: "none", stroke: "#e39a2d", "stroke-width": 2, class: "approved",
+                         points: approved.map(q => X(q[0]) + "," + Y(q[1])).join(" ")});
+        add("text", {x: W - M, y: 14, "font-size": 10, "text-anchor": "end", fill: "#e39a2d"}).textContent = "approved";
+        add("text", {x: W - M - 56, y: 14, "font-size": 10, "text-anchor": "end", fill: "#225"}).textContent = "this run";
+      }
+      add("polyline", {fill: "none", stroke: "#225", class: "made",
+                       points: p.points.filter(q => q[1] !== null).map(q => X(q[0]) + "," + Y(q[1])).join(" ")});
       const c = add("line", {y1: M / 2, y2: H - M, stroke: "#888"});
       cursors.push({line: c, X: X});
       $("plots").appendChild(svg);

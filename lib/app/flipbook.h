@@ -27,7 +27,8 @@ struct FlipbookFrame {
 // One metric over the frames, with the bounds a check holds it to.
 struct FlipbookPlot {
     std::string name;
-    std::vector<std::pair<long, double>> points;  // (frame, value)
+    std::vector<std::pair<long, double>> points;    // (frame, value)
+    std::vector<std::pair<long, double>> approved;  // `check`: the approved report's, drawn beside
     std::optional<double> low, high;
 };
 

@@ -12,7 +12,7 @@ TEST_CASE("the flipbook page holds every frame, its verdicts and plots, as data 
     book.frames = {{0, true, "<svg id=\"f0\"/>", "", "identical", "", ""},
                    {1, false, "<svg id=\"f1\"/>", "<svg id=\"a1\"/>", "differs", "stroke 3 moved 2.5 px",
                     "ghosting=14 px;lattice_fold=4 quads"}};
-    book.plots = {{"E_d", {{1, 0.004}}, std::nullopt, 0.05}};
+    book.plots = {{"E_d", {{1, 0.004}}, {}, std::nullopt, 0.05}};
     const std::string html = flipbook_html(book);
     CHECK(html == flipbook_html(book));
     CHECK(html.rfind("<!DOCTYPE html>", 0) == 0);

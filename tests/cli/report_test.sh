@@ -47,6 +47,8 @@ d=$(dom "$report")
 check "the report marks exactly one differing frame" test "$(grep -o 'class="tick differs' <<<"$d" | wc -l)" -eq 1
 check "the marked frame is frame 12" grep -q 'title="frame 12: [0-9.]*% of the ink moved more than 0.5 px (up to [0-9.]* px)' <<<"$d"
 check "the report plots the metrics with their bounds" test "$(grep -o 'class="bound"' <<<"$d" | wc -l)" -ge 4
+check "the report plots the approved metrics beside this run's" \
+  test "$(grep -o 'class="approved"' <<<"$d" | wc -l)" -ge 4 -a "$(grep -o 'class="made"' <<<"$d" | wc -l)" -ge 4
 check "the report shows approved, new and their overlay" test "$(dom "$report#frame=12" | grep -o '<h2>[a-z]*' | sort -u | wc -l)" -eq 3
 shot "$report#frame=12" "$shots/check_report.png"
 check "report screenshot saved" test -s "$shots/check_report.png"
