@@ -69,6 +69,17 @@ void EventLog::changed(const std::vector<size_t>& changed, size_t jobs) {
     emit(line_of(e));
 }
 
+void EventLog::difference(const std::string& what, const std::string& text) {
+    if (!json_) {
+        if (!quiet_) emit("inbetween: check: " + what + " " + text + "\n");
+        return;
+    }
+    nlohmann::ordered_json e = event("difference");
+    e["what"] = what;
+    e["text"] = text;
+    emit(line_of(e));
+}
+
 void EventLog::warnings(const Warnings& w) {
     for (size_t i = 0; i < w.list().size(); ++i) {
         if (!json_) {

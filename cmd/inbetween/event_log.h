@@ -24,6 +24,8 @@ public:
     void frame(long frame, const std::vector<std::string>& files, double ms, const std::vector<std::string>& review);
     // --changed-only: the farm jobs (intervals) made again, of `jobs`.
     void changed(const std::vector<size_t>& changed, size_t jobs);
+    // `check`: what differs ("frame_0012.svg", "differs: ..."; "bound E_d_max", "broken: ...").
+    void difference(const std::string& what, const std::string& text);
     // After a success: each warning (and with --verbose, each note).
     void warnings(const Warnings& w);
     // The run's review: one line for a person, or a "review" event.

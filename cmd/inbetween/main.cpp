@@ -418,18 +418,16 @@ private:
     std::string path_;
 };
 
-// What differs, one line each on stderr (unless --quiet).
-void print_check_details(const ib::cli::Options& options, const ib::FolderCheck& folders,
+// What differs: one line each on stderr (unless --quiet), or a
+// "difference" event each with --log json.
+void print_check_details(ib::cli::EventLog& log, const ib::FolderCheck& folders,
                          const std::vector<ib::BoundCheck>& bounds) {
-    if (options.quiet) return;
     for (const ib::FileCheck& f : folders.files)
-        if (f.verdict == ib::Verdict::Differs) std::fprintf(stderr, "inbetween: check: %s differs: %s\n", f.name.c_str(), f.detail.c_str());
-    for (const std::string& n : folders.missing)
-        std::fprintf(stderr, "inbetween: check: %s is approved, but the run did not make it\n", n.c_str());
-    for (const std::string& n : folders.extra)
-        std::fprintf(stderr, "inbetween: check: %s was made by the run, but is not approved\n", n.c_str());
+        if (f.verdict == ib::Verdict::Differs) log.difference(f.name, "differs: " + f.detail);
+    for (const std::string& n : folders.missing) log.difference(n, "is approved, but the run did not make it");
+    for (const std::string& n : folders.extra) log.difference(n, "was made by the run, but is not approved");
     for (const ib::BoundCheck& b : bounds)
-        if (!b.ok) std::fprintf(stderr, "inbetween: check: bound %s broken: %s\n", b.name.c_str(), b.detail.c_str());
+        if (!b.ok) log.difference("bound " + b.name, "broken: " + b.detail);
 }
 
 // The run's files as (name, content), for --update.
@@ -494,7 +492,7 @@ int check_command(const ib::cli::Options& options) {
         for (const std::string& w : r.written) frame_files += w != metrics;
         const std::vector<ib::BoundCheck> bound_checks =
             options.bounds.empty() ? std::vector<ib::BoundCheck>{} : ib::check_bounds(bounds, r.rows, frame_files);
-        print_check_details(options, folders, bound_checks);
+        print_check_details(command.log, folders, bound_checks);
         const std::string summary = ib::check_summary(folders, bound_checks);
         if (!options.report.empty()) {
             const std::filesystem::path report = options.report;

@@ -80,7 +80,8 @@ if compact != want:
     sys.exit(f"events {compact}, expected {want}")
 for e in events:
     keys = {"start": {"command", "inputs", "threads"}, "frame": {"frame", "files", "ms", "review"},
-            "warning": {"code", "text"}, "review": {"text", "frames"},
+            "warning": {"code", "text"}, "review": {"text", "frames"}, "difference": {"what", "text"},
+            "changed": {"jobs", "changed"},
             "error": {"kind", "file", "location", "text", "exit"}, "summary": {"exit", "files", "seconds"}}[e["event"]]
     if set(e) - {"event"} != keys:
         sys.exit(f"{e['event']}: fields {sorted(e)}")
@@ -106,6 +107,13 @@ check "--log json: the error names file and line:col" python3 -c "
 import json, sys
 e = [json.loads(l) for l in open('$work/stderr')][1]
 assert e['kind'] == 'input' and e['file'] == '$work/broken.json' and e['location'] == '1:45' and e['exit'] == 3, e"
+run 0 check "$k1" "$k2" -n 3 --golden "$work/gold" --update -q
+move_stroke "$work/gold/frame_0002.svg" 2
+run 1 check "$k1" "$k2" -n 3 --golden "$work/gold" --log json
+check "check --log json: the difference is an event, stdout keeps the summary" \
+  ndjson "$work/stderr" start frame difference summary
+check "check --log json: the difference names the frame" \
+  bash -c "grep -q '\"event\":\"difference\",\"what\":\"frame_0002.svg\",\"text\":\"differs: ' '$work/stderr'"
 run 2 "$k1" "$k2" --log json --no-such-option
 check "--log json, a command line that does not parse: error, summary" ndjson "$work/stderr" error summary
 run 0 "$k1" "$k2" -n 2 -o "$work/logp" --log json --progress
