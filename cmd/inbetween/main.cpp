@@ -15,7 +15,7 @@
 #include <filesystem>
 
 #include "app/auto_register.h"
-#include "app/check.h"
+#include "app/check_report.h"
 #include "app/limits.h"
 #include "app/evaluate.h"
 #include "app/farm.h"

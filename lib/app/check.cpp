@@ -1,29 +1,16 @@
 #include "app/check.h"
 
-#include "app/flipbook.h"
-#include "app/outputs.h"
-#include "app/scene.h"
-#include "io/svg_reader.h"
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <set>
 #include <sstream>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 #include "core/error.h"
 #include "core/number_format.h"
 #include "core/text.h"
 #include "geom/proximity.h"
-#include "io/atomic_file.h"
 #include "io/drawing_file.h"
-#include "io/json_value.h"
 #include "io/text_file.h"
 
 namespace ib {
@@ -267,6 +254,37 @@ std::set<std::string> listed_files(const std::string& dir, bool approved) {
 
 }  // namespace
 
+// The rows of a metrics report (its plotted columns: frame, kind, E_d, E_f,
+// key_coverage, ink_ratio); cells that are not numbers read as NaN.
+std::vector<MetricsRow> metrics_rows_of_csv(const std::string& text) {
+    const auto cells = csv_cells(text);
+    std::vector<MetricsRow> rows;
+    if (cells.empty()) return rows;
+    const auto column = [&](const std::string& name) {
+        const auto it = std::find(cells[0].begin(), cells[0].end(), name);
+        return it == cells[0].end() ? std::string::npos : size_t(it - cells[0].begin());
+    };
+    const size_t frame = column("frame"), kind = column("kind"), e_d = column("E_d"), e_f = column("E_f"),
+                 coverage = column("key_coverage"), ink = column("ink_ratio");
+    const auto value = [&](const std::vector<std::string>& row, size_t k) {
+        const std::optional<double> v = k < row.size() ? number(row[k]) : std::nullopt;
+        return v ? *v : NAN;
+    };
+    for (size_t i = 1; i < cells.size(); ++i) {
+        const double f = value(cells[i], frame);
+        if (!std::isfinite(f)) continue;
+        MetricsRow r;
+        r.frame = long(f);
+        r.key = kind < cells[i].size() && cells[i][kind] == "key";
+        r.E_d = value(cells[i], e_d);
+        r.E_f = value(cells[i], e_f);
+        r.key_coverage = value(cells[i], coverage);
+        r.ink_ratio = value(cells[i], ink);
+        rows.push_back(r);
+    }
+    return rows;
+}
+
 FileCheck compare_file(const std::string& name, const std::string& approved, const std::string& made,
                        const CheckTolerance& tolerance, const PngReader& read_png) {
     FileCheck c;
@@ -299,287 +317,6 @@ FolderCheck compare_folders(const std::string& approved_dir, const std::string& 
                                          tolerance, read_png));
     }
     return out;
-}
-
-MetricsBounds parse_metrics_bounds(const std::string& text, const std::string& path) {
-    const nlohmann::json j = parse_json(text, path);
-    JsonObject o(JsonValue(j, path));
-    MetricsBounds b;
-    if (o.has("frames")) b.frames = o.get("frames").integer_in(0, 100000000);
-    if (o.has("inbetween_rows")) b.inbetween_rows = o.get("inbetween_rows").integer_in(0, 100000000);
-    if (o.has("key_rows")) b.key_rows = o.get("key_rows").integer_in(0, 100000000);
-    if (o.has("review_max")) b.review_max = o.get("review_max").integer_in(0, 100000000);
-    if (o.has("E_d_max")) b.E_d_max = o.get("E_d_max").number_in(0, 1e9);
-    if (o.has("E_f_mean_max")) b.E_f_mean_max = o.get("E_f_mean_max").number_in(0, 1e9);
-    if (o.has("key_coverage_min")) b.key_coverage_min = o.get("key_coverage_min").number_in(0, 1);
-    if (o.has("part_coverage_min")) b.part_coverage_min = o.get("part_coverage_min").number_in(0, 1);
-    if (o.has("ink_ratio_range")) {
-        const JsonValue r = o.get("ink_ratio_range");
-        if (r.array_size() != 2) r.fail("expected [low, high]");
-        b.ink_ratio_range = std::make_pair(r.at(0).number_in(0, 1e9), r.at(1).number_in(0, 1e9));
-        if (b.ink_ratio_range->first > b.ink_ratio_range->second) r.fail("low is above high");
-    }
-    if (o.has("golden_frames")) o.get("golden_frames");  // the bundled samples' committed frames (their suite)
-    o.finish();
-    return b;
-}
-
-std::vector<BoundCheck> check_bounds(const MetricsBounds& b, const std::vector<MetricsRow>& rows, size_t frame_count) {
-    std::vector<BoundCheck> out;
-    auto add = [&](const std::string& name, bool ok, const std::string& detail) { out.push_back({name, ok, detail}); };
-    std::vector<const MetricsRow*> inbetween;
-    long keys = 0;
-    for (const MetricsRow& r : rows) {
-        if (r.key) ++keys;
-        else inbetween.push_back(&r);
-    }
-    if (b.frames) add("frames", long(frame_count) == *b.frames,
-                      std::to_string(frame_count) + " frames, expected " + std::to_string(*b.frames));
-    if (b.inbetween_rows) add("inbetween_rows", long(inbetween.size()) == *b.inbetween_rows,
-                              std::to_string(inbetween.size()) + " rows, expected " + std::to_string(*b.inbetween_rows));
-    if (b.key_rows) add("key_rows", keys == *b.key_rows,
-                        std::to_string(keys) + " rows, expected " + std::to_string(*b.key_rows));
-    double e_d = 0, e_f = 0, coverage = 1, part_coverage = 1, ink_lo = INFINITY, ink_hi = -INFINITY;
-    for (const MetricsRow* r : inbetween) {
-        e_d = std::max(e_d, r->E_d);
-        e_f += r->E_f;
-        coverage = std::min(coverage, r->key_coverage);
-        part_coverage = std::min(part_coverage, r->part_coverage_min);
-        if (r->has_ink) {
-            ink_lo = std::min(ink_lo, r->ink_ratio);
-            ink_hi = std::max(ink_hi, r->ink_ratio);
-        }
-    }
-    if (!inbetween.empty()) e_f /= double(inbetween.size());
-    if (b.review_max) {
-        std::set<long> flagged;  // frames, whichever of their layers the review flagged
-        for (const MetricsRow* r : inbetween)
-            if (r->review) flagged.insert(r->frame);
-        std::string detail = std::to_string(flagged.size()) + " frames flagged for review, at most " +
-                             std::to_string(*b.review_max);
-        if (!flagged.empty()) {
-            detail += " (";
-            for (auto it = flagged.begin(); it != flagged.end(); ++it)
-                detail += (it == flagged.begin() ? "" : ", ") + std::to_string(*it);
-            detail += ")";
-        }
-        add("review_max", long(flagged.size()) <= *b.review_max, detail);
-    }
-    // The run's values to 6 decimals (the metrics CSV's), the bounds as given.
-    const auto num = [](double v) { return format_fixed(v, 6); };
-    const auto bound = [](double v) { return format_shortest(v); };
-    if (b.E_d_max) add("E_d_max", e_d < *b.E_d_max, "max E_d " + num(e_d) + ", bound " + bound(*b.E_d_max));
-    if (b.E_f_mean_max)
-        add("E_f_mean_max", e_f <= *b.E_f_mean_max, "mean E_f " + num(e_f) + ", bound " + bound(*b.E_f_mean_max));
-    if (b.key_coverage_min)
-        add("key_coverage_min", coverage >= *b.key_coverage_min,
-            "least key coverage " + num(coverage) + ", bound " + bound(*b.key_coverage_min));
-    if (b.part_coverage_min)
-        add("part_coverage_min", part_coverage >= *b.part_coverage_min,
-            "least part coverage " + num(part_coverage) + ", bound " + bound(*b.part_coverage_min));
-    if (b.ink_ratio_range) {
-        const auto [lo, hi] = *b.ink_ratio_range;
-        const bool none = ink_lo > ink_hi;
-        add("ink_ratio_range", none || (lo <= ink_lo && ink_hi <= hi),
-            none ? "no ink ratios" : "ink ratio " + num(ink_lo) + " to " + num(ink_hi) + ", bounds " + bound(lo) + " to " +
-                                         bound(hi));
-    }
-    return out;
-}
-
-std::string check_summary(const FolderCheck& f, const std::vector<BoundCheck>& bounds) {
-    const size_t broken = size_t(std::count_if(bounds.begin(), bounds.end(), [](const BoundCheck& b) { return !b.ok; }));
-    const size_t files = f.files.size() + f.missing.size() + f.extra.size();
-    std::string s = "check: " + std::to_string(files) + (files == 1 ? " file, " : " files, ") +
-                    std::to_string(f.count(Verdict::Identical)) + " identical, " +
-                    std::to_string(f.count(Verdict::WithinTolerance)) + " within tolerance, " +
-                    std::to_string(f.count(Verdict::Differs)) + " differ";
-    if (!f.missing.empty()) s += ", " + std::to_string(f.missing.size()) + " missing";
-    if (!f.extra.empty()) s += ", " + std::to_string(f.extra.size()) + " not approved";
-    if (f.not_compared) s += " (" + std::to_string(f.not_compared) + " more not compared)";
-    if (!bounds.empty()) s += broken ? "; " + std::to_string(broken) + " bounds broken" : "; bounds ok";
-    return s;
-}
-
-std::string check_junit_xml(const FolderCheck& f, const std::vector<BoundCheck>& bounds) {
-    struct Case {
-        std::string name, failure;
-    };
-    std::vector<Case> frames, limits;
-    for (const FileCheck& c : f.files)
-        frames.push_back({c.name, c.verdict == Verdict::Differs ? c.detail : std::string()});
-    for (const std::string& n : f.missing) frames.push_back({n, "approved, but the run did not make it"});
-    for (const std::string& n : f.extra) frames.push_back({n, "made by the run, but not approved"});
-    for (const BoundCheck& b : bounds) limits.push_back({b.name, b.ok ? std::string() : b.detail});
-    auto suite = [](const std::string& name, const std::vector<Case>& cases) {
-        size_t failures = 0;
-        for (const Case& c : cases) failures += !c.failure.empty();
-        std::string s = "  <testsuite name=\"" + name + "\" tests=\"" + std::to_string(cases.size()) + "\" failures=\"" +
-                        std::to_string(failures) + "\" errors=\"0\" skipped=\"0\">\n";
-        for (const Case& c : cases) {
-            s += "    <testcase classname=\"inbetween.check." + name + "\" name=\"" + xml_escaped(c.name) + "\"";
-            if (c.failure.empty()) {
-                s += "/>\n";
-            } else {
-                s += ">\n      <failure message=\"" + xml_escaped(c.failure) + "\" type=\"" +
-                     (name == "bounds" ? "bound" : "difference") + "\">" + xml_escaped(c.failure) + "</failure>\n    </testcase>\n";
-            }
-        }
-        return s + "  </testsuite>\n";
-    };
-    size_t failures = 0;
-    for (const auto* cases : {&frames, &limits})
-        for (const Case& c : *cases) failures += !c.failure.empty();
-    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"inbetween check\" tests=\"" +
-           std::to_string(frames.size() + limits.size()) + "\" failures=\"" + std::to_string(failures) +
-           "\" errors=\"0\">\n" + suite("frames", frames) + suite("bounds", limits) + "</testsuites>\n";
-}
-
-namespace {
-
-
-// Per frame: the worst value of a metric over the frame's layers.
-// The rows of a metrics report (its plotted columns: frame, kind, E_d, E_f,
-// key_coverage, ink_ratio); cells that are not numbers read as NaN.
-std::vector<MetricsRow> metrics_rows_of_csv(const std::string& text) {
-    const auto cells = csv_cells(text);
-    std::vector<MetricsRow> rows;
-    if (cells.empty()) return rows;
-    const auto column = [&](const std::string& name) {
-        const auto it = std::find(cells[0].begin(), cells[0].end(), name);
-        return it == cells[0].end() ? std::string::npos : size_t(it - cells[0].begin());
-    };
-    const size_t frame = column("frame"), kind = column("kind"), e_d = column("E_d"), e_f = column("E_f"),
-                 coverage = column("key_coverage"), ink = column("ink_ratio");
-    const auto value = [&](const std::vector<std::string>& row, size_t k) {
-        const std::optional<double> v = k < row.size() ? number(row[k]) : std::nullopt;
-        return v ? *v : NAN;
-    };
-    for (size_t i = 1; i < cells.size(); ++i) {
-        const double f = value(cells[i], frame);
-        if (!std::isfinite(f)) continue;
-        MetricsRow r;
-        r.frame = long(f);
-        r.key = kind < cells[i].size() && cells[i][kind] == "key";
-        r.E_d = value(cells[i], e_d);
-        r.E_f = value(cells[i], e_f);
-        r.key_coverage = value(cells[i], coverage);
-        r.ink_ratio = value(cells[i], ink);
-        rows.push_back(r);
-    }
-    return rows;
-}
-
-FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& rows, double (*value)(const MetricsRow&),
-                     bool lowest) {
-    FlipbookPlot p;
-    p.name = name;
-    for (const MetricsRow& r : rows) {
-        if (r.key) continue;
-        const double v = value(r);
-        if (!p.points.empty() && p.points.back().first == r.frame) {
-            double& w = p.points.back().second;
-            w = lowest ? std::min(w, v) : std::max(w, v);
-        } else {
-            p.points.emplace_back(r.frame, v);
-        }
-    }
-    return p;
-}
-
-}  // namespace
-
-std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
-                              const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
-                              const std::string& summary) {
-    const std::string& made_dir = scene.output.directory;
-    std::vector<long> key_frames;
-    for (const LayerTrack& t : scene.layers)
-        for (const LayerKey& k : t.keys) key_frames.push_back(k.frame);
-    struct Entry {
-        std::string name, verdict, detail;
-        bool approved = false, made = false;
-    };
-    std::vector<std::pair<long, Entry>> entries;
-    const auto add = [&](const std::string& name, const std::string& verdict, const std::string& detail, bool approved,
-                         bool made) {
-        const std::optional<long> frame = frame_naming(scene.output).frame_of(name);
-        if (frame && lower_extension(name) == ".svg") entries.push_back({*frame, Entry{name, verdict, detail, approved, made}});
-    };
-    for (const FileCheck& f : folders.files)
-        add(f.name, f.verdict == Verdict::Identical ? "identical" : f.verdict == Verdict::WithinTolerance ? "within" : "differs",
-            f.detail, true, true);
-    for (const std::string& n : folders.missing) add(n, "missing", "approved, but the run did not make it", true, false);
-    for (const std::string& n : folders.extra) add(n, "extra", "made by the run, but not approved", false, true);
-    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    Flipbook book;
-    book.title = "inbetween check: " + approved_dir;
-    book.summary = summary;
-    for (const auto& [frame, e] : entries) {
-        FlipbookFrame f;
-        f.frame = frame;
-        f.key = std::find(key_frames.begin(), key_frames.end(), frame) != key_frames.end();
-        if (e.made) f.svg = read_text_file((fs::path(made_dir) / e.name).string());
-        f.review = svg_review_reasons(f.svg);
-        if (e.approved) f.approved_svg = read_text_file((fs::path(approved_dir) / e.name).string());
-        f.verdict = e.verdict;
-        f.detail = e.detail;
-        book.frames.push_back(std::move(f));
-    }
-    // The approved report's series beside the run's, where it is approved.
-    std::vector<MetricsRow> approved;
-    std::error_code ec;
-    const fs::path approved_csv = fs::path(approved_dir) / "metrics.csv";
-    if (fs::is_regular_file(approved_csv, ec)) approved = metrics_rows_of_csv(read_text_file(approved_csv.string()));
-    const auto series = [&](const std::string& name, double (*value)(const MetricsRow&), bool lowest) {
-        FlipbookPlot p = plot_of(name, rows, value, lowest);
-        p.approved = plot_of(name, approved, value, lowest).points;
-        return p;
-    };
-    FlipbookPlot e_d = series("E_d (max over layers)", [](const MetricsRow& r) { return r.E_d; }, false);
-    e_d.high = bounds.E_d_max;
-    FlipbookPlot e_f = series("E_f (bound: on the mean)", [](const MetricsRow& r) { return r.E_f; }, false);
-    e_f.high = bounds.E_f_mean_max;
-    FlipbookPlot coverage = series("key coverage", [](const MetricsRow& r) { return r.key_coverage; }, true);
-    coverage.low = bounds.key_coverage_min;
-    FlipbookPlot ink = series("ink ratio", [](const MetricsRow& r) { return r.ink_ratio; }, false);
-    if (bounds.ink_ratio_range) {
-        ink.low = bounds.ink_ratio_range->first;
-        ink.high = bounds.ink_ratio_range->second;
-    }
-    for (FlipbookPlot* p : {&e_d, &e_f, &coverage, &ink})
-        if (!p->points.empty()) book.plots.push_back(std::move(*p));
-    return flipbook_html(book);
-}
-
-void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
-    const fs::path target = fs::absolute(dir).lexically_normal();
-    const fs::path staging = target.parent_path() / ("." + target.filename().string() + ".inbetween-update-" +
-                                                      std::to_string(::getpid()));
-    std::error_code ec;
-    fs::remove_all(staging, ec);
-    make_directories(staging.string());
-    try {
-        for (const auto& [name, content] : files) write_file_atomic((staging / name).string(), content);
-    } catch (...) {
-        fs::remove_all(staging, ec);
-        throw;
-    }
-    if (!fs::exists(target, ec)) {
-        if (::rename(staging.c_str(), target.c_str()) != 0) {
-            const int err = errno;
-            fs::remove_all(staging, ec);
-            throw Error(ErrorKind::Output, FileLoc{dir}, std::string("cannot create: ") + std::strerror(err));
-        }
-        return;
-    }
-    // One atomic swap: a reader (or a kill) sees the old folder or the new one.
-    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
-        const int err = errno;
-        fs::remove_all(staging, ec);
-        throw Error(ErrorKind::Output, FileLoc{dir}, std::string("cannot replace: ") + std::strerror(err));
-    }
-    fs::remove_all(staging, ec);  // now the old folder
 }
 
 }  // namespace ib

@@ -1,10 +1,11 @@
 // `inbetween check`: a run's files against approved ("golden") ones, as a
 // studio's CI asks after a change of tool, options or pipeline (docs/check.md).
 // Identical bytes pass at once; frames that differ are compared as drawings
-// (strokes in order: count, geometry within a tolerance in px, width,
-// colour), PNGs by pixels, the metrics CSV by cell with a relative
-// tolerance. Bounds on the run's metrics (the bundled samples' bounds.json
-// is the model) are checked apart.
+// the way a person sees them (stroke counts, colours and widths, and
+// nearest-ink distances both ways within a tolerance in px, whatever the
+// strokes' order), PNGs by pixels, the metrics CSV by cell with a relative
+// tolerance. Bounds on the run's metrics: app/check_bounds.h; the JUnit
+// report and the review page: app/check_report.h.
 #pragma once
 
 #include <functional>
@@ -61,42 +62,9 @@ FileCheck compare_file(const std::string& name, const std::string& approved, con
 FolderCheck compare_folders(const std::string& approved_dir, const std::string& made_dir,
                             const CheckTolerance& tolerance, const PngReader& read_png, bool partial = false);
 
-// Bounds on a run's metrics (a bounds file: docs/check.md); absent members
-// are not checked.
-struct MetricsBounds {
-    std::optional<long> frames, inbetween_rows, key_rows;
-    std::optional<long> review_max;  // the most frames the review may flag (docs/metrics.md, "Review")
-    std::optional<double> E_d_max, E_f_mean_max, key_coverage_min, part_coverage_min;
-    std::optional<std::pair<double, double>> ink_ratio_range;
-};
-MetricsBounds parse_metrics_bounds(const std::string& text, const std::string& path);
-
-struct BoundCheck {
-    std::string name;    // e.g. "E_d_max"
-    bool ok = true;
-    std::string detail;  // the run's value against the bound
-};
-std::vector<BoundCheck> check_bounds(const MetricsBounds& bounds, const std::vector<MetricsRow>& rows,
-                                     size_t frame_count);
-
-// "check: 26 frames, 24 identical, 2 within tolerance, 0 differ; bounds ok".
-std::string check_summary(const FolderCheck& folders, const std::vector<BoundCheck>& bounds);
-
-// JUnit XML (the schema GitLab, Jenkins and GitHub test reporters read): a
-// suite "frames" with one test case per file and a suite "bounds" with one
-// per bound; differences are failures carrying the numbers.
-std::string check_junit_xml(const FolderCheck& folders, const std::vector<BoundCheck>& bounds);
-
-// The check as a flipbook page (app/flipbook.h): every frame SVG of either
-// folder in frame order (the run's in scene.output.directory), approved and
-// new, its verdict, the scene's keys marked, and the run's metrics with the bounds.
-std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
-                              const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
-                              const std::string& summary);
-
-// Replaces `dir` with a folder holding exactly `files` (name, content): the
-// new folder is written beside it, then swapped in with one rename
-// (renameat2 RENAME_EXCHANGE), so a failure or a kill leaves the old one.
-void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+// The rows of a metrics report CSV (docs/metrics.md) as far as `check`'s
+// page plots them: frame, kind, E_d, E_f, key_coverage and ink_ratio;
+// cells that are not numbers read as NaN.
+std::vector<MetricsRow> metrics_rows_of_csv(const std::string& text);
 
 }  // namespace ib

@@ -192,4 +192,34 @@ void OutputSet::rollback() {
     staged_.clear();
 }
 
+void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+    const fs::path target = fs::absolute(dir).lexically_normal();
+    const fs::path staging = target.parent_path() / ("." + target.filename().string() + ".inbetween-update-" +
+                                                      std::to_string(::getpid()));
+    std::error_code ec;
+    fs::remove_all(staging, ec);
+    make_directories(staging.string());
+    try {
+        for (const auto& [name, content] : files) write_file_atomic((staging / name).string(), content);
+    } catch (...) {
+        fs::remove_all(staging, ec);
+        throw;
+    }
+    if (!fs::exists(target, ec)) {
+        if (::rename(staging.c_str(), target.c_str()) != 0) {
+            const int err = errno;
+            fs::remove_all(staging, ec);
+            throw Error(ErrorKind::Output, FileLoc{dir}, std::string("cannot create: ") + std::strerror(err));
+        }
+        return;
+    }
+    // One atomic swap: a reader (or a kill) sees the old folder or the new one.
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+        const int err = errno;
+        fs::remove_all(staging, ec);
+        throw Error(ErrorKind::Output, FileLoc{dir}, std::string("cannot replace: ") + std::strerror(err));
+    }
+    fs::remove_all(staging, ec);  // now the old folder
+}
+
 }  // namespace ib

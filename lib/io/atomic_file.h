@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ib {
@@ -63,5 +64,11 @@ private:
     std::string host_;  // this machine's name in temporaries' names
     bool committed_ = false;
 };
+
+// Replaces `dir` with a folder holding exactly `files` (name, content): the
+// new folder is written beside it, then swapped in with one rename
+// (renameat2 RENAME_EXCHANGE), so a failure or a kill leaves the old one.
+void replace_folder(const std::string& dir, const std::vector<std::pair<std::string, std::string>>& files);
+
 
 }  // namespace ib

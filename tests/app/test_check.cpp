@@ -5,7 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/check.h"
+#include "app/check_report.h"
+#include "io/atomic_file.h"
 #include "core/error.h"
 #include "io/text_file.h"
 
