@@ -479,12 +479,19 @@ int check_command(const ib::cli::Options& options) {
         ib::CheckTolerance tolerance;
         if (options.tolerance >= 0) tolerance.geometry = options.tolerance;
         ib::PngReader read_png;
+        ib::ReportPngs pngs;
 #ifdef INBETWEEN_HAVE_GL
         std::shared_ptr<ib::ImageCodec> codec;
         read_png = [&codec](const std::string& path) {
             if (!codec) codec = std::make_shared<ib::ImageCodec>();
             return codec->read_image(path);
         };
+        pngs.read = read_png;
+        pngs.encode = [&codec](const ib::Image& image) {
+            if (!codec) codec = std::make_shared<ib::ImageCodec>();
+            return codec->encode_png(image, "the heat map");
+        };
+        pngs.pixel_level = tolerance.pixel_level;
 #endif
         const ib::FolderCheck folders = ib::compare_folders(options.golden, scene.output.directory, tolerance, read_png,
                                                                options.partial);
@@ -499,7 +506,7 @@ int check_command(const ib::cli::Options& options) {
             ib::write_outputs(options.report,
                               {{(report / "junit.xml").string(), ib::check_junit_xml(folders, bound_checks)},
                                {(report / "index.html").string(),
-                                ib::check_report_html(folders, options.golden, scene, r.rows, bounds, summary)}});
+                                ib::check_report_html(folders, options.golden, scene, r.rows, bounds, summary, pngs)}});
         }
         write_stdout(options, summary + "\n");
         const bool bounds_ok = std::all_of(bound_checks.begin(), bound_checks.end(), [](const ib::BoundCheck& b) { return b.ok; });

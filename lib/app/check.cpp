@@ -285,6 +285,26 @@ std::vector<MetricsRow> metrics_rows_of_csv(const std::string& text) {
     return rows;
 }
 
+Image difference_heat_map(const Image& approved, const Image& made, int pixel_level) {
+    Image heat(approved.width, approved.height);
+    for (size_t p = 0; p + 3 < approved.rgba.size() && p + 3 < made.rgba.size(); p += 4) {
+        int d = 0;
+        for (size_t ch = 0; ch < 4; ++ch) d = std::max(d, std::abs(int(approved.rgba[p + ch]) - int(made.rgba[p + ch])));
+        uint8_t* out = &heat.rgba[p];
+        if (d == 0) {  // the approved image, faded: luminance pulled three quarters of the way to white
+            const int lum = (299 * approved.rgba[p] + 587 * approved.rgba[p + 1] + 114 * approved.rgba[p + 2]) / 1000;
+            out[0] = out[1] = out[2] = uint8_t(255 - (255 - lum) / 4);
+        } else if (d <= pixel_level) {
+            out[0] = 255, out[1] = 200, out[2] = 120;  // within the level: orange
+        } else {
+            const int k = std::min(255, 96 + d);  // beyond: red, darker the more
+            out[0] = uint8_t(k), out[1] = 0, out[2] = 0;
+        }
+        out[3] = 255;
+    }
+    return heat;
+}
+
 FileCheck compare_file(const std::string& name, const std::string& approved, const std::string& made,
                        const CheckTolerance& tolerance, const PngReader& read_png) {
     FileCheck c;

@@ -62,6 +62,11 @@ FileCheck compare_file(const std::string& name, const std::string& approved, con
 FolderCheck compare_folders(const std::string& approved_dir, const std::string& made_dir,
                             const CheckTolerance& tolerance, const PngReader& read_png, bool partial = false);
 
+// Where two PNGs of one size differ, for a person: the approved image
+// faded to a light grey, pixels that differ by up to `pixel_level` (per
+// channel) in orange, those beyond it in red, brighter the more they differ.
+Image difference_heat_map(const Image& approved, const Image& made, int pixel_level);
+
 // The rows of a metrics report CSV (docs/metrics.md) as far as `check`'s
 // page plots them: frame, kind, E_d, E_f, key_coverage and ink_ratio;
 // cells that are not numbers read as NaN.

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include <tinyxml2.h>
 
 #include "app/flipbook.h"
 #include "app/outputs.h"
 #include "app/scene.h"
+#include "core/error.h"
 #include "core/text.h"
 #include "io/svg_reader.h"
 #include "io/text_file.h"
@@ -76,6 +78,25 @@ std::string check_junit_xml(const FolderCheck& f, const std::vector<BoundCheck>&
 
 namespace {
 
+// The heat map of a PNG that differs, as a data: URI ("" when the two do
+// not read or differ in size: the verdict's detail says so).
+std::string heat_map_uri(const std::string& name, const std::string& approved_dir, const std::string& made_dir,
+                         const ReportPngs& pngs) {
+    try {
+        const Image want = pngs.read((fs::path(approved_dir) / name).string());
+        const Image got = pngs.read((fs::path(made_dir) / name).string());
+        if (want.width != got.width || want.height != got.height) return "";
+        return "data:image/png;base64," + base64(pngs.encode(difference_heat_map(want, got, pngs.pixel_level)));
+    } catch (const Error&) {
+        return "";
+    }
+}
+
+// How bad a verdict is, for the worse of a frame's drawing and PNG.
+int verdict_rank(const std::string& v) {
+    return v == "identical" ? 0 : v == "within" ? 1 : v == "differs" ? 2 : 3;  // 3: missing, extra
+}
+
 // Per frame: the worst value of a metric over the frame's layers.
 FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& rows, double (*value)(const MetricsRow&),
                      bool lowest) {
@@ -98,7 +119,7 @@ FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& row
 
 std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
                               const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
-                              const std::string& summary) {
+                              const std::string& summary, const ReportPngs& pngs) {
     const std::string& made_dir = scene.output.directory;
     std::vector<long> key_frames;
     for (const LayerTrack& t : scene.layers)
@@ -108,10 +129,17 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
         bool approved = false, made = false;
     };
     std::vector<std::pair<long, Entry>> entries;
+    std::map<long, std::string> heat_maps;          // frame -> data: URI
+    std::map<long, std::pair<std::string, std::string>> png_verdicts;  // frame -> a PNG's (verdict, detail)
+    const FrameNaming naming = frame_naming(scene.output);
     const auto add = [&](const std::string& name, const std::string& verdict, const std::string& detail, bool approved,
                          bool made) {
-        const std::optional<long> frame = frame_naming(scene.output).frame_of(name);
+        const std::optional<long> frame = naming.frame_of(name);
         if (frame && lower_extension(name) == ".svg") entries.push_back({*frame, Entry{name, verdict, detail, approved, made}});
+        if (!frame || lower_extension(name) != ".png" || verdict == "identical") return;
+        png_verdicts[*frame] = {verdict, "PNG: " + detail};
+        if (approved && made && pngs.read)
+            if (std::string uri = heat_map_uri(name, approved_dir, made_dir, pngs); !uri.empty()) heat_maps[*frame] = uri;
     };
     for (const FileCheck& f : folders.files)
         add(f.name, f.verdict == Verdict::Identical ? "identical" : f.verdict == Verdict::WithinTolerance ? "within" : "differs",
@@ -131,6 +159,12 @@ std::string check_report_html(const FolderCheck& folders, const std::string& app
         if (e.approved) f.approved_svg = read_text_file((fs::path(approved_dir) / e.name).string());
         f.verdict = e.verdict;
         f.detail = e.detail;
+        if (auto h = heat_maps.find(frame); h != heat_maps.end()) f.heat_map = h->second;
+        // A frame whose drawing matches but whose PNG does not shows the PNG's verdict.
+        if (auto p = png_verdicts.find(frame); p != png_verdicts.end() && verdict_rank(p->second.first) > verdict_rank(f.verdict)) {
+            f.verdict = p->second.first;
+            f.detail = p->second.second;
+        }
         book.frames.push_back(std::move(f));
     }
     // The approved report's series beside the run's, where it is approved.

@@ -2,6 +2,7 @@
 // review page (docs/check.md).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,15 @@ std::string check_junit_xml(const FolderCheck& folders, const std::vector<BoundC
 // The check as a flipbook page (app/flipbook.h): every frame SVG of either
 // folder in frame order (the run's in scene.output.directory), approved and
 // new, its verdict, the scene's keys marked, and the run's metrics with the bounds.
+// With `pngs`, a frame whose PNG differs from the approved one (beyond
+// identical bytes) also shows the difference's heat map (difference_heat_map).
+struct ReportPngs {
+    PngReader read;                                   // null: no heat maps
+    std::function<std::string(const Image&)> encode;  // PNG bytes
+    int pixel_level = CheckTolerance{}.pixel_level;
+};
 std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
                               const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
-                              const std::string& summary);
+                              const std::string& summary, const ReportPngs& pngs = {});
 
 }  // namespace ib

@@ -43,7 +43,7 @@ std::string book_json(const Flipbook& b) {
         s += std::string(i ? "," : "") + "{\"frame\":" + std::to_string(f.frame) + ",\"key\":" + (f.key ? "true" : "false") +
              ",\"svg\":" + script_string(f.svg) + ",\"approved\":" + script_string(f.approved_svg) +
              ",\"verdict\":" + script_string(f.verdict) + ",\"detail\":" + script_string(f.detail) +
-             ",\"review\":" + script_string(f.review) + "}";
+             ",\"review\":" + script_string(f.review) + ",\"heat\":" + script_string(f.heat_map) + "}";
     }
     s += "],\"plots\":[";
     for (size_t i = 0; i < b.plots.size(); ++i) {
@@ -63,6 +63,7 @@ h1 { font-size: 18px; margin: 0 0 4px; }
 #controls label { margin-left: 12px; }
 #views { display: flex; gap: 12px; margin-top: 8px; }
 .view { flex: 1; border: 1px solid #bbb; position: relative; background: #fff; max-width: 900px; }
+.heat { width: 100%; display: block; }
 .view h2 { font-size: 13px; margin: 0; padding: 2px 6px; background: #eee; }
 .stack { position: relative; }
 .stack > div { position: absolute; left: 0; top: 0; width: 100%; }
@@ -130,6 +131,12 @@ const char* const kScript = R"JS(
       views.appendChild(view("new", onion().concat([layer("base", f.svg)])));
       views.appendChild(view("overlay: approved red, new blue",
                              [layer("base approved-tint", f.approved), layer("new-tint", f.svg)]));
+      if (f.heat) {
+        const img = document.createElement("img");
+        img.className = "heat";
+        img.src = f.heat;
+        views.appendChild(view("PNG difference: orange within the level, red beyond", [img]));
+      }
     } else {
       views.appendChild(view("frame", onion().concat([layer("base", f.svg)])));
     }

@@ -22,6 +22,7 @@ struct FlipbookFrame {
     std::string verdict;       // `check`: identical, within, differs, missing, extra; empty for a run
     std::string detail;        // `check`: what differs
     std::string review;        // the review's reasons for the (new) frame; empty: not flagged
+    std::string heat_map;      // `check`: a data: URI of its PNG's difference heat map (empty: none)
 };
 
 // One metric over the frames, with the bounds a check holds it to.

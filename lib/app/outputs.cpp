@@ -145,7 +145,7 @@ void FrameFiles::add(const OutputFrame& f) {
         std::string svg = drawing_to_svg(f.drawing, f.info);
         if (o.html)
             book_.frames.push_back(
-                {f.info.frame, shows_key(f.info), o.svg ? svg : std::move(svg), "", "", "", f.review.text()});
+                {f.info.frame, shows_key(f.info), o.svg ? svg : std::move(svg), "", "", "", f.review.text(), ""});
         if (o.svg) sink_((dir / naming.file_name(f.info.frame, max_frame, "svg")).string(), std::move(svg));
     }
     if (o.json)

@@ -19,6 +19,9 @@ std::string xml_escaped(const std::string& s);
 // `s` without leading and trailing white space.
 std::string_view trim_blanks(std::string_view s);
 
+// `bytes` in base64 (RFC 4648, with padding), as a data: URI holds them.
+std::string base64(const std::string& bytes);
+
 // A path's extension in lower case, with its dot (".svg"); empty when none.
 std::string lower_extension(const std::string& path);
 

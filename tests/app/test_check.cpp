@@ -177,3 +177,17 @@ TEST_CASE("check: replace_folder swaps the whole folder at once", "[app][check]"
     for (const auto& e : fs::directory_iterator(base)) entries += bool(e.path().filename().string().size());
     CHECK(entries == 1);  // no staging folder left
 }
+
+TEST_CASE("check: a PNG difference's heat map marks the pixels that differ", "[app][check]") {
+    Image a(4, 2, 0, 0, 0), b = a;
+    b.pixel(1, 0)[0] = 10;   // within the level
+    b.pixel(2, 1)[1] = 200;  // beyond it
+    const Image heat = difference_heat_map(a, b, 16);
+    REQUIRE(heat.width == 4);
+    CHECK(int(heat.pixel(0, 0)[0]) == int(heat.pixel(0, 0)[1]));  // unchanged: grey
+    CHECK(int(heat.pixel(0, 0)[0]) > 180);                         // faded black
+    CHECK(int(heat.pixel(1, 0)[0]) == 255);                        // orange
+    CHECK(int(heat.pixel(1, 0)[2]) == 120);
+    CHECK(int(heat.pixel(2, 1)[0]) == 255);                        // red: 96 + 200, capped
+    CHECK(int(heat.pixel(2, 1)[1]) == 0);
+}

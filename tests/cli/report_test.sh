@@ -79,5 +79,17 @@ d=$(dom "$report")
 check "check's page: the flagged frames marked" test "$(grep -o 'class="tick review' <<<"$d" | wc -l)" -eq 4
 check "check's page: and listed" test "$(grep -o 'class="review-frame"' <<<"$d" | wc -l)" -eq 4
 shot "$report#review=0" "$shots/check_review.png"
+# A PNG that differs: its heat map beside the drawings. The approved frame
+# 12's PNG is frame 11's.
+"$bin" check "$scene" --format svg,png --golden "$work/gold3" --update -q >/dev/null || exit 1
+cp "$work/gold3/frame_0011.png" "$work/gold3/frame_0012.png"
+"$bin" check "$scene" --format svg,png --golden "$work/gold3" --report "$work/report3" -q >/dev/null
+check "a differing PNG fails the check" test $? -eq 1
+d=$(dom "file://$work/report3/index.html#frame=12")
+check "the PNG's heat map is shown at its frame" grep -q '<img class="heat" src="data:image/png;base64,' <<<"$d"
+check "the frame is marked with the PNG's verdict" grep -q 'title="frame 12: PNG: [0-9.]*% of pixels differ' <<<"$d"
+check "no heat map at an identical frame" bash -c "! grep -q 'class=\"heat\"' <<<\"\$(dom 'file://$work/report3/index.html#frame=11')\""
+shot "file://$work/report3/index.html#frame=12" "$shots/check_heat_map.png"
+
 echo "report_test: $passed passed, $failed failed (screenshots in $shots)"
 [ "$failed" -eq 0 ]

@@ -22,3 +22,13 @@ TEST_CASE("XML text: markup characters escaped, invalid bytes and controls repla
     // (a raw CR in an attribute comes back as LF, or is dropped).
     CHECK(xml_escaped("a\tb\nc\rd") == "a&#9;b&#10;c&#13;d");
 }
+
+TEST_CASE("base64 pads to whole quadruples, as RFC 4648's examples", "[core][text]") {
+    CHECK(base64("") == "");
+    CHECK(base64("f") == "Zg==");
+    CHECK(base64("fo") == "Zm8=");
+    CHECK(base64("foo") == "Zm9v");
+    CHECK(base64("foob") == "Zm9vYg==");
+    CHECK(base64("foobar") == "Zm9vYmFy");
+    CHECK(base64(std::string("\xff\x00\x80", 3)) == "/wCA");
+}
