@@ -2,57 +2,44 @@
 
 #include <cmath>
 
-#include "core/number_format.h"
-#include "io/drawing_json.h"
+#include <nlohmann/json.hpp>
 
 namespace ib {
 
 namespace {
 
-// A JSON string that is safe inside <script>: "</" cannot end the element.
-std::string script_string(const std::string& s) {
-    std::string q = json_quoted(s), out;
-    out.reserve(q.size());
-    for (size_t i = 0; i < q.size(); ++i) {
-        if (q[i] == '<' && i + 1 < q.size() && q[i + 1] == '/') {
-            out += "<\\/";
-            ++i;
-        } else {
-            out += q[i];
-        }
+// (frame, value) pairs; a value that is not finite as null.
+nlohmann::ordered_json series_json(const std::vector<std::pair<long, double>>& points) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (const auto& [frame, value] : points)
+        a.push_back({frame, std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json()});
+    return a;
+}
+
+nlohmann::ordered_json bound_json(const std::optional<double>& v) {
+    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json();
+}
+
+// The page's data: frames and plots, as JSON that is safe inside <script>
+// ("</" cannot end the element; bytes that are not UTF-8 become U+FFFD).
+std::string book_json(const Flipbook& b) {
+    nlohmann::ordered_json j{{"title", b.title}, {"summary", b.summary}};
+    j["frames"] = nlohmann::ordered_json::array();
+    for (const FlipbookFrame& f : b.frames)
+        j["frames"].push_back({{"frame", f.frame}, {"key", f.key}, {"svg", f.svg}, {"approved", f.approved_svg},
+                               {"verdict", f.verdict}, {"detail", f.detail}, {"review", f.review}, {"heat", f.heat_map}});
+    j["plots"] = nlohmann::ordered_json::array();
+    for (const FlipbookPlot& p : b.plots)
+        j["plots"].push_back({{"name", p.name}, {"low", bound_json(p.low)}, {"high", bound_json(p.high)},
+                              {"points", series_json(p.points)}, {"approved", series_json(p.approved)}});
+    const std::string text = j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+    std::string out;
+    out.reserve(text.size());
+    for (size_t i = 0; i < text.size(); ++i) {
+        out += text[i];
+        if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';  // "<\/" in a JSON string is "</"
     }
     return out;
-}
-
-std::string number_or_null(const std::optional<double>& v) { return v ? format_shortest(*v) : "null"; }
-
-// (frame, value) pairs as a JSON array; a value that is not finite as null.
-std::string series_json(const std::vector<std::pair<long, double>>& points) {
-    std::string s = "[";
-    for (size_t k = 0; k < points.size(); ++k)
-        s += std::string(k ? "," : "") + "[" + std::to_string(points[k].first) + "," +
-             number_or_null(std::isfinite(points[k].second) ? std::optional<double>(points[k].second) : std::nullopt) + "]";
-    return s + "]";
-}
-
-// The page's data: frames and plots, as JSON.
-std::string book_json(const Flipbook& b) {
-    std::string s = "{\"title\":" + script_string(b.title) + ",\"summary\":" + script_string(b.summary) + ",\"frames\":[";
-    for (size_t i = 0; i < b.frames.size(); ++i) {
-        const FlipbookFrame& f = b.frames[i];
-        s += std::string(i ? "," : "") + "{\"frame\":" + std::to_string(f.frame) + ",\"key\":" + (f.key ? "true" : "false") +
-             ",\"svg\":" + script_string(f.svg) + ",\"approved\":" + script_string(f.approved_svg) +
-             ",\"verdict\":" + script_string(f.verdict) + ",\"detail\":" + script_string(f.detail) +
-             ",\"review\":" + script_string(f.review) + ",\"heat\":" + script_string(f.heat_map) + "}";
-    }
-    s += "],\"plots\":[";
-    for (size_t i = 0; i < b.plots.size(); ++i) {
-        const FlipbookPlot& p = b.plots[i];
-        s += std::string(i ? "," : "") + "{\"name\":" + script_string(p.name) + ",\"low\":" + number_or_null(p.low) +
-             ",\"high\":" + number_or_null(p.high) + ",\"points\":";
-        s += series_json(p.points) + ",\"approved\":" + series_json(p.approved) + "}";
-    }
-    return s + "]}";
 }
 
 const char* const kStyle = R"CSS(
