@@ -272,6 +272,7 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         const std::string problem = file_prefix_problem(o.name);
         if (!problem.empty()) throw Error(ErrorKind::Usage, "--name: " + problem);
         out.name = o.name;
+        out.pattern.reset();  // the command line's name over a scene file's pattern
     }
     if (!o.frames.empty()) {
         const Parsed<FrameSet> frames = parse_frame_list(o.frames);

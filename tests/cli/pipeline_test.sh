@@ -62,6 +62,28 @@ check "step 0: refused" bash -c "grep -q 'step' '$work/stderr'"
 run 0 "$k1" "$k2" -n 5 -o "$work/old" --frames 2-3 -q
 check "the old A-B form still works" test "$(ls "$work/old" | tr '\n' ' ')" = "frame_0002.svg frame_0003.svg "
 
+# A scene file's output.pattern names its frames; -o DIR keeps it, --name replaces it.
+python3 - "$src/samples/01_style/scene.json" "$work/pattern_scene.json" "$src/samples/01_style" <<'PY'
+import json, os, sys
+d = json.load(open(sys.argv[1]))
+for l in d.get("layers", []):
+    for k in l.get("keys", []):
+        if "drawing" in k: k["drawing"] = os.path.join(sys.argv[3], k["drawing"])
+for k in d.get("keys", []):
+    if "drawing" in k: k["drawing"] = os.path.join(sys.argv[3], k["drawing"])
+d["output"] = {"pattern": "take.%03d.json"}
+json.dump(d, open(sys.argv[2], "w"))
+PY
+run 0 "$work/pattern_scene.json" -o "$work/scene_pattern" -q
+check "output.pattern: JSON frames named by it" test -f "$work/scene_pattern/take.012.json" -a ! -e "$work/scene_pattern/frame_0012.svg"
+run 0 "$work/pattern_scene.json" -o "$work/scene_named" --name shot -q
+check "--name replaces a scene's pattern" test -f "$work/scene_named/shot_0012.json"
+python3 -c "
+import json; d = json.load(open('$work/pattern_scene.json')); d['output'] = {'pattern': 'a##b##'}
+json.dump(d, open('$work/bad_pattern.json', 'w'))"
+run 3 "$work/bad_pattern.json" -o "$work/bad_pattern"
+check "a bad output.pattern: an input error at its JSON pointer" bash -c "grep -q 'bad_pattern.json:/output/pattern: ' '$work/stderr'"
+
 # register -o -: the lattice on stdout.
 run 0 register "$k1" "$k2" -o - -q
 check "register -o -: a lattice on stdout" bash -c "printf '%s' \"\$1\" | grep -q inbetween-lattice" _ "$out"
