@@ -8,7 +8,7 @@ add_executable(inbetween_tests
   io/test_json_value.cpp io/test_drawing_json.cpp io/test_svg_path.cpp
   io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp core/test_job_pool.cpp core/test_parsed.cpp core/test_check.cpp core/test_diagnostics.cpp
   core/test_shared_library.cpp core/test_simd.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
-  io/test_svg_length.cpp io/test_svg_shapes.cpp io/test_xml_error.cpp io/test_frame_info.cpp
+  io/test_svg_length.cpp io/test_svg_shapes.cpp io/test_xml_error.cpp io/test_warp_json.cpp io/test_frame_info.cpp
   density/test_density_map.cpp density/test_density_engine.cpp
   synth/test_candidates.cpp synth/test_selection.cpp synth/test_naive_selection.cpp synth/test_part_selection.cpp
   synth/test_strategy.cpp synth/test_interval_layout.cpp synth/test_consensus.cpp synth/test_frame_preparation.cpp

@@ -428,7 +428,7 @@ Scene make_scene(const Options& o, Warnings& warnings, RerunManifest* manifest) 
         if (!s) throw Error(ErrorKind::Usage, "--timing: expected linear, ease-in, ease-out or ease-in-out");
         set_timing(scene, *s);
     }
-    if (!o.lattices.empty()) set_lattices(scene, o.lattices);
+    if (!o.lattices.empty()) set_lattices(scene, o.lattices, warnings);
     shift_frames(scene, o.frame_offset);
     apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
     select_interval(o, scene);

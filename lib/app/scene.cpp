@@ -285,7 +285,7 @@ static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings
             for (size_t i = 0; i < nintervals; ++i) {
                 JsonObject o(iv.at(i));
                 if (o.has("timing")) track.intervals[i].spacing = parse_spacing(o.get("timing"));
-                if (o.has("lattice")) load_interval_lattice(relative_to(base, o.get("lattice").string()), track.intervals[i]);
+                if (o.has("lattice")) load_interval_lattice(relative_to(base, o.get("lattice").string()), track.intervals[i], warnings);
                 track.intervals[i].hold = o.boolean_or("hold", false);
                 o.finish();
             }
@@ -344,7 +344,7 @@ void set_timing(Scene& scene, const Spacing& spacing) {
         for (IntervalSpec& iv : t.intervals) iv.spacing = spacing;
 }
 
-void set_lattices(Scene& scene, const std::vector<std::string>& files) {
+void set_lattices(Scene& scene, const std::vector<std::string>& files, Warnings& warnings) {
     for (LayerTrack& t : scene.layers) {
         if (files.size() != 1 && files.size() != t.intervals.size())
             throw Error(ErrorKind::Usage, "--lattice: give one file, or one per interval (" +
@@ -353,14 +353,19 @@ void set_lattices(Scene& scene, const std::vector<std::string>& files) {
             IntervalSpec& iv = t.intervals[i];
             iv.stroke_unit[0].clear();
             iv.stroke_unit[1].clear();
-            load_interval_lattice(files[files.size() == 1 ? 0 : i], iv);
+            load_interval_lattice(files[files.size() == 1 ? 0 : i], iv, warnings);
         }
     }
 }
 
 // Lattice units of one interval, with their key-stroke assignments.
-void load_interval_lattice(const std::string& path, IntervalSpec& spec) {
+void load_interval_lattice(const std::string& path, IntervalSpec& spec, Warnings& warnings) {
     LatticeFile file = read_lattice_file(path);
+    if (!file.second_key_folds.empty())  // one warning a file: the first fold, and how many
+        warnings.add("lattice-fold", file.second_key_folds.front() +
+                                         (file.second_key_folds.size() > 1
+                                              ? " (and " + std::to_string(file.second_key_folds.size() - 1) + " more quads)"
+                                              : ""));
     std::vector<LatticeUnit> units;
     for (int side = 0; side < 2; ++side)
         for (int id : file.still_strokes[side]) spec.stroke_unit[side][id] = -1;
@@ -458,7 +463,7 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
             const auto& files = spec.interval_lattice[i];
             auto it = files.find(track.name);
             if (it == files.end()) it = files.find("");
-            if (it != files.end()) load_interval_lattice(it->second, iv);
+            if (it != files.end()) load_interval_lattice(it->second, iv, warnings);
         }
         scene.layers.push_back(std::move(track));
     }

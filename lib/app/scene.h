@@ -111,7 +111,7 @@ Scene parse_scene(const std::string& text, const std::string& path, Warnings& wa
 void respace_keys(Scene& scene, long inbetweens);        // keys at 0, n+1, 2(n+1), ... in every layer
 void shift_frames(Scene& scene, long offset);          // every key frame + offset (--frame-offset)
 void set_timing(Scene& scene, const Spacing& spacing);   // every interval
-void set_lattices(Scene& scene, const std::vector<std::string>& files);  // one for all, or one per interval
+void set_lattices(Scene& scene, const std::vector<std::string>& files, Warnings& warnings);  // one for all, or one per interval
 
 // Builds the layer tracks, one per layer position: keys' layers pair
 // by name when every key names them as the first does (in any order), else
@@ -121,7 +121,7 @@ void set_lattices(Scene& scene, const std::vector<std::string>& files);  // one 
 Scene assemble_scene(const SceneSpec& spec, Warnings& warnings);
 
 // Loads a lattice file into an interval (its warp and stroke assignments).
-void load_interval_lattice(const std::string& path, IntervalSpec& spec);
+void load_interval_lattice(const std::string& path, IntervalSpec& spec, Warnings& warnings);
 
 // Checks what a scene needs before running; throws a Usage or Input error.
 void validate_scene(const Scene& scene);

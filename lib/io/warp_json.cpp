@@ -154,10 +154,14 @@ LatticeFile parse_lattice_json(const std::string& text, const std::string& filen
             Quad quad;
             for (size_t k = 0; k < 4; ++k) quad[k] = int(q.at(k).integer_in(0, long(l.first.size()) - 1));
             // The first key's lattice is the grid strokes are embedded in;
-            // the second is its deformation, which may fold where no stroke
-            // lies (automatic registration's fits do).
+            // the second is its deformation, which an author's lattice may
+            // fold (Frite documents do: 22 quads in three of them).
             const std::string problem = quad_problem(l.first, quad, l.cell);
             if (!problem.empty()) q.fail("on the first key " + problem);
+            const std::string second_problem = quad_problem(l.second, quad, l.cell);
+            if (!second_problem.empty() && second_problem.find("twice") == std::string::npos)
+                file.second_key_folds.push_back(q.loc().str() + ": quad " + std::to_string(i) + " on the second key " +
+                                                second_problem + "; strokes that land there tangle");
             l.quads.push_back(quad);
         }
         if (l.quads.empty()) quads.fail("a unit needs at least one quad");

@@ -25,6 +25,10 @@ struct LatticeUnitFile {
 struct LatticeFile {
     std::vector<LatticeUnitFile> units;
     std::vector<int> still_strokes[2];
+    // Read only: quads turned over on the second key, where strokes that
+    // land there tangle ("FILE:/units/0/quads/12: ..."); a first-key fold is
+    // an error instead (strokes are embedded there).
+    std::vector<std::string> second_key_folds;
 };
 
 LatticeFile parse_lattice_json(const std::string& text, const std::string& filename);

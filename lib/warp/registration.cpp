@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <map>
 #include <set>
 
 #include <Eigen/Eigenvalues>
@@ -412,8 +413,10 @@ public:
     // the mean of its vertices' rotations; and a faint pull to the current
     // positions, which keeps parts without data where they are.
     void add_rigidity(const std::vector<std::pair<int, int>>& edges, const std::vector<double>& angle,
-                      const std::vector<Vec2>& aligned, double w) {
-        for (const auto& [i, j] : edges) {
+                      const std::vector<Vec2>& aligned, double w_all, const std::vector<double>* gain = nullptr) {
+        for (size_t e = 0; e < edges.size(); ++e) {
+            const auto& [i, j] = edges[e];
+            const double w = gain ? w_all * (*gain)[e] : w_all;
             const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
             const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
             const Vec2 r(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
@@ -428,8 +431,8 @@ public:
         }
         for (size_t v = 0; v < l_.second.size(); ++v)
             for (int d = 0; d < 2; ++d) {
-                entries_.emplace_back(int(2 * v) + d, int(2 * v) + d, 1e-6 * w);
-                b_[long(2 * v) + d] += 1e-6 * w * l_.second[v][d];
+                entries_.emplace_back(int(2 * v) + d, int(2 * v) + d, 1e-6 * w_all);
+                b_[long(2 * v) + d] += 1e-6 * w_all * l_.second[v][d];
             }
     }
 
@@ -475,7 +478,7 @@ struct FitInk {
 // nothing), alternating closest points, local rotations and one sparse
 // solve per iteration; w from rigid to flexible over the levels.
 void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, const FitInk& ink,
-                 const RegistrationParams& params) {
+                 const RegistrationParams& params, const std::vector<double>* edge_gain = nullptr) {
     const std::vector<Vec2>& P = ink.P;
     const Ink& key2 = ink.key2;
     const PointIndex& q_index = ink.q_index;
@@ -495,7 +498,7 @@ void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, 
         const double w = rigidity * double(std::max<size_t>(1, pairs.size())) / double(std::max<size_t>(1, edges.size()));
         system.clear();
         system.add_pairs(pairs, at, key2.normals, params.point_to_line);
-        system.add_rigidity(edges, angle, aligned, w);
+        system.add_rigidity(edges, angle, aligned, w, edge_gain);
         if (!system.solve(l.second)) return;
     }
 }
@@ -539,25 +542,161 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
     return moved;
 }
 
+// Whether quad q is turned over or a bow-tie in configuration P.
+bool is_folded(const std::vector<Vec2>& P, const Quad& q) { return quad_twice_area(P, q) <= 0 || quad_is_bowtie(P, q); }
+
+size_t folded_count(const Lattice& l) {
+    return size_t(std::count_if(l.quads.begin(), l.quads.end(), [&](const Quad& q) { return is_folded(l.second, q); }));
+}
+
+// The quads that hold ink: 1 where key 1's points lie (first
+// configuration), 2 where only key 2's do (second configuration: where a
+// quad is folded, only roughly).
+std::vector<char> inked_quads(const Lattice& l, const std::vector<Vec2>& P, const std::vector<Vec2>& Q) {
+    std::vector<char> inked(l.quads.size(), 0);
+    const QuadLocator first(l, l.first), second(l, l.second);
+    for (const Vec2& p : Q)
+        if (const int q = second.locate(p).quad; q >= 0) inked[size_t(q)] = 2;
+    for (const Vec2& p : P)
+        if (const int q = first.locate(p).quad; q >= 0) inked[size_t(q)] = 1;
+    return inked;
+}
+
+// The vertices of `l` that `keep` quads use, renumbered; the other quads and
+// vertices dropped.
+void keep_quads(Lattice& l, const std::vector<char>& keep) {
+    std::vector<int> index(l.first.size(), -1);
+    Lattice out;
+    out.cell = l.cell;
+    for (size_t q = 0; q < l.quads.size(); ++q) {
+        if (!keep[q]) continue;
+        Quad nq;
+        for (size_t k = 0; k < 4; ++k) {
+            int& v = index[size_t(l.quads[q][k])];
+            if (v < 0) {
+                v = int(out.first.size());
+                out.first.push_back(l.first[size_t(l.quads[q][k])]);
+                out.second.push_back(l.second[size_t(l.quads[q][k])]);
+            }
+            nq[k] = v;
+        }
+        out.quads.push_back(nq);
+    }
+    l = std::move(out);
+}
+
+// Jacobi steps of ARAP's global step for the vertices not `held`: each
+// moves to the mean of where its edges' rest shape, turned by their
+// rotation, puts it from its neighbours; until no quad is folded.
+void relax(Lattice& l, const std::vector<Vec2>& aligned, const std::vector<char>& held, int steps) {
+    const std::vector<std::pair<int, int>> edges = lattice_edges(l);
+    std::vector<double> angle;
+    for (int it = 0; it < steps && folded_count(l) > 0; ++it) {
+        local_rotations(l, aligned, edges, angle);
+        std::vector<Vec2> sum(l.second.size(), Vec2(0, 0));
+        std::vector<int> n(l.second.size(), 0);
+        for (const auto& [i, j] : edges) {
+            const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
+            const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
+            const Vec2 r(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
+            sum[size_t(i)] += l.second[size_t(j)] + r, ++n[size_t(i)];
+            sum[size_t(j)] += l.second[size_t(i)] - r, ++n[size_t(j)];
+        }
+        for (size_t v = 0; v < l.second.size(); ++v)
+            if (!held[v] && n[v] > 0) l.second[v] = sum[v] / double(n[v]);
+    }
+}
+
+// A fitted lattice's margin relaxed where it folds: the vertices no inked
+// quad uses (where no ink pulls, the fit can leave the quads turned over)
+// move as rigidly as possible towards the aligned lattice, the inked quads'
+// vertices held. A lattice with no fold is left as it is.
+void relax_margin(Lattice& l, const std::vector<Vec2>& aligned, const std::vector<Vec2>& P, const std::vector<Vec2>& Q) {
+    if (folded_count(l) == 0) return;
+    const std::vector<char> inked = inked_quads(l, P, Q);
+    std::vector<char> held(l.first.size(), 0);
+    for (size_t q = 0; q < l.quads.size(); ++q)
+        if (inked[q])
+            for (int v : l.quads[q]) held[size_t(v)] = 1;
+    relax(l, aligned, held, 200);
+}
+
+// How much worse a fit may get to fold fewer quads (stiffen_folds).
+constexpr double kUnfoldCost = 1.5;
+
+// Quads without key-1 ink still folded are cut off (key-2 ink there
+// follows its nearest quad, as beyond the lattice).
+void cut_folded_margin(Lattice& l, const std::vector<Vec2>& P, const std::vector<Vec2>& Q) {
+    if (folded_count(l) == 0) return;
+    const std::vector<char> inked = inked_quads(l, P, Q);
+    std::vector<char> keep(l.quads.size(), 1);
+    for (size_t q = 0; q < l.quads.size(); ++q)
+        if (inked[q] != 1 && is_folded(l.second, l.quads[q])) keep[q] = 0;
+    keep_quads(l, keep);
+}
+
 // Stage 2 over the rigidities, rigid to flexible: a level is kept only when
 // it brings the ink closer (by level_gain). The fit after the stiff levels
 // (rigidity >= 1) is what says whether the keys show the same shape: softer
 // lattices can fold one shape onto another.
-void fit_levels(Registration& r, const FitInk& ink, const RegistrationParams& params) {
+// Returns the rigidity of the softest level kept (0 when none was).
+double fit_levels(Registration& r, const FitInk& ink, const RegistrationParams& params) {
     const std::vector<Vec2>& P = ink.P;
     const Ink& key2 = ink.key2;
     const PointIndex& q_index = ink.q_index;
     const std::vector<Vec2>& Q = key2.points;
     const std::vector<Vec2> aligned = r.lattice.second;
+    double kept = 0;
     for (double rigidity : params.rigidity) {
         Lattice trial = r.lattice;
         fit_lattice(trial, aligned, rigidity, ink, params);
+        relax_margin(trial, aligned, P, Q);
         const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index);
         if (fit.mean < params.level_gain * r.fit.mean) {
             r.lattice = std::move(trial);
             r.fit = fit;
+            kept = rigidity;
         }
         if (rigidity >= 1) r.stiff_fit = r.fit;
+    }
+    return kept;
+}
+
+// Stage 3, fold-free: no quad turned over on key 2, where it would tangle
+// any stroke that lands there. Where the fit folds quads, the edges of the
+// folded quads are made 4 times stiffer and the level refitted, a round at
+// a time (at most 16): the stiffness grows only where the lattice turns
+// over, and the ink elsewhere keeps its fit. Of the rounds whose residual
+// is at most kUnfoldCost times the fit's, the one with the fewest folds is
+// kept: where the keys' shapes fold onto each other (a sack squashing) a
+// fold-free lattice would carry the ink far from key 2's, and the review
+// flags the frames that keep folds (lattice_fold).
+void stiffen_folds(Registration& r, const std::vector<Vec2>& rest, double rigidity, const FitInk& ink,
+                   const RegistrationParams& params) {
+    size_t best_folds = folded_count(r.lattice);
+    if (best_folds == 0 || rigidity <= 0) return;
+    const double budget = kUnfoldCost * r.fit.mean;
+    const std::vector<std::pair<int, int>> edges = lattice_edges(r.lattice);
+    std::map<std::pair<int, int>, size_t> edge_index;
+    for (size_t e = 0; e < edges.size(); ++e) edge_index[edges[e]] = e;
+    std::vector<double> gain(edges.size(), 1.0);
+    Lattice l = r.lattice;
+    for (int round = 0; round < 16 && best_folds > 0; ++round) {
+        for (const Quad& q : l.quads) {
+            if (!is_folded(l.second, q)) continue;
+            for (int a = 0; a < 4; ++a)
+                for (int b = a + 1; b < 4; ++b)
+                    gain[edge_index[{std::min(q[size_t(a)], q[size_t(b)]), std::max(q[size_t(a)], q[size_t(b)])}]] *= 4;
+        }
+        fit_lattice(l, rest, rigidity, ink, params, &gain);
+        relax_margin(l, rest, ink.P, ink.key2.points);
+        const size_t folds = folded_count(l);
+        if (folds >= best_folds) continue;
+        const RegistrationFit fit = residuals(warp_points(l, ink.P), ink.key2.points, ink.q_index);
+        if (fit.mean > budget) continue;
+        r.lattice = l;
+        r.fit = fit;
+        best_folds = folds;
     }
 }
 
@@ -612,7 +751,10 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     r.fit = r.stiff_fit = r.global_fit;
     const FitInk ink{P, ink2, q_index};
     if (params.coarse_factor > 1) fit_coarse(r, a, ink, params);
-    fit_levels(r, ink, params);
+    const std::vector<Vec2> level_rest = r.lattice.second;
+    const double softest = fit_levels(r, ink, params);
+    stiffen_folds(r, level_rest, softest, ink, params);  // stage 3: fold-free where it costs little
+    cut_folded_margin(r.lattice, P, Q);
     return r;
 }
 

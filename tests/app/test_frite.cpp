@@ -298,8 +298,11 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
                 within);
     CHECK(compared >= 10);
     CHECK(sum_chosen < 0.2 * sum_in_place);
-    CHECK(sum_chosen < 0.55 * sum_stored);  // measured 0.47x
-    CHECK(within * 20 >= compared * 14);    // measured 15 of 20
+    // Measured 0.47x and 15 of 20 before fits were made fold-free (stage 3,
+    // docs/method.md "Automatic registration": folds 847 -> 136 on the
+    // documents' key pairs, for a residual 16% higher); 0.61x and 11 of 20 since.
+    CHECK(sum_chosen < 0.7 * sum_stored);
+    CHECK(within * 20 >= compared * 10);
 }
 
 TEST_CASE("a Frite document of keys only is registered from its strokes, not cross-faded", "[app][frite][shared][registration]") {

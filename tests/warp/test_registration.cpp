@@ -7,6 +7,8 @@
 #include "geom/resample.h"
 #include "warp/lattice_warp.h"
 #include "warp/registration.h"
+#include "io/drawing_file.h"
+#include "support.h"
 
 using namespace ib;
 
@@ -200,4 +202,21 @@ TEST_CASE("a straight or symmetric drawing registers with the least motion, not 
     CHECK(glm::length(moved.front() - Vec2(100, 60)) < 30);
     CHECK(glm::length(moved.back() - Vec2(400, 480)) < 30);
     CHECK(r.fit.mean < 3);
+}
+
+TEST_CASE("a fit folds no quad on key 2, on any sample pair", "[warp][registration]") {
+    // 01, 02 and 07 folded 2, 5 and 3 quads at the edge of their ink before
+    // the fit unfolded them (docs/method.md, "Automatic registration").
+    for (const char* sample : {"01_style", "02_style_change", "03_thickness", "04_moving", "06_table2", "07_table2_large"}) {
+        INFO(sample);
+        Warnings w;
+        const Drawing k1 = read_drawing_file(test::source_path(std::string("samples/") + sample + "/key1.json"), w);
+        const Drawing k2 = read_drawing_file(test::source_path(std::string("samples/") + sample + "/key2.json"), w);
+        const Registration r = register_keys(k1.layers[0].strokes, k2.layers[0].strokes);
+        size_t folded = 0;
+        for (const Quad& q : r.lattice.quads)
+            folded += quad_twice_area(r.lattice.second, q) <= 0 || quad_is_bowtie(r.lattice.second, q);
+        CHECK(folded == 0);
+        CHECK(r.fit.mean < 0.8 * r.identity_fit.mean);  // still a fit worth using
+    }
 }
