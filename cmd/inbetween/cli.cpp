@@ -344,6 +344,7 @@ static void register_unregistered(const Options& o, Scene& scene, Warnings& warn
     RegistrationRequest request(register_mode(o));
     request.frames = scene.output.frames;
     request.max_lattice_quads = limits.lattice_quads;
+    request.threads = o.threads;
     register_intervals(scene, request, warnings);
 }
 

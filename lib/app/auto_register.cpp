@@ -1,11 +1,14 @@
 #include "app/auto_register.h"
 
 #include <algorithm>
+#include <cstring>
+#include <map>
 #include <memory>
 
 #include "app/limits.h"
 #include "app/run_plan.h"
 #include "app/scene.h"
+#include "core/job_pool.h"
 #include "core/number_format.h"
 #include "warp/lattice_warp.h"
 
@@ -76,44 +79,136 @@ Registration register_layer_interval(const LayerTrack& track, size_t interval, d
     return register_keys(track.keys[interval].strokes, track.keys[interval + 1].strokes, params);
 }
 
-void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings) {
-    const RegisterMode mode = request.mode;
+namespace {
+
+// One interval to register, and the fit it gets.
+struct PendingFit {
+    size_t layer = 0, interval = 0;
+    size_t fit = 0;  // index into the distinct fits
+};
+
+// The fit of one pair of keys: in place, and the lattice when they are apart.
+struct PairFit {
+    IntervalRegistration record;
+    std::optional<Registration> registration;  // when fitted
+};
+
+// Whether two keys' strokes have the same points (what a fit reads).
+bool same_points(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
+    if (a.size() != b.size()) return false;
+    for (size_t i = 0; i < a.size(); ++i)
+        if (a[i].points != b[i].points) return false;
+    return true;
+}
+
+// A fingerprint of a key's points, for finding keys drawn alike.
+uint64_t points_hash(const std::vector<Stroke>& strokes) {
+    uint64_t h = 0xcbf29ce484222325ull;
+    const auto mix = [&h](uint64_t v) { h = (h ^ v) * 0x100000001b3ull; };
+    for (const Stroke& s : strokes) {
+        mix(s.points.size());
+        for (const Vec2& p : s.points) {
+            uint64_t x, y;
+            std::memcpy(&x, &p.x, sizeof x);
+            std::memcpy(&y, &p.y, sizeof y);
+            mix(x);
+            mix(y);
+        }
+    }
+    return h;
+}
+
+PairFit fit_pair(const LayerTrack& track, size_t i, double cell, long max_lattice_quads) {
+    PairFit f;
+    RegistrationParams params;
+    f.record.in_place = f.record.fit = in_place_fit(track.keys[i].strokes, track.keys[i + 1].strokes, params);
+    // In place, nothing to fit: the keys' ink lies together, or one key's
+    // ink lies on the other's and the rest is drawn on or taken away (roots
+    // that grow, a line that goes: a fit would drag the drawing onto the new ink).
+    if (std::min(f.record.in_place.forward, f.record.in_place.backward) <= kInPlaceCells * cell) return f;
+    f.registration = register_layer_interval(track, i, cell, max_lattice_quads);
+    f.record.fit = f.registration->fit;
+    f.record.used = f.registration->fit.mean < kRegistrationGain * f.registration->identity_fit.mean;
+    return f;
+}
+
+// The intervals `request` asks to register, each with the index of its
+// distinct pair of keys (keys drawn alike, as in a cycle, are fitted once).
+std::vector<PendingFit> pending_fits(const Scene& scene, const RegistrationRequest& request,
+                                     std::vector<std::pair<size_t, size_t>>& distinct, Warnings& warnings) {
+    std::vector<PendingFit> pending;
+    std::map<std::pair<uint64_t, uint64_t>, std::vector<size_t>> by_hash;  // -> indices into distinct
     const double cell = scene.params.density.lattice_cell;
-    for (LayerTrack& track : scene.layers)
+    for (size_t l = 0; l < scene.layers.size(); ++l) {
+        const LayerTrack& track = scene.layers[l];
         for (size_t i = 0; i < track.intervals.size(); ++i) {
-            IntervalSpec& spec = track.intervals[i];
+            const IntervalSpec& spec = track.intervals[i];
             if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
             // Needed when the run makes one of its inbetweens, or its second
             // key (whose metrics row measures the pop into it).
             if (!interval_needed(request.frames, track.keys[i].frame, track.keys[i + 1].frame, true)) continue;
             if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
-            if (mode == RegisterMode::None) {
+            if (request.mode == RegisterMode::None) {
                 warn_if_unregistered(track, i, cell, warnings);
                 continue;
             }
-            IntervalRegistration& record = spec.registration.emplace();
-            RegistrationParams params;
-            record.in_place = record.fit = in_place_fit(track.keys[i].strokes, track.keys[i + 1].strokes, params);
-            // In place, nothing to fit: the keys' ink lies together, or one
-            // key's ink lies on the other's and the rest is drawn on or taken
-            // away (roots that grow, a line that goes: a fit would drag the
-            // drawing onto the new ink).
-            if (std::min(record.in_place.forward, record.in_place.backward) <= kInPlaceCells * cell) continue;
-            const Registration r = register_layer_interval(track, i, cell, request.max_lattice_quads);
-            record.fit = r.fit;
-            record.used = r.fit.mean < kRegistrationGain * r.identity_fit.mean;
-            if (record.used) {
-                spec.lattice = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{r.lattice, Spacing::linear(), {}}});
-                // Every stroke follows the fitted lattice (a still lattice's
-                // groups are dropped); key-2 ink beyond it follows its nearest quad.
-                spec.stroke_unit[0].clear();
-                spec.stroke_unit[1].clear();
-                spec.require_unit = false;
-                spec.allow_outside = true;
+            std::vector<size_t>& same = by_hash[{points_hash(track.keys[i].strokes), points_hash(track.keys[i + 1].strokes)}];
+            size_t fit = distinct.size();
+            for (size_t d : same) {
+                const LayerTrack& t = scene.layers[distinct[d].first];
+                const size_t k = distinct[d].second;
+                if (same_points(t.keys[k].strokes, track.keys[i].strokes) &&
+                    same_points(t.keys[k + 1].strokes, track.keys[i + 1].strokes))
+                    fit = d;
             }
-            const std::string problem = registration_problem(record.used ? r.stiff_fit : r.identity_fit, cell);
-            if (!problem.empty()) warnings.add("registration-poor", interval_name(track, i) + ": " + problem);
+            if (fit == distinct.size()) {
+                same.push_back(fit);
+                distinct.emplace_back(l, i);
+            }
+            pending.push_back({l, i, fit});
         }
+    }
+    return pending;
+}
+
+}  // namespace
+
+void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings) {
+    std::vector<std::pair<size_t, size_t>> distinct;  // (layer, interval) of each distinct pair of keys
+    const std::vector<PendingFit> pending = pending_fits(scene, request, distinct, warnings);
+    // The distinct fits on the pool, in parallel; each depends on its keys alone.
+    const double cell = scene.params.density.lattice_cell;
+    std::vector<PairFit> fits(distinct.size());
+    JobPool pool(distinct.size(), request.threads, [&](size_t d) {
+        fits[d] = fit_pair(scene.layers[distinct[d].first], distinct[d].second, cell, request.max_lattice_quads);
+    });
+    pool.start();
+    pool.join();
+    // One warp per distinct fit, shared by the intervals that use it (its
+    // ARAP precomputation is made once).
+    std::vector<std::shared_ptr<const LatticeWarp>> warps(fits.size());
+    for (const PendingFit& p : pending) {
+        LayerTrack& track = scene.layers[p.layer];
+        IntervalSpec& spec = track.intervals[p.interval];
+        const PairFit& f = fits[p.fit];
+        spec.registration = f.record;
+        if (!f.registration) continue;
+        if (f.record.used) {
+            std::shared_ptr<const LatticeWarp>& warp = warps[p.fit];
+            if (!warp)
+                warp = std::make_shared<LatticeWarp>(std::vector<LatticeUnit>{{f.registration->lattice, Spacing::linear(), {}}});
+            spec.lattice = warp;
+            // Every stroke follows the fitted lattice (a still lattice's
+            // groups are dropped); key-2 ink beyond it follows its nearest quad.
+            spec.stroke_unit[0].clear();
+            spec.stroke_unit[1].clear();
+            spec.require_unit = false;
+            spec.allow_outside = true;
+        }
+        const std::string problem =
+            registration_problem(f.record.used ? f.registration->stiff_fit : f.registration->identity_fit, cell);
+        if (!problem.empty()) warnings.add("registration-poor", interval_name(track, p.interval) + ": " + problem);
+    }
 }
 
 }  // namespace ib

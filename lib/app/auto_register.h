@@ -49,9 +49,11 @@ struct RegistrationRequest {
     RegisterMode mode;
     FrameSet frames;
     long max_lattice_quads = LONG_MAX;
+    int threads = 1;  // fits run in parallel; the result does not depend on it
 };
 
-// Throws a Limit error (lattice-quads) before a fit that would exceed it.
+// Keys drawn alike (the same points, as in a cycle) are fitted once. Throws
+// a Limit error (lattice-quads) before a fit that would exceed it.
 void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings);
 
 // Why a fit is poor ("the keys do not register (...)"), empty when it is not.

@@ -168,6 +168,32 @@ TEST_CASE("keys that do not line up are registered, or warned about with --regis
     CHECK_FALSE(same.layers[0].intervals[0].lattice);
 }
 
+TEST_CASE("keys drawn alike are fitted once, whatever the thread count", "[app][scene]") {
+    // Five keys alternating between a drawing and itself moved: intervals 0
+    // and 2 (a -> b), 1 and 3 (b -> a) share their fits.
+    SceneSpec s = two_keys(Vec2(150, 0));
+    s.keys = {s.keys[0], s.keys[1], s.keys[0], s.keys[1], s.keys[0]};
+    s.key_paths = {"a", "b", "a", "b", "a"};
+    s.key_frames = {0, 5, 10, 15, 20};
+    Warnings w;
+    Scene one = assemble_scene(s, w), two = assemble_scene(s, w);
+    RegistrationRequest request;
+    register_intervals(one, request, w);
+    request.threads = 2;
+    register_intervals(two, request, w);
+    const auto& iv = one.layers[0].intervals;
+    REQUIRE(iv[0].lattice);
+    REQUIRE(iv[1].lattice);
+    CHECK(iv[0].lattice == iv[2].lattice);  // one warp, shared
+    CHECK(iv[1].lattice == iv[3].lattice);
+    CHECK(iv[0].lattice != iv[1].lattice);
+    for (size_t i = 0; i < 4; ++i) {
+        const Lattice& a = iv[i].lattice->unit(0).lattice;
+        const Lattice& b = two.layers[0].intervals[i].lattice->unit(0).lattice;
+        CHECK(a.second == b.second);  // the same fit on 2 threads
+    }
+}
+
 TEST_CASE("a lattice that never moves registers nothing: its keys are fitted, a moving one wins", "[app][scene]") {
     // A Frite document of keys only: each group has a lattice, never
     // deformed onto the next key (hand/keys.xml).
