@@ -357,6 +357,43 @@ cases.append(("good.json", "@good --format svg,", 2, "an empty item"))
 cases.append(("/dev/zero", "@good", 3, "input limit"))
 cases.append(("missing_file.json", "@good", 3, "missing_file.json"))
 cases.append((".", "@good", 3, "directory"))
+# Pipeline conventions (issue 39): frame lists, offsets, patterns, logs and reruns.
+cases.append(("good.json", "@good --frames 1-3,2-4", 2, "overlap"))
+cases.append(("good.json", "@good --frames 1-5x0", 2, "a step >= 1"))
+cases.append(("good.json", "@good --frames 5-2", 2, "the range is empty"))
+cases.append(("good.json", "@good --frames ,", 2, "expected a frame number"))
+cases.append(("good.json", "@good --frames 1-x", 2, "last frame"))
+cases.append(("good.json", "@good --frames 99999999999999999999", 2, "expected a frame number"))
+cases.append(("good.json", "@good --frames 1x2", 2, "a step needs a range"))
+cases.append(("good.json", "@good --frames 0-100000x7,3", 2, "overlap"))
+cases.append(("good.json", "@good --frames 0-24x5,30", 0, ""))
+cases.append(("good.json", "@good --frame-offset -5", 2, "--frame-offset"))
+cases.append(("good.json", "@good --frame-offset 1e99", 2, "--frame-offset"))
+cases.append(("good.json", "@good --frame-offset 99999999 --frames 99999999-", 0, ""))
+cases.append(("good.json", "@good @no-o -o @out/a##b##.svg", 2, "two frame numbers"))
+cases.append(("good.json", "@good @no-o -o @out/f.####.exr", 2, "not .exr"))
+cases.append(("good.json", "@good @no-o -o @out/f.####.svg --name x", 2, "a pattern already"))
+cases.append(("good.json", "@good @no-o -o @out/f.####.png --format svg", 0, ""))
+cases.append(("good.json", "@good --log xml", 2, "--log"))
+cases.append(("good.json", "@good --changed-only --frames 1-2", 2, "--changed-only"))
+cases.append(("good.json", "@good --changed-only --interval 0", 2, "--changed-only"))
+cases.append(("good.json", "@good --changed-only --sheet", 2, "need every frame"))
+cases.append(("good.json", "@good --changed-only --metrics @out/m.csv", 2, "need every frame"))
+case("scene_bad_pattern.json", scene(output={"pattern": "f.#.@.svg"}), 3, "/output/pattern", partner=False)
+case("scene_pattern_and_name.json", scene(output={"pattern": "f.####.svg", "name": "f"}), 3, "/output/pattern",
+     partner=False)
+case("scene_pattern_format.json", scene(output={"pattern": "f.%04d.gif"}), 3, "/output/pattern", partner=False)
+case("scene_pattern_slash.json", scene(output={"pattern": "a/f.####.svg"}), 3, "/output/pattern", partner=False)
+# A lattice folded on its second key is read, with a warning; on its first, refused.
+# (A second quad beside the ink, turned over on the second key.)
+GRID2 = [[0, 0], [100, 0], [200, 0], [0, 100], [100, 100], [200, 100]]
+lattice_case("lattice_second_folded.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    {"cell": 32, "quads": [[0, 1, 4, 3], [1, 2, 5, 4]], "first": GRID2,
+     "second": GRID2[:2] + [[40, 0]] + GRID2[3:5] + [[40, 100]]}]}, 0, "")
+bad = json.loads(json.dumps(LATTICE))
+bad["units"][0]["first"] = [[0, 0], [100, 0], [0, 100], [100, 100]]
+lattice_case("lattice_first_folded.json", bad, 3, "on the first key is a bow-tie")
+cases.append(("register:good.json", "@good @no-o -o -", 0, ""))
 
 with open(here / "cases.tsv", "w") as f:
     f.write("# file\targuments (@good: good.json, @NAME: a corpus file)\texit code\tmessage fragment\n")
