@@ -160,7 +160,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->check(kFinite)->check(CLI::Range(0.0, 1000.0));
     app.add_option("--limit", o.limits,
                    "Raise or lower a resource limit: NAME=N (points-per-stroke, strokes-per-key, frames, "
-                   "candidate-points-per-key, lattice-quads; docs/cli.md)");
+                   "candidate-points-per-key, lattice-quads, grid-cells; docs/cli.md)");
     app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off --stamp-step 2.5");
     app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
         ->check(CLI::Range(0, 10000));
@@ -310,9 +310,8 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         const bool other_coverage = !o.coverage.empty() && params.rule.criterion != CoverageCriterion::Paper;
         const bool other_budget = !o.budget.empty() && params.rule.budget != LengthBudget::Paper;
         if (other_coverage || other_budget)
-            throw Error(ErrorKind::Usage, std::string(other_coverage ? "--coverage " + o.coverage : "--budget " + o.budget) +
-                                              ": applies to --selection exact only; batched selection (Algorithm 2) "
-                                              "ranks by C and stops at L >= L*, the paper's rule");
+            throw Error(ErrorKind::Usage,
+                        (other_coverage ? "--coverage " + o.coverage : "--budget " + o.budget) + ": " + kBatchedRuleOnly);
     }
     if (o.key_fade >= 0) params.key_fade = o.key_fade;
     if (o.stamp_step > 0) params.density.resample_step = o.stamp_step;

@@ -29,10 +29,10 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene);
 std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vector<EvaluatedStrategy>& strategies,
                                             const RunOptions& options);
 
-// The summary table: mean, median and 95th percentile per metric per strategy.
 // Inbetween and key rows of a run, by frame then layer.
 std::vector<MetricsRow> all_rows(const PlotSeries& s);
 
+// The summary table: mean, median and 95th percentile per metric per strategy.
 std::string summary_table(const std::vector<PlotSeries>& runs);
 
 }  // namespace ib

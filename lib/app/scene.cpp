@@ -76,7 +76,7 @@ static void read_parameters(const JsonValue& v, SceneSpec& scene) {
     if (p.selection == Selection::Batched)
         for (const char* key : {"coverage", "budget"})
             if (o.has(key) && o.get(key).string() != "paper")
-                o.get(key).fail("applies to \"selection\": \"exact\" only; \"batched\" (Algorithm 2) ranks by C and stops at L >= L*, the paper's rule");
+                o.get(key).fail(kBatchedRuleOnly);
     if (o.has("key_fade")) p.key_fade = o.get("key_fade").number_in(0, 1);
     if (o.has("filter_level")) p.candidates.filter_level = o.get("filter_level").number_in(0, 0.99);
     if (o.has("consensus")) p.rule.consensus = o.get("consensus").number_in(0, 1000);

@@ -24,8 +24,6 @@ struct Provenance {
     int candidate = -1;   // index of the candidate among that key stroke's
 };
 
-// A polyline with per-point pressure. The drawn width at point i is
-// thickness * pressure[i].
 // What every reader accepts (docs/formats.md): canvas coordinates within
 // ±kMaxCoordinate px (beyond that they are no drawing and would overflow the
 // grid arithmetic), canvas sizes and stroke widths up to kMaxCanvasSize px.
@@ -33,6 +31,8 @@ constexpr double kMaxCoordinate = 1e7;
 constexpr double kMaxCanvasSize = 1e6;
 constexpr double kMaxStrokeWidth = 1e6;
 
+// A polyline with per-point pressure. The drawn width at point i is
+// thickness * pressure[i] (thickness where pressure is empty).
 struct Stroke {
     int id = 0;
     std::vector<Vec2> points;

@@ -159,8 +159,6 @@ std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFr
     return select_part(params_, {pf.cands, eligible, part.targets}, engine_, selected, profile_, rebuild);
 }
 
-// Stages 4-7 for one part: D*, the strategy's kept strokes, the picks, the
-// output strokes (and the ink budget's widths); `shown` marks its strokes.
 // Stage 3 for what the part may keep or pick (its kept strokes are warped
 // already): the other candidates are never read at this frame. The longest
 // and shortest of them are the frame's.
@@ -182,6 +180,8 @@ void IntervalSynthesis::warp_considered(PreparedFrame& pf, const PartFrame& part
     for (size_t g : part.kept_ids) consider(g);
 }
 
+// Stages 4-7 for one part: D*, the strategy's kept strokes, the picks, the
+// output strokes (and the ink budget's widths); `shown` marks its strokes.
 void IntervalSynthesis::synthesize_part(int fi, PreparedFrame& pf, PartFrame& part, std::vector<char>& eligible,
                                         std::vector<char>& shown, FrameSynthesis& out) {
     PhaseTimer timer(profile_);

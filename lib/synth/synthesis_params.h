@@ -67,4 +67,9 @@ inline double ink_offset_for(const SynthesisParams& p) {
     return p.selection == Selection::Batched ? std::numeric_limits<double>::infinity() : p.candidates.max_ink_offset;
 }
 
+// Batched selection (Algorithm 2) has the paper's rule only: C, stop at
+// L >= L*. Why a --coverage or --budget other than "paper" contradicts it.
+inline const char* const kBatchedRuleOnly =
+    "applies to exact selection only; batched selection (Algorithm 2) ranks by C and stops at L >= L*, the paper's rule";
+
 }  // namespace ib
