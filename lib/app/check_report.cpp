@@ -1,6 +1,7 @@
 #include "app/check_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -105,6 +106,7 @@ FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& row
     for (const MetricsRow& r : rows) {
         if (r.key) continue;
         const double v = value(r);
+        if (!std::isfinite(v)) continue;  // a cell an approved report lacks
         if (!p.points.empty() && p.points.back().first == r.frame) {
             double& w = p.points.back().second;
             w = lowest ? std::min(w, v) : std::max(w, v);
