@@ -84,38 +84,42 @@ void print_thread_rows(const std::vector<Workload>& workloads, int reps) {
 
 }  // namespace
 
-// Automatic registration of many short intervals whose keys barely differ
-// (sample 01's two keys, drawn in place, alternating over 200 keys): what a
-// long scene of keys at every frame or two pays before any synthesis.
-void many_short_intervals(const std::string& samples, int reps) {
+// Automatic registration of `keys` keys alternating between a sample's two
+// keys (`threads` workers): what a long scene of keys at every frame or two
+// pays before any synthesis. Sample 01's keys are drawn in place (no fit);
+// sample 04's lie 200 px apart (every interval is fitted, each distinct pair
+// once).
+void alternating_intervals(const std::string& samples, const std::string& sample, int keys, int threads,
+                           const char* label, int reps) {
     ib::Warnings warnings;
-    const ib::Drawing k1 = ib::read_drawing_file(samples + "/01_style/key1.json", warnings);
-    const ib::Drawing k2 = ib::read_drawing_file(samples + "/01_style/key2.json", warnings);
-    constexpr int kKeys = 201;
+    const ib::Drawing k1 = ib::read_drawing_file(samples + "/" + sample + "/key1.json", warnings);
+    const ib::Drawing k2 = ib::read_drawing_file(samples + "/" + sample + "/key2.json", warnings);
     ib::Scene scene;
     scene.width = k1.width;
     scene.height = k1.height;
     ib::LayerTrack track;
-    for (int k = 0; k < kKeys; ++k) {
+    for (int k = 0; k < keys; ++k) {
         ib::LayerKey key;
         key.frame = 2 * k;
         key.strokes = (k % 2 ? k2 : k1).layers[0].strokes;
         track.keys.push_back(std::move(key));
     }
-    track.intervals.resize(kKeys - 1);
+    track.intervals.resize(size_t(keys) - 1);
     scene.layers.push_back(track);
     std::vector<double> times;
     size_t fitted = 0;
+    ib::RegistrationRequest request;
+    request.threads = threads;
     for (int rep = 0; rep < reps; ++rep) {
         ib::Scene s = scene;
         const auto t0 = Clock::now();
-        ib::register_intervals(s, ib::RegisterMode::Auto, warnings);
-        times.push_back(seconds_since(t0) / (kKeys - 1));
+        ib::register_intervals(s, request, warnings);
+        times.push_back(seconds_since(t0) / (keys - 1));
         fitted = 0;
         for (const ib::IntervalSpec& iv : s.layers[0].intervals) fitted += iv.registration && iv.registration->used;
     }
-    std::printf("%-40s %14.2f   (%d intervals, %zu fitted)\n", "registration of short intervals, ms each",
-                median(times) * 1e3, kKeys - 1, fitted);
+    std::printf("%-40s %14.2f   (%d intervals, %zu fitted, %d threads)\n", label, median(times) * 1e3, keys - 1,
+                fitted, threads);
 }
 
 int main(int argc, char** argv) {
@@ -374,7 +378,8 @@ int main(int argc, char** argv) {
             std::printf("%-40s %14.1f   (residual %.2f px, in place %.2f px)\n", label.c_str(), median(times) * 1e3,
                         r.fit.mean, r.identity_fit.mean);
         }
-        many_short_intervals(samples, reps);
+        alternating_intervals(samples, "01_style", 201, 1, "registration of short intervals, ms each", reps);
+        alternating_intervals(samples, "04_moving", 800, 2, "registration of 799 alternating, ms each", reps);
         std::printf("%-40s %14ld\n", "peak memory (max RSS), KiB", peak_rss_kb());
     } catch (const ib::Error& e) {
         std::fprintf(stderr, "inbetween_bench: %s\n", e.what());
