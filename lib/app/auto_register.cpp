@@ -1,13 +1,13 @@
 #include "app/auto_register.h"
 
 #include <algorithm>
-#include <cstring>
 #include <map>
 #include <memory>
 
 #include "app/limits.h"
 #include "app/run_plan.h"
 #include "app/scene.h"
+#include "core/fingerprint.h"
 #include "core/job_pool.h"
 #include "core/number_format.h"
 #include "warp/lattice_warp.h"
@@ -103,19 +103,12 @@ bool same_points(const std::vector<Stroke>& a, const std::vector<Stroke>& b) {
 
 // A fingerprint of a key's points, for finding keys drawn alike.
 uint64_t points_hash(const std::vector<Stroke>& strokes) {
-    uint64_t h = 0xcbf29ce484222325ull;
-    const auto mix = [&h](uint64_t v) { h = (h ^ v) * 0x100000001b3ull; };
+    Fingerprint f;
     for (const Stroke& s : strokes) {
-        mix(s.points.size());
-        for (const Vec2& p : s.points) {
-            uint64_t x, y;
-            std::memcpy(&x, &p.x, sizeof x);
-            std::memcpy(&y, &p.y, sizeof y);
-            mix(x);
-            mix(y);
-        }
+        f.add(long(s.points.size()));
+        for (const Vec2& p : s.points) f.add_bits(p.x).add_bits(p.y);
     }
-    return h;
+    return f.value();
 }
 
 PairFit fit_pair(const LayerTrack& track, size_t i, double cell, long max_lattice_quads) {

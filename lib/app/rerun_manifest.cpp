@@ -1,36 +1,17 @@
 #include "app/rerun_manifest.h"
 
-#include <cstdio>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
 
 #include "app/scene_writer.h"
+#include "core/fingerprint.h"
 #include "io/warp_json.h"
 #include "synth/strategy.h"
 
 namespace ib {
 
 namespace {
-
-// FNV-1a, 64 bits: a content fingerprint (edits, not adversaries).
-class Fingerprint {
-public:
-    Fingerprint& add(const std::string& s) {
-        for (unsigned char c : s) h_ = (h_ ^ c) * 0x100000001b3ull;
-        h_ = (h_ ^ 0xff) * 0x100000001b3ull;  // a separator: ("ab", "c") differs from ("a", "bc")
-        return *this;
-    }
-    Fingerprint& add(long v) { return add(std::to_string(v)); }
-    std::string hex() const {
-        char buf[17];
-        std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h_));
-        return buf;
-    }
-
-private:
-    uint64_t h_ = 0xcbf29ce484222325ull;
-};
 
 // What every frame depends on: the program, canvas, frames, seed, method and outputs.
 std::string options_hash(const Scene& scene, const std::string& version) {
