@@ -116,7 +116,8 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                    "Only make and write these frames: comma-separated A, A-B, A-BxN (every Nth) or A- "
                    "(the same bytes as in a whole run)");
     app.add_option("--frame-offset", o.frame_offset,
-                   "Number the frames from the first key's frame + N (e.g. 1001); --frames counts in these numbers")
+                   "Add N to every frame number (keys on the command line then start at N, e.g. 1001); --frames "
+                   "counts in these numbers")
         ->check(CLI::Range(0L, 99999999L));
     app.add_option("--interval", o.interval,
                    "Only make and write farm job K: key interval K's frames (inbetween plan lists them)")
@@ -235,18 +236,10 @@ static void apply_output_path(const Options& o, OutputOptions& out) {
         out.directory = o.output;
         return;
     }
-    const Parsed<FrameNaming> naming = parse_frame_pattern(file);
-    if (!naming) throw Error(ErrorKind::Usage, "-o: " + naming.error().message);
-    const std::string problem = file_prefix_problem(file);
-    if (!problem.empty()) throw Error(ErrorKind::Usage, "-o: " + problem);
     if (!o.name.empty()) throw Error(ErrorKind::Usage, "--name: -o names the frames with a pattern already");
+    const std::string problem = use_frame_pattern(out, file, !o.formats.empty());
+    if (!problem.empty()) throw Error(ErrorKind::Usage, "-o: " + problem);
     out.directory = path.has_parent_path() ? path.parent_path().string() : ".";
-    out.pattern = *naming;
-    out.name = naming->shot_name();
-    if (o.formats.empty() && !naming->extension.empty()) {
-        out.svg = out.json = out.png = false;
-        enable_output_format(out, naming->extension);
-    }
 }
 
 // Options that apply to the scene whatever it was built from.
@@ -374,13 +367,22 @@ static void select_changed(const Options& o, Scene& scene, RerunManifest* manife
     if (fs::is_regular_file(path, ec)) before = parse_manifest(read_text_file(path));
     const FrameNaming naming = frame_naming(out);
     const fs::path dir = out.directory;
+    const std::pair<bool, const char*> formats[] = {{out.svg, "svg"}, {out.json, "json"}, {out.png, "png"}};
     scene.output.frames = changed_frames(*manifest, before, [&](long f) {
-        for (const char* ext : {"svg", "json", "png"}) {
-            const bool wanted = std::string(ext) == "svg" ? out.svg : std::string(ext) == "json" ? out.json : out.png;
+        for (const auto& [wanted, ext] : formats)
             if (wanted && !fs::is_regular_file(dir / naming.file_name(f, scene.last_frame, ext), ec)) return false;
-        }
         return true;
     });
+}
+
+// What every scene gets, whatever it was built from: the frame offset, the
+// command line's options, the frames to make, then registration of those.
+static void finish_scene(const Options& o, Scene& scene, Warnings& warnings, RerunManifest* manifest) {
+    shift_frames(scene, o.frame_offset);
+    apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
+    select_interval(o, scene);
+    select_changed(o, scene, manifest);
+    register_unregistered(o, scene, warnings);
 }
 
 Scene make_scene(const Options& o, Warnings& warnings, RerunManifest* manifest) {
@@ -388,11 +390,7 @@ Scene make_scene(const Options& o, Warnings& warnings, RerunManifest* manifest) 
         if (o.inbetweens >= 0 || !o.lattices.empty() || !o.timing.empty())
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
         Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0]);
-        shift_frames(scene, o.frame_offset);
-        apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
-        select_interval(o, scene);
-        select_changed(o, scene, manifest);
-        register_unregistered(o, scene, warnings);
+        finish_scene(o, scene, warnings, manifest);
         return scene;
     }
     // `plan` needs the keys' frames, not their strokes: it reads no drawing.
@@ -429,11 +427,7 @@ Scene make_scene(const Options& o, Warnings& warnings, RerunManifest* manifest) 
         set_timing(scene, *s);
     }
     if (!o.lattices.empty()) set_lattices(scene, o.lattices, warnings);
-    shift_frames(scene, o.frame_offset);
-    apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
-    select_interval(o, scene);
-    select_changed(o, scene, manifest);
-    register_unregistered(o, scene, warnings);
+    finish_scene(o, scene, warnings, manifest);
     return scene;
 }
 

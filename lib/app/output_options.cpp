@@ -11,6 +11,20 @@ bool enable_output_format(OutputOptions& output, const std::string& name) {
     return true;
 }
 
+std::string use_frame_pattern(OutputOptions& output, const std::string& file, bool formats_given) {
+    const Parsed<FrameNaming> naming = parse_frame_pattern(file);
+    if (!naming) return naming.error().message;
+    const std::string problem = file_prefix_problem(file);
+    if (!problem.empty()) return problem;
+    output.pattern = *naming;
+    output.name = naming->shot_name();
+    if (!formats_given && !naming->extension.empty()) {
+        output.svg = output.json = output.png = false;
+        enable_output_format(output, naming->extension);
+    }
+    return "";
+}
+
 FrameNaming frame_naming(const OutputOptions& output) {
     return output.pattern ? *output.pattern : FrameNaming::prefixed(output.name);
 }

@@ -36,6 +36,12 @@ struct OutputOptions {
     FrameSet frames;
 };
 
+// Names the frames by the pattern file name `file` ("frame.####.png",
+// docs/cli.md "Frame names"): the pattern, its shot_name(), and unless
+// `formats_given` the format of its extension. Returns why it cannot (and
+// changes nothing), or "".
+std::string use_frame_pattern(OutputOptions& output, const std::string& file, bool formats_given);
+
 // How the frame files are named: the pattern, or NAME_NNNN.ext.
 FrameNaming frame_naming(const OutputOptions& output);
 

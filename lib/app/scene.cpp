@@ -124,17 +124,9 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
     }
     if (o.has("pattern")) {  // frame names as -o's pattern (docs/cli.md, "Frame names")
         const JsonValue pv = o.get("pattern");
-        const Parsed<FrameNaming> naming = parse_frame_pattern(pv.string());
-        if (!naming) pv.fail(naming.error().message);
-        const std::string problem = file_prefix_problem(pv.string());
-        if (!problem.empty()) pv.fail(problem);
         if (o.has("name")) pv.fail("give \"name\" or \"pattern\", not both");
-        scene.output.pattern = *naming;
-        scene.output.name = naming->shot_name();
-        if (!o.has("formats") && !naming->extension.empty()) {
-            scene.output.svg = scene.output.json = scene.output.png = false;
-            enable_output_format(scene.output, naming->extension);
-        }
+        const std::string problem = use_frame_pattern(scene.output, pv.string(), o.has("formats"));
+        if (!problem.empty()) pv.fail(problem);
     }
     if (o.has("scale")) scene.output.scale = o.get("scale").number_in(0.01, 16);
     if (o.has("background")) {
