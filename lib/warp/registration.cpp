@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <memory>
-#include <map>
 #include <set>
 
 #include <Eigen/Eigenvalues>
@@ -356,6 +355,14 @@ void local_rotations(const Lattice& l, const std::vector<Vec2>& aligned, const s
     for (size_t v = 0; v < nv; ++v) angle[v] = std::atan2(s10[v] - s01[v], s00[v] + s11[v]);
 }
 
+// ARAP's R_ij (A_i - A_j): edge (i, j) of the rest shape turned by the mean
+// of its vertices' rotations.
+Vec2 rotated_rest_edge(const std::vector<Vec2>& aligned, const std::vector<double>& angle, int i, int j) {
+    const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
+    const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
+    return Vec2(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
+}
+
 // The lattice solve's normal equations in the unknowns (x_0, y_0, x_1, ...),
 // kept from iteration to iteration: its buffers, and the factorization's
 // ordering (every quad contributes a block, zero where no pair falls, so the
@@ -417,9 +424,7 @@ public:
         for (size_t e = 0; e < edges.size(); ++e) {
             const auto& [i, j] = edges[e];
             const double w = gain ? w_all * (*gain)[e] : w_all;
-            const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
-            const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
-            const Vec2 r(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
+            const Vec2 r = rotated_rest_edge(aligned, angle, i, j);
             for (int d = 0; d < 2; ++d) {
                 entries_.emplace_back(2 * i + d, 2 * i + d, w);
                 entries_.emplace_back(2 * j + d, 2 * j + d, w);
@@ -596,9 +601,7 @@ void relax(Lattice& l, const std::vector<Vec2>& aligned, const std::vector<char>
         std::vector<Vec2> sum(l.second.size(), Vec2(0, 0));
         std::vector<int> n(l.second.size(), 0);
         for (const auto& [i, j] : edges) {
-            const double ang = 0.5 * (angle[size_t(i)] + angle[size_t(j)]);
-            const Vec2 e0 = aligned[size_t(i)] - aligned[size_t(j)];
-            const Vec2 r(std::cos(ang) * e0.x - std::sin(ang) * e0.y, std::sin(ang) * e0.x + std::cos(ang) * e0.y);
+            const Vec2 r = rotated_rest_edge(aligned, angle, i, j);
             sum[size_t(i)] += l.second[size_t(j)] + r, ++n[size_t(i)];
             sum[size_t(j)] += l.second[size_t(i)] - r, ++n[size_t(j)];
         }
@@ -620,9 +623,6 @@ void relax_margin(Lattice& l, const std::vector<Vec2>& aligned, const std::vecto
             for (int v : l.quads[q]) held[size_t(v)] = 1;
     relax(l, aligned, held, 200);
 }
-
-// How much worse a fit may get to fold fewer quads (stiffen_folds).
-constexpr double kUnfoldCost = 1.5;
 
 // Quads without key-1 ink still folded are cut off (key-2 ink there
 // follows its nearest quad, as beyond the lattice).
@@ -671,14 +671,17 @@ double fit_levels(Registration& r, const FitInk& ink, const RegistrationParams& 
 // kept: where the keys' shapes fold onto each other (a sack squashing) a
 // fold-free lattice would carry the ink far from key 2's, and the review
 // flags the frames that keep folds (lattice_fold).
+constexpr double kUnfoldCost = 1.5;
 void stiffen_folds(Registration& r, const std::vector<Vec2>& rest, double rigidity, const FitInk& ink,
                    const RegistrationParams& params) {
     size_t best_folds = folded_count(r.lattice);
     if (best_folds == 0 || rigidity <= 0) return;
     const double budget = kUnfoldCost * r.fit.mean;
-    const std::vector<std::pair<int, int>> edges = lattice_edges(r.lattice);
-    std::map<std::pair<int, int>, size_t> edge_index;
-    for (size_t e = 0; e < edges.size(); ++e) edge_index[edges[e]] = e;
+    const std::vector<std::pair<int, int>> edges = lattice_edges(r.lattice);  // sorted
+    const auto edge_index = [&](int a, int b) {
+        return size_t(std::lower_bound(edges.begin(), edges.end(), std::make_pair(std::min(a, b), std::max(a, b))) -
+                      edges.begin());
+    };
     std::vector<double> gain(edges.size(), 1.0);
     Lattice l = r.lattice;
     for (int round = 0; round < 16 && best_folds > 0; ++round) {
@@ -686,7 +689,7 @@ void stiffen_folds(Registration& r, const std::vector<Vec2>& rest, double rigidi
             if (!is_folded(l.second, q)) continue;
             for (int a = 0; a < 4; ++a)
                 for (int b = a + 1; b < 4; ++b)
-                    gain[edge_index[{std::min(q[size_t(a)], q[size_t(b)]), std::max(q[size_t(a)], q[size_t(b)])}]] *= 4;
+                    gain[edge_index(q[size_t(a)], q[size_t(b)])] *= 4;
         }
         fit_lattice(l, rest, rigidity, ink, params, &gain);
         relax_margin(l, rest, ink.P, ink.key2.points);
