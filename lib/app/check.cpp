@@ -5,11 +5,13 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "core/error.h"
 #include "core/number_format.h"
 #include "core/text.h"
 #include "geom/proximity.h"
+#include "geom/resample.h"
 #include "io/drawing_file.h"
 #include "io/text_file.h"
 
@@ -28,15 +30,16 @@ namespace {
 std::string px(double v) { return format_fixed(v, 2) + " px"; }
 
 // How far one layer's ink lies from another's, as a person sees it: the
-// nearest-ink distance of every half pixel along either drawing's centre
-// lines to the other's, whatever order or direction the strokes are in.
+// nearest-ink distance of points every half pixel or less along either
+// drawing's centre lines to the other's, weighted by the arc length each
+// stands for, whatever order or direction the strokes are in.
 struct InkDistance {
     double max = 0;           // px (capped at kInkSearch)
     double beyond_share = 0;  // share of both drawings' ink further than the tolerance
 };
 
 constexpr double kInkSearch = 256;  // px: a distance further than this reads as "over 256 px"
-constexpr double kInkStep = 0.5;    // px between the points measured along a centre line
+constexpr double kInkStep = 0.5;    // px between the points measured along a centre line, at most
 
 InkDistance ink_distance(const std::vector<Stroke>& want, const std::vector<Stroke>& got, double tolerance) {
     InkDistance d;
@@ -45,22 +48,17 @@ InkDistance ink_distance(const std::vector<Stroke>& want, const std::vector<Stro
         std::vector<const std::vector<Vec2>*> lines;
         for (const Stroke& s : to) lines.push_back(&s.points);
         const SegmentIndex other(lines, kInkSearch, 4.0);
-        const auto measure = [&](const Vec2& p, double weight) {
-            const double dist = other.distance(p);
-            length += weight;
-            if (dist > tolerance) beyond += weight;
-            d.max = std::max(d.max, dist);
-        };
+        std::vector<WeightedPoint> samples;
         for (const Stroke& s : from) {
-            if (s.points.empty()) continue;
-            for (size_t i = 0; i + 1 < s.points.size(); ++i) {
-                const Vec2 a = s.points[i], b = s.points[i + 1];
-                const double seg = glm::distance(a, b);
-                // At most 1024 points a segment: an absurd one costs no more.
-                const int n = int(std::clamp(std::ceil(seg / kInkStep), 1.0, 1024.0));
-                for (int k = 0; k < n; ++k) measure(a + (b - a) * (double(k) / n), seg / n);
+            samples.clear();
+            resample_weighted(s.points, kInkStep, samples);
+            if (samples.empty() && !s.points.empty()) samples.push_back({s.points.front(), 1.0});  // a dot: 1 px
+            for (const WeightedPoint& w : samples) {
+                const double dist = other.distance(w.p);
+                length += w.weight;
+                if (dist > tolerance) beyond += w.weight;
+                d.max = std::max(d.max, dist);
             }
-            measure(s.points.back(), s.points.size() == 1 ? 1.0 : 0.0);  // a lone point counts as 1 px
         }
     };
     one_way(got, want);
@@ -69,13 +67,19 @@ InkDistance ink_distance(const std::vector<Stroke>& want, const std::vector<Stro
     return d;
 }
 
-// The strokes' colours and widths, in order, as multisets are compared.
-std::vector<std::pair<std::string, double>> looks_of(const std::vector<Stroke>& strokes) {
-    std::vector<std::pair<std::string, double>> looks;
+// A stroke's colour (packed RGBA) and width; sorted, a drawing's looks
+// compare as multisets.
+struct Look {
+    uint32_t rgba = 0;
+    double width = 0;
+    bool operator<(const Look& o) const { return std::tie(rgba, width) < std::tie(o.rgba, o.width); }
+};
+
+std::vector<Look> looks_of(const std::vector<Stroke>& strokes) {
+    std::vector<Look> looks;
     for (const Stroke& s : strokes)
-        looks.emplace_back(std::to_string(s.color.r) + "," + std::to_string(s.color.g) + "," + std::to_string(s.color.b) +
-                               "," + std::to_string(s.color.a),
-                           s.thickness);
+        looks.push_back({uint32_t(s.color.r) << 24 | uint32_t(s.color.g) << 16 | uint32_t(s.color.b) << 8 | s.color.a,
+                         s.thickness});
     std::sort(looks.begin(), looks.end());
     return looks;
 }
@@ -117,14 +121,15 @@ FileCheck compare_drawings(FileCheck c, const Drawing& want, const Drawing& got,
         }
         const auto want_looks = looks_of(ws), got_looks = looks_of(gs);
         for (size_t i = 0; i < ws.size(); ++i) {
-            if (want_looks[i].first != got_looks[i].first) {
+            const Look &want_look = want_looks[i], &got_look = got_looks[i];
+            if (want_look.rgba != got_look.rgba) {
                 c.detail = layer + "the strokes' colours changed";
                 return c;
             }
-            const double w = std::fabs(got_looks[i].second - want_looks[i].second) / std::max(want_looks[i].second, 1e-9);
+            const double w = std::fabs(got_look.width - want_look.width) / std::max(want_look.width, 1e-9);
             if (w > tol.width) {
-                c.detail = layer + "a stroke's width is " + format_fixed(got_looks[i].second, 3) + ", approved " +
-                           format_fixed(want_looks[i].second, 3);
+                c.detail = layer + "a stroke's width is " + format_fixed(got_look.width, 3) + ", approved " +
+                           format_fixed(want_look.width, 3);
                 return c;
             }
             widened = std::max(widened, w);
