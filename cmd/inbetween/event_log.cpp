@@ -80,6 +80,16 @@ void EventLog::difference(const std::string& what, const std::string& text) {
     emit(line_of(e));
 }
 
+void EventLog::stats(const std::string& text) {
+    if (!json_) {
+        emit("inbetween: " + text + "\n");
+        return;
+    }
+    nlohmann::ordered_json e = event("stats");
+    e["text"] = text;
+    emit(line_of(e));
+}
+
 void EventLog::warnings(const Warnings& w) {
     for (size_t i = 0; i < w.list().size(); ++i) {
         if (!json_) {

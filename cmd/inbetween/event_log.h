@@ -26,6 +26,8 @@ public:
     void changed(const std::vector<size_t>& changed, size_t jobs);
     // `check`: what differs ("frame_0012.svg", "differs: ..."; "bound E_d_max", "broken: ...").
     void difference(const std::string& what, const std::string& text);
+    // --stats: a line of counts and timings ("stats" event; not reproducible).
+    void stats(const std::string& text);
     // After a success: each warning (and with --verbose, each note).
     void warnings(const Warnings& w);
     // The run's review: one line for a person, or a "review" event.

@@ -28,6 +28,7 @@
 #include "cli.h"
 #include "event_log.h"
 #include "core/error.h"
+#include "core/number_format.h"
 #include "io/atomic_file.h"
 #include "io/drawing_file.h"
 #include "io/text_file.h"
@@ -241,14 +242,16 @@ int register_command(const ib::cli::Options& options) {
             command.files_written = ib::write_outputs(folder.empty() ? "." : folder, files).size();
         }
         if (options.stats)
-            std::fprintf(stderr, "inbetween: registration %.2f px mean, %.2f px p95 (in place %.2f, %.2f); %zu quads\n",
-                         r.fit.mean, r.fit.p95, r.identity_fit.mean, r.identity_fit.p95, r.lattice.quads.size());
+            command.log.stats("registration " + ib::format_fixed(r.fit.mean, 2) + " px mean, " +
+                              ib::format_fixed(r.fit.p95, 2) + " px p95 (in place " + ib::format_fixed(r.identity_fit.mean, 2) +
+                              ", " + ib::format_fixed(r.identity_fit.p95, 2) + "); " +
+                              std::to_string(r.lattice.quads.size()) + " quads");
         return int(ib::cli::kOk);
     });
 }
 
 // --stats: what automatic registration did.
-void print_registration_stats(const ib::Scene& scene) {
+void print_registration_stats(ib::cli::EventLog& log, const ib::Scene& scene) {
     size_t checked = 0, used = 0;
     double worst = 0;
     for (const ib::LayerTrack& t : scene.layers)
@@ -259,10 +262,8 @@ void print_registration_stats(const ib::Scene& scene) {
             worst = std::max(worst, iv.registration->used ? iv.registration->fit.mean : iv.registration->in_place.mean);
         }
     if (checked > 0)
-        std::fprintf(stderr,
-                     "inbetween: registration checked %zu intervals without a lattice, fitted one to %zu (worst residual "
-                     "%.2f px mean)\n",
-                     checked, used, worst);
+        log.stats("registration checked " + std::to_string(checked) + " intervals without a lattice, fitted one to " +
+                  std::to_string(used) + " (worst residual " + ib::format_fixed(worst, 2) + " px mean)");
 }
 
 // Per frame on a terminal (or with --progress): done/total, elapsed time and
@@ -278,14 +279,16 @@ std::function<void(size_t, size_t)> progress_printer() {
 }
 
 // --stats: what the run did and how long synthesis took.
-void print_run_stats(const ib::cli::Options& options, const ib::Scene& scene, const ib::SequenceStats& stats,
-                     size_t files) {
-    std::fprintf(stderr, "inbetween: %zu key strokes, %zu candidates, %zu inbetweens, candidates %.1f ms, "
-                         "synthesis %.2f ms/frame (%d threads, %s backend), %zu files\n",
-                 stats.key_strokes, stats.candidates, stats.inbetween_frames, stats.candidate_seconds * 1e3,
-                 stats.inbetween_frames ? stats.synthesis_seconds * 1e3 / double(stats.inbetween_frames) : 0.0,
-                 options.threads, stats.gl_backend ? "gl" : "cpu", files);
-    print_registration_stats(scene);
+void print_run_stats(ib::cli::EventLog& log, const ib::cli::Options& options, const ib::Scene& scene,
+                     const ib::SequenceStats& stats, size_t files) {
+    const double per_frame =
+        stats.inbetween_frames ? stats.synthesis_seconds * 1e3 / double(stats.inbetween_frames) : 0.0;
+    log.stats(std::to_string(stats.key_strokes) + " key strokes, " + std::to_string(stats.candidates) + " candidates, " +
+              std::to_string(stats.inbetween_frames) + " inbetweens, candidates " +
+              ib::format_fixed(stats.candidate_seconds * 1e3, 1) + " ms, synthesis " + ib::format_fixed(per_frame, 2) +
+              " ms/frame (" + std::to_string(options.threads) + " threads, " + (stats.gl_backend ? "gl" : "cpu") +
+              " backend), " + std::to_string(files) + " files");
+    print_registration_stats(log, scene);
 }
 
 // The time a frame's layers took to synthesize.
@@ -366,10 +369,7 @@ RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, con
 // The review's verdict: the summary line, or a review event listing the flagged frames.
 void log_review(ib::cli::EventLog& log, const RunResult& r) {
     std::vector<std::vector<std::string>> reasons;
-    for (const ib::Review& review : r.reviews) {
-        reasons.emplace_back();
-        for (const ib::ReviewReason& reason : review.reasons) reasons.back().push_back(reason.text());
-    }
+    for (const ib::Review& review : r.reviews) reasons.push_back(review.texts());
     log.review(ib::review_summary(r.reviewed, r.reviews), r.reviewed, reasons);
 }
 
@@ -389,7 +389,7 @@ int run(const ib::cli::Options& options) {
         const RunResult r = run_scene(options, scene, options.metrics, command.log,
                                       options.changed_only ? &manifest : nullptr);
         command.files_written = r.written.size();
-        if (options.stats) print_run_stats(options, scene, r.stats, r.written.size());
+        if (options.stats) print_run_stats(command.log, options, scene, r.stats, r.written.size());
         if (!r.reviewed.empty()) log_review(command.log, r);
         return int(options.strict && r.flagged() ? ib::cli::kReview : ib::cli::kOk);
     });

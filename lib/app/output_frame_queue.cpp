@@ -75,7 +75,7 @@ OutputFrame OutputFrameQueue::take_next() {
     }
     if (any_inbetween) ++inbetween_frames_;
     of.reviewed = any_inbetween;
-    for (const ReviewReason& r : of.review.reasons) of.info.review_reasons.push_back(r.text());
+    of.info.review_reasons = of.review.texts();
     return of;
 }
 

@@ -21,6 +21,12 @@ std::string Review::text() const {
     return s;
 }
 
+std::vector<std::string> Review::texts() const {
+    std::vector<std::string> out;
+    for (const ReviewReason& r : reasons) out.push_back(r.text());
+    return out;
+}
+
 void Review::merge(const Review& other) {
     for (const ReviewReason& r : other.reasons) {
         auto it = std::find_if(reasons.begin(), reasons.end(), [&](const ReviewReason& o) { return o.name == r.name; });

@@ -25,6 +25,7 @@ struct Review {
     std::vector<ReviewReason> reasons;
     bool flagged() const { return !reasons.empty(); }
     std::string text() const;  // reasons joined by ';' ("" when none)
+    std::vector<std::string> texts() const;  // each reason's text()
     // Adds `other`'s reasons (another layer of the frame); a reason both
     // have keeps the worse value, the one further from 1.
     void merge(const Review& other);

@@ -103,7 +103,7 @@ if compact != want:
 for e in events:
     keys = {"start": {"command", "inputs", "threads"}, "frame": {"frame", "files", "ms", "review"},
             "warning": {"code", "text"}, "review": {"text", "frames"}, "difference": {"what", "text"},
-            "changed": {"jobs", "changed"},
+            "changed": {"jobs", "changed"}, "stats": {"text"},
             "error": {"kind", "file", "location", "text", "exit"}, "summary": {"exit", "files", "seconds"}}[e["event"]]
     if set(e) - {"event"} != keys:
         sys.exit(f"{e['event']}: fields {sorted(e)}")
@@ -138,6 +138,8 @@ check "check --log json: the difference names the frame" \
   bash -c "grep -q '\"event\":\"difference\",\"what\":\"frame_0002.svg\",\"text\":\"differs: ' '$work/stderr'"
 run 2 "$k1" "$k2" --log json --no-such-option
 check "--log json, a command line that does not parse: error, summary" ndjson "$work/stderr" error summary
+run 0 "$k1" "$k2" -n 2 -o "$work/logs" --log json --stats
+check "--log json --stats: the counts are an event, the stream stays NDJSON" ndjson "$work/stderr" start frame stats stats review summary
 run 0 "$k1" "$k2" -n 2 -o "$work/logp" --log json --progress
 check "--log json: no progress bar, even with --progress" bash -c "! grep -q 'inbetween: frame' '$work/stderr'"
 
