@@ -15,7 +15,7 @@ add_executable(inbetween_tests
   synth/test_ink_budget.cpp synth/test_frame_assembler.cpp synth/test_frame_diagnostics.cpp synth/test_frame_review.cpp synth/test_interval.cpp synth/test_synthesis_params.cpp synth/test_key_embedding.cpp
   warp/test_arap.cpp warp/test_lattice.cpp warp/test_spacing.cpp warp/test_registration.cpp warp/test_stroke_binding.cpp warp/test_motion_path.cpp
   metrics/test_density_error.cpp metrics/test_temporal_metrics.cpp metrics/test_interval_metrics.cpp metrics/test_stroke_matching.cpp metrics/test_plot.cpp
-  app/test_scene.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp app/test_check.cpp app/test_review.cpp
+  app/test_scene.cpp app/test_parameter_table.cpp app/test_sequence.cpp app/test_frite.cpp app/test_layers.cpp app/test_samples.cpp app/test_evaluate.cpp app/test_fidelity.cpp app/test_farm.cpp app/test_limits.cpp app/test_tightness.cpp app/test_check.cpp app/test_review.cpp
   app/test_run_plan.cpp app/test_output_frame_queue.cpp app/test_key_candidates.cpp app/test_metrics_rows.cpp app/test_flipbook.cpp app/test_output_options.cpp app/test_frame_range.cpp app/test_frame_naming.cpp app/test_rerun_manifest.cpp)
 target_include_directories(inbetween_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(inbetween_tests PRIVATE INBETWEEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

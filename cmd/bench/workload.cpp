@@ -46,7 +46,7 @@ Workload from_scene(const std::string& name, ib::Scene scene) {
     w.scene.params.candidates.max_ink_offset = ib::PaperRules::max_ink_offset;
     const ib::LayerTrack& t = w.scene.layers.at(0);
     for (int k = 0; k < 2; ++k) w.strokes[k] = ib::prepare_key_strokes(t.keys[size_t(k)].strokes, w.scene.max_segment);
-    w.grid = ib::GridSpec::for_canvas(w.scene.width, w.scene.height, w.scene.params.density);
+    w.grid = ib::density_grid(w.scene);
     const long f0 = t.keys[0].frame, f1 = t.keys[1].frame;
     for (long f = f0 + 1; f < f1; ++f) w.times.push_back(t.intervals[0].spacing(double(f - f0) / double(f1 - f0)));
     w.identity = std::make_unique<ib::IdentityWarp>();
@@ -69,7 +69,7 @@ std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection sele
     const ib::IntervalInput interval{{0, "key1", &w.strokes[0], &w.candidates[0]},
                                      {1, "key2", &w.strokes[1], &w.candidates[1]}, reg, w.grid};
     std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
-    return ib::synthesize_interval(interval, times, params, 7, {engine, threads, profile});
+    return ib::synthesize_interval(interval, times, ib::resolve(params), 7, {engine, threads, profile});
 }
 
 const std::vector<Row>& stage_rows() {

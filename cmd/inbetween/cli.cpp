@@ -49,6 +49,39 @@ static const CLI::Validator kFormatList(
     },
     "LIST");
 
+// The parameter table's options (app/parameter_table.h): each row with a
+// flag, its text checked by the row.
+static std::vector<std::pair<const Parameter*, CLI::Option*>> add_parameter_options(CLI::App& app, Options& o) {
+    std::vector<std::pair<const Parameter*, CLI::Option*>> options;
+    for (const Parameter& p : parameter_table()) {
+        if (!*p.flag) continue;
+        if (p.kind == ParameterKind::Flag) {
+            options.emplace_back(&p, app.add_flag(p.flag)->description(p.help));
+            continue;
+        }
+        const CLI::Validator check(
+            [&p](std::string& text) {
+                const Parsed<double> v = p.parse(text);
+                return v ? std::string() : v.error().message;
+            },
+            "");
+        CLI::Option* option = app.add_option(p.flag, o.parameter_text[p.flag], parameter_help(p))->check(check);
+        options.emplace_back(&p, option->type_name(p.kind == ParameterKind::Choice ? "{" + p.values() + "}" : p.values()));
+    }
+    return options;
+}
+
+// The table's options the command line gave, in table order.
+static GivenParameters given_parameters(const Options& o,
+                                        const std::vector<std::pair<const Parameter*, CLI::Option*>>& options) {
+    GivenParameters given;
+    for (const auto& [p, option] : options) {
+        if (option->count() == 0) continue;
+        given.emplace_back(p, p->kind == ParameterKind::Flag ? 1.0 : *p->parse(o.parameter_text.at(p->flag)));
+    }
+    return given;
+}
+
 bool parse(int argc, char** argv, Options& o, int& exit_code) {
     CLI::App app{"inbetween: synthesizes rough inbetween frames between rough key drawings\n"
                  "(Chen et al., Efficient Interpolation of Rough Line Drawings, PG 2023).",
@@ -103,9 +136,6 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                    "frame.@@@@.png (its extension picks the format when --format is absent)");
     app.add_option("--format", o.formats, "Comma-separated output formats: svg, json, png, html (a flipbook page of the shot) (default svg)")
         ->check(kFormatList);
-    app.add_option("--scale", o.scale, "PNG size: canvas x SCALE (default 1)")->check(kFinite)->check(CLI::Range(0.01, 16.0));
-    app.add_option("--background", o.background, "PNG background: white (default) or transparent")
-        ->check(CLI::IsMember({"white", "transparent"}));
     app.add_option("--gl", o.gl, "OpenGL context for PNG and --backend gl: auto (default), osmesa or egl")
         ->check(CLI::IsMember({"auto", "osmesa", "egl"}));
     app.add_flag("--sheet", o.sheet, "Also write NAME_sheet.png: an onion-skin contact sheet (keys grey, frames black)");
@@ -129,47 +159,15 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->excludes("--frames")
         ->excludes("--interval");
     app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
-    app.add_option("--delta-d", o.delta_d, "Δd: frames a disappearing stroke stays away")->check(CLI::Range(0, 10000));
-    app.add_option("--delta-a", o.delta_a, "Δa: frames an appearing stroke is kept")->check(CLI::Range(0, 10000));
-    app.add_option("--beta", o.beta, "β: perturbation of kept strokes")->check(kFinite)->check(CLI::Range(0.0, 1.0));
-    app.add_flag("--sync", o.sync, "Synchronized initial lifetimes (the paper's sync variant)");
-    app.add_option("--seed", o.seed, "Random seed (default 1)")->check(CLI::Range(0LL, (1LL << 53)));
     app.add_option("--backend", o.backend,
                    "Density maps and covered densities on the cpu (default), with OpenGL (gl), or auto: gl where EGL "
                    "reaches a hardware GPU, else cpu")
         ->check(CLI::IsMember({"cpu", "gl", "auto"}));
-    app.add_option("--selection", o.selection, "Algorithm 1 (exact, default) or its batched variant Algorithm 2 (batched)")
-        ->check(CLI::IsMember({"exact", "batched"}));
-    app.add_option("--coverage", o.coverage,
-                   "Algorithm 1's criterion: share (default: C/C0, one candidate per key stroke) or paper (C)")
-        ->check(CLI::IsMember({"share", "paper"}));
-    app.add_option("--budget", o.budget,
-                   "Length budget: ink (default: balanced, then the frame's rendered ink matched to its keys'), balanced (each pick brings L closer to L*) or paper (stop at L >= L*)")
-        ->check(CLI::IsMember({"ink", "balanced", "paper"}));
-    app.add_option("--key-fade", o.key_fade, "Time over which candidates fade in from their key stroke (default 0.25; 0: the paper's)")
-        ->check(kFinite)->check(CLI::Range(0.0, 1.0));
-    app.add_option("--filter-level", o.filter_level,
-                   "Candidate filter: share of the key stroke's peak density counted as covered (default 0.45; 0: the paper's)")
-        ->check(kFinite)->check(CLI::Range(0.0, 0.99));
-    app.add_option("--ink-offset", o.ink_offset,
-                   "Ink filter: keep a perturbed candidate only when its mean distance to its key's ink is at most PX "
-                   "(default 0.25; off: the paper's candidates)")
-        ->each([&o](const std::string&) { o.ink_offset_given = true; });
-    app.add_option("--consensus", o.consensus,
-                   "Rank key strokes that lie on the other key's ink first, by 1/(1+(d/PX)^2), at least 0.9 "
-                   "(default 0: off; 4 is what docs/method.md measured)")
-        ->check(kFinite)->check(CLI::Range(0.0, 1000.0));
     app.add_option("--limit", o.limits,
                    "Raise or lower a resource limit: NAME=N (points-per-stroke, strokes-per-key, frames, "
                    "candidate-points-per-key, lattice-quads, grid-cells; docs/cli.md)");
-    app.add_flag("--paper", o.paper, "The paper's literal rules: --coverage paper --budget paper --key-fade 0 --filter-level 0 --ink-offset off --stamp-step 2.5");
-    app.add_option("--candidates", o.candidates, "Linear perturbations N per key stroke (default 20)")
-        ->check(CLI::Range(0, 10000));
-    app.add_option("--cell", o.cell, "Lattice cell size l in px; sets the density kernel sigma = 3/4 l (default 32)")
-        ->check(kFinite)->check(CLI::Range(1.0, 4096.0));
-    app.add_option("--stamp-step", o.stamp_step,
-                   "Arc-length step of the density stamps in px (default sigma/4, 6 px at l = 32; 2.5: the paper's)")
-        ->check(kFinite)->check(CLI::Range(0.1, 100.0));
+    app.add_flag("--paper", o.paper, "The paper's literal rules: " + paper_options_text());
+    const std::vector<std::pair<const Parameter*, CLI::Option*>> table_options = add_parameter_options(app, o);
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     o.threads = int(hw);
     app.add_option("-j,--threads", o.threads, "Worker threads (default: all cores); output does not depend on it")
@@ -202,6 +200,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         o.plan = plan->parsed();
         o.register_command = reg->parsed();
         o.check = check->parsed();
+        o.parameters = given_parameters(o, table_options);
         if (!o.convert && !o.register_command && o.inputs.empty()) throw CLI::RequiredError("inputs");
     } catch (const CLI::CallForHelp& e) {
         app.exit(e);  // prints the help of the (sub)command asked for
@@ -243,8 +242,8 @@ static void apply_output_path(const Options& o, OutputOptions& out) {
 }
 
 // Options that apply to the scene whatever it was built from.
-static void apply_output_and_synthesis_options(const Options& o, OutputOptions& out, SynthesisParams& params,
-                                               uint64_t& seed) {
+static void apply_output_and_synthesis_options(const Options& o, SceneSettings& settings) {
+    OutputOptions& out = settings.output;
     if (!o.output.empty()) apply_output_path(o, out);
     if (out.directory_refused) throw *out.directory_refused;
     if (!o.formats.empty()) {  // each list checked by kFormatList
@@ -256,10 +255,8 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
                 start = comma + 1;
             }
     }
-    if (o.scale > 0) out.scale = o.scale;
     if (o.sheet) out.sheet = true;
     if (o.gif_fps > 0) out.gif_fps = o.gif_fps;
-    if (!o.background.empty()) out.transparent = o.background == "transparent";
     if (!o.gl.empty()) out.gl = o.gl;
     if (!o.name.empty()) {
         const std::string problem = file_prefix_problem(o.name);
@@ -272,49 +269,15 @@ static void apply_output_and_synthesis_options(const Options& o, OutputOptions& 
         if (!frames) throw Error(ErrorKind::Usage, "--frames: " + frames.error().message);
         out.frames = *frames;
     }
-    Strategy& st = params.strategy;
     if (!o.strategy.empty()) {
         const Parsed<Strategy> parsed = parse_strategy(o.strategy);
         if (!parsed) throw Error(ErrorKind::Usage, "--strategy: " + parsed.error().message);
-        st = *parsed;
+        settings.params.strategy = *parsed;
     }
-    if (o.delta_d >= 0) st.delta_d = o.delta_d;
-    if (o.delta_a >= 0) st.delta_a = o.delta_a;
-    if (o.beta >= 0) st.beta = o.beta;
-    if (o.sync) st.sync = true;
-    if (o.seed >= 0) seed = uint64_t(o.seed);
-    if (o.candidates >= 0) params.candidates.per_stroke = o.candidates;
-    // The names below passed CLI11's IsMember: they parse.
-    if (!o.selection.empty()) {
-        params.selection = *parse_selection(o.selection);
-    }
-    if (o.cell > 0) params.density.lattice_cell = o.cell;
-    if (o.paper) {
-        use_paper_rules(params);
-    }
-    if (!o.coverage.empty()) {
-        params.rule.criterion = *parse_coverage_criterion(o.coverage);
-    }
-    if (!o.budget.empty()) {
-        params.rule.budget = *parse_length_budget(o.budget);
-    }
-    if (params.selection == Selection::Batched) {
-        // Algorithm 2 has its own rule: another is a contradiction, not a choice.
-        const bool other_coverage = !o.coverage.empty() && params.rule.criterion != CoverageCriterion::Paper;
-        const bool other_budget = !o.budget.empty() && params.rule.budget != LengthBudget::Paper;
-        if (other_coverage || other_budget)
-            throw Error(ErrorKind::Usage,
-                        (other_coverage ? "--coverage " + o.coverage : "--budget " + o.budget) + ": " + kBatchedRuleOnly);
-    }
-    if (o.key_fade >= 0) params.key_fade = o.key_fade;
-    if (o.stamp_step > 0) params.density.resample_step = o.stamp_step;
-    if (o.filter_level >= 0) params.candidates.filter_level = o.filter_level;
-    if (o.consensus >= 0) params.rule.consensus = o.consensus;
-    if (o.ink_offset_given) {
-        const auto offset = parse_ink_offset(o.ink_offset);
-        if (!offset) throw Error(ErrorKind::Usage, "--ink-offset: expected a distance in px (0 to 1000) or off");
-        params.candidates.max_ink_offset = *offset;
-    }
+    if (o.paper) apply_paper_values(settings);
+    if (const Parameter* refused = apply_parameters(settings, o.parameters))
+        throw Error(ErrorKind::Usage, std::string(refused->flag) + " " + refused->text(refused->get(settings)) + ": " +
+                                          kBatchedRuleOnly);
 }
 
 RegisterMode register_mode(const Options& o) {
@@ -379,7 +342,7 @@ static void select_changed(const Options& o, Scene& scene, RerunManifest* manife
 // command line's options, the frames to make, then registration of those.
 static void finish_scene(const Options& o, Scene& scene, Warnings& warnings, RerunManifest* manifest) {
     shift_frames(scene, o.frame_offset);
-    apply_output_and_synthesis_options(o, scene.output, scene.params, scene.seed);
+    apply_output_and_synthesis_options(o, scene);
     select_interval(o, scene);
     select_changed(o, scene, manifest);
     register_unregistered(o, scene, warnings);

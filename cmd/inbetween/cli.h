@@ -1,10 +1,12 @@
 // Command line of the inbetween executable (docs/cli.md).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "app/auto_register.h"
+#include "app/parameter_table.h"
 #include "app/rerun_manifest.h"
 #include "app/scene.h"
 
@@ -28,8 +30,8 @@ struct Options {
     bool verbose = false;  // also the notes: what was read and knowingly left unused
     bool progress = false;  // progress also when stderr is not a terminal
     bool stats = false;
-    bool strict = false;
-    std::string log = "text";  // --log text | json (NDJSON events on stderr)  // exit kReview when the review flags a frame
+    bool strict = false;  // exit kReview when the review flags a frame
+    std::string log = "text";  // --log text | json (NDJSON events on stderr)
     int threads = 1;
     // Set only when given on the command line (they override a scene file).
     long inbetweens = -1;
@@ -48,13 +50,10 @@ struct Options {
     std::vector<std::string> register_keys;
     std::string register_layer;
     std::string strategy;
-    int delta_d = -1, delta_a = -1;
-    double beta = -1;
-    bool sync = false;
-    long long seed = -1;
-    int candidates = -1;
-    double cell = -1;
-    double stamp_step = -1;  // px; -1: the scene's (default sigma / 4)
+    // The parameter table's options (app/parameter_table.h): their text as
+    // given, by flag, and the values of those given, in table order.
+    std::map<std::string, std::string> parameter_text;
+    GivenParameters parameters;
     std::vector<std::string> lattices;
     std::string timing;
     bool extend_lattice = false;
@@ -63,19 +62,11 @@ struct Options {
     std::string convert_input, convert_output;
     // Metrics report.
     std::string metrics;  // CSV path, or "-" for stdout
-    double scale = -1;
-    std::string selection;
-    std::string coverage, budget;
     std::vector<std::string> limits;  // NAME=VALUE
-    double key_fade = -1, filter_level = -1;
-    std::string ink_offset;  // px or "off"
-    bool ink_offset_given = false;
-    double consensus = -1;
     bool paper = false;
     std::string backend;
     bool sheet = false;
     int gif_fps = 0;
-    std::string background;
     std::string gl;
     bool timings = false;
     // `inbetween check INPUTS --golden DIR`.

@@ -226,7 +226,9 @@ int register_command(const ib::cli::Options& options) {
                 throw ib::Error(ib::ErrorKind::Input, ib::FileLoc{path},
                                 points == 0 ? "has no strokes to register" : "has one point: nothing to register");
         }
-        const double cell = options.cell > 0 ? options.cell : ib::DensityParams{}.lattice_cell;
+        ib::SceneSettings settings;  // --cell (or its default); the other parameters do not apply
+        ib::apply_parameters(settings, options.parameters);
+        const double cell = settings.params.density.lattice_cell;
         const ib::Registration r = ib::register_layer_interval(track, 0, cell, limits.lattice_quads);
         const std::string problem = ib::registration_problem(r.stiff_fit, cell);
         if (!problem.empty()) warnings.add("registration-poor", problem);

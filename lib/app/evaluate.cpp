@@ -98,7 +98,7 @@ private:
 }  // namespace
 
 std::vector<MetricsRow> crossfade_rows(const Scene& scene) {
-    const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+    const GridSpec grid = density_grid(scene);
     const DensityParams& dp = scene.params.density;
     const IdentityWarp identity;
     std::vector<MetricsRow> rows;

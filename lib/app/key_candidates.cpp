@@ -54,7 +54,7 @@ std::vector<Candidate> candidates_of_key(const Scene& scene, size_t l, size_t k,
 
 KeyCandidates make_key_candidates(const Scene& scene, const std::vector<RunJob>& keys, const SynthesisParams& params,
                                   int threads) {
-    const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, params.density);
+    const GridSpec grid = density_grid(scene);
     KeyCandidates out;
     out.prepared.resize(scene.layers.size());
     out.candidates.resize(scene.layers.size());

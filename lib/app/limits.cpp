@@ -84,7 +84,7 @@ void check_limits(const Scene& scene, const ResourceLimits& limits) {
     const double frames = frames_to_make(scene).count();
     if (frames > double(limits.frames)) throw limit_exceeded("", "the run's frame count", frames, limits.frames, "frames");
     // Each synthesis job holds a few density maps of the grid (Sec. 3.2).
-    const GridSpec grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+    const GridSpec grid = density_grid(scene);
     const double cells = double(grid.nx) * double(grid.ny);
     // Cells are indexed by 32-bit integers (CpuDensityEngine), whatever the limit.
     const long max_cells = std::min<long>(limits.grid_cells, kMaxGridCells);

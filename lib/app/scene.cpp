@@ -1,5 +1,7 @@
 #include "app/scene.h"
 
+#include "app/parameter_table.h"
+
 #include <climits>
 #include <algorithm>
 #include <filesystem>
@@ -29,73 +31,28 @@ std::vector<long> evenly_spaced_frames(size_t key_count, long inbetweens) {
     return frames;
 }
 
-static void read_strategy(const JsonValue& v, Strategy& s) {
+// "strategy": "3,3,0.05" or an object of the strategy's rows.
+static void read_strategy(const JsonValue& v, SceneSettings& settings) {
     if (v.is_string()) {
         const Parsed<Strategy> parsed = parse_strategy(v.string());
         if (!parsed) v.fail(parsed.error().message);
-        s = *parsed;
+        settings.params.strategy = *parsed;
         return;
     }
     JsonObject o(v);
-    s.delta_d = int(o.has("delta_d") ? o.get("delta_d").integer_in(0, 10000) : s.delta_d);
-    s.delta_a = int(o.has("delta_a") ? o.get("delta_a").integer_in(0, 10000) : s.delta_a);
-    s.beta = o.has("beta") ? o.get("beta").number_in(0, 1) : s.beta;
-    s.sync = o.boolean_or("sync", s.sync);
+    read_parameter_section(o, ParameterSection::Strategy, settings);
     o.finish();
 }
 
-static void read_parameters(const JsonValue& v, SceneSpec& scene) {
+static void read_parameters(const JsonValue& v, SceneSettings& settings) {
     JsonObject o(v);
-    SynthesisParams& p = scene.params;
-    if (o.has("lattice_cell")) p.density.lattice_cell = o.get("lattice_cell").number_in(1, 4096);
-    if (o.has("resample_step")) p.density.resample_step = o.get("resample_step").number_in(0.1, 100);
-    if (o.has("candidates_per_stroke")) p.candidates.per_stroke = int(o.get("candidates_per_stroke").integer_in(0, 10000));
-    if (o.has("perturbation")) p.candidates.linear_range = o.get("perturbation").number_in(0, 1);
-    if (o.has("slide_fraction")) p.candidates.slide_fraction = o.get("slide_fraction").number_in(0, 1);
-    if (o.has("min_coverage")) p.candidates.min_coverage = o.get("min_coverage").number_in(0, 1);
-    if (o.has("max_segment")) scene.max_segment = o.get("max_segment").number_in(0.1, 1000);
-    if (o.has("selection")) {
-        const JsonValue s = o.get("selection");
-        const auto parsed = parse_selection(s.string());
-        if (!parsed) s.fail("expected \"exact\" or \"batched\"");
-        p.selection = *parsed;
-    }
-    if (o.has("coverage")) {
-        const JsonValue c = o.get("coverage");
-        const auto parsed = parse_coverage_criterion(c.string());
-        if (!parsed) c.fail("expected \"share\" or \"paper\"");
-        p.rule.criterion = *parsed;
-    }
-    if (o.has("budget")) {
-        const JsonValue b = o.get("budget");
-        const auto parsed = parse_length_budget(b.string());
-        if (!parsed) b.fail("expected \"ink\", \"balanced\" or \"paper\"");
-        p.rule.budget = *parsed;
-    }
-    // Algorithm 2 has its own rule: another is a contradiction, not a choice.
-    if (p.selection == Selection::Batched)
-        for (const char* key : {"coverage", "budget"})
-            if (o.has(key) && o.get(key).string() != "paper")
-                o.get(key).fail(kBatchedRuleOnly);
-    if (o.has("key_fade")) p.key_fade = o.get("key_fade").number_in(0, 1);
-    if (o.has("filter_level")) p.candidates.filter_level = o.get("filter_level").number_in(0, 0.99);
-    if (o.has("consensus")) p.rule.consensus = o.get("consensus").number_in(0, 1000);
-    if (o.has("ink_offset")) {
-        const JsonValue v = o.get("ink_offset");
-        if (v.is_string()) {
-            if (v.string() != "off") v.fail("expected a distance in px or \"off\"");
-            p.candidates.max_ink_offset = PaperRules::max_ink_offset;
-        } else {
-            p.candidates.max_ink_offset = v.number_in(0, 1000);
-        }
-    }
-    if (o.has("batch_gamma")) p.batch.gamma = o.get("batch_gamma").number_in(0, 1);
-    if (o.has("batch_omega")) p.batch.omega = o.get("batch_omega").number_in(1e-3, 1);
+    read_parameter_section(o, ParameterSection::Parameters, settings);
     o.finish();
 }
 
-static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& base) {
+static void read_output(const JsonValue& v, SceneSettings& scene, const fs::path& base) {
     JsonObject o(v);
+    read_parameter_section(o, ParameterSection::Output, scene);
     if (o.has("directory")) {
         // Inside the scene's folder (lexically: no absolute path, no ".."
         // out of it), so a scene from elsewhere writes only beside itself.
@@ -128,15 +85,18 @@ static void read_output(const JsonValue& v, SceneSpec& scene, const fs::path& ba
         const std::string problem = use_frame_pattern(scene.output, pv.string(), o.has("formats"));
         if (!problem.empty()) pv.fail(problem);
     }
-    if (o.has("scale")) scene.output.scale = o.get("scale").number_in(0.01, 16);
-    if (o.has("background")) {
-        const JsonValue b = o.get("background");
-        if (b.string() != "white" && b.string() != "transparent") b.fail("expected \"white\" or \"transparent\"");
-        scene.output.transparent = b.string() == "transparent";
-    }
     o.finish();
 }
 
+
+// A scene file's settings, in either form: its seed, strategy, parameters
+// and output.
+static void read_settings(JsonObject& root, const fs::path& base, SceneSettings& settings) {
+    read_parameter_section(root, ParameterSection::Top, settings);
+    if (root.has("strategy")) read_strategy(root.get("strategy"), settings);
+    if (root.has("parameters")) read_parameters(root.get("parameters"), settings);
+    if (root.has("output")) read_output(root.get("output"), settings, base);
+}
 
 static std::string relative_to(const fs::path& base, const std::string& p) {
     const fs::path path = p;
@@ -226,10 +186,7 @@ Scene parse_scene(const std::string& text, const std::string& path, Warnings& wa
         }
     }
     scene.extend_lattice = root.boolean_or("extend_lattice", false);
-    if (root.has("seed")) scene.seed = uint64_t(root.get("seed").integer_in(0, (1L << 53)));
-    if (root.has("strategy")) read_strategy(root.get("strategy"), scene.params.strategy);
-    if (root.has("parameters")) read_parameters(root.get("parameters"), scene);
-    if (root.has("output")) read_output(root.get("output"), scene, base);
+    read_settings(root, base, scene);
     root.finish();
     for (const std::string& k : scene.key_paths) scene.keys.push_back(read_key(k, warnings));
     return assemble_scene(scene, warnings);
@@ -300,16 +257,8 @@ static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings
         scene.first_frame = fr.at(0).integer_in(0, 99999999);
         scene.last_frame = fr.at(1).integer_in(scene.first_frame, 99999999);
     }
-    SceneSpec common;
-    if (root.has("seed")) common.seed = uint64_t(root.get("seed").integer_in(0, (1L << 53)));
-    if (root.has("strategy")) read_strategy(root.get("strategy"), common.params.strategy);
-    if (root.has("parameters")) read_parameters(root.get("parameters"), common);
-    if (root.has("output")) read_output(root.get("output"), common, base);
+    read_settings(root, base, scene);
     root.finish();
-    scene.params = common.params;
-    scene.max_segment = common.max_segment;
-    scene.seed = common.seed;
-    scene.output = common.output;
     return scene;
 }
 
@@ -422,10 +371,7 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
         if (spec.keys[k].width != first.width || spec.keys[k].height != first.height)
             warnings.add("canvas-differs", spec.key_paths[k] + ": canvas differs from the first key's; using " +
                          std::to_string(int(first.width)) + "x" + std::to_string(int(first.height)));
-    scene.params = spec.params;
-    scene.max_segment = spec.max_segment;
-    scene.seed = spec.seed;
-    scene.output = spec.output;
+    static_cast<SceneSettings&>(scene) = spec;
     scene.first_frame = spec.key_frames.front();
     scene.last_frame = spec.key_frames.back();
 
@@ -479,6 +425,10 @@ void validate_scene(const Scene& scene) {
 }  // namespace ib
 
 namespace ib {
+
+GridSpec density_grid(const Scene& scene) {
+    return GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+}
 
 FrameSet frames_to_make(const Scene& scene) {
     return scene.output.frames.within({scene.first_frame, scene.last_frame});

@@ -14,6 +14,7 @@
 #include "app/auto_register.h"
 #include "app/frame_range.h"
 #include "app/output_options.h"
+#include "app/scene_settings.h"
 #include "core/diagnostics.h"
 #include "core/error.h"
 #include "geom/stroke.h"
@@ -53,16 +54,13 @@ struct LayerTrack {
     std::vector<IntervalSpec> intervals;  // keys.size() - 1
 };
 
-struct Scene {
+// Its SceneSettings: parameters, seed and output options.
+struct Scene : SceneSettings {
     double width = 0, height = 0;
     std::vector<LayerTrack> layers;
     // Frames [first, last] are produced; frames a layer has no key range for
     // leave that layer empty.
     long first_frame = 0, last_frame = 0;
-    SynthesisParams params;
-    double max_segment = 4.0;  // key strokes are subdivided to this spacing, px
-    uint64_t seed = 1;
-    OutputOptions output;
 };
 
 // True when the file is a JSON scene file ("format": "inbetween-scene").
@@ -72,8 +70,8 @@ bool is_scene_file(const std::string& path);
 std::vector<long> evenly_spaced_frames(size_t key_count, long inbetweens);
 
 // What a scene is made from before its layers are assembled: key drawings
-// with frame numbers and per-interval lattices and timing.
-struct SceneSpec {
+// with frame numbers and per-interval lattices and timing, and the settings.
+struct SceneSpec : SceneSettings {
     std::vector<std::string> key_paths;
     std::vector<Drawing> keys;
     std::vector<long> key_frames;
@@ -82,10 +80,6 @@ struct SceneSpec {
     // layer without its own.
     std::vector<std::map<std::string, std::string>> interval_lattice;
     bool extend_lattice = false;
-    SynthesisParams params;
-    double max_segment = 4.0;
-    uint64_t seed = 1;
-    OutputOptions output;
 };
 
 // How a scene's key drawings are read: read_drawing_file, or
@@ -125,6 +119,10 @@ void load_interval_lattice(const std::string& path, IntervalSpec& spec, Warnings
 
 // Checks what a scene needs before running; throws a Usage or Input error.
 void validate_scene(const Scene& scene);
+
+// The density maps' grid over the scene's canvas (Sec. 3.2): the one every
+// stage of a run of the scene uses.
+GridSpec density_grid(const Scene& scene);
 
 // The frames a run makes: the scene's, within its output range.
 FrameSet frames_to_make(const Scene& scene);

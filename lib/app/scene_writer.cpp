@@ -1,11 +1,9 @@
 #include "app/scene_writer.h"
 
-#include <cmath>
-
 #include <filesystem>
 
+#include "app/parameter_table.h"
 #include "io/drawing_json.h"
-#include "core/number_format.h"
 #include "io/warp_json.h"
 #include "synth/strategy.h"
 
@@ -13,26 +11,8 @@ namespace ib {
 
 namespace fs = std::filesystem;
 
-static std::string quoted(const std::string& s) { return json_quoted(s); }
-
 std::string scene_parameters_json(const Scene& scene) {
-    const SynthesisParams& p = scene.params;
-    return std::string("{\"lattice_cell\": ") + format_shortest(p.density.lattice_cell) +
-         (p.density.resample_step > 0 ? ", \"resample_step\": " + format_shortest(p.density.resample_step) : "") +
-         ", \"candidates_per_stroke\": " + std::to_string(p.candidates.per_stroke) +
-         ", \"perturbation\": " + format_shortest(p.candidates.linear_range) +
-         ", \"slide_fraction\": " + format_shortest(p.candidates.slide_fraction) +
-         ", \"min_coverage\": " + format_shortest(p.candidates.min_coverage) +
-         ", \"filter_level\": " + format_shortest(p.candidates.filter_level) +
-         ", \"ink_offset\": " + (std::isfinite(p.candidates.max_ink_offset) ? format_shortest(p.candidates.max_ink_offset)
-                                                                              : std::string("\"off\"")) +
-         ", \"coverage\": \"" + coverage_criterion_name(effective_rule(p).criterion) + "\"" +
-         ", \"budget\": \"" + length_budget_name(effective_rule(p).budget) + "\"" +
-         ", \"key_fade\": " + format_shortest(p.key_fade) +
-         ", \"consensus\": " + format_shortest(effective_rule(p).consensus) +
-         ", \"max_segment\": " + format_shortest(scene.max_segment) +
-         ", \"selection\": \"" + selection_name(p.selection) + "\"" +
-         ", \"batch_gamma\": " + format_shortest(p.batch.gamma) + ", \"batch_omega\": " + format_shortest(p.batch.omega) + "}";
+    return parameter_section_json(scene, ParameterSection::Parameters).dump();
 }
 
 std::string interval_lattice_json(const IntervalSpec& iv) {
@@ -54,47 +34,50 @@ std::string key_drawing_json(const Scene& scene, const LayerTrack& track, size_t
     return drawing_to_json(d);
 }
 
+// One layer of the layered form; its key drawings and lattices go to `files`.
+static nlohmann::ordered_json layer_json(const Scene& scene, size_t l, const fs::path& folder,
+                                         std::vector<std::pair<std::string, std::string>>& files) {
+    const LayerTrack& t = scene.layers[l];
+    nlohmann::ordered_json layer = {{"name", t.name}, {"keys", nlohmann::ordered_json::array()},
+                                    {"intervals", nlohmann::ordered_json::array()}};
+    for (size_t k = 0; k < t.keys.size(); ++k) {
+        const std::string name = "layer" + std::to_string(l) + "_key" + std::to_string(k) + ".json";
+        files.emplace_back((folder / name).string(), key_drawing_json(scene, t, k));
+        layer["keys"].push_back({{"drawing", name}, {"frame", t.keys[k].frame}});
+    }
+    for (size_t i = 0; i < t.intervals.size(); ++i) {
+        const IntervalSpec& iv = t.intervals[i];
+        // The timing as lattice files write it (io/warp_json), read back.
+        nlohmann::ordered_json interval = {{"timing", nlohmann::ordered_json::parse(spacing_json(iv.spacing))}};
+        if (iv.hold) interval["hold"] = true;
+        if (iv.lattice) {
+            const std::string name = "layer" + std::to_string(l) + "_interval" + std::to_string(i) + ".lattice.json";
+            files.emplace_back((folder / name).string(), interval_lattice_json(iv));
+            interval["lattice"] = name;
+        }
+        layer["intervals"].push_back(std::move(interval));
+    }
+    return layer;
+}
+
 std::vector<std::pair<std::string, std::string>> scene_files(const Scene& scene, const std::string& folder) {
     std::vector<std::pair<std::string, std::string>> files;
     files.emplace_back((fs::path(folder) / "scene.json").string(), "");
-    std::string o = "{\n  \"format\": \"inbetween-scene\",\n  \"version\": 1,\n";
-    o += "  \"canvas\": {\"width\": " + format_shortest(scene.width) + ", \"height\": " + format_shortest(scene.height) + "},\n";
-    o += "  \"frames\": [" + std::to_string(scene.first_frame) + ", " + std::to_string(scene.last_frame) + "],\n";
-    o += "  \"seed\": " + std::to_string(scene.seed) + ",\n";
-    o += "  \"strategy\": " + quoted(format_strategy(scene.params.strategy)) + ",\n";
-    o += "  \"parameters\": " + scene_parameters_json(scene) + ",\n";
-    o += "  \"layers\": [";
-    for (size_t l = 0; l < scene.layers.size(); ++l) {
-        const LayerTrack& t = scene.layers[l];
-        o += l ? ",\n    {" : "\n    {";
-        o += "\"name\": " + quoted(t.name) + ",\n     \"keys\": [";
-        for (size_t k = 0; k < t.keys.size(); ++k) {
-            const std::string name = "layer" + std::to_string(l) + "_key" + std::to_string(k) + ".json";
-            files.emplace_back((fs::path(folder) / name).string(), key_drawing_json(scene, t, k));
-            o += (k ? ", " : "") + std::string("{\"drawing\": ") + quoted(name) + ", \"frame\": " + std::to_string(t.keys[k].frame) + "}";
-        }
-        o += "],\n     \"intervals\": [";
-        for (size_t i = 0; i < t.intervals.size(); ++i) {
-            const IntervalSpec& iv = t.intervals[i];
-            o += i ? ",\n       {" : "\n       {";
-            o += "\"timing\": " + spacing_json(iv.spacing);
-            if (iv.hold) o += ", \"hold\": true";
-            if (iv.lattice) {
-                const std::string name = "layer" + std::to_string(l) + "_interval" + std::to_string(i) + ".lattice.json";
-                files.emplace_back((fs::path(folder) / name).string(), interval_lattice_json(iv));
-                o += ", \"lattice\": " + quoted(name);
-            }
-            o += "}";
-        }
-        o += t.intervals.empty() ? "]}" : "\n     ]}";
-    }
-    o += "\n  ]";
+    nlohmann::ordered_json o = {{"format", "inbetween-scene"},
+                                {"version", 1},
+                                {"canvas", {{"width", scene.width}, {"height", scene.height}}},
+                                {"frames", {scene.first_frame, scene.last_frame}}};
+    o.update(parameter_section_json(scene, ParameterSection::Top));
+    o["strategy"] = parameter_section_json(scene, ParameterSection::Strategy);
+    o["parameters"] = parameter_section_json(scene, ParameterSection::Parameters);
+    o["layers"] = nlohmann::ordered_json::array();
+    for (size_t l = 0; l < scene.layers.size(); ++l) o["layers"].push_back(layer_json(scene, l, folder, files));
     bool extend = false;
     for (const LayerTrack& t : scene.layers)
         for (const IntervalSpec& iv : t.intervals) extend = extend || iv.allow_outside;
-    if (extend) o += ",\n  \"extend_lattice\": true";
-    o += "\n}\n";
-    files.front().second = o;
+    if (extend) o["extend_lattice"] = true;
+    // Names from the keys may hold invalid UTF-8: written replaced, not thrown on.
+    files.front().second = o.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
     return files;
 }
 

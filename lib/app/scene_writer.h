@@ -11,7 +11,7 @@
 
 namespace ib {
 
-// The scene file's "parameters" object, one line.
+// The scene file's "parameters" object (app/parameter_table), one line.
 std::string scene_parameters_json(const Scene& scene);
 // A registered interval's lattice file (`iv.lattice` must be set).
 std::string interval_lattice_json(const IntervalSpec& iv);

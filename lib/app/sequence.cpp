@@ -89,12 +89,12 @@ void synthesize_on_gl(const IntervalInput& interval, const std::vector<double>& 
 #endif
 }
 
-// The scene's parameters, with the diagnostics the metrics report reads.
+// The scene's parameters as they run (resolved once, here), with the
+// diagnostics the metrics report reads.
 SynthesisParams run_parameters(const Scene& scene, const RunOptions& options) {
-    SynthesisParams p = scene.params;
+    SynthesisParams p = resolve(scene.params);
     p.ink_diagnostics = options.metrics;
     p.diagnostics = options.metrics;
-    p.candidates.max_ink_offset = ink_offset_for(scene.params);
     return p;
 }
 
@@ -131,7 +131,7 @@ class SequenceRun {
 public:
     SequenceRun(const Scene& scene, const RunOptions& options, const FrameSink& sink)
         : scene_(scene), options_(options), sink_(sink), range_(frames_to_make(scene)),
-          grid_(GridSpec::for_canvas(scene.width, scene.height, scene.params.density)),
+          grid_(density_grid(scene)),
           plan_(plan_run(scene, range_, options.metrics)),
           synthesize_{run_parameters(scene, options), options.backend, scene.output.gl,
                       options.threads >= 2 * int(plan_.intervals.size()) ? 2 : 1} {}
@@ -337,7 +337,7 @@ SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const 
 
 SequenceResult run_sequence(const Scene& scene, const RunOptions& options) {
     SequenceResult result;
-    result.grid = GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
+    result.grid = density_grid(scene);
     result.stats = run_sequence(
         scene, options, [&](OutputFrame&& f) { result.frames.push_back(std::move(f)); });
     return result;

@@ -117,7 +117,7 @@ void IntervalSynthesis::keep_strokes(PreparedFrame& pf, int fi, PartFrame& part,
         if (strategy_.kept(g, fi)) {
             preparation_.warp_candidate(pf, g);
             if (pf.cands[g].points.size() < 2) continue;  // hidden at t (stroke visibility): let go
-            std::vector<Vec2> pts = strategy_.perturbed(g, fi, pf.cands[g].points, ink_offset_for(params_));
+            std::vector<Vec2> pts = strategy_.perturbed(g, fi, pf.cands[g].points, params_.candidates.max_ink_offset);
             const int side = layout_.side_of(g);
             const double length = arc_length(pts);
             if (balanced(params_.rule.budget) &&
@@ -280,10 +280,8 @@ void synthesize_ahead(const FramePreparation& preparation, IntervalSynthesis& sy
 }  // namespace
 
 void synthesize_interval(const IntervalInput& interval, const std::vector<double>& times,
-                         const SynthesisParams& requested, uint64_t seed, const FrameConsumer& consume,
+                         const SynthesisParams& params, uint64_t seed, const FrameConsumer& consume,
                          const SynthesisResources& resources) {
-    SynthesisParams params = requested;
-    params.rule = effective_rule(requested);
     // The CPU reference unless the caller brings another engine (GL).
     std::unique_ptr<CpuDensityEngine> own_engine;
     if (!resources.engine) own_engine = std::make_unique<CpuDensityEngine>(interval.grid, params.density);

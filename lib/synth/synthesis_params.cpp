@@ -17,6 +17,12 @@ const char* selection_name(Selection s) {
     return "naive";
 }
 
+SynthesisParams resolve(SynthesisParams given) {
+    if (given.selection != Selection::Exact) given.rule = PaperRules::rule();
+    if (given.selection == Selection::Batched) given.candidates.max_ink_offset = PaperRules::max_ink_offset;
+    return given;
+}
+
 void use_paper_rules(SynthesisParams& p) {
     p.rule = PaperRules::rule();
     p.key_fade = PaperRules::key_fade;

@@ -2,7 +2,6 @@
 // selection rule and the key fade (docs/method.md).
 #pragma once
 
-#include <limits>
 #include <optional>
 #include <string>
 
@@ -52,20 +51,16 @@ struct SynthesisParams {
 // stamps every 2.5 px.
 void use_paper_rules(SynthesisParams& p);
 
-// The rule selection runs under: the parameters' own for exact selection;
-// the paper's for Algorithm 2 and the naive reference, which rank by C and
-// stop at L >= L* (docs/method.md, "Batched synthesis"): `rule` chooses
-// among Algorithm 1's rules only.
-inline SelectionRule effective_rule(const SynthesisParams& p) {
-    return p.selection == Selection::Exact ? p.rule : PaperRules::rule();
-}
-
-// The ink filter's distance as synthesis applies it (candidates and β's
-// bound): Algorithm 2's overlap count relies on the paper's spread
-// candidates, so batched selection keeps them (docs/method.md).
-inline double ink_offset_for(const SynthesisParams& p) {
-    return p.selection == Selection::Batched ? std::numeric_limits<double>::infinity() : p.candidates.max_ink_offset;
-}
+// The parameters as synthesis runs them, applied once before a run
+// (app/sequence's run_parameters) and overwritten by nothing after:
+// - the rule: the given one for exact selection; the paper's for
+//   Algorithm 2 and the naive reference, which rank by C and stop at
+//   L >= L* (docs/method.md, "Batched synthesis"): `rule` chooses among
+//   Algorithm 1's rules only;
+// - the ink filter's distance (candidates and β's bound): none for batched
+//   selection, whose overlap count relies on the paper's spread candidates.
+// synthesize_interval and the stages below it read their parameters as given.
+SynthesisParams resolve(SynthesisParams given);
 
 // Batched selection (Algorithm 2) has the paper's rule only: C, stop at
 // L >= L*. Why a --coverage or --budget other than "paper" contradicts it.

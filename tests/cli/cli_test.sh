@@ -472,5 +472,32 @@ if [ -f "$frite" ]; then
   check "NaN thickness: no files" no_files "$work/nan"
 fi
 
+# The parameter table (docs/cli.md, "Parameters", which a unit test holds to
+# the library's table): every option in it is in --help, takes its default
+# as given, and refuses a value out of range with exit 2 and no files.
+"$bin" --help >"$work/help.txt"
+python3 - "$src/docs/cli.md" >"$work/parameters.txt" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+rows = text[text.index("<!-- parameters:begin"):text.index("<!-- parameters:end")].splitlines()[3:]
+for r in rows:
+    cells = [c.strip() for c in r.strip("|").split("|")]
+    if cells[1] != "—":
+        print(cells[1].strip("`"), cells[3] if re.fullmatch(r"[a-z0-9.]+", cells[3]) else "-", cells[2].split(",")[0])
+PY
+check "the docs' parameter table has options" test "$(wc -l <"$work/parameters.txt")" -ge 15
+while read -r flag default values; do
+  check "$flag is in --help" grep -q -- "$flag" "$work/help.txt"
+  if [ "$values" = flag ]; then
+    run 0 "$k1" "$k2" -n 1 -o "$work/param_ok" "$flag" -q
+  elif [ "$default" != "-" ]; then
+    run 0 "$k1" "$k2" -n 1 -o "$work/param_ok" "$flag" "$default" -q
+  fi
+  [ "$values" = flag ] && continue
+  run 2 "$k1" "$k2" -n 1 -o "$work/param_bad" "$flag" 1e300
+  check "$flag 1e300: refused, naming the option" grep -q -- "$flag" "$work/stderr"
+  check "$flag 1e300: no files" no_files "$work/param_bad"
+done <"$work/parameters.txt"
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0

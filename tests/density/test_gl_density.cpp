@@ -90,6 +90,7 @@ TEST_CASE("GL and CPU backends pick the same strokes (>= 99%)", "[density][gl][s
             // {0,0,0}: every frame starts from the same state on both backends.
             auto sample = test::load_sample_interval(name, Strategy{0, 0, 0, false});
             sample.params.selection = selection;
+            sample.params = resolve(sample.params);
             const auto cpu = sample.run(24);
             GlDensityEngine engine(*ctx, sample.grid, sample.params.density);
             const IdentityWarp identity;

@@ -17,14 +17,18 @@ TEST_CASE("selections parse and name themselves; only exact selection takes Algo
     CHECK(std::string(selection_name(Selection::Batched)) == "batched");
     SynthesisParams p;
     p.rule.consensus = 4;
-    CHECK(effective_rule(p).criterion == CoverageCriterion::Share);
-    CHECK(effective_rule(p).consensus == 4);
+    CHECK(resolve(p).rule.criterion == CoverageCriterion::Share);
+    CHECK(resolve(p).rule.consensus == 4);
+    CHECK(resolve(p).candidates.max_ink_offset == p.candidates.max_ink_offset);
     p.selection = Selection::Batched;
-    CHECK(effective_rule(p).criterion == CoverageCriterion::Paper);
-    CHECK(effective_rule(p).budget == LengthBudget::Paper);
-    CHECK(std::isinf(ink_offset_for(p)));
+    CHECK(resolve(p).rule.criterion == CoverageCriterion::Paper);
+    CHECK(resolve(p).rule.budget == LengthBudget::Paper);
+    CHECK(std::isinf(resolve(p).candidates.max_ink_offset));
+    CHECK(resolve(p).candidates.filter_level == p.candidates.filter_level);  // only the rule and the ink filter
+    p.selection = Selection::Naive;
+    CHECK(resolve(p).rule.criterion == CoverageCriterion::Paper);
+    CHECK(resolve(p).candidates.max_ink_offset == p.candidates.max_ink_offset);
     p.selection = Selection::Exact;
-    CHECK(ink_offset_for(p) == p.candidates.max_ink_offset);
     use_paper_rules(p);
     CHECK(p.rule.budget == LengthBudget::Paper);
     CHECK(p.key_fade == 0);
