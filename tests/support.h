@@ -31,6 +31,15 @@ inline std::filesystem::path temp_folder(const std::string& name) {
     return d;
 }
 
+// The reference of the proximity queries: distance from p to the segment ab,
+// by projection.
+inline double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+    const Vec2 ab = b - a;
+    const double len2 = glm::dot(ab, ab);
+    const double u = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+    return glm::length(p - (a + u * ab));
+}
+
 inline std::string source_path(const std::string& relative) { return std::string(INBETWEEN_SOURCE_DIR) + "/" + relative; }
 
 // Marks the running test case skipped (data or a tool it needs is absent):

@@ -69,7 +69,7 @@ void print_table(const char* title, std::vector<Workload>& workloads, int reps) 
         for (int r = 0; r < reps; ++r) {
             ib::SynthesisProfile p;
             const auto t0 = Clock::now();
-            synthesize(w, ib::Selection::Exact, &p, kFrames);
+            synthesize(w, ib::Selection::Exact, &p, {kFrames});
             tot.push_back(seconds_since(t0) * 1e3 / double(p.frames));
             for (size_t k = 0; k < rows.size(); ++k) per[k].push_back(p.*(rows[k].field) * 1e3 / double(p.frames));
         }

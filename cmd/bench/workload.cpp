@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/rng.h"
 #include "app/sequence.h"
+#include "app/scene_file.h"
 #include "synth/candidates.h"
 
 namespace bench {
@@ -54,22 +55,22 @@ Workload from_scene(const std::string& name, ib::Scene scene) {
 }
 
 std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection selection, ib::SynthesisProfile* profile,
-                                           size_t max_frames, ib::DensityEngine* engine, bool paper, int threads) {
+                                           const SynthesisRun& run) {
     const ib::LayerTrack& t = w.scene.layers.at(0);
     const ib::IntervalSpec& spec = t.intervals[0];
     ib::IntervalWarp reg = ib::interval_warp(spec, *w.identity);
     reg.allow_outside = true;
     ib::SynthesisParams params = w.scene.params;
     params.selection = selection;
-    if (paper || selection == ib::Selection::Naive) {
+    if (run.paper || selection == ib::Selection::Naive) {
         // Candidates are made before (make_candidates): the paper's filter
         // level set here changes none of them.
         ib::use_paper_rules(params);
     }
     const ib::IntervalInput interval{{0, "key1", &w.strokes[0], &w.candidates[0]},
                                      {1, "key2", &w.strokes[1], &w.candidates[1]}, reg, w.grid};
-    std::vector<double> times(w.times.begin(), w.times.begin() + std::min(max_frames, w.times.size()));
-    return ib::synthesize_interval(interval, times, ib::resolve(params), 7, {engine, threads, profile});
+    std::vector<double> times(w.times.begin(), w.times.begin() + std::min(run.max_frames, w.times.size()));
+    return ib::synthesize_interval(interval, times, ib::resolve(params), 7, {run.engine, run.threads, profile});
 }
 
 const std::vector<Row>& stage_rows() {

@@ -39,9 +39,15 @@ Workload from_scene(const std::string& name, ib::Scene scene);
 
 // `paper`: the paper's selection rule, fixed candidates and stamp step (what
 // the naive reference implements), else the scene's (the defaults).
+// How much of a workload synthesize() runs, and how.
+struct SynthesisRun {
+    size_t max_frames = SIZE_MAX;
+    ib::DensityEngine* engine = nullptr;  // null: the CPU engine
+    bool paper = false;                   // the paper's rules (use_paper_rules)
+    int threads = 1;
+};
 std::vector<ib::FrameSynthesis> synthesize(const Workload& w, ib::Selection selection, ib::SynthesisProfile* profile,
-                                           size_t max_frames = SIZE_MAX, ib::DensityEngine* engine = nullptr,
-                                           bool paper = false, int threads = 1);
+                                           const SynthesisRun& run = {});
 
 // One row of the per-frame breakdown: a stage of SynthesisProfile.
 struct Row {

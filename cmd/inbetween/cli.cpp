@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/auto_register.h"
+#include "app/scene_file.h"
 #include "app/limits.h"
 #include "app/farm.h"
 #include "app/frite_scene.h"
@@ -51,8 +52,10 @@ static const CLI::Validator kFormatList(
 
 // The parameter table's options (app/parameter_table.h): each row with a
 // flag, its text checked by the row.
-static std::vector<std::pair<const Parameter*, CLI::Option*>> add_parameter_options(CLI::App& app, Options& o) {
-    std::vector<std::pair<const Parameter*, CLI::Option*>> options;
+using ParameterOptions = std::vector<std::pair<const Parameter*, CLI::Option*>>;
+
+static ParameterOptions add_parameter_options(CLI::App& app, Options& o) {
+    ParameterOptions options;
     for (const Parameter& p : parameter_table()) {
         if (!*p.flag) continue;
         if (p.kind == ParameterKind::Flag) {
@@ -72,8 +75,7 @@ static std::vector<std::pair<const Parameter*, CLI::Option*>> add_parameter_opti
 }
 
 // The table's options the command line gave, in table order.
-static GivenParameters given_parameters(const Options& o,
-                                        const std::vector<std::pair<const Parameter*, CLI::Option*>>& options) {
+static GivenParameters given_parameters(const Options& o, const ParameterOptions& options) {
     GivenParameters given;
     for (const auto& [p, option] : options) {
         if (option->count() == 0) continue;
@@ -82,14 +84,11 @@ static GivenParameters given_parameters(const Options& o,
     return given;
 }
 
-bool parse(int argc, char** argv, Options& o, int& exit_code) {
-    CLI::App app{"inbetween: synthesizes rough inbetween frames between rough key drawings\n"
-                 "(Chen et al., Efficient Interpolation of Rough Line Drawings, PG 2023).",
-                 "inbetween"};
-    app.set_version_flag("--version", kVersion);
-    app.add_option("inputs", o.inputs,
-                   "Key drawings (.json, .svg or .scap) in order, or one scene file (.json, \"format\": \"inbetween-scene\"), "
-                   "or one Frite document (.xml)");
+struct Subcommands {
+    CLI::App *convert, *evaluate, *plan, *check, *reg;
+};
+
+static Subcommands add_subcommands(CLI::App& app, Options& o) {
     CLI::App* convert = app.add_subcommand(
         "convert", "Convert a drawing between .svg, .json and .scap (by extension), or write a Frite document as a "
                    "JSON scene folder (scene.json, drawings and lattices)");
@@ -129,6 +128,11 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
     reg->add_option("keys", o.register_keys, "Two key drawings (.json, .svg or .scap)")->expected(2)->required();
     reg->add_option("--layer", o.register_layer, "The layer to register (default: the only one)");
     reg->fallthrough();
+    return {convert, evaluate, plan, check, reg};
+}
+
+// What a run makes and writes: frames, formats, names, ranges.
+static void add_output_options(CLI::App& app, Options& o) {
     app.add_option("-n,--inbetweens", o.inbetweens, "Inbetween frames between consecutive keys (default 24)")
         ->check(CLI::Range(0L, 100000L));
     app.add_option("-o,--output", o.output,
@@ -158,6 +162,10 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                  "into this folder (a manifest there records them); leave every other frame file untouched")
         ->excludes("--frames")
         ->excludes("--interval");
+}
+
+// How a run synthesizes and reports: strategy, backend, the parameter table, inputs' registration, stderr.
+static ParameterOptions add_run_options(CLI::App& app, Options& o) {
     app.add_option("--strategy", o.strategy, "Temporal strategy Δd,Δa,β[,sync] (default 3,3,0.05)");
     app.add_option("--backend", o.backend,
                    "Density maps and covered densities on the cpu (default), with OpenGL (gl), or auto: gl where EGL "
@@ -167,7 +175,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
                    "Raise or lower a resource limit: NAME=N (points-per-stroke, strokes-per-key, frames, "
                    "candidate-points-per-key, lattice-quads, grid-cells; docs/cli.md)");
     app.add_flag("--paper", o.paper, "The paper's literal rules: " + paper_options_text());
-    const std::vector<std::pair<const Parameter*, CLI::Option*>> table_options = add_parameter_options(app, o);
+    ParameterOptions table_options = add_parameter_options(app, o);
     const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
     o.threads = int(hw);
     app.add_option("-j,--threads", o.threads, "Worker threads (default: all cores); output does not depend on it")
@@ -193,13 +201,39 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         ->check(CLI::IsMember({"text", "json"}));
     app.add_flag("--strict", o.strict,
                  "Exit with code 6 when the review flags any frame (the frames are written; docs/metrics.md)");
+    return table_options;
+}
+
+// The command line did not parse: one error line (an event with --log json,
+// if it is there) and a summary.
+static void report_usage_error(int argc, char** argv, const CLI::ParseError& e) {
+    bool json = false;
+    for (int i = 1; i < argc; ++i)
+        json |= std::string(argv[i]) == "--log=json" ||
+                (i + 1 < argc && std::string(argv[i]) == "--log" && std::string(argv[i + 1]) == "json");
+    EventLog log(json, false, false);
+    log.failure("usage", std::string(e.what()) + " (see inbetween --help)", kUsage);
+    log.summary(kUsage, 0);
+}
+
+bool parse(int argc, char** argv, Options& o, int& exit_code) {
+    CLI::App app{"inbetween: synthesizes rough inbetween frames between rough key drawings\n"
+                 "(Chen et al., Efficient Interpolation of Rough Line Drawings, PG 2023).",
+                 "inbetween"};
+    app.set_version_flag("--version", kVersion);
+    app.add_option("inputs", o.inputs,
+                   "Key drawings (.json, .svg or .scap) in order, or one scene file (.json, \"format\": \"inbetween-scene\"), "
+                   "or one Frite document (.xml)");
+    const Subcommands sub = add_subcommands(app, o);
+    add_output_options(app, o);
+    const ParameterOptions table_options = add_run_options(app, o);
     try {
         app.parse(argc, argv);
-        o.convert = convert->parsed();
-        o.evaluate = evaluate->parsed();
-        o.plan = plan->parsed();
-        o.register_command = reg->parsed();
-        o.check = check->parsed();
+        o.convert = sub.convert->parsed();
+        o.evaluate = sub.evaluate->parsed();
+        o.plan = sub.plan->parsed();
+        o.register_command = sub.reg->parsed();
+        o.check = sub.check->parsed();
         o.parameters = given_parameters(o, table_options);
         if (!o.convert && !o.register_command && o.inputs.empty()) throw CLI::RequiredError("inputs");
     } catch (const CLI::CallForHelp& e) {
@@ -212,14 +246,7 @@ bool parse(int argc, char** argv, Options& o, int& exit_code) {
         return false;
     } catch (const CLI::ParseError& e) {
         exit_code = kUsage;
-        // The command line did not parse: --log json counts if it is there.
-        bool json = false;
-        for (int i = 1; i < argc; ++i)
-            json |= std::string(argv[i]) == "--log=json" || (i + 1 < argc && std::string(argv[i]) == "--log" &&
-                                                               std::string(argv[i + 1]) == "json");
-        EventLog log(json, false, false);
-        log.failure("usage", std::string(e.what()) + " (see inbetween --help)", kUsage);
-        log.summary(kUsage, 0);
+        report_usage_error(argc, argv, e);
         return false;
     }
     return true;

@@ -508,7 +508,7 @@ int check_command(const ib::cli::Options& options) {
             ib::write_outputs(options.report,
                               {{(report / "junit.xml").string(), ib::check_junit_xml(folders, bound_checks)},
                                {(report / "index.html").string(),
-                                ib::check_report_html(folders, options.golden, scene, r.rows, bounds, summary, pngs)}});
+                                ib::check_report_html(folders, options.golden, scene, {r.rows, bounds}, summary, pngs)}});
         }
         write_stdout(options, summary + "\n");
         const bool bounds_ok = std::all_of(bound_checks.begin(), bound_checks.end(), [](const ib::BoundCheck& b) { return b.ok; });

@@ -120,8 +120,8 @@ FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& row
 }  // namespace
 
 std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
-                              const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
-                              const std::string& summary, const ReportPngs& pngs) {
+                              const ReportMetrics& metrics, const std::string& summary, const ReportPngs& pngs) {
+    const auto& [rows, bounds] = metrics;
     const std::string& made_dir = scene.output.directory;
     std::vector<long> key_frames;
     for (const LayerTrack& t : scene.layers)

@@ -26,13 +26,17 @@ std::string check_junit_xml(const FolderCheck& folders, const std::vector<BoundC
 // new, its verdict, the scene's keys marked, and the run's metrics with the bounds.
 // With `pngs`, a frame whose PNG differs from the approved one (beyond
 // identical bytes) also shows the difference's heat map (difference_heat_map).
+// The run's metrics rows and the bounds they were checked against.
+struct ReportMetrics {
+    const std::vector<MetricsRow>& rows;
+    const MetricsBounds& bounds;
+};
 struct ReportPngs {
     PngReader read;                                   // null: no heat maps
     std::function<std::string(const Image&)> encode;  // PNG bytes
     int pixel_level = CheckTolerance{}.pixel_level;
 };
 std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
-                              const std::vector<MetricsRow>& rows, const MetricsBounds& bounds,
-                              const std::string& summary, const ReportPngs& pngs = {});
+                              const ReportMetrics& metrics, const std::string& summary, const ReportPngs& pngs = {});
 
 }  // namespace ib

@@ -184,14 +184,6 @@ void FrameFiles::finish() {
 #endif
 }
 
-std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result) {
-    std::vector<std::pair<std::string, std::string>> files;
-    FrameFiles out(scene, [&](const std::string& path, std::string&& content) { files.emplace_back(path, std::move(content)); });
-    for (const OutputFrame& f : result.frames) out.add(f);
-    out.finish();
-    return files;
-}
-
 OutputFolder::OutputFolder(std::string directory, std::vector<std::string> inputs)
     : directory_(std::move(directory)), inputs_(std::move(inputs)) {
     std::error_code ec;

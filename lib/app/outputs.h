@@ -48,9 +48,6 @@ private:
     Flipbook book_;  // --format html: the frames' SVG, written at finish()
 };
 
-// Every output file of a collected sequence as (path, content), in frame order.
-std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result);
-
 // The files a run reads, identified once by device and inode (stat), so that
 // checking an output against them costs one stat however many inputs there
 // are (800 keys rerun over their old frames: 1.3 million stats before).

@@ -63,8 +63,6 @@ struct Scene : SceneSettings {
     long first_frame = 0, last_frame = 0;
 };
 
-// True when the file is a JSON scene file ("format": "inbetween-scene").
-bool is_scene_file(const std::string& path);
 
 // Frame numbers 0, n+1, 2(n+1), ... for keys with n inbetweens each.
 std::vector<long> evenly_spaced_frames(size_t key_count, long inbetweens);
@@ -82,24 +80,6 @@ struct SceneSpec : SceneSettings {
     bool extend_lattice = false;
 };
 
-// How a scene's key drawings are read: read_drawing_file, or
-// key_without_strokes where only the scene's frames are needed (`plan`).
-using DrawingReader = Drawing (*)(const std::string& path, Warnings& warnings);
-
-// A key drawing whose file is checked but not parsed: it must exist and be a
-// regular file; the drawing has one layer without strokes (so the scene
-// keeps one track) and a 1 x 1 canvas. `plan` needs no more.
-Drawing key_without_strokes(const std::string& path, Warnings& warnings);
-
-// Reads a scene file, in either form (keys shared by all layers, or a list
-// of layers each with its own keys and intervals); paths inside it are
-// relative to the file's folder.
-Scene load_scene_file(const std::string& path, Warnings& warnings, DrawingReader read_key = read_drawing_file);
-// The same from the file's text. Not text alone: the key drawings it names
-// are read with `read_key` and its lattice files from disk, relative to the
-// folder of `path` (which also names it in messages).
-Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings,
-                  DrawingReader read_key = read_drawing_file);
 
 // Command-line overrides of a loaded scene.
 void respace_keys(Scene& scene, long inbetweens);        // keys at 0, n+1, 2(n+1), ... in every layer

@@ -24,10 +24,6 @@ public:
     void note(const std::string& text) {
         if (seen_notes_.insert(text).second) notes_.push_back(text);
     }
-    void merge(const Warnings& other) {
-        for (size_t i = 0; i < other.list_.size(); ++i) add(other.codes_[i], other.list_[i]);
-        for (const std::string& n : other.notes_) note(n);
-    }
     const std::vector<std::string>& list() const { return list_; }
     const std::vector<std::string>& codes() const { return codes_; }  // list()'s codes
     const std::vector<std::string>& notes() const { return notes_; }

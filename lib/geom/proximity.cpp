@@ -6,13 +6,6 @@
 
 namespace ib {
 
-double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-    const Vec2 ab = b - a;
-    const double len2 = glm::dot(ab, ab);
-    const double u = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-    return glm::length(p - (a + u * ab));
-}
-
 double SegmentIndex::Segment::squared_distance(const Vec2& p) const {
     const Vec2 ap = p - a;
     const double u = std::clamp(glm::dot(ap, ab) * inv_len2, 0.0, 1.0);

@@ -89,7 +89,4 @@ bool SegmentIndex::for_each_in_ring(GridCell c, int64_t r, F&& f) const {
     });
 }
 
-// Distance from p to the segment ab.
-double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);
-
 }  // namespace ib

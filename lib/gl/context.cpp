@@ -157,31 +157,34 @@ bool parse_context_kind(const std::string& s, ContextKind& kind) {
     return true;
 }
 
+// A context of kind C, or null with why in `failures`.
+template <class C>
+[[maybe_unused]] static std::unique_ptr<Context> try_context(std::vector<std::string>& failures) {
+    try {
+        return std::make_unique<C>();
+    } catch (const Error& e) {
+        failures.push_back(e.what());
+        return nullptr;
+    }
+}
+
 std::unique_ptr<Context> create_context(ContextKind kind) {
     std::vector<std::string> failures;
     auto try_egl = [&]() -> std::unique_ptr<Context> {
 #ifdef IB_HAVE_EGL
-        try {
-            return std::make_unique<EGLGLContext>();
-        } catch (const Error& e) {
-            failures.push_back(e.what());
-        }
+        return try_context<EGLGLContext>(failures);
 #else
         failures.push_back("EGL: not built");
-#endif
         return nullptr;
+#endif
     };
     auto try_osmesa = [&]() -> std::unique_ptr<Context> {
 #ifdef IB_HAVE_OSMESA
-        try {
-            return std::make_unique<OSMesaGLContext>();
-        } catch (const Error& e) {
-            failures.push_back(e.what());
-        }
+        return try_context<OSMesaGLContext>(failures);
 #else
         failures.push_back("OSMesa: not built");
-#endif
         return nullptr;
+#endif
     };
     std::unique_ptr<Context> c;
     if (kind == ContextKind::EGL || kind == ContextKind::Auto) c = try_egl();

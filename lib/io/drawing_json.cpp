@@ -99,26 +99,9 @@ Drawing parse_drawing_json(const std::string& text, const std::string& filename)
     return d;
 }
 
+// Control characters are kept, escaped as JSON does; invalid UTF-8 is not.
 static void append_json_string(std::string& out, const std::string& text) {
-    out += '"';
-    for (char c : printable_utf8(text, true)) {
-        switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            case '\t': out += "\\t"; break;
-            case '\r': out += "\\r"; break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20) {
-                    char buf[8];
-                    std::snprintf(buf, sizeof buf, "\\u%04x", c);
-                    out += buf;
-                } else {
-                    out += c;
-                }
-        }
-    }
-    out += '"';
+    out += nlohmann::json(printable_utf8(text, true)).dump();
 }
 
 std::string json_quoted(const std::string& s) {

@@ -23,6 +23,33 @@ double nice_max(double v) {
     return 10 * e;
 }
 
+// The frames the series span, [f0, f1] with f1 > f0.
+std::pair<long, long> frame_span(const std::vector<PlotSeries>& series) {
+    long f0 = 0, f1 = 1;
+    bool any = false;
+    for (const PlotSeries& s : series)
+        for (const MetricsRow& r : s.rows) {
+            f0 = any ? std::min(f0, r.frame) : r.frame;
+            f1 = any ? std::max(f1, r.frame) : r.frame;
+            any = true;
+        }
+    return {f0, f1 <= f0 ? f0 + 1 : f1};
+}
+
+// Each series' colour and label, in a column from (x, top).
+std::string legend_svg(const std::vector<PlotSeries>& series, double x, double top) {
+    std::string o;
+    for (size_t s = 0; s < series.size(); ++s) {
+        const double y = top + 20 + 18 * double(s);
+        o += "  <line x1=\"" + format_fixed(x + 15, 1) + "\" y1=\"" + format_fixed(y, 1) + "\" x2=\"" +
+             format_fixed(x + 40, 1) + "\" y2=\"" + format_fixed(y, 1) + "\" stroke=\"" + kColours[s % 10] +
+             "\" stroke-width=\"2\"/>\n";
+        o += "  <text x=\"" + format_fixed(x + 46, 1) + "\" y=\"" + format_fixed(y + 4, 1) + "\">" +
+             xml_escaped(series[s].label) + "</text>\n";
+    }
+    return o;
+}
+
 }  // namespace
 
 std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::string& title) {
@@ -43,15 +70,7 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
         {"looseness: distance to the keys' ink over theirs to each other", [](const MetricsRow& r) { return r.looseness; },
          false, true},
     };
-    long f0 = 0, f1 = 1;
-    bool any = false;
-    for (const PlotSeries& s : series)
-        for (const MetricsRow& r : s.rows) {
-            f0 = any ? std::min(f0, r.frame) : r.frame;
-            f1 = any ? std::max(f1, r.frame) : r.frame;
-            any = true;
-        }
-    if (f1 <= f0) f1 = f0 + 1;
+    const auto [f0, f1] = frame_span(series);
     const double W = 720, ph = 150, left = 60, right = 170, top = 40, gap = 40;
     const double H = top + panels.size() * (ph + gap);
     const double pw = W - left - right;
@@ -99,14 +118,7 @@ std::string metrics_plot_svg(const std::vector<PlotSeries>& series, const std::s
         }
         o += "  </g>\n";
     }
-    for (size_t s = 0; s < series.size(); ++s) {
-        const double y = top + 20 + 18 * double(s);
-        o += "  <line x1=\"" + format_fixed(W - right + 15, 1) + "\" y1=\"" + format_fixed(y, 1) + "\" x2=\"" +
-             format_fixed(W - right + 40, 1) + "\" y2=\"" + format_fixed(y, 1) + "\" stroke=\"" + kColours[s % 10] +
-             "\" stroke-width=\"2\"/>\n";
-        o += "  <text x=\"" + format_fixed(W - right + 46, 1) + "\" y=\"" + format_fixed(y + 4, 1) + "\">" +
-             xml_escaped(series[s].label) + "</text>\n";
-    }
+    o += legend_svg(series, W - right, top);
     o += "</svg>\n";
     return o;
 }

@@ -287,9 +287,7 @@ void refine_lengths(const SelectionProblem& problem, const Siblings& siblings, c
 
 std::vector<int> select_strokes(const SelectionProblem& problem, DensityEngine& engine, double selected_length[2],
                                 SynthesisProfile* profile, const SelectionRule& rule) {
-    const std::vector<FrameCandidate>& candidates = problem.candidates;
-    const std::vector<char>& eligible = problem.eligible;
-    const SelectionTargets& targets = problem.targets;
+    const auto& [candidates, eligible, targets] = problem;
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     if (selected_length[0] + selected_length[1] >= L_star) return {};
@@ -359,9 +357,7 @@ static void order_by_coverage(const std::vector<FrameCandidate>& candidates, con
 std::vector<int> select_strokes_batched(const SelectionProblem& problem, const DensityParams& params,
                                         const BatchParams& batch, DensityEngine& engine, double selected_length[2],
                                         SynthesisProfile* profile) {
-    const std::vector<FrameCandidate>& candidates = problem.candidates;
-    const std::vector<char>& eligible = problem.eligible;
-    const SelectionTargets& targets = problem.targets;
+    const auto& [candidates, eligible, targets] = problem;
     PhaseTimer timer(profile);
     const double L_star = targets.L_star();
     if (selected_length[0] + selected_length[1] >= L_star) return {};

@@ -5,6 +5,7 @@
 
 #include "app/evaluate.h"
 #include "app/scene.h"
+#include "app/scene_file.h"
 #include "core/error.h"
 #include "support.h"
 

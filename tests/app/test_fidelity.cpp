@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "app/frite_scene.h"
+#include "app/scene_file.h"
 #include "app/sequence.h"
 #include "geom/proximity.h"
 #include "geom/resample.h"

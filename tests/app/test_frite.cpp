@@ -8,6 +8,7 @@
 #include <set>
 
 #include "app/frite_scene.h"
+#include "app/scene_file.h"
 #include "app/outputs.h"
 #include "app/scene_writer.h"
 #include "app/sequence.h"
@@ -18,6 +19,7 @@
 #include "io/atomic_file.h"
 #include "app/auto_register.h"
 #include "warp/registration.h"
+#include "render_outputs.h"
 #include "support.h"
 
 using namespace ib;
@@ -232,8 +234,8 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
     converted.output = direct.output;
     RunOptions o;
     o.threads = 2;
-    const auto a = render_outputs(direct, run_sequence(direct, o));
-    const auto b = render_outputs(converted, run_sequence(converted, o));
+    const auto a = test::render_outputs(direct, run_sequence(direct, o));
+    const auto b = test::render_outputs(converted, run_sequence(converted, o));
     REQUIRE(a.size() == b.size());
     size_t same = 0;
     for (size_t i = 0; i < a.size(); ++i) same += a[i].second == b[i].second;

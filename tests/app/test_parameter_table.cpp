@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/scene.h"
+#include "app/scene_file.h"
 #include "app/scene_writer.h"
 #include "core/error.h"
 #include "support.h"

@@ -10,6 +10,7 @@
 #include "app/frite_scene.h"
 #include "app/review.h"
 #include "app/scene.h"
+#include "app/scene_file.h"
 #include "app/sequence.h"
 #include "io/frite_reader.h"
 #include "support.h"

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "app/sequence.h"
+#include "app/scene_file.h"
 #include "io/drawing_file.h"
 #include "io/drawing_json.h"
 #include "io/text_file.h"

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/scene.h"
+#include "app/scene_file.h"
 #include "app/scene_writer.h"
 #include "warp/lattice_warp.h"
 #include "core/error.h"

@@ -4,6 +4,7 @@
 #include "app/sequence.h"
 #include "core/error.h"
 #include "io/drawing_json.h"
+#include "render_outputs.h"
 #include "support.h"
 
 using namespace ib;
@@ -29,7 +30,7 @@ std::vector<std::pair<std::string, std::string>> outputs(const Scene& s, int thr
     Warnings w;
     RunOptions o;
     o.threads = threads;
-    return render_outputs(s, run_sequence(s, o));
+    return test::render_outputs(s, run_sequence(s, o));
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "app/scene.h"
+#include "app/scene_file.h"
 #include "fuzz_check.h"
 
 namespace {

@@ -13,6 +13,7 @@
 #include "app/auto_register.h"
 #include "app/limits.h"
 #include "app/scene.h"
+#include "app/scene_file.h"
 #include "fuzz_check.h"
 #include "fuzz_sections.h"
 

@@ -132,7 +132,7 @@ TEST_CASE("segment index: nearest distance matches brute force, capped at the ra
             const Vec2 p(rng.uniform(-20, 220), rng.uniform(-20, 220));
             double best = 1e300;
             for (const auto& l : lines)
-                for (size_t i = 1; i < l.size(); ++i) best = std::min(best, point_segment_distance(p, l[i - 1], l[i]));
+                for (size_t i = 1; i < l.size(); ++i) best = std::min(best, test::point_segment_distance(p, l[i - 1], l[i]));
             INFO("cell " << cell << " query " << p.x << ", " << p.y);
             CHECK(index.distance(p) == Approx(std::min(best, 16.0)));
             CHECK(index.near(p) == (best <= 16.0));

@@ -5,6 +5,7 @@
 
 #include "core/rng.h"
 #include "geom/proximity.h"
+#include "support.h"
 
 using namespace ib;
 
@@ -28,7 +29,7 @@ double brute_distance(const std::vector<std::vector<Vec2>>& lines, const Vec2& p
     double best = std::numeric_limits<double>::infinity();
     for (const auto& l : lines) {
         if (l.size() == 1) best = std::min(best, glm::length(p - l[0]));
-        for (size_t i = 1; i < l.size(); ++i) best = std::min(best, point_segment_distance(p, l[i - 1], l[i]));
+        for (size_t i = 1; i < l.size(); ++i) best = std::min(best, test::point_segment_distance(p, l[i - 1], l[i]));
     }
     return best;
 }

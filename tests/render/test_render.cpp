@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "app/outputs.h"
+#include "app/scene_file.h"
 #include "app/sequence.h"
 #include "gl/context.h"
 #include "io/svg_writer.h"
