@@ -26,7 +26,7 @@ ib_module(synth SOURCES
 ib_module(metrics SOURCES metrics/density_error.cpp metrics/stroke_matching.cpp metrics/temporal_metrics.cpp
   metrics/report.cpp metrics/plot.cpp metrics/interval_metrics.cpp DEPS ib_synth)
 ib_module(app SOURCES app/scene.cpp app/scene_file.cpp app/parameter_table.cpp app/output_options.cpp app/frame_range.cpp app/frame_naming.cpp app/rerun_manifest.cpp app/limits.cpp app/scene_writer.cpp app/frite_scene.cpp app/run_plan.cpp app/key_candidates.cpp
-  app/output_frame_queue.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/review.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp app/check.cpp app/check_bounds.cpp app/check_report.cpp app/flipbook.cpp DEPS ib_metrics ib_io Threads::Threads)
+  app/output_frame_queue.cpp app/run_request.cpp app/sequence.cpp app/outputs.cpp app/metrics_rows.cpp app/review.cpp app/evaluate.cpp app/farm.cpp app/auto_register.cpp app/check.cpp app/check_bounds.cpp app/check_report.cpp app/flipbook.cpp DEPS ib_metrics ib_io Threads::Threads)
 
 # Optional: GL context (OSMesa and/or EGL), shaders, raster outputs.
 if(INBETWEEN_WITH_GL)

@@ -106,15 +106,16 @@ void alternating_intervals(const std::string& samples, const std::string& sample
         track.keys.push_back(std::move(key));
     }
     track.intervals.resize(size_t(keys) - 1);
+    scene.last_frame = track.keys.back().frame;
     scene.layers.push_back(track);
     std::vector<double> times;
     size_t fitted = 0;
-    ib::RegistrationRequest request;
+    ib::RunRequest request;
     request.threads = threads;
     for (int rep = 0; rep < reps; ++rep) {
         ib::Scene s = scene;
         const auto t0 = Clock::now();
-        ib::register_intervals(s, request, warnings);
+        ib::register_intervals(s, ib::RegisterMode::Auto, warnings, request);
         times.push_back(seconds_since(t0) / (keys - 1));
         fitted = 0;
         for (const ib::IntervalSpec& iv : s.layers[0].intervals) fitted += iv.registration && iv.registration->used;
@@ -331,8 +332,8 @@ static void print_pipeline_rows(const std::string& samples, int reps) {
         ib::Scene scene = ib::load_scene_file(samples + "/06_table2/scene.json", warnings);
         scene.output.directory = out.string();
         ib::OutputFolder folder(scene.output.directory, {});
-        ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
-        ib::run_sequence(scene, ib::RunOptions{}, [&](ib::OutputFrame&& f) { files.add(f); });
+        ib::FrameFiles files(scene, ib::RunRequest{}, [&](const std::string& path, std::string&& content) { folder.write(path, content); });
+        ib::run_sequence(scene, ib::RunRequest{}, [&](ib::OutputFrame&& f) { files.add(f); });
         files.finish();
         folder.commit();
         whole.push_back(seconds_since(t0));

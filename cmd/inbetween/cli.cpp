@@ -284,17 +284,11 @@ static void apply_output_and_synthesis_options(const Options& o, SceneSettings& 
     }
     if (o.sheet) out.sheet = true;
     if (o.gif_fps > 0) out.gif_fps = o.gif_fps;
-    if (!o.gl.empty()) out.gl = o.gl;
     if (!o.name.empty()) {
         const std::string problem = file_prefix_problem(o.name);
         if (!problem.empty()) throw Error(ErrorKind::Usage, "--name: " + problem);
         out.name = o.name;
         out.pattern.reset();  // the command line's name over a scene file's pattern
-    }
-    if (!o.frames.empty()) {
-        const Parsed<FrameSet> frames = parse_frame_list(o.frames);
-        if (!frames) throw Error(ErrorKind::Usage, "--frames: " + frames.error().message);
-        out.frames = *frames;
     }
     if (!o.strategy.empty()) {
         const Parsed<Strategy> parsed = parse_strategy(o.strategy);
@@ -316,35 +310,29 @@ RegisterMode register_mode(const Options& o) {
 // --register: intervals without a lattice get a fitted one (auto) or none;
 // only those the run makes frames of (a farm job pays for its own interval),
 // and none for `plan`, which needs only the key frames.
-static void register_unregistered(const Options& o, Scene& scene, Warnings& warnings) {
+static void register_unregistered(const Options& o, Scene& scene, const RunRequest& request, Warnings& warnings) {
     if (o.plan) return;
     // The limits first: registration's work grows with the points too, and a
     // scene the run would refuse must not be fitted first.
-    ResourceLimits limits;
-    for (const std::string& l : o.limits) set_limit(limits, l);
-    check_limits(scene, limits);
-    RegistrationRequest request(register_mode(o));
-    request.frames = scene.output.frames;
-    request.max_lattice_quads = limits.lattice_quads;
-    request.threads = o.threads;
-    register_intervals(scene, request, warnings);
+    check_limits(scene, request);
+    register_intervals(scene, register_mode(o), warnings, request);
 }
 
 // --interval K: the frames of farm job K.
-static void select_interval(const Options& o, Scene& scene) {
+static void select_interval(const Options& o, const Scene& scene, RunRequest& request) {
     if (o.interval < 0) return;
     const std::vector<FarmJob> jobs = farm_jobs(scene);
     if (size_t(o.interval) >= jobs.size())
         throw Error(ErrorKind::Usage, "--interval " + std::to_string(o.interval) + ": the scene has " +
                                           std::to_string(jobs.size()) + " intervals (0 to " +
                                           std::to_string(jobs.size() - 1) + ")");
-    scene.output.frames = FrameSet({jobs[size_t(o.interval)].first_frame, jobs[size_t(o.interval)].last_frame});
+    request.frames = FrameSet({jobs[size_t(o.interval)].first_frame, jobs[size_t(o.interval)].last_frame});
 }
 
 // --changed-only: the frames of the intervals whose inputs changed since the
 // manifest in the output folder (before registration: a fitted lattice is
 // made from the keys, which the manifest holds already).
-static void select_changed(const Options& o, Scene& scene, RerunManifest* manifest) {
+static void select_changed(const Options& o, const Scene& scene, RunRequest& request, RerunManifest* manifest) {
     if (!o.changed_only || !manifest) return;
     const OutputOptions& out = scene.output;
     if (out.html || out.sheet || out.gif_fps > 0 || !o.metrics.empty())
@@ -358,7 +346,7 @@ static void select_changed(const Options& o, Scene& scene, RerunManifest* manife
     const FrameNaming naming = frame_naming(out);
     const fs::path dir = out.directory;
     const std::pair<bool, const char*> formats[] = {{out.svg, "svg"}, {out.json, "json"}, {out.png, "png"}};
-    scene.output.frames = changed_frames(*manifest, before, [&](long f) {
+    request.frames = changed_frames(*manifest, before, [&](long f) {
         for (const auto& [wanted, ext] : formats)
             if (wanted && !fs::is_regular_file(dir / naming.file_name(f, scene.last_frame, ext), ec)) return false;
         return true;
@@ -367,20 +355,36 @@ static void select_changed(const Options& o, Scene& scene, RerunManifest* manife
 
 // What every scene gets, whatever it was built from: the frame offset, the
 // command line's options, the frames to make, then registration of those.
-static void finish_scene(const Options& o, Scene& scene, Warnings& warnings, RerunManifest* manifest) {
+static void finish_scene(const Options& o, Scene& scene, RunRequest& request, Warnings& warnings,
+                         RerunManifest* manifest) {
     shift_frames(scene, o.frame_offset);
     apply_output_and_synthesis_options(o, scene);
-    select_interval(o, scene);
-    select_changed(o, scene, manifest);
-    register_unregistered(o, scene, warnings);
+    select_interval(o, scene, request);
+    select_changed(o, scene, request, manifest);
+    register_unregistered(o, scene, request, warnings);
 }
 
-Scene make_scene(const Options& o, Warnings& warnings, RerunManifest* manifest) {
+RunRequest run_request(const Options& o, bool metrics) {
+    RunRequest request;
+    if (!o.frames.empty()) {
+        const Parsed<FrameSet> frames = parse_frame_list(o.frames);
+        if (!frames) throw Error(ErrorKind::Usage, "--frames: " + frames.error().message);
+        request.frames = *frames;
+    }
+    request.metrics = metrics;
+    if (!o.backend.empty()) request.backend = *parse_backend(o.backend);  // CLI11 checked the name
+    if (!o.gl.empty()) request.gl = o.gl;
+    request.threads = o.threads;
+    for (const std::string& l : o.limits) set_limit(request.limits, l);
+    return request;
+}
+
+Scene make_scene(const Options& o, Warnings& warnings, RunRequest& request, RerunManifest* manifest) {
     if (o.inputs.size() == 1 && is_frite_file(o.inputs[0])) {
         if (o.inbetweens >= 0 || !o.lattices.empty() || !o.timing.empty())
             throw Error(ErrorKind::Usage, "-n, --lattice and --timing do not apply to a Frite document (it has its own)");
         Scene scene = scene_from_frite(read_frite(o.inputs[0], warnings), o.inputs[0]);
-        finish_scene(o, scene, warnings, manifest);
+        finish_scene(o, scene, request, warnings, manifest);
         return scene;
     }
     // `plan` needs the keys' frames, not their strokes: it reads no drawing.
@@ -417,7 +421,7 @@ Scene make_scene(const Options& o, Warnings& warnings, RerunManifest* manifest) 
         set_timing(scene, *s);
     }
     if (!o.lattices.empty()) set_lattices(scene, o.lattices, warnings);
-    finish_scene(o, scene, warnings, manifest);
+    finish_scene(o, scene, request, warnings, manifest);
     return scene;
 }
 

@@ -92,10 +92,15 @@ RegisterMode register_mode(const Options& options);
 // The program's name and version, as --version prints it.
 extern const char* const kVersion;
 
+// What the options ask a run to make (--frames, --backend, --gl, -j,
+// --limit), measured or not: the request make_scene completes.
+RunRequest run_request(const Options& options, bool metrics);
+
 // Builds the scene from the options (loading the inputs: key drawings, a
-// scene file or a Frite document). With --changed-only, `manifest` receives
-// the scene's rerun manifest and the scene's output frames are those whose
-// inputs changed since the manifest in its output folder.
-Scene make_scene(const Options& options, Warnings& warnings, RerunManifest* manifest = nullptr);
+// scene file or a Frite document) and registers the intervals `request`
+// needs, after narrowing its frames to --interval's job or, with
+// --changed-only, to the intervals whose inputs changed since the manifest
+// in its output folder (`manifest` receives the scene's).
+Scene make_scene(const Options& options, Warnings& warnings, RunRequest& request, RerunManifest* manifest = nullptr);
 
 }  // namespace ib::cli

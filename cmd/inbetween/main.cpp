@@ -103,16 +103,6 @@ void write_stdout(const ib::cli::Options& options, const std::string& text) {
                         std::string("cannot write: ") + (errno ? std::strerror(errno) : "write failed"));
 }
 
-// What a run and `evaluate` share: threads, --limit, the backend.
-ib::RunOptions run_options_for(const ib::cli::Options& options) {
-    ib::RunOptions run_options;
-    run_options.threads = options.threads;
-    for (const std::string& l : options.limits) ib::set_limit(run_options.limits, l);
-    if (!options.backend.empty())
-        run_options.backend = ib::resolve_backend(*ib::parse_backend(options.backend));  // CLI11 checked the name
-    return run_options;
-}
-
 // `inbetween convert INPUT OUTPUT`: a Frite document to a scene folder, or
 // a drawing to another drawing format (docs/cli.md).
 int convert(const ib::cli::Options& options) {
@@ -149,10 +139,11 @@ int convert(const ib::cli::Options& options) {
 // `inbetween evaluate INPUTS --strategies ...`.
 int evaluate(const ib::cli::Options& options) {
     return guarded(options, "evaluate", [&](Command& command) {
-        const ib::Scene scene = ib::cli::make_scene(options, command.warnings);
+        ib::RunRequest request = ib::cli::run_request(options, true);
+        const ib::Scene scene = ib::cli::make_scene(options, command.warnings, request);
         const auto strategies = ib::parse_strategy_list(options.strategies);
-        const ib::RunOptions run_options = run_options_for(options);
-        const auto runs = ib::evaluate_strategies(scene, strategies, run_options);
+        request.backend = ib::resolve_backend(request.backend);
+        const auto runs = ib::evaluate_strategies(scene, strategies, request);
         std::vector<std::pair<std::string, std::string>> files;
         const std::string plot = options.plot.empty() ? scene.output.directory + "/evaluate.svg" : options.plot;
         files.emplace_back(plot, ib::metrics_plot_svg(runs, "inbetween evaluate: seed " + std::to_string(scene.seed)));
@@ -185,7 +176,8 @@ int evaluate(const ib::cli::Options& options) {
 // `inbetween plan INPUTS`: the farm jobs on stdout.
 int plan(const ib::cli::Options& options) {
     return guarded(options, "plan", [&](Command& command) {
-        const ib::Scene scene = ib::cli::make_scene(options, command.warnings);
+        ib::RunRequest request = ib::cli::run_request(options, false);
+        const ib::Scene scene = ib::cli::make_scene(options, command.warnings, request);
         write_stdout(options, ib::farm_plan_text(ib::farm_jobs(scene)));
         return int(ib::cli::kOk);
     });
@@ -316,28 +308,29 @@ struct RunResult {
 };
 // The frames whose stale files a run removes: its own, and with
 // --changed-only also those beyond the scene (it may have become shorter).
-ib::FrameSet owned_frames(const ib::Scene& scene, bool changed_only) {
-    if (!changed_only) return scene.output.frames;
-    std::vector<ib::FrameSpan> spans = scene.output.frames.spans();
+ib::FrameSet owned_frames(const ib::Scene& scene, const ib::FrameSet& frames, bool changed_only) {
+    if (!changed_only) return frames;
+    std::vector<ib::FrameSpan> spans = frames.spans();
     if (scene.first_frame > LONG_MIN) spans.push_back({LONG_MIN, scene.first_frame - 1, 1});
     if (scene.last_frame < LONG_MAX) spans.push_back({scene.last_frame + 1, LONG_MAX, 1});
     return *ib::FrameSet::of_spans(spans);
 }
 
 // With --changed-only, `manifest` is written with the frames.
-RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const std::string& metrics_path,
-                    ib::cli::EventLog& log, const ib::RerunManifest* manifest = nullptr) {
+// `request` measures the frames when `metrics_path` names a report.
+RunResult run_scene(const ib::cli::Options& options, const ib::Scene& scene, const ib::RunRequest& request,
+                    const std::string& metrics_path, ib::cli::EventLog& log, const ib::RerunManifest* manifest = nullptr) {
     const bool show_progress = !log.json() && (options.progress || (!options.quiet && ::isatty(STDERR_FILENO)));
-    ib::RunOptions run_options = run_options_for(options);
+    ib::RunRequest run_options = request;
+    run_options.backend = ib::resolve_backend(request.backend);
     if (show_progress) run_options.progress = progress_printer();
-    run_options.metrics = !metrics_path.empty();
     std::vector<std::string> inputs = ib::scene_inputs(scene);
     inputs.insert(inputs.end(), options.inputs.begin(), options.inputs.end());
     inputs.insert(inputs.end(), options.lattices.begin(), options.lattices.end());
     ib::OutputFolder folder(scene.output.directory, inputs);
-    folder.own_frames(ib::frame_naming(scene.output), owned_frames(scene, manifest != nullptr));
+    folder.own_frames(ib::frame_naming(scene.output), owned_frames(scene, request.frames, manifest != nullptr));
     std::vector<std::string> frame_paths;  // the files of the frame being written
-    ib::FrameFiles files(scene, [&](const std::string& path, std::string&& content) {
+    ib::FrameFiles files(scene, run_options, [&](const std::string& path, std::string&& content) {
         folder.write(path, content);
         frame_paths.push_back(path);
     });
@@ -386,9 +379,10 @@ void log_changed(ib::cli::EventLog& log, const ib::RerunManifest& manifest, cons
 int run(const ib::cli::Options& options) {
     return guarded(options, "run", [&](Command& command) {
         ib::RerunManifest manifest;
-        const ib::Scene scene = ib::cli::make_scene(options, command.warnings, &manifest);
-        if (options.changed_only) log_changed(command.log, manifest, scene.output.frames);
-        const RunResult r = run_scene(options, scene, options.metrics, command.log,
+        ib::RunRequest request = ib::cli::run_request(options, !options.metrics.empty());
+        const ib::Scene scene = ib::cli::make_scene(options, command.warnings, request, &manifest);
+        if (options.changed_only) log_changed(command.log, manifest, request.frames);
+        const RunResult r = run_scene(options, scene, request, options.metrics, command.log,
                                       options.changed_only ? &manifest : nullptr);
         command.files_written = r.written.size();
         if (options.stats) print_run_stats(command.log, options, scene, r.stats, r.written.size());
@@ -448,9 +442,6 @@ std::vector<std::pair<std::string, std::string>> folder_files(const std::string&
 // or a bound is broken.
 int check_command(const ib::cli::Options& options) {
     return guarded(options, "check", [&](Command& command) {
-        ib::Scene scene = ib::cli::make_scene(options, command.warnings);
-        const TemporaryFolder tmp;
-        scene.output.directory = (std::filesystem::path(tmp.path()) / "run").string();
         std::error_code ec;
         const bool approved_metrics = std::filesystem::is_regular_file(
             std::filesystem::path(options.golden) / "metrics.csv", ec);
@@ -458,10 +449,14 @@ int check_command(const ib::cli::Options& options) {
         const bool first_approval = !std::filesystem::exists(options.golden, ec) || std::filesystem::is_empty(options.golden, ec);
         const bool keep_metrics = approved_metrics || (options.update && first_approval);
         const bool need_rows = keep_metrics || !options.bounds.empty();
+        ib::RunRequest request = ib::cli::run_request(options, need_rows);
+        ib::Scene scene = ib::cli::make_scene(options, command.warnings, request);
+        const TemporaryFolder tmp;
+        scene.output.directory = (std::filesystem::path(tmp.path()) / "run").string();
         const std::string metrics = need_rows ? (std::filesystem::path(scene.output.directory) / "metrics.csv").string() : "";
         ib::MetricsBounds bounds;
         if (!options.bounds.empty()) bounds = ib::parse_metrics_bounds(ib::read_text_file(options.bounds), options.bounds);
-        const RunResult r = run_scene(options, scene, metrics, command.log);
+        const RunResult r = run_scene(options, scene, request, metrics, command.log);
         if (!keep_metrics && !metrics.empty()) std::filesystem::remove(metrics, ec);
         if (options.update) {
             auto files = folder_files(scene.output.directory);

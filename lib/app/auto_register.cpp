@@ -127,21 +127,19 @@ PairFit fit_pair(const LayerTrack& track, size_t i, double cell, long max_lattic
 
 // The intervals `request` asks to register, each with the index of its
 // distinct pair of keys (keys drawn alike, as in a cycle, are fitted once).
-std::vector<PendingFit> pending_fits(const Scene& scene, const RegistrationRequest& request,
+std::vector<PendingFit> pending_fits(const Scene& scene, RegisterMode mode, const RunRequest& request,
                                      std::vector<std::pair<size_t, size_t>>& distinct, Warnings& warnings) {
     std::vector<PendingFit> pending;
     std::map<std::pair<uint64_t, uint64_t>, std::vector<size_t>> by_hash;  // -> indices into distinct
     const double cell = scene.params.density.lattice_cell;
-    for (size_t l = 0; l < scene.layers.size(); ++l) {
+    for (const RunJob& job : needed_intervals(scene, request)) {
+        const size_t l = job.layer, i = job.index;
         const LayerTrack& track = scene.layers[l];
-        for (size_t i = 0; i < track.intervals.size(); ++i) {
+        {
             const IntervalSpec& spec = track.intervals[i];
             if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
-            // Needed when the run makes one of its inbetweens, or its second
-            // key (whose metrics row measures the pop into it).
-            if (!interval_needed(request.frames, track.keys[i].frame, track.keys[i + 1].frame, true)) continue;
             if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
-            if (request.mode == RegisterMode::None) {
+            if (mode == RegisterMode::None) {
                 warn_if_unregistered(track, i, cell, warnings);
                 continue;
             }
@@ -166,14 +164,14 @@ std::vector<PendingFit> pending_fits(const Scene& scene, const RegistrationReque
 
 }  // namespace
 
-void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings) {
+void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, const RunRequest& request) {
     std::vector<std::pair<size_t, size_t>> distinct;  // (layer, interval) of each distinct pair of keys
-    const std::vector<PendingFit> pending = pending_fits(scene, request, distinct, warnings);
+    const std::vector<PendingFit> pending = pending_fits(scene, mode, request, distinct, warnings);
     // The distinct fits on the pool, in parallel; each depends on its keys alone.
     const double cell = scene.params.density.lattice_cell;
     std::vector<PairFit> fits(distinct.size());
     JobPool pool(distinct.size(), request.threads, [&](size_t d) {
-        fits[d] = fit_pair(scene.layers[distinct[d].first], distinct[d].second, cell, request.max_lattice_quads);
+        fits[d] = fit_pair(scene.layers[distinct[d].first], distinct[d].second, cell, request.limits.lattice_quads);
     });
     pool.start();
     pool.join();

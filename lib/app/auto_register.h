@@ -12,6 +12,7 @@
 #include <string>
 
 #include "app/frame_range.h"
+#include "app/run_request.h"
 #include "core/diagnostics.h"
 #include "warp/registration.h"
 
@@ -40,21 +41,15 @@ std::optional<RegisterMode> parse_register_mode(const std::string& name);
 constexpr double kInPlaceCells = 0.125;
 constexpr double kRegistrationGain = 0.8;
 
-// What register_intervals does: with `mode`, the intervals with an
-// inbetween or their second key in `frames` (a farm job's range, --frames; each interval's fit depends on its keys alone, so a job's frames are
-// those of the whole run), refusing a lattice of more than max_lattice_quads
-// before fitting it.
-struct RegistrationRequest {
-    RegistrationRequest(RegisterMode m = RegisterMode::Auto) : mode(m) {}
-    RegisterMode mode;
-    FrameSet frames;
-    long max_lattice_quads = LONG_MAX;
-    int threads = 1;  // fits run in parallel; the result does not depend on it
-};
-
-// Keys drawn alike (the same points, as in a cycle) are fitted once. Throws
-// a Limit error (lattice-quads) before a fit that would exceed it.
-void register_intervals(Scene& scene, const RegistrationRequest& request, Warnings& warnings);
+// Fits a lattice to each interval the request needs (needed_intervals:
+// the same as its run synthesizes; each interval's fit depends on its keys
+// alone, so a farm job's are those of the whole run) that has none, or one
+// that never moves; with RegisterMode::None, only warns where the keys seem
+// apart. Keys drawn alike (the same points, as in a cycle) are fitted once;
+// fits run on the request's threads (the result does not depend on them).
+// Throws a Limit error (the request's lattice-quads) before a fit that would
+// exceed it.
+void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, const RunRequest& request = {});
 
 // Why a fit is poor ("the keys do not register (...)"), empty when it is not.
 std::string registration_problem(const RegistrationFit& fit, double cell);

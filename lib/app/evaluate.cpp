@@ -143,7 +143,7 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene) {
 }
 
 std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vector<EvaluatedStrategy>& strategies,
-                                            const RunOptions& options) {
+                                            const RunRequest& options) {
     std::vector<PlotSeries> runs;
     for (const EvaluatedStrategy& e : strategies) {
         PlotSeries s;
@@ -153,7 +153,7 @@ std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vecto
         } else {
             Scene copy = scene;
             copy.params.strategy = e.strategy;
-            RunOptions o = options;
+            RunRequest o = options;
             o.metrics = true;
             for (const MetricsRow& r : metrics_rows(run_sequence(copy, o)))
                 (r.key ? s.key_rows : s.rows).push_back(r);

@@ -27,7 +27,7 @@ std::vector<MetricsRow> crossfade_rows(const Scene& scene);
 
 // Runs every strategy; same scene, same seed.
 std::vector<PlotSeries> evaluate_strategies(const Scene& scene, const std::vector<EvaluatedStrategy>& strategies,
-                                            const RunOptions& options);
+                                            const RunRequest& options);
 
 // Inbetween and key rows of a run, by frame then layer.
 std::vector<MetricsRow> all_rows(const PlotSeries& s);

@@ -80,8 +80,9 @@ void check_key_limits(const std::vector<Stroke>& strokes, const std::string& sou
                              n * points, limits.candidate_points_per_key, "candidate-points-per-key");
 }
 
-void check_limits(const Scene& scene, const ResourceLimits& limits) {
-    const double frames = frames_to_make(scene).count();
+void check_limits(const Scene& scene, const RunRequest& request) {
+    const ResourceLimits& limits = request.limits;
+    const double frames = frames_to_make(scene, request).count();
     if (frames > double(limits.frames)) throw limit_exceeded("", "the run's frame count", frames, limits.frames, "frames");
     // Each synthesis job holds a few density maps of the grid (Sec. 3.2).
     const GridSpec grid = density_grid(scene);

@@ -13,6 +13,7 @@
 namespace ib {
 
 struct Scene;
+struct RunRequest;
 
 struct ResourceLimits {
     long points_per_stroke = 100000;           // points of one key stroke, after subdivision
@@ -37,7 +38,8 @@ Error limit_exceeded(const std::string& where, const std::string& what, double v
 void check_key_limits(const std::vector<Stroke>& strokes, const std::string& source, const std::string& layer,
                       double max_segment, double candidates_per_stroke, const ResourceLimits& limits);
 
-// Throws a Limit error naming the first limit the scene would exceed.
-void check_limits(const Scene& scene, const ResourceLimits& limits);
+// Throws a Limit error naming the first limit a run of the scene would
+// exceed (the request's limits, for its frames).
+void check_limits(const Scene& scene, const RunRequest& request);
 
 }  // namespace ib

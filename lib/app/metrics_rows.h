@@ -8,7 +8,7 @@
 
 namespace ib {
 
-// Requires frames computed with RunOptions::metrics.
+// Requires frames computed with RunRequest::metrics.
 std::vector<MetricsRow> metrics_rows(const SequenceResult& result);
 // One frame's rows, appended (frames handed on by run_sequence's sink).
 void append_metrics_rows(const OutputFrame& frame, std::vector<MetricsRow>& rows);

@@ -29,7 +29,7 @@ struct LayerFrame {
     LayerState state = LayerState::None;
     int interval = -1;         // index of the layer's interval (Inbetween, Hold)
     FrameSynthesis synthesis;  // Inbetween only
-    bool has_metrics = false;  // Inbetween, and a Key that ends a synthesized interval, when RunOptions::metrics
+    bool has_metrics = false;  // Inbetween, and a Key that ends a synthesized interval, when RunRequest::metrics
     FrameMetrics metrics;      // at a Key: E_f and E_p of the step from the last inbetween into it
     double E_d = 0;
     double key_median_length = 0;  // Key with metrics: median length of its strokes

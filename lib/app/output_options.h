@@ -1,6 +1,7 @@
 // What a run writes and where (a scene file's "output" block and the
-// command line's output options): formats, folder, PNG rendering, the frame
-// range. A scene carries them (app/scene.h), apart from what it animates.
+// command line's output options): formats, folder, names, PNG rendering.
+// A scene carries them (app/scene.h), apart from what it animates; which
+// frames a run makes is its RunRequest's (app/run_request.h).
 #pragma once
 
 #include <optional>
@@ -20,7 +21,6 @@ struct OutputOptions {
     bool html = false;               // NAME.html: the shot as a flipbook page (app/flipbook.h)
     double scale = 1.0;              // PNG size = canvas x scale
     bool transparent = false;        // PNG background: white, or transparent
-    std::string gl = "auto";         // GL context for PNG and --backend gl: auto | osmesa | egl
     bool sheet = false;              // NAME_sheet.png: onion-skin contact sheet of the frames
     int gif_fps = 0;                 // > 0: NAME.gif, the frames as an animated GIF
     std::string name = "frame";  // files are NAME_NNNN.ext
@@ -30,10 +30,6 @@ struct OutputOptions {
     // A scene's output.directory that leaves the scene's folder: refused
     // (validate_output_directory) unless -o names the folder instead.
     std::optional<Error> directory_refused;
-    // Only these frames are made and written; only the intervals they need
-    // are synthesized, and a frame is the same whatever the set (--frames,
-    // farm runs: docs/farm.md).
-    FrameSet frames;
 };
 
 // Names the frames by the pattern file name `file` ("frame.####.png",

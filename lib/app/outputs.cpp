@@ -90,11 +90,6 @@ private:
     Image sheet_;
 };
 
-// Frames a run writes: the scene's, within the output range.
-size_t output_frame_count(const Scene& scene) {
-    return size_t(frames_to_make(scene).count());
-}
-
 }  // namespace
 
 // What PNG, GIF and sheet output need, made once per run.
@@ -106,16 +101,16 @@ struct FrameFiles::Raster {
     std::unique_ptr<GifEncoder> gif;
     std::unique_ptr<ContactSheet> sheet;
 
-    explicit Raster(const Scene& scene) {
+    Raster(const Scene& scene, const RunRequest& request) {
         const OutputOptions& o = scene.output;
         gl::ContextKind kind = gl::ContextKind::Auto;
-        gl::parse_context_kind(o.gl, kind);
+        gl::parse_context_kind(request.gl, kind);
         context = gl::create_context(kind);
         renderer = std::make_unique<StrokeRenderer>(*context);
         options.scale = o.scale;
         if (o.transparent) options.background = Color{255, 255, 255, 0};
         if (o.gif_fps > 0) gif = std::make_unique<GifEncoder>(codec, o.gif_fps, gif_path(o));
-        if (o.sheet) sheet = std::make_unique<ContactSheet>(scene, std::max<size_t>(1, output_frame_count(scene)));
+        if (o.sheet) sheet = std::make_unique<ContactSheet>(scene, std::max<size_t>(1, size_t(frames_to_make(scene, request).count())));
     }
     static std::string gif_path(const OutputOptions& o) { return (fs::path(o.directory) / (o.name + ".gif")).string(); }
 };
@@ -123,11 +118,12 @@ struct FrameFiles::Raster {
 struct FrameFiles::Raster {};
 #endif
 
-FrameFiles::FrameFiles(const Scene& scene, FileSink sink) : scene_(scene), sink_(std::move(sink)) {
+FrameFiles::FrameFiles(const Scene& scene, const RunRequest& request, FileSink sink)
+    : scene_(scene), frames_(frames_to_make(scene, request)), sink_(std::move(sink)) {
     const OutputOptions& o = scene.output;
     if (!(o.png || o.sheet || o.gif_fps > 0)) return;
 #ifdef INBETWEEN_HAVE_GL
-    raster_ = std::make_unique<Raster>(scene);
+    raster_ = std::make_unique<Raster>(scene, request);
 #else
     throw Error(ErrorKind::Usage, "PNG, GIF and contact-sheet outputs need the GL backend, which this build does not have");
 #endif
@@ -137,7 +133,7 @@ FrameFiles::~FrameFiles() = default;
 
 void FrameFiles::add(const OutputFrame& f) {
     const OutputOptions& o = scene_.output;
-    if (!o.frames.contains(f.info.frame)) return;
+    if (!frames_.contains(f.info.frame)) return;
     const fs::path dir = o.directory;
     const long max_frame = scene_.last_frame;
     const FrameNaming naming = frame_naming(o);
@@ -176,7 +172,7 @@ void FrameFiles::finish() {
 #ifdef INBETWEEN_HAVE_GL
     if (!raster_) return;
     Raster& r = *raster_;
-    if (r.gif && output_frame_count(scene_) > 0) sink_(Raster::gif_path(o), r.gif->finish());
+    if (r.gif && frames_.count() > 0) sink_(Raster::gif_path(o), r.gif->finish());
     if (r.sheet && !r.sheet->empty()) {
         const std::string path = (fs::path(o.directory) / (o.name + "_sheet.png")).string();
         sink_(path, r.codec.encode_png(r.sheet->image(), path));

@@ -32,7 +32,8 @@ using FileSink = std::function<void(const std::string& path, std::string&& conte
 // synthesis (a Usage error).
 class FrameFiles {
 public:
-    FrameFiles(const Scene& scene, FileSink sink);
+    // The request's frames are written, through its GL context.
+    FrameFiles(const Scene& scene, const RunRequest& request, FileSink sink);
     ~FrameFiles();
     FrameFiles(const FrameFiles&) = delete;
     FrameFiles& operator=(const FrameFiles&) = delete;
@@ -43,6 +44,7 @@ public:
 private:
     struct Raster;
     const Scene& scene_;
+    FrameSet frames_;  // the request's, within the scene's
     FileSink sink_;
     std::unique_ptr<Raster> raster_;
     Flipbook book_;  // --format html: the frames' SVG, written at finish()

@@ -194,8 +194,8 @@ GridSpec density_grid(const Scene& scene) {
     return GridSpec::for_canvas(scene.width, scene.height, scene.params.density);
 }
 
-FrameSet frames_to_make(const Scene& scene) {
-    return scene.output.frames.within({scene.first_frame, scene.last_frame});
+FrameSet frames_to_make(const Scene& scene, const RunRequest& request) {
+    return request.frames.within({scene.first_frame, scene.last_frame});
 }
 
 IntervalWarp interval_warp(const IntervalSpec& spec, const Warp& identity) {

@@ -14,6 +14,7 @@
 #include "app/auto_register.h"
 #include "app/frame_range.h"
 #include "app/output_options.h"
+#include "app/run_request.h"
 #include "app/scene_settings.h"
 #include "core/diagnostics.h"
 #include "core/error.h"
@@ -104,8 +105,8 @@ void validate_scene(const Scene& scene);
 // stage of a run of the scene uses.
 GridSpec density_grid(const Scene& scene);
 
-// The frames a run makes: the scene's, within its output range.
-FrameSet frames_to_make(const Scene& scene);
+// The frames a run makes: the request's, within the scene's.
+FrameSet frames_to_make(const Scene& scene, const RunRequest& request);
 
 // How synthesis sees an interval's registration: its lattice (or `identity`
 // when it has none) and stroke bindings. `identity` must outlive it.

@@ -23,26 +23,6 @@
 
 namespace ib {
 
-std::optional<Backend> parse_backend(const std::string& name) {
-    if (name == "cpu") return Backend::Cpu;
-    if (name == "gl") return Backend::Gl;
-    if (name == "auto") return Backend::Auto;
-    return std::nullopt;
-}
-
-Backend resolve_backend(Backend requested) {
-    if (requested != Backend::Auto) return requested;
-#ifdef INBETWEEN_HAVE_GL
-    try {
-        const std::unique_ptr<gl::Context> context = gl::create_context(gl::ContextKind::EGL);
-        if (context->make_current() && !gl::is_software_renderer(context->renderer())) return Backend::Gl;
-    } catch (const Error&) {
-        // No EGL here: the CPU.
-    }
-#endif
-    return Backend::Cpu;
-}
-
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -91,7 +71,7 @@ void synthesize_on_gl(const IntervalInput& interval, const std::vector<double>& 
 
 // The scene's parameters as they run (resolved once, here), with the
 // diagnostics the metrics report reads.
-SynthesisParams run_parameters(const Scene& scene, const RunOptions& options) {
+SynthesisParams run_parameters(const Scene& scene, const RunRequest& options) {
     SynthesisParams p = resolve(scene.params);
     p.ink_diagnostics = options.metrics;
     p.diagnostics = options.metrics;
@@ -129,11 +109,11 @@ struct JobSynthesis {
 // depend on the range, the thread count or the order jobs run in.
 class SequenceRun {
 public:
-    SequenceRun(const Scene& scene, const RunOptions& options, const FrameSink& sink)
-        : scene_(scene), options_(options), sink_(sink), range_(frames_to_make(scene)),
+    SequenceRun(const Scene& scene, const RunRequest& options, const FrameSink& sink)
+        : scene_(scene), options_(options), sink_(sink), range_(frames_to_make(scene, options)),
           grid_(density_grid(scene)),
-          plan_(plan_run(scene, range_, options.metrics)),
-          synthesize_{run_parameters(scene, options), options.backend, scene.output.gl,
+          plan_(plan_run(scene, options)),
+          synthesize_{run_parameters(scene, options), options.backend, options.gl,
                       options.threads >= 2 * int(plan_.intervals.size()) ? 2 : 1} {}
 
     SequenceStats run() {
@@ -306,7 +286,7 @@ private:
     struct Cancelled {};
 
     const Scene& scene_;
-    const RunOptions& options_;
+    const RunRequest& options_;
     const FrameSink& sink_;
     const FrameSet range_;
     const IdentityWarp identity_;
@@ -329,13 +309,13 @@ private:
 
 }  // namespace
 
-SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink) {
+SequenceStats run_sequence(const Scene& scene, const RunRequest& options, const FrameSink& sink) {
     validate_scene(scene);
-    check_limits(scene, options.limits);
+    check_limits(scene, options);
     return SequenceRun(scene, options, sink).run();
 }
 
-SequenceResult run_sequence(const Scene& scene, const RunOptions& options) {
+SequenceResult run_sequence(const Scene& scene, const RunRequest& options) {
     SequenceResult result;
     result.grid = density_grid(scene);
     result.stats = run_sequence(

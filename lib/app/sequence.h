@@ -11,6 +11,7 @@
 #include "app/key_candidates.h"
 #include "app/limits.h"
 #include "app/output_frame_queue.h"
+#include "app/run_request.h"
 #include "app/scene.h"
 #include "core/diagnostics.h"
 #include "io/frame_info.h"
@@ -37,32 +38,6 @@ struct SequenceResult {
     SequenceStats stats;
 };
 
-// Where density maps and covered densities are computed: the CPU engine
-// (reference) or the GL one (lib/density/gl), which the run builds per job.
-// Auto is resolved once per run (resolve_backend); a run given Auto runs on
-// the CPU.
-enum class Backend { Cpu, Gl, Auto };
-
-// "cpu" | "gl" | "auto".
-std::optional<Backend> parse_backend(const std::string& name);
-
-// Auto on this machine: Gl when an EGL context reaches a hardware renderer
-// (not llvmpipe or another software rasterizer), Cpu otherwise (also when
-// GL was not built or no context opens). Cpu and Gl are returned as given.
-// The same machine kind always resolves the same way, so its output is
-// reproducible (docs/performance.md, "Defaults, and why").
-Backend resolve_backend(Backend requested);
-
-struct RunOptions {
-    int threads = 1;
-    Backend backend = Backend::Cpu;
-    ResourceLimits limits;  // checked before any candidate is made
-    bool metrics = false;  // compute E_f, E_p, E_s, E_m, E_d per inbetween (read-only)
-    // Called from the calling thread as frames are handed on: (done, total).
-    std::function<void(size_t, size_t)> progress;
-};
-
-
 // Receives each output frame, in frame order, on the thread that called
 // run_sequence.
 using FrameSink = std::function<void(OutputFrame&&)>;
@@ -74,9 +49,9 @@ using FrameSink = std::function<void(OutputFrame&&)>;
 // interval before a key in the range); every frame is the same as in a run
 // over the whole scene. An exception from the sink stops the run and is
 // rethrown.
-SequenceStats run_sequence(const Scene& scene, const RunOptions& options, const FrameSink& sink);
+SequenceStats run_sequence(const Scene& scene, const RunRequest& options, const FrameSink& sink);
 
 // The same, with the frames collected.
-SequenceResult run_sequence(const Scene& scene, const RunOptions& options);
+SequenceResult run_sequence(const Scene& scene, const RunRequest& options);
 
 }  // namespace ib

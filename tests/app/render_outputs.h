@@ -11,9 +11,10 @@
 
 namespace ib::test {
 
-inline std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const SequenceResult& result) {
+inline std::vector<std::pair<std::string, std::string>> render_outputs(const Scene& scene, const RunRequest& request,
+                                                                      const SequenceResult& result) {
     std::vector<std::pair<std::string, std::string>> files;
-    FrameFiles out(scene, [&](const std::string& path, std::string&& content) { files.emplace_back(path, std::move(content)); });
+    FrameFiles out(scene, request, [&](const std::string& path, std::string&& content) { files.emplace_back(path, std::move(content)); });
     for (const OutputFrame& f : result.frames) out.add(f);
     out.finish();
     return files;

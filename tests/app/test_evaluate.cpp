@@ -51,7 +51,7 @@ TEST_CASE("strategy evaluation reproduces the paper's findings on the samples", 
         Scene scene = load_scene_file(test::source_path(std::string("samples/") + name + "/scene.json"), w);
         // The paper's findings, on the paper's method (--paper).
         use_paper_rules(scene.params);
-        RunOptions o;
+        RunRequest o;
         o.threads = 2;
         std::map<std::string, Means> m;
         std::map<std::string, size_t> rows;

@@ -30,7 +30,7 @@ const char* const kSamples[] = {"01_style", "02_style_change", "03_thickness", "
 
 SequenceResult run(const Scene& scene) {
     Warnings w;
-    RunOptions o;
+    RunRequest o;
     o.threads = 2;
     o.metrics = true;
     return run_sequence(scene, o);

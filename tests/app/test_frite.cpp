@@ -194,7 +194,7 @@ TEST_CASE("Frite documents run end to end", "[app][frite][shared]") {
         Warnings w;
         Scene scene = scene_from_frite(read_frite(f, w), f);
         scene.params.candidates.per_stroke = 6;  // keep the suite fast
-        RunOptions o;
+        RunRequest o;
         o.threads = 2;
         const SequenceResult r = run_sequence(scene, o);
         CHECK(r.frames.size() == size_t(scene.last_frame - scene.first_frame + 1));
@@ -232,10 +232,10 @@ TEST_CASE("a converted Frite document gives the same frames", "[app][frite][shar
     write_outputs(folder.string(), scene_files(direct, folder.string()));
     Scene converted = load_scene_file((folder / "scene.json").string(), w);
     converted.output = direct.output;
-    RunOptions o;
+    RunRequest o;
     o.threads = 2;
-    const auto a = test::render_outputs(direct, run_sequence(direct, o));
-    const auto b = test::render_outputs(converted, run_sequence(converted, o));
+    const auto a = test::render_outputs(direct, o, run_sequence(direct, o));
+    const auto b = test::render_outputs(converted, o, run_sequence(converted, o));
     REQUIRE(a.size() == b.size());
     size_t same = 0;
     for (size_t i = 0; i < a.size(); ++i) same += a[i].second == b[i].second;
@@ -358,7 +358,7 @@ bool shared_frite_scene(const std::string& relative, Scene& scene) {
 
 // A run on both threads, with the metrics when asked.
 SequenceResult run_on_two_threads(const Scene& scene, bool metrics = false) {
-    RunOptions o;
+    RunRequest o;
     o.threads = 2;
     o.metrics = metrics;
     return run_sequence(scene, o);
@@ -471,7 +471,7 @@ TEST_CASE("hand: strokes appear and disappear where the document says", "[app][f
 TEST_CASE("a synthetic Frite document: a stroke appears, another disappears", "[app][frite][visibility]") {
     Warnings w;
     const Scene scene = scene_from_frite(parse_frite(test::frite_visibility_document(), "doc.xml", w), "doc.xml");
-    RunOptions o;
+    RunRequest o;
     const SequenceResult r = run_sequence(scene, o);
     REQUIRE(r.frames.size() == 11);
     // The first key's frame shows strokes 0 and 2 (stroke 1 has not appeared).

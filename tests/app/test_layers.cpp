@@ -63,7 +63,7 @@ TEST_CASE("layers move independently, each with its own lattice", "[app][layers]
     scene.last_frame = 10;
     scene.layers.push_back(moving_track("right", strokes, {80, 0}, 10));
     scene.layers.push_back(moving_track("up", strokes, {0, -60}, 10));
-    RunOptions o;
+    RunRequest o;
     o.threads = 2;
     const SequenceResult r = run_sequence(scene, o);
     REQUIRE(r.frames.size() == 11);
@@ -106,7 +106,7 @@ TEST_CASE("a key stroke outside its lattice is an error unless extended", "[app]
     for (const Stroke& s : t.keys[0].strokes) t.intervals[0].stroke_unit[0][s.id] = 0;
     scene.layers.push_back(t);
     try {
-        run_sequence(scene, RunOptions{});
+        run_sequence(scene, RunRequest{});
         FAIL("no error");
     } catch (const Error& e) {
         CHECK(e.kind() == ErrorKind::Input);
@@ -116,7 +116,7 @@ TEST_CASE("a key stroke outside its lattice is an error unless extended", "[app]
     // Extended, the strokes outside follow their nearest quad: every frame is
     // made, each inbetween holds strokes, and the last is key 2 itself.
     scene.layers[0].intervals[0].allow_outside = true;
-    const SequenceResult r = run_sequence(scene, RunOptions{});
+    const SequenceResult r = run_sequence(scene, RunRequest{});
     REQUIRE(r.frames.size() == 5);
     for (const OutputFrame& f : r.frames) CHECK_FALSE(f.drawing.layers[0].strokes.empty());
     const std::vector<Stroke>& last = r.frames.back().drawing.layers[0].strokes;

@@ -20,9 +20,15 @@ Stroke line(Vec2 a, Vec2 b) {
     s.points = {a, b};
     return s;
 }
+// A run of the whole scene under limits `l`.
+RunRequest run_with(const ResourceLimits& l) {
+    RunRequest request;
+    request.limits = l;
+    return request;
+}
 ErrorKind kind_of(const Scene& s, const ResourceLimits& l) {
     try {
-        check_limits(s, l);
+        check_limits(s, run_with(l));
     } catch (const Error& e) {
         return e.kind();
     }
@@ -34,8 +40,9 @@ TEST_CASE("limits: the frame count is the output range's", "[app][limits]") {
     ResourceLimits limits;
     Scene s = scene_with_frames(0, 20000);
     CHECK(kind_of(s, limits) == ErrorKind::Limit);
-    s.output.frames = FrameSet(FrameRange{5000, 5100});  // a farm job of a long scene
-    CHECK_NOTHROW(check_limits(s, limits));
+    RunRequest job = run_with(limits);
+    job.frames = FrameSet(FrameRange{5000, 5100});  // a farm job of a long scene
+    CHECK_NOTHROW(check_limits(s, job));
 }
 
 TEST_CASE("limits: density grid cells, raised by --limit or a larger cell", "[app][limits]") {
@@ -43,17 +50,17 @@ TEST_CASE("limits: density grid cells, raised by --limit or a larger cell", "[ap
     Scene s = scene_with_frames(0, 10);
     s.width = s.height = 100000;  // 8 px grid cells: 12,536 x 12,536 cells
     try {
-        check_limits(s, limits);
+        check_limits(s, run_with(limits));
         FAIL("no limit error");
     } catch (const Error& e) {
         CHECK(e.kind() == ErrorKind::Limit);
         CHECK_THAT(e.what(), Catch::Contains("--limit grid-cells=N") && Catch::Contains("--cell"));
     }
     s.params.density.lattice_cell = 128;
-    CHECK_NOTHROW(check_limits(s, limits));
+    CHECK_NOTHROW(check_limits(s, run_with(limits)));
     s.params.density.lattice_cell = 32;
     set_limit(limits, "grid-cells=200000000");
-    CHECK_NOTHROW(check_limits(s, limits));
+    CHECK_NOTHROW(check_limits(s, run_with(limits)));
 }
 
 TEST_CASE("limits: set_limit takes NAME=positive integer", "[app][limits]") {

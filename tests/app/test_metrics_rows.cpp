@@ -16,7 +16,7 @@ TEST_CASE("a run's metrics rows: one per inbetween and layer, and one per key af
     }
     spec.key_frames = evenly_spaced_frames(2, 4);
     const Scene scene = assemble_scene(spec, w);
-    RunOptions o;
+    RunRequest o;
     o.metrics = true;
     const SequenceResult r = run_sequence(scene, o);
     const std::vector<MetricsRow> rows = metrics_rows(r);

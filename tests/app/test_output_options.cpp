@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "app/output_options.h"
+#include "app/run_request.h"
 
 using namespace ib;
 
@@ -19,6 +20,7 @@ TEST_CASE("output formats turn on by name, and file prefixes must be plain names
         INFO(bad);
         CHECK_FALSE(file_prefix_problem(bad).empty());
     }
-    CHECK(o.frames.contains(LONG_MIN));  // the whole scene unless a range is asked for
-    CHECK(o.frames.contains(LONG_MAX));
+    const RunRequest request;
+    CHECK(request.frames.contains(LONG_MIN));  // the whole scene unless a range is asked for
+    CHECK(request.frames.contains(LONG_MAX));
 }

@@ -164,7 +164,7 @@ TEST_CASE("the review flags the labelled set's bad frames and spares its good on
             scene = load_scene_file(test::source_path(c["scene"].get<std::string>()), w);
         }
         apply_edit(c.value("edit", json()), scene);
-        const SequenceResult result = run_sequence(scene, RunOptions{});
+        const SequenceResult result = run_sequence(scene, RunRequest{});
         size_t case_bad = 0, case_flagged = 0, case_frames = 0;
         for (const OutputFrame& f : result.frames) {
             if (!f.reviewed) continue;

@@ -31,7 +31,7 @@ TEST_CASE("bundled samples meet their bounds on every inbetween", "[app][samples
         Scene scene = load_scene_file(p.string(), w);
         scene.params.selection = selection;
         CHECK(w.list().empty());  // registered samples: no "no lattice" warning
-        RunOptions o;
+        RunRequest o;
         o.threads = 2;
         const SequenceResult r = run_sequence(scene, o);
         size_t checked = 0;
@@ -98,7 +98,7 @@ TEST_CASE("SVG round trip on every sample: keys as SVG, and every frame read bac
         }
         CHECK(keys >= 2);
         const Scene scene = load_scene_file(p.string(), w);
-        RunOptions o;
+        RunRequest o;
         o.threads = 2;
         const SequenceResult r = run_sequence(scene, o);
         size_t strokes = 0;

@@ -178,10 +178,10 @@ TEST_CASE("keys drawn alike are fitted once, whatever the thread count", "[app][
     s.key_frames = {0, 5, 10, 15, 20};
     Warnings w;
     Scene one = assemble_scene(s, w), two = assemble_scene(s, w);
-    RegistrationRequest request;
-    register_intervals(one, request, w);
+    RunRequest request;
+    register_intervals(one, RegisterMode::Auto, w, request);
     request.threads = 2;
-    register_intervals(two, request, w);
+    register_intervals(two, RegisterMode::Auto, w, request);
     const auto& iv = one.layers[0].intervals;
     REQUIRE(iv[0].lattice);
     REQUIRE(iv[1].lattice);

@@ -26,11 +26,11 @@ Scene sample_scene(long inbetweens, size_t keys = 2) {
     Warnings w;
     return assemble_scene(sample_spec(inbetweens, keys), w);
 }
-std::vector<std::pair<std::string, std::string>> outputs(const Scene& s, int threads) {
-    Warnings w;
-    RunOptions o;
+std::vector<std::pair<std::string, std::string>> outputs(const Scene& s, int threads, const FrameSet& frames = {}) {
+    RunRequest o;
     o.threads = threads;
-    return test::render_outputs(s, run_sequence(s, o));
+    o.frames = frames;
+    return test::render_outputs(s, o, run_sequence(s, o));
 }
 }  // namespace
 
@@ -38,7 +38,7 @@ TEST_CASE("frames are numbered and key frames written verbatim", "[app][sequence
     const SceneSpec spec = sample_spec(4, 3);
     Warnings w;
     const Scene s = assemble_scene(spec, w);
-    const SequenceResult r = run_sequence(s, RunOptions{});
+    const SequenceResult r = run_sequence(s, RunRequest{});
     REQUIRE(r.frames.size() == 11);
     for (size_t i = 0; i < r.frames.size(); ++i) CHECK(r.frames[i].info.frame == int(i));
     for (size_t k : {size_t(0), size_t(5), size_t(10)}) {
@@ -76,8 +76,7 @@ TEST_CASE("same seed: byte-identical outputs whatever the thread count", "[app][
 TEST_CASE("a frame range writes exactly those frames, unchanged", "[app][sequence]") {
     Scene s = sample_scene(8);
     const auto all = outputs(s, 2);
-    s.output.frames = FrameSet(FrameRange{3, 5});
-    const auto some = outputs(s, 1);
+    const auto some = outputs(s, 1, FrameSet(FrameRange{3, 5}));
     REQUIRE(some.size() == 6);  // 3 frames, svg + json
     for (const auto& file : some) CHECK(std::find(all.begin(), all.end(), file) != all.end());
 }
@@ -85,7 +84,7 @@ TEST_CASE("a frame range writes exactly those frames, unchanged", "[app][sequenc
 TEST_CASE("a synthesized frame round-trips through its JSON", "[app][sequence]") {
     const Scene s = sample_scene(2);
     Warnings w;
-    const SequenceResult r = run_sequence(s, RunOptions{});
+    const SequenceResult r = run_sequence(s, RunRequest{});
     const OutputFrame& f = r.frames[1];
     const std::string text = drawing_to_json(f.drawing, &f.info);
     const Drawing back = parse_drawing_json(text, "frame.json");
@@ -124,7 +123,7 @@ TEST_CASE("a failing job's error is the first one by job order, whatever the thr
     }
     for (int threads : {1, 2, 2, 2}) {
         Warnings w;
-        RunOptions o;
+        RunRequest o;
         o.threads = threads;
         try {
             run_sequence(scene, o);
@@ -144,7 +143,7 @@ TEST_CASE("frames stream to the sink in order as they are made, whatever the thr
     std::vector<std::string> reference;
     for (int threads : {1, 2}) {
         Warnings w;
-        RunOptions o;
+        RunRequest o;
         o.threads = threads;
         std::vector<std::string> frames;
         long last = -1;
@@ -176,7 +175,7 @@ TEST_CASE("a sink's error stops the run and is the one reported", "[app][sequenc
     const Scene s = sample_scene(30, 3);
     for (int threads : {1, 2}) {
         Warnings w;
-        RunOptions o;
+        RunRequest o;
         o.threads = threads;
         size_t seen = 0;
         try {

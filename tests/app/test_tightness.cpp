@@ -133,7 +133,7 @@ Measured measure(const TrueScene& ts, Scene scene, double ink_offset, double con
     for (const auto& c : curves) lines.push_back(&c);
     const SegmentIndex truth(lines, 32, 4);
     Warnings w;
-    RunOptions o;
+    RunRequest o;
     o.metrics = true;
     o.threads = 2;
     const SequenceResult r = run_sequence(scene, o);
@@ -213,7 +213,7 @@ TEST_CASE("the ink budget brings every inbetween's ink to its keys', moving no s
     for (const TrueScene& ts : true_scenes()) {
         Scene scene = two_key_scene(ts);
         Warnings w;
-        RunOptions o;
+        RunRequest o;
         o.metrics = true;
         scene.params.rule.budget = LengthBudget::Balanced;
         const SequenceResult balanced = run_sequence(scene, o);

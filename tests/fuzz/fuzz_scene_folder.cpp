@@ -65,10 +65,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
         scene = load_scene_file((dir / "scene.json").string(), warnings);
         validate_scene(scene);
-        check_limits(scene, limits);
-        RegistrationRequest request(RegisterMode::Auto);
-        request.max_lattice_quads = limits.lattice_quads;
-        register_intervals(scene, request, warnings);
+        RunRequest request;
+        request.limits = limits;
+        check_limits(scene, request);
+        register_intervals(scene, RegisterMode::Auto, warnings, request);
     } catch (const Error&) {
         return 0;
     }

@@ -110,7 +110,7 @@ TEST_CASE("a frame's PNG and its SVG agree (inked IoU >= 0.9 against rsvg-conver
     for (const char* name : {"01_style", "03_thickness", "04_moving", "05_multi_layer", "06_table2"}) {
         Warnings w;
         const Scene scene = load_scene_file(test::source_path(std::string("samples/") + name + "/scene.json"), w);
-        RunOptions o;
+        RunRequest o;
         o.threads = 2;
         const SequenceResult res = run_sequence(scene, o);
         for (const OutputFrame& f : res.frames) {
