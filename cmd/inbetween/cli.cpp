@@ -17,6 +17,7 @@
 #include "core/error.h"
 #include "io/frite_reader.h"
 #include "io/text_file.h"
+#include "core/text.h"
 
 namespace ib::cli {
 
@@ -27,9 +28,8 @@ const char* const kVersion = "inbetween 0.1.0";
 // CLI11's Range lets NaN through (every comparison with it is false).
 static const CLI::Validator kFinite(
     [](std::string& text) {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        return std::isfinite(v) ? std::string() : "not a finite number: " + text;
+        const std::optional<double> v = parse_number(text);
+        return v && std::isfinite(*v) ? std::string() : "not a finite number: " + text;
     },
     "FINITE");
 

@@ -208,7 +208,7 @@ int register_command(const ib::cli::Options& options) {
         for (const std::string& l : options.limits) ib::set_limit(limits, l);
         for (size_t k = 0; k < 2; ++k) {
             const std::string& path = options.register_keys[k];
-            track.keys[k].source = path;
+            track.keys[k].file = track.keys[k].source = path;
             track.keys[k].strokes = layer_strokes(ib::read_drawing_file(path, warnings), options.register_layer, path);
             // The fit samples the ink every few px, as a run subdivides it.
             ib::check_key_limits(track.keys[k].strokes, path, options.register_layer, ib::Scene{}.max_segment, 0, limits);

@@ -160,13 +160,7 @@ std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
     return rows;
 }
 
-std::optional<double> number(const std::string& s) {
-    if (s.empty()) return std::nullopt;
-    char* end = nullptr;
-    const double v = std::strtod(s.c_str(), &end);
-    if (*end != '\0') return std::nullopt;
-    return v;
-}
+std::optional<double> number(const std::string& s) { return parse_number(s); }
 
 // Metrics CSVs: same header and rows; numbers within a relative tolerance.
 FileCheck compare_csv(FileCheck c, const std::string& want_text, const std::string& got_text, const CheckTolerance& tol) {

@@ -34,6 +34,7 @@ Scene scene_from_frite(const FriteDocument& doc, const std::string& path) {
             LayerKey key;
             key.frame = fl.keys[k].frame;
             key.key_index = int(k);
+            key.file = path;
             key.source = path + ":" + std::to_string(fl.keys[k].line);
             key.strokes = fl.keys[k].strokes;
             track.keys.push_back(std::move(key));

@@ -9,6 +9,7 @@
 #include "core/number_format.h"
 #include "density/density_engine.h"
 #include "density/grid.h"
+#include "core/text.h"
 
 namespace ib {
 
@@ -48,12 +49,11 @@ void set_limit(ResourceLimits& limits, const std::string& assignment) {
     const std::string name = assignment.substr(0, eq);
     for (const Named& n : kLimits) {
         if (name != n.name) continue;
-        char* end = nullptr;
         const std::string value = eq == std::string::npos ? "" : assignment.substr(eq + 1);
-        const long v = std::strtol(value.c_str(), &end, 10);
-        if (value.empty() || *end != '\0' || v <= 0)
+        const std::optional<long> v = parse_integer(value);
+        if (!v || *v <= 0)
             throw Error(ErrorKind::Usage, "--limit " + name + ": expected a positive integer, got \"" + value + "\"");
-        limits.*n.field = v;
+        limits.*n.field = *v;
         return;
     }
     throw Error(ErrorKind::Usage, "--limit: unknown limit \"" + name +

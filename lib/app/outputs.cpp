@@ -271,14 +271,9 @@ void refuse_overwriting_inputs(const std::vector<std::pair<std::string, std::str
 
 std::vector<std::string> scene_inputs(const Scene& scene) {
     std::vector<std::string> paths;
-    std::error_code ec;
     for (const LayerTrack& t : scene.layers)
-        for (const LayerKey& k : t.keys) {
-            std::string p = k.source;
-            const size_t colon = p.rfind(':');
-            if (!fs::exists(p, ec) && colon != std::string::npos) p.resize(colon);
-            if (std::find(paths.begin(), paths.end(), p) == paths.end()) paths.push_back(p);
-        }
+        for (const LayerKey& k : t.keys)
+            if (!k.file.empty() && std::find(paths.begin(), paths.end(), k.file) == paths.end()) paths.push_back(k.file);
     for (const LayerTrack& t : scene.layers)
         for (const IntervalSpec& iv : t.intervals)
             if (!iv.lattice_source.empty() &&

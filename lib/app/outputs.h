@@ -110,8 +110,8 @@ std::vector<std::string> write_outputs(const std::string& directory,
 void refuse_overwriting_inputs(const std::vector<std::pair<std::string, std::string>>& files,
                                const std::vector<std::string>& inputs);
 
-// The files a scene was read from: its keys' sources (a Frite key's
-// "path:line" counts as its path) and its intervals' lattice files.
+// The files a scene was read from: its keys' files and its intervals'
+// lattice files.
 std::vector<std::string> scene_inputs(const Scene& scene);
 
 }  // namespace ib

@@ -1,11 +1,11 @@
 #include "app/parameter_table.h"
 
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <type_traits>
 
 #include "core/number_format.h"
+#include "core/text.h"
 
 namespace ib {
 
@@ -216,10 +216,9 @@ Parsed<double> Parameter::parse(const std::string& text) const {
         return ParseError{0, "expected true or false: " + text};
     }
     if (kind == Kind::NumberOrOff && text == "off") return kOff;
-    double v = 0;
-    const char* end = text.data() + text.size();
-    const auto [stop, ec] = std::from_chars(text.data(), end, v);
-    if (text.empty() || ec != std::errc() || stop != end) return ParseError{0, "expected a number: " + text};
+    const std::optional<double> number = parse_number(text);
+    if (!number) return ParseError{0, "expected a number: " + text};
+    const double v = *number;
     if (!std::isfinite(v)) return ParseError{0, "not a finite number: " + text};
     if (kind == Kind::Integer && v != std::floor(v)) return ParseError{0, "expected a whole number: " + text};
     if (v < min || v > max) return ParseError{0, text + " not in range " + values()};

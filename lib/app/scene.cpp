@@ -152,7 +152,7 @@ Scene assemble_scene(const SceneSpec& spec, Warnings& warnings) {
             LayerKey key;
             key.frame = spec.key_frames[k];
             key.key_index = int(k);
-            key.source = spec.key_paths[k];
+            key.file = key.source = spec.key_paths[k];
             if (dl >= 0) key.strokes = d.layers[size_t(dl)].strokes;
             track.keys.push_back(std::move(key));
         }

@@ -30,8 +30,9 @@ namespace ib {
 struct LayerKey {
     long frame = 0;
     int key_index = 0;           // the key's index in its layer (provenance)
-    std::string source;          // file it came from, for messages
+    std::string source;          // where, for messages: the file, or file:line in a Frite document
     std::vector<Stroke> strokes; // as read; written verbatim at its frame
+    std::string file;            // the file it came from ("" when made in memory)
 };
 
 // How a layer goes from one of its keys to the next.

@@ -211,7 +211,7 @@ static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings
             key.frame = ko.get("frame").integer_in(0, 99999999);
             key.key_index = int(k);
             const JsonValue dv = ko.get("drawing");
-            key.source = relative_to(base, dv.string());
+            key.file = key.source = relative_to(base, dv.string());
             const Drawing d = read_key(key.source, warnings);
             if (d.layers.size() > 1) dv.fail("a layer's key drawing must have one layer, this one has " + std::to_string(d.layers.size()));
             if (!d.layers.empty()) key.strokes = d.layers[0].strokes;

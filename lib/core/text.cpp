@@ -1,5 +1,7 @@
 #include "core/text.h"
 
+#include <charconv>
+
 #include <cctype>
 #include <cstdint>
 #include <filesystem>
@@ -85,6 +87,22 @@ std::string base64(const std::string& bytes) {
         for (size_t k = 0; k < 4; ++k) out += k <= n ? kDigits[(v >> (18 - 6 * k)) & 63] : '=';
     }
     return out;
+}
+
+std::optional<double> parse_number(std::string_view text) {
+    double v = 0;
+    const char* end = text.data() + text.size();
+    const auto [stop, ec] = std::from_chars(text.data(), end, v);
+    if (text.empty() || ec != std::errc() || stop != end) return std::nullopt;
+    return v;
+}
+
+std::optional<long> parse_integer(std::string_view text) {
+    long v = 0;
+    const char* end = text.data() + text.size();
+    const auto [stop, ec] = std::from_chars(text.data(), end, v);
+    if (text.empty() || ec != std::errc() || stop != end) return std::nullopt;
+    return v;
 }
 
 }  // namespace ib

@@ -1,6 +1,7 @@
 // Text copied from inputs into outputs: made well-formed, and escaped for XML.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -24,5 +25,11 @@ std::string base64(const std::string& bytes);
 
 // A path's extension in lower case, with its dot (".svg"); empty when none.
 std::string lower_extension(const std::string& path);
+
+// The whole of `text` as a number (std::from_chars: no blanks, no leading
+// '+'; "inf" and "nan" read as such), or nullopt.
+std::optional<double> parse_number(std::string_view text);
+// The whole of `text` as a decimal integer, or nullopt.
+std::optional<long> parse_integer(std::string_view text);
 
 }  // namespace ib

@@ -69,10 +69,9 @@ public:
         std::istringstream ss(t);
         std::string tok;
         while (ss >> tok) {
-            char* end = nullptr;
-            const double x = std::strtod(tok.c_str(), &end);
-            if (*end != '\0' || !std::isfinite(x)) throw input_error(at(e), "not a number: \"" + tok + "\"");
-            v.push_back(x);
+            const std::optional<double> x = parse_number(tok);
+            if (!x || !std::isfinite(*x)) throw input_error(at(e), "not a number: \"" + tok + "\"");
+            v.push_back(*x);
         }
         return v;
     }

@@ -142,10 +142,12 @@ void IntervalSynthesis::exclude_with_siblings(size_t g, std::vector<char>& eligi
     for (size_t o : layout_.siblings(g)) eligible[o] = 0;
 }
 
-// Stage 6, with D* from scratch for the naive reference: the part's key
-// strokes, then less its kept strokes.
+// Stage 6: Algorithm 1 or 2, or the benchmark's naive reference with D*
+// from scratch: the part's key strokes, then less its kept strokes.
 std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFrame& part,
                                            const std::vector<char>& eligible, double selected[2]) {
+    const SelectionProblem problem{pf.cands, eligible, part.targets};
+    if (params_.selection != Selection::Naive) return select_part(params_, problem, engine_, selected, profile_);
     const Part& p = layout_.parts()[part.index];
     auto rebuild = [&](DensityMap& d) {
         std::fill(d.value.begin(), d.value.end(), 0.0);
@@ -156,7 +158,7 @@ std::vector<int> IntervalSynthesis::select(const PreparedFrame& pf, const PartFr
                     stamp_polyline_direct(pf.warped_keys[k][i], params_.density, k == 0 ? 1 - tp : tp, d);
         for (const auto& kp : part.kept_points) stamp_polyline_direct(kp, params_.density, -1.0, d);
     };
-    return select_part(params_, {pf.cands, eligible, part.targets}, engine_, selected, profile_, rebuild);
+    return select_part_naive(problem, params_.density, engine_, selected, profile_, rebuild);
 }
 
 // Stage 3 for what the part may keep or pick (its kept strokes are warped

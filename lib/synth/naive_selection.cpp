@@ -68,4 +68,12 @@ std::vector<int> select_strokes_naive(const SelectionProblem& problem, const Den
     return picks;
 }
 
+std::vector<int> select_part_naive(const SelectionProblem& problem, const DensityParams& params, DensityEngine& engine,
+                                   double selected_length[2], SynthesisProfile* profile,
+                                   const std::function<void(DensityMap&)>& rebuild_target) {
+    DensityMap target, attribute;
+    engine.read(target, attribute);
+    return select_strokes_naive(problem, params, target, selected_length, profile, rebuild_target);
+}
+
 }  // namespace ib

@@ -7,6 +7,7 @@
 #include <functional>
 #include <vector>
 
+#include "density/density_engine.h"
 #include "density/density_map.h"
 #include "synth/profile_timer.h"
 #include "synth/selection.h"
@@ -28,5 +29,12 @@ std::vector<int> select_strokes_naive(const SelectionProblem& problem, const Den
                                       DensityMap& target_density, double selected_length[2],
                                       SynthesisProfile* profile = nullptr,
                                       const std::function<void(DensityMap&)>& rebuild_target = {});
+
+// Stage 6 by the naive reference, for a frame's part: D* read from the
+// engine, then stamped from scratch after every pick with `rebuild_target`
+// (the part's key strokes, less the strokes already in Ŝ).
+std::vector<int> select_part_naive(const SelectionProblem& problem, const DensityParams& params, DensityEngine& engine,
+                                   double selected_length[2], SynthesisProfile* profile,
+                                   const std::function<void(DensityMap&)>& rebuild_target);
 
 }  // namespace ib

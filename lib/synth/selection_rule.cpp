@@ -29,13 +29,4 @@ const char* length_budget_name(LengthBudget b) {
     return "ink";
 }
 
-std::optional<double> parse_ink_offset(const std::string& text) {
-    if (text == "off") return std::numeric_limits<double>::infinity();
-    if (text.empty()) return std::nullopt;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v) || v < 0 || v > 1000) return std::nullopt;
-    return v;
-}
-
 }  // namespace ib

@@ -50,10 +50,6 @@ struct PaperRules {
     static constexpr double resample_step = 2.5;  // stamps every 2.5 px (Sec. 3.2)
 };
 
-// The ink filter's distance (CandidateParams::max_ink_offset): px in
-// [0, 1000], or "off" (infinity).
-std::optional<double> parse_ink_offset(const std::string& text);
-
 // "paper" | "share"; "paper" | "balanced" | "ink".
 std::optional<CoverageCriterion> parse_coverage_criterion(const std::string& name);
 std::optional<LengthBudget> parse_length_budget(const std::string& name);

@@ -9,7 +9,7 @@ using namespace ib;
 namespace {
 LayerTrack track_with_keys(const std::vector<long>& frames) {
     LayerTrack t;
-    for (long f : frames) t.keys.push_back({f, int(t.keys.size()), "k", {}});
+    for (long f : frames) t.keys.push_back({f, int(t.keys.size()), "k", {}, "k"});
     t.intervals.resize(frames.size() - 1);
     return t;
 }

@@ -14,7 +14,8 @@ TEST_CASE("key candidates are made for the planned keys only, the same for any t
     for (int k = 0; k < 3; ++k)
         t.keys.push_back({long(10 * k), k, "key",
                           {test::line_stroke(1, {20, 50.0 + k}, {180, 60}, 30), test::line_stroke(2, {5, 5}, {5, 5}, 3),
-                           test::arc_stroke(3, {100, 120}, 40, 0, 2, 30)}});
+                           test::arc_stroke(3, {100, 120}, 40, 0, 2, 30)},
+                          "key"});
     t.intervals.resize(2);
     scene.layers = {t};
     SynthesisParams params;

@@ -11,8 +11,8 @@ TEST_CASE("output frames leave the queue in order once every layer has its part"
     for (int l = 0; l < 2; ++l) {
         LayerTrack t;
         t.name = "layer" + std::to_string(l);
-        t.keys = {{0, 0, "a", {test::line_stroke(0, {10, 10}, {90, 10}, 5)}},
-                  {3, 1, "b", {test::line_stroke(0, {10, 20}, {90, 20}, 5)}}};
+        t.keys = {{0, 0, "a", {test::line_stroke(0, {10, 10}, {90, 10}, 5)}, "a"},
+                  {3, 1, "b", {test::line_stroke(0, {10, 20}, {90, 20}, 5)}, "b"}};
         t.intervals.resize(1);
         scene.layers.push_back(t);
     }

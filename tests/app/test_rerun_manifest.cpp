@@ -14,7 +14,7 @@ Scene line_scene(size_t keys) {
     s.width = s.height = 200;
     LayerTrack t;
     for (size_t k = 0; k < keys; ++k)
-        t.keys.push_back({long(4 * k), int(k), "k", {test::line_stroke(0, {10, 10.0 * double(k)}, {90, 10.0 * double(k)}, 5)}});
+        t.keys.push_back({long(4 * k), int(k), "k", {test::line_stroke(0, {10, 10.0 * double(k)}, {90, 10.0 * double(k)}, 5)}, "k"});
     t.intervals.resize(keys - 1);
     s.layers.push_back(t);
     s.first_frame = 0;

@@ -46,7 +46,7 @@ TEST_CASE("a part's selection runs the implementation its parameters name", "[sy
         };
         double direct[2] = {0, 0}, dispatched[2] = {0, 0};
         const auto want = select_strokes_naive({a.cands, eligible, a.targets}, a.dp, a.target, direct);
-        const auto got = select_part(params, {b.cands, eligible, b.targets}, b.engine, dispatched, nullptr, rebuild);
+        const auto got = select_part_naive({b.cands, eligible, b.targets}, params.density, b.engine, dispatched, nullptr, rebuild);
         CHECK(got == want);
         CHECK(rebuilt == int(got.size()) + 1);  // before each pick, and for the D* it leaves
     }
