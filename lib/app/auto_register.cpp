@@ -35,7 +35,7 @@ bool has_points(const std::vector<Stroke>& strokes) {
 
 // Keys without a lattice are taken as they are: warn when their bounding
 // boxes say they are not registered.
-void warn_if_unregistered(const LayerTrack& track, size_t i, double cell, Warnings& warnings) {
+void warn_if_unregistered(const LayerTrack& track, size_t i, double lattice_cell, Warnings& warnings) {
     BBox a, b;
     for (const Stroke& s : track.keys[i].strokes)
         for (const Vec2& p : s.points) a.add(p);
@@ -43,7 +43,7 @@ void warn_if_unregistered(const LayerTrack& track, size_t i, double cell, Warnin
         for (const Vec2& p : s.points) b.add(p);
     if (a.empty() || b.empty()) return;
     const double shift = std::max(glm::length(a.lo - b.lo), glm::length(a.hi - b.hi));
-    if (shift > 2 * cell)
+    if (shift > 2 * lattice_cell)
         warnings.add("unregistered", interval_name(track, i) + ": no lattice, and the keys' bounding boxes differ by " +
                      std::to_string(int(shift)) + " px; they are inbetweened as if registered (give a lattice)");
 }
@@ -61,16 +61,16 @@ bool still(const LatticeWarp& lattice) {
 
 }  // namespace
 
-std::string registration_problem(const RegistrationFit& fit, double cell) {
-    if (!poor_fit(fit, cell)) return {};
+std::string registration_problem(const RegistrationFit& fit, double lattice_cell) {
+    if (!poor_fit(fit, lattice_cell)) return {};
     return "the keys do not register (" + format_fixed(fit.mean, 1) + " px mean, " + format_fixed(fit.p95, 1) +
            " px 95th percentile); they may not show the same drawing (give a lattice, or check the keys)";
 }
 
-Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell,
+Registration register_layer_interval(const LayerTrack& track, size_t interval, double lattice_cell,
                                      long max_lattice_quads) {
     RegistrationParams params;
-    params.cell = 0.5 * cell;  // twice as fine as the scene's lattice: articulated parts follow
+    params.cell = 0.5 * lattice_cell;  // twice as fine as the scene's lattice: articulated parts follow
     const double quads = double(registration_quads(track.keys[interval].strokes, params));
     if (quads > double(max_lattice_quads))
         throw limit_exceeded(track.keys[interval].source,
@@ -111,15 +111,15 @@ uint64_t points_hash(const std::vector<Stroke>& strokes) {
     return f.value();
 }
 
-PairFit fit_pair(const LayerTrack& track, size_t i, double cell, long max_lattice_quads) {
+PairFit fit_pair(const LayerTrack& track, size_t i, double lattice_cell, long max_lattice_quads) {
     PairFit f;
     RegistrationParams params;
     f.record.in_place = f.record.fit = in_place_fit(track.keys[i].strokes, track.keys[i + 1].strokes, params);
     // In place, nothing to fit: the keys' ink lies together, or one key's
     // ink lies on the other's and the rest is drawn on or taken away (roots
     // that grow, a line that goes: a fit would drag the drawing onto the new ink).
-    if (std::min(f.record.in_place.forward, f.record.in_place.backward) <= kInPlaceCells * cell) return f;
-    f.registration = register_layer_interval(track, i, cell, max_lattice_quads);
+    if (std::min(f.record.in_place.forward, f.record.in_place.backward) <= kInPlaceCells * lattice_cell) return f;
+    f.registration = register_layer_interval(track, i, lattice_cell, max_lattice_quads);
     f.record.fit = f.registration->fit;
     f.record.used = f.registration->fit.mean < kRegistrationGain * f.registration->identity_fit.mean;
     return f;
@@ -131,7 +131,7 @@ std::vector<PendingFit> pending_fits(const Scene& scene, RegisterMode mode, cons
                                      std::vector<std::pair<size_t, size_t>>& distinct, Warnings& warnings) {
     std::vector<PendingFit> pending;
     std::map<std::pair<uint64_t, uint64_t>, std::vector<size_t>> by_hash;  // -> indices into distinct
-    const double cell = scene.params.density.lattice_cell;
+    const double lattice_cell = scene.params.density.lattice_cell;
     for (const RunJob& job : needed_intervals(scene, request)) {
         const size_t l = job.layer, i = job.index;
         const LayerTrack& track = scene.layers[l];
@@ -140,7 +140,7 @@ std::vector<PendingFit> pending_fits(const Scene& scene, RegisterMode mode, cons
             if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
             if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
             if (mode == RegisterMode::None) {
-                warn_if_unregistered(track, i, cell, warnings);
+                warn_if_unregistered(track, i, lattice_cell, warnings);
                 continue;
             }
             std::vector<size_t>& same = by_hash[{points_hash(track.keys[i].strokes), points_hash(track.keys[i + 1].strokes)}];
@@ -168,10 +168,10 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, con
     std::vector<std::pair<size_t, size_t>> distinct;  // (layer, interval) of each distinct pair of keys
     const std::vector<PendingFit> pending = pending_fits(scene, mode, request, distinct, warnings);
     // The distinct fits on the pool, in parallel; each depends on its keys alone.
-    const double cell = scene.params.density.lattice_cell;
+    const double lattice_cell = scene.params.density.lattice_cell;
     std::vector<PairFit> fits(distinct.size());
     JobPool pool(distinct.size(), request.threads, [&](size_t d) {
-        fits[d] = fit_pair(scene.layers[distinct[d].first], distinct[d].second, cell, request.limits.lattice_quads);
+        fits[d] = fit_pair(scene.layers[distinct[d].first], distinct[d].second, lattice_cell, request.limits.lattice_quads);
     });
     pool.start();
     pool.join();
@@ -197,7 +197,7 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, con
             spec.allow_outside = true;
         }
         const std::string problem =
-            registration_problem(f.record.used ? f.registration->stiff_fit : f.registration->identity_fit, cell);
+            registration_problem(f.record.used ? f.registration->stiff_fit : f.registration->identity_fit, lattice_cell);
         if (!problem.empty()) warnings.add("registration-poor", interval_name(track, p.interval) + ": " + problem);
     }
 }

@@ -52,12 +52,12 @@ constexpr double kRegistrationGain = 0.8;
 void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, const RunRequest& request = {});
 
 // Why a fit is poor ("the keys do not register (...)"), empty when it is not.
-std::string registration_problem(const RegistrationFit& fit, double cell);
+std::string registration_problem(const RegistrationFit& fit, double lattice_cell);
 
 // The fitted registration of one layer's interval, as register_intervals
 // makes it (for `inbetween register`); a Limit error (naming the layer and
 // keys) before fitting a lattice of more than max_lattice_quads.
-Registration register_layer_interval(const LayerTrack& track, size_t interval, double cell,
+Registration register_layer_interval(const LayerTrack& track, size_t interval, double lattice_cell,
                                      long max_lattice_quads = LONG_MAX);
 
 }  // namespace ib

@@ -146,16 +146,16 @@ std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
     std::istringstream in(text);
     std::string line;
     while (std::getline(in, line)) {
-        std::vector<std::string> cells;
-        std::string cell;
+        std::vector<std::string> fields;
+        std::string field;
         bool quoted = false;
         for (char ch : line) {
             if (ch == '"') quoted = !quoted;
-            else if (ch == ',' && !quoted) cells.push_back(std::exchange(cell, {}));
-            else cell += ch;
+            else if (ch == ',' && !quoted) fields.push_back(std::exchange(field, {}));
+            else field += ch;
         }
-        cells.push_back(cell);
-        rows.push_back(std::move(cells));
+        fields.push_back(field);
+        rows.push_back(std::move(fields));
     }
     return rows;
 }

@@ -7,7 +7,7 @@ namespace ib {
 
 GridSpec GridSpec::for_canvas(double width, double height, const DensityParams& params) {
     GridSpec g;
-    g.h = params.cell();
+    g.h = params.pixel_size();
     const double margin = params.support();
     g.origin = Vec2(-margin, -margin);
     // Clamped as doubles first: a canvas of 1e10 px must not wrap an int

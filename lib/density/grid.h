@@ -24,7 +24,7 @@ struct DensityParams {
     double support_sigmas = 3.0;  // stamp support: |dx|, |dy| <= 3 sigma
 
     double sigma() const { return sigma_per_cell * lattice_cell; }
-    double cell() const { return lattice_cell / cells_per_lattice_cell; }
+    double pixel_size() const { return lattice_cell / cells_per_lattice_cell; }  // h, a density map pixel
     double support() const { return support_sigmas * sigma(); }
     static constexpr double kSamplesPerSigma = 4;
     double stamp_step() const { return resample_step > 0 ? resample_step : sigma() / kSamplesPerSigma; }

@@ -33,7 +33,7 @@ SegmentIndex::SegmentIndex(const std::vector<const std::vector<Vec2>*>& polyline
 // A segment goes into every cell its bounding box touches; a query then
 // looks at its own cell and the rings around it out to the radius. An
 // absurdly long segment (over BucketGrid::kMaxBoxCells cells) is not indexed.
-bool SegmentIndex::cells_of(size_t s, GridCell& lo, GridCell& hi) const {
+bool SegmentIndex::cells_of(size_t s, Bucket& lo, Bucket& hi) const {
     const Vec2 a = segments_[s].a, b = a + segments_[s].ab;
     return buckets_.box_cells(glm::min(a, b), glm::max(a, b), lo, hi);
 }
@@ -50,7 +50,7 @@ void SegmentIndex::file_in_buckets() {
 // hold them), when that window is not many more cells than the ids filed;
 // false (nothing done) otherwise.
 bool SegmentIndex::index_densely() {
-    GridCell lo, hi, window_lo{0, 0}, window_hi{-1, -1};
+    Bucket lo, hi, window_lo{0, 0}, window_hi{-1, -1};
     double filed = 0;
     for (size_t s = 0; s < segments_.size(); ++s) {
         if (!cells_of(s, lo, hi)) continue;
@@ -94,7 +94,7 @@ bool SegmentIndex::near(const Vec2& p, long& hint) const {
 }
 
 double SegmentIndex::nearest(const Vec2& p, bool any, double within, long* found) const {
-    const GridCell c = buckets_.cell_of(p);
+    const Bucket c = buckets_.bucket_of(p);
     const double radius2 = within * within;
     const int rings = std::min(rings_, int(std::ceil(within / cell_ - 1e-9)));
     double best2 = std::numeric_limits<double>::infinity();  // squared distances

@@ -52,13 +52,13 @@ private:
     // segment within `within`.
     // `found`, if given, is set to the segment whose distance is returned (-1: none).
     double nearest(const Vec2& p, bool any, double within, long* found = nullptr) const;
-    bool cells_of(size_t s, GridCell& lo, GridCell& hi) const;
+    bool cells_of(size_t s, Bucket& lo, Bucket& hi) const;
     bool index_densely();
     void file_in_buckets();
     // BucketGrid::for_each_in_ring's visit (the same cells in the same order),
     // over the dense cells when there are, with a span of ids.
     template <class F>
-    bool for_each_in_ring(GridCell c, int64_t r, F&& f) const;
+    bool for_each_in_ring(Bucket c, int64_t r, F&& f) const;
     double radius_, cell_;
     int rings_;
     // A hint's d² <= radius² then answers as the search would: the search's
@@ -69,20 +69,20 @@ private:
     // Dense: cell window_ + (x, y) holds ids_[start_[k] .. start_[k + 1]),
     // k = y * columns_ + x.
     bool dense_ = false;
-    GridCell window_;
+    Bucket window_;
     int64_t columns_ = 0, rows_ = 0;
     std::vector<uint32_t> start_, ids_;
 };
 
 template <class F>
-bool SegmentIndex::for_each_in_ring(GridCell c, int64_t r, F&& f) const {
+bool SegmentIndex::for_each_in_ring(Bucket c, int64_t r, F&& f) const {
     if (!dense_) return buckets_.for_each_in_ring(c, r, [&](const std::vector<uint32_t>& ids) { return f(ids); });
     struct Span {
         const uint32_t *first, *last;
         const uint32_t* begin() const { return first; }
         const uint32_t* end() const { return last; }
     };
-    return BucketGrid::for_each_ring_cell(c, r, [&](int64_t x, int64_t y) {
+    return BucketGrid::for_each_ring_bucket(c, r, [&](int64_t x, int64_t y) {
         if (x < window_.x || y < window_.y || x >= window_.x + columns_ || y >= window_.y + rows_) return true;
         const size_t k = size_t((y - window_.y) * columns_ + (x - window_.x));
         return start_[k] == start_[k + 1] || f(Span{ids_.data() + start_[k], ids_.data() + start_[k + 1]});

@@ -142,7 +142,7 @@ double motion_incoherence(const std::vector<MetricsFrame>& frames, const Matches
     auto mean_motion_near = [&](const Vec2& x) {
         Vec2 avg(0, 0);
         size_t count = 0;
-        grid.for_each_within(grid.cell_of(x), 1, [&](const std::vector<uint32_t>& ids) {
+        grid.for_each_within(grid.bucket_of(x), 1, [&](const std::vector<uint32_t>& ids) {
             for (uint32_t q : ids)
                 if (glm::distance(pts[q].x, x) < l) {
                     avg += pts[q].v;

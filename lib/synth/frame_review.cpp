@@ -153,7 +153,7 @@ std::vector<std::vector<size_t>> inked_quads(const IntervalLayout& layout) {
             for (size_t i : part.strokes[k]) {
                 const Embedding& e = layout.key(k).stroke_embeddings[i];
                 if (e.unit != part.unit) continue;
-                for (int q : e.cell) {
+                for (int q : e.quad) {
                     if (q < 0) continue;
                     if (size_t(q) >= inked.size()) inked.resize(size_t(q) + 1, 0);
                     inked[size_t(q)] = 1;

@@ -88,7 +88,7 @@ void transfer_appearances(const EmbeddedKey keys[2], const Warp& warp, std::vect
         for (size_t j = 0; j < moved.size(); ++j) {
             if (moved[j] != 0) continue;  // hidden at key 2's frame: stays hidden
             double best = kAppearanceReach * kAppearanceReach, found = 0;
-            grid.for_each_within(grid.cell_of(second[i].points[j]), 1, [&](const std::vector<uint32_t>& ids) {
+            grid.for_each_within(grid.bucket_of(second[i].points[j]), 1, [&](const std::vector<uint32_t>& ids) {
                 for (uint32_t id : ids) {
                     const Vec2 d = points[id].first - second[i].points[j];
                     if (glm::dot(d, d) < best) {

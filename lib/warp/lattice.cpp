@@ -73,7 +73,7 @@ QuadLocator::QuadLocator(const Lattice& lattice, const std::vector<Vec2>& positi
 }
 
 LatticeCoords QuadLocator::locate(const Vec2& p) const {
-    const std::vector<uint32_t>* ids = buckets_.at(buckets_.cell_of(p));
+    const std::vector<uint32_t>* ids = buckets_.at(buckets_.bucket_of(p));
     if (!ids) return {};
     for (uint32_t q : *ids) {
         const int i = int(q);
@@ -103,7 +103,7 @@ LatticeCoords QuadLocator::nearest(const Vec2& p) const {
     };
     // Rings of buckets around p; one more ring after the first hit, since a
     // quad of the next ring can still be nearer in (u, v).
-    const GridCell c = buckets_.cell_of(p);
+    const Bucket c = buckets_.bucket_of(p);
     int stop_at = -1;
     for (int r = 0; r <= 8 && (stop_at < 0 || r <= stop_at); ++r) {
         buckets_.for_each_in_ring(c, r, [&](const std::vector<uint32_t>& ids) {

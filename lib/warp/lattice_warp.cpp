@@ -47,11 +47,11 @@ public:
         const Lattice& l = *lattices_[size_t(e.unit)];
         const std::vector<Vec2>& V = vertices_[size_t(e.unit)];
         for (size_t i = 0; i < e.coords.size(); ++i) {
-            if (e.cell[i] < 0) {
+            if (e.quad[i] < 0) {
                 out[i] = e.coords[i];
                 continue;
             }
-            const Quad& q = l.quads[size_t(e.cell[i])];
+            const Quad& q = l.quads[size_t(e.quad[i])];
             out[i] = bilinear(V, q, e.coords[i].x, e.coords[i].y);
             if (e.offset.empty() || (e.offset[i].x == 0 && e.offset[i].y == 0)) continue;
             double a = 1, b = 0;
@@ -98,12 +98,12 @@ Embedding LatticeWarp::embed(KeySide side, const std::vector<Vec2>& points, int 
     e.unit = unit;
     if (unit < 0 || size_t(unit) >= units_.size()) {
         e.unit = -1;
-        e.cell.assign(points.size(), -1);
+        e.quad.assign(points.size(), -1);
         e.coords = points;
         return e;
     }
     const QuadLocator& loc = *units_[size_t(unit)]->locate[s];
-    e.cell.resize(points.size());
+    e.quad.resize(points.size());
     e.coords.resize(points.size());
     for (size_t i = 0; i < points.size(); ++i) {
         LatticeCoords c = loc.locate(points[i]);
@@ -114,11 +114,11 @@ Embedding LatticeWarp::embed(KeySide side, const std::vector<Vec2>& points, int 
             outside = c.quad >= 0;
         }
         if (c.quad < 0) {  // no quad can hold it at all: leave it in place
-            e.cell[i] = -1;
+            e.quad[i] = -1;
             e.coords[i] = points[i];
             continue;
         }
-        e.cell[i] = c.quad;
+        e.quad[i] = c.quad;
         if (!outside) {
             e.coords[i] = Vec2(c.u, c.v);
             continue;

@@ -58,7 +58,7 @@ Ink sample_ink(const std::vector<Stroke>& strokes, double step) {
     Ink out;
     BucketGrid occupied(step);  // the cells that hold a point
     auto add = [&](const Vec2& p, const Vec2& tangent) {
-        const GridCell c = occupied.cell_of(p);
+        const Bucket c = occupied.bucket_of(p);
         if (occupied.at(c)) return;
         occupied.insert(c, uint32_t(out.points.size()));
         const double len = glm::length(tangent);

@@ -70,8 +70,8 @@ RegistrationFit in_place_fit(const std::vector<Stroke>& key1, const std::vector<
 // show the same thing (a ring against a cross: 9.9 px mean, 72 px p95; the
 // Frite documents' intervals: at most 5.0 px mean, 22 px p95).
 constexpr double kPoorFitCells = 0.5, kPoorFitP95Cells = 1.0;
-inline bool poor_fit(const RegistrationFit& fit, double cell) {
-    return fit.mean > kPoorFitCells * cell || fit.p95 > kPoorFitP95Cells * cell;
+inline bool poor_fit(const RegistrationFit& fit, double lattice_cell) {
+    return fit.mean > kPoorFitCells * lattice_cell || fit.p95 > kPoorFitP95Cells * lattice_cell;
 }
 
 }  // namespace ib

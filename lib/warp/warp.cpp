@@ -12,7 +12,7 @@ public:
 Embedding IdentityWarp::embed(KeySide side, const std::vector<Vec2>& points, int) const {
     Embedding e;
     e.side = side;
-    e.cell.assign(points.size(), -1);
+    e.quad.assign(points.size(), -1);
     e.coords = points;
     return e;
 }

@@ -21,8 +21,8 @@ enum class KeySide { First = 0, Second = 1 };
 struct Embedding {
     KeySide side = KeySide::First;
     int unit = -1;               // warp unit (lattice) the points follow; -1: none, they stay put
-    std::vector<int> cell;       // per point: quad, or -1
-    std::vector<Vec2> coords;    // per point: (u, v) in the quad, or the point itself
+    std::vector<int> quad;       // per point: its quad in the unit, or -1 (the identity: no quad)
+    std::vector<Vec2> coords;    // per point: bilinear (u, v) in its quad; where quad is -1, the point itself
     int first_outside = -1;      // first point outside every quad of its unit (extrapolated), or -1
     // Points outside their unit: (u, v) is clamped to the nearest quad's
     // edge and `offset` (rest configuration, px) is carried by that quad's

@@ -11,9 +11,9 @@ using namespace ib;
 
 TEST_CASE("bucket grid cells floor coordinates, negative ones too, and clamp absurd ones", "[geom][bucket_grid]") {
     const BucketGrid grid(10, 1000);
-    CHECK(grid.cell_of({0, 9.999}) == GridCell{0, 0});
-    CHECK(grid.cell_of({-0.001, 10}) == GridCell{-1, 1});
-    CHECK(grid.cell_of({-10, -10.5}) == GridCell{-1, -2});
+    CHECK(grid.bucket_of({0, 9.999}) == Bucket{0, 0});
+    CHECK(grid.bucket_of({-0.001, 10}) == Bucket{-1, 1});
+    CHECK(grid.bucket_of({-10, -10.5}) == Bucket{-1, -2});
     CHECK(grid.index_of(1e300) == 1000);
     CHECK(grid.index_of(-std::numeric_limits<double>::infinity()) == -1000);
     CHECK(grid.index_of(std::nan("")) == 0);
@@ -43,8 +43,8 @@ TEST_CASE("bucket grid keeps filing order within a cell and files boxes in every
 TEST_CASE("bucket grid rings visit exactly the cells at that Chebyshev distance, row by row", "[geom][bucket_grid]") {
     BucketGrid grid(1);
     for (int64_t y = -4; y <= 4; ++y)
-        for (int64_t x = -4; x <= 4; ++x) grid.insert(GridCell{x, y}, uint32_t((y + 4) * 9 + (x + 4)));
-    const GridCell c{0, 0};
+        for (int64_t x = -4; x <= 4; ++x) grid.insert(Bucket{x, y}, uint32_t((y + 4) * 9 + (x + 4)));
+    const Bucket c{0, 0};
     for (int64_t r = 0; r <= 3; ++r) {
         std::vector<uint32_t> visited;
         grid.for_each_in_ring(c, r, [&](const std::vector<uint32_t>& ids) {

@@ -18,7 +18,7 @@ public:
         Embedding e;
         e.side = side;
         e.unit = unit >= 0 ? unit : (!points.empty() && points[0].x < 100 ? 0 : 1);
-        e.cell.assign(points.size(), 0);
+        e.quad.assign(points.size(), 0);
         e.coords = points;
         return e;
     }
