@@ -121,7 +121,8 @@ FlipbookPlot plot_of(const std::string& name, const std::vector<MetricsRow>& row
 
 std::string check_report_html(const FolderCheck& folders, const std::string& approved_dir, const Scene& scene,
                               const ReportMetrics& metrics, const std::string& summary, const ReportPngs& pngs) {
-    const auto& [rows, bounds] = metrics;
+    const std::vector<MetricsRow>& rows = metrics.rows;  // named, not bound: lambdas below capture them
+    const MetricsBounds& bounds = metrics.bounds;
     const std::string& made_dir = scene.output.directory;
     std::vector<long> key_frames;
     for (const LayerTrack& t : scene.layers)
