@@ -29,6 +29,7 @@ find_package(glm REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(simdjson 3 REQUIRED)
 # OpenImageIO through pkg-config: Debian's CMake package config also wants
 # the openimageio-tools binaries.
 find_package(PkgConfig REQUIRED)

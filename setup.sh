@@ -6,7 +6,7 @@ cd "$(dirname "$0")"
 
 packages=(build-essential cmake pkg-config
           nlohmann-json3-dev libtinyxml2-dev libglm-dev libcli11-dev catch2
-          libopenimageio-dev libeigen3-dev libnanoflann-dev libosmesa6-dev libegl-dev libgl-dev
+          libopenimageio-dev libeigen3-dev libnanoflann-dev libsimdjson-dev libosmesa6-dev libegl-dev libgl-dev
           libegl-mesa0 libgl1-mesa-dri librsvg2-bin python3-jsonschema
           clang libclang-rt-14-dev slurm-wlm munge help2man dpkg-dev
           chromium-headless-shell)

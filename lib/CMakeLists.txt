@@ -15,8 +15,8 @@ ib_module(warp SOURCES warp/warp.cpp warp/lattice.cpp warp/arap.cpp warp/spacing
 ib_module(io SOURCES
   io/text_file.cpp io/json_value.cpp io/color_parse.cpp
   io/drawing_json.cpp io/svg_path.cpp io/svg_transform.cpp io/svg_reader.cpp
-  io/svg_writer.cpp io/atomic_file.cpp io/warp_json.cpp io/frite_reader.cpp io/scap.cpp io/drawing_file.cpp io/svg_length.cpp io/svg_shapes.cpp
-  DEPS ib_warp nlohmann_json::nlohmann_json tinyxml2::tinyxml2)
+  io/svg_writer.cpp io/atomic_file.cpp io/warp_json.cpp io/frite_reader.cpp io/scap.cpp io/drawing_file.cpp io/drawing_outline.cpp io/svg_length.cpp io/svg_shapes.cpp
+  DEPS ib_warp nlohmann_json::nlohmann_json tinyxml2::tinyxml2 simdjson::simdjson)
 ib_module(density SOURCES density/grid.cpp density/density_map.cpp density/density_engine.cpp DEPS ib_geom)
 ib_module(synth SOURCES
   synth/candidates.cpp synth/synthesis_params.cpp synth/selection_rule.cpp synth/selection.cpp synth/naive_selection.cpp synth/part_selection.cpp synth/strategy.cpp synth/key_embedding.cpp

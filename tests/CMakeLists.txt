@@ -5,7 +5,7 @@ include(Catch)
 add_executable(inbetween_tests
   main.cpp
   geom/test_stroke.cpp geom/test_outline_centre_line.cpp geom/test_ink.cpp geom/test_affine.cpp geom/test_resample.cpp geom/test_bucket_grid.cpp geom/test_proximity.cpp geom/test_visibility.cpp
-  io/test_json_value.cpp io/test_drawing_json.cpp io/test_svg_path.cpp
+  io/test_json_value.cpp io/test_drawing_json.cpp io/test_drawing_outline.cpp io/test_svg_path.cpp
   io/test_svg_transform.cpp io/test_color_parse.cpp io/test_frite_reader.cpp core/test_number_format.cpp core/test_text.cpp core/test_job_pool.cpp core/test_parsed.cpp core/test_check.cpp core/test_diagnostics.cpp
   core/test_shared_library.cpp core/test_simd.cpp io/test_svg_reader.cpp io/test_atomic_file.cpp io/test_scap.cpp
   io/test_svg_length.cpp io/test_svg_shapes.cpp io/test_xml_error.cpp io/test_warp_json.cpp io/test_frame_info.cpp

@@ -388,7 +388,10 @@ Scene make_scene(const Options& o, Warnings& warnings, RunRequest& request, Reru
         return scene;
     }
     // `plan` needs the keys' frames, not their strokes: it reads no drawing.
-    const DrawingReader read_key = o.plan ? key_without_strokes : read_drawing_file;
+    // A farm job (--interval K) draws keys K and K + 1 only: the others are
+    // read as outlines (their canvas and layers).
+    KeyReading read_key{o.plan ? key_without_strokes : read_drawing_file, std::nullopt};
+    if (o.interval >= 0 && !o.plan) read_key.only = {size_t(o.interval), size_t(o.interval) + 1};
     Scene scene;
     if (o.inputs.size() == 1) {
         if (!is_scene_file(o.inputs[0])) {
@@ -409,7 +412,7 @@ Scene make_scene(const Options& o, Warnings& warnings, RunRequest& request, Reru
             if (is_scene_file(path) || is_frite_file(path))
                 throw Error(ErrorKind::Usage, path + ": a scene file or Frite document must be the only input");
             spec.key_paths.push_back(path);
-            spec.keys.push_back(read_key(path, warnings));
+            spec.keys.push_back(read_key(spec.keys.size(), path, warnings));
         }
         spec.key_frames = evenly_spaced_frames(spec.keys.size(), o.inbetweens >= 0 ? o.inbetweens : 24);
         spec.extend_lattice = o.extend_lattice;

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/text.h"
 #include "io/drawing_json.h"
+#include "io/drawing_outline.h"
 #include "io/json_value.h"
 #include "io/text_file.h"
 #include "io/warp_json.h"
@@ -103,6 +104,11 @@ static std::string relative_to(const fs::path& base, const std::string& p) {
 
 static Scene load_layered_scene(JsonObject& root, const fs::path& base, Warnings& warnings, DrawingReader read_key);
 
+Drawing KeyReading::operator()(size_t key, const std::string& path, Warnings& warnings) const {
+    if (only && (key < only->first || key > only->second)) return read_drawing_outline(path, warnings);
+    return read(path, warnings);
+}
+
 Drawing key_without_strokes(const std::string& path, Warnings&) {
     std::error_code ec;
     const fs::file_status st = fs::status(path, ec);
@@ -114,16 +120,16 @@ Drawing key_without_strokes(const std::string& path, Warnings&) {
     return d;
 }
 
-Scene load_scene_file(const std::string& path, Warnings& warnings, DrawingReader read_key) {
-    return parse_scene(read_text_file(path), path, warnings, read_key);
+Scene load_scene_file(const std::string& path, Warnings& warnings, const KeyReading& reading) {
+    return parse_scene(read_text_file(path), path, warnings, reading);
 }
 
-Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings, DrawingReader read_key) {
+Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings, const KeyReading& reading) {
     const nlohmann::json j = parse_json(text, path);
     JsonObject root(JsonValue(j, path));
     root.expect_format("inbetween-scene", 1);
     const fs::path base = fs::path(path).parent_path();
-    if (root.has("layers")) return load_layered_scene(root, base, warnings, read_key);
+    if (root.has("layers")) return load_layered_scene(root, base, warnings, reading.read);
     SceneSpec scene;
     const JsonValue keys = root.get("keys");
     if (keys.array_size() < 2) keys.fail("a scene needs at least 2 keys");
@@ -184,7 +190,7 @@ Scene parse_scene(const std::string& text, const std::string& path, Warnings& wa
     scene.extend_lattice = root.boolean_or("extend_lattice", false);
     read_settings(root, base, scene);
     root.finish();
-    for (const std::string& k : scene.key_paths) scene.keys.push_back(read_key(k, warnings));
+    for (size_t k = 0; k < scene.key_paths.size(); ++k) scene.keys.push_back(reading(k, scene.key_paths[k], warnings));
     return assemble_scene(scene, warnings);
 }
 

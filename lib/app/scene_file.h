@@ -3,7 +3,9 @@
 // intervals), read into a Scene with its settings (app/parameter_table).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "app/scene.h"
 #include "core/diagnostics.h"
@@ -23,14 +25,26 @@ using DrawingReader = Drawing (*)(const std::string& path, Warnings& warnings);
 // keeps one track) and a 1 x 1 canvas. `plan` needs no more.
 Drawing key_without_strokes(const std::string& path, Warnings& warnings);
 
+// Which keys are read how. By default every key with `read`; with `only`,
+// a farm job's: the keys first..last with `read`, every other key as its
+// outline (read_drawing_outline: canvas and layer names, no strokes), all
+// the scene's tracks need of a key the job does not draw (docs/farm.md).
+struct KeyReading {
+    DrawingReader read = read_drawing_file;
+    std::optional<std::pair<size_t, size_t>> only;
+
+    Drawing operator()(size_t key, const std::string& path, Warnings& warnings) const;
+};
+
 // Reads a scene file, in either form (keys shared by all layers, or a list
 // of layers each with its own keys and intervals); paths inside it are
-// relative to the file's folder.
-Scene load_scene_file(const std::string& path, Warnings& warnings, DrawingReader read_key = read_drawing_file);
+// relative to the file's folder. `reading.only` applies to the keys form;
+// the layered form reads every key with `reading.read`.
+Scene load_scene_file(const std::string& path, Warnings& warnings, const KeyReading& reading = {});
 // The same from the file's text. Not text alone: the key drawings it names
-// are read with `read_key` and its lattice files from disk, relative to the
-// folder of `path` (which also names it in messages).
+// are read as `reading` says and its lattice files from disk, relative to
+// the folder of `path` (which also names it in messages).
 Scene parse_scene(const std::string& text, const std::string& path, Warnings& warnings,
-                  DrawingReader read_key = read_drawing_file);
+                  const KeyReading& reading = {});
 
 }  // namespace ib

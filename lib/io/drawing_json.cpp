@@ -3,6 +3,8 @@
 #include <limits>
 #include <set>
 
+#include <simdjson.h>
+
 #include "core/number_format.h"
 #include "core/text.h"
 #include "geom/visibility.h"
@@ -171,13 +173,17 @@ std::string drawing_to_json(const Drawing& d, const FrameInfo* info) {
     return o;
 }
 
+// Only "format" is read (simdjson On-Demand): whether the rest is well
+// formed is the full reader's to say.
 bool json_declares_format(const std::string& text, const std::string& format) {
-    try {
-        const nlohmann::json j = nlohmann::json::parse(text);
-        return j.is_object() && j.contains("format") && j["format"].is_string() && j["format"] == format;
-    } catch (const nlohmann::json::exception&) {
-        return false;
-    }
+    const simdjson::padded_string padded(text);
+    simdjson::ondemand::parser parser;
+    simdjson::ondemand::document doc;
+    simdjson::ondemand::object root;
+    std::string_view declared;
+    if (parser.iterate(padded).get(doc) || doc.get_object().get(root)) return false;
+    if (root["format"].get_string().get(declared)) return false;
+    return declared == format;
 }
 
 }  // namespace ib

@@ -50,7 +50,7 @@ std::string scene_text(const SceneSettings& s) {
 
 Scene read_scene(const std::string& text) {
     Warnings w;
-    return parse_scene(text, test::source_path("tests/scene.json"), w, key_without_strokes);
+    return parse_scene(text, test::source_path("tests/scene.json"), w, KeyReading{key_without_strokes, std::nullopt});
 }
 
 const char* section_name(ParameterSection s) {

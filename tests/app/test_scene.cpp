@@ -266,3 +266,32 @@ TEST_CASE("convert writes valid JSON whatever the layer names hold", "[app][scen
     const nlohmann::json j = nlohmann::json::parse(files[0].second);  // throws on invalid JSON
     CHECK(j["layers"][0]["name"] == t.name);
 }
+
+TEST_CASE("a farm job's keys are read in full, the scene's others as outlines", "[app][scene]") {
+    std::string keys;
+    for (int k = 0; k < 4; ++k)
+        keys += std::string(k ? ", " : "") + "{\"drawing\": \"" + key_path(k % 2 + 1) + "\", \"frame\": " +
+                std::to_string(3 * k) + "}";
+    const std::string path =
+        write_temp("job.json", "{\"format\": \"inbetween-scene\", \"version\": 1, \"keys\": [" + keys + "]}");
+    Warnings w;
+    const Scene all = load_scene_file(path, w);
+    const Scene job = load_scene_file(path, w, KeyReading{read_drawing_file, std::make_pair(size_t(1), size_t(2))});
+    REQUIRE(job.layers.size() == all.layers.size());
+    for (size_t l = 0; l < all.layers.size(); ++l) {
+        CHECK(job.layers[l].name == all.layers[l].name);
+        for (size_t k = 0; k < 4; ++k) {
+            INFO("layer " << l << " key " << k);
+            CHECK(job.layers[l].keys[k].frame == all.layers[l].keys[k].frame);
+            const auto& got = job.layers[l].keys[k].strokes;
+            const auto& want = all.layers[l].keys[k].strokes;
+            if (k == 1 || k == 2) {
+                REQUIRE(got.size() == want.size());
+                for (size_t s = 0; s < got.size(); ++s) CHECK(got[s].points == want[s].points);
+            } else {
+                CHECK(got.empty());
+            }
+        }
+    }
+    CHECK(job.width == all.width);
+}

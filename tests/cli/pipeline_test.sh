@@ -189,5 +189,32 @@ run 2 "${keys[@]}" -n 3 -o "$work/co" --changed-only --sheet
 check "--changed-only with --sheet: refused, saying why" bash -c "grep -q 'need every frame' '$work/stderr'"
 run 2 "${keys[@]}" -n 3 -o "$work/co" --changed-only --frames 1-3
 
+# A farm job reads its own two keys in full and the others as outlines
+# (docs/farm.md): its frames are the whole run's, and a key whose strokes
+# are broken fails only the jobs that draw it.
+mkdir -p "$work/lazy"
+for i in 0 1 2 3 4; do cp "$src/samples/04_moving/key$((i % 2 + 1)).json" "$work/lazy/k$i.json"; done
+printf '{"format": "inbetween-scene", "version": 1, "inbetweens": 2, "keys": [%s]}' \
+  '{"drawing": "k0.json"}, {"drawing": "k1.json"}, {"drawing": "k2.json"}, {"drawing": "k3.json"}, {"drawing": "k4.json"}' \
+  >"$work/lazy/scene.json"
+run 0 "$work/lazy/scene.json" -o "$work/lazy_all" -q
+for job in 0 2 3; do
+  run 0 "$work/lazy/scene.json" --interval "$job" -o "$work/lazy_job$job" -q
+  check "--interval $job: its frames are the whole run's" \
+    bash -c "cd '$work/lazy_job$job' && for f in *.svg; do cmp -s \"\$f\" '$work/lazy_all'/\"\$f\" || exit 1; done"
+done
+python3 - "$work/lazy/k4.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["layers"][0]["strokes"][0]["points"] = "not points"
+json.dump(d, open(sys.argv[1], "w"))
+PY
+run 0 "$work/lazy/scene.json" --interval 1 -o "$work/lazy_skim" -q
+check "a broken key the job does not draw: the job's frames unchanged" \
+  bash -c "cd '$work/lazy_skim' && for f in *.svg; do cmp -s \"\$f\" '$work/lazy_all'/\"\$f\" || exit 1; done"
+run 3 "$work/lazy/scene.json" --interval 3 -o "$work/lazy_broken" -q
+check "a broken key the job draws: its error, naming the file" grep -q "k4.json" "$work/stderr"
+run 3 "$work/lazy/scene.json" -o "$work/lazy_broken_all" -q
+
 echo "$passed passed, $failed failed"
 test "$failed" -eq 0
