@@ -204,6 +204,18 @@ static void measure_workload(Workload& w, int reps, size_t naive_frames_large, S
     }
 }
 
+// A stage table (rows: the stages, columns: the workloads), ms per frame, and its totals.
+static void print_stage_table(const std::vector<std::vector<double>>& table, const std::vector<double>& totals) {
+    const std::vector<bench::Row>& rows = bench::stage_rows();
+    for (size_t k = 0; k < std::size(rows); ++k) {
+        std::printf("%-40s", rows[k].label);
+        for (const auto& col : table) std::printf(" %14.3f", col[k]);
+        std::printf("\n");
+    }
+    std::printf("%-40s", "Total (per frame)");
+    for (double ms : totals) std::printf(" %14.3f", ms);
+}
+
 static void print_cpu_tables(const std::vector<Workload>& workloads, const StageTable& t) {
     const std::vector<bench::Row>& rows = bench::stage_rows();
     std::printf("%-40s", "workload");
@@ -215,13 +227,7 @@ static void print_cpu_tables(const std::vector<Workload>& workloads, const Stage
     std::printf("\n%-40s", "candidate generation (pre-process), ms");
     for (double ms : t.pre) std::printf(" %14.2f", ms * 1e3);
     std::printf("\n-- per frame, ms (CPU backend, exact selection) --\n");
-    for (size_t k = 0; k < std::size(rows); ++k) {
-        std::printf("%-40s", rows[k].label);
-        for (const auto& col : t.table) std::printf(" %14.3f", col[k]);
-        std::printf("\n");
-    }
-    std::printf("%-40s", "Total (per frame)");
-    for (double ms : t.totals) std::printf(" %14.3f", ms);
+    print_stage_table(t.table, t.totals);
     // Stage 9 is measured only for the metrics report: a run without
     // --metrics (SynthesisParams::diagnostics off) costs this much.
     std::printf("\n%-40s", "Total without diagnostics (no --metrics)");
@@ -237,13 +243,7 @@ static void print_cpu_tables(const std::vector<Workload>& workloads, const Stage
         std::printf(" %13.1f%%", 100 * review / std::max(1e-12, t.run_totals[k] - review));
     }
     std::printf("\n-- per frame, ms (CPU backend, batched selection: Algorithm 2, gamma 1/2, omega 1/4) --\n");
-    for (size_t k = 0; k < std::size(rows); ++k) {
-        std::printf("%-40s", rows[k].label);
-        for (const auto& col : t.batched_table) std::printf(" %14.3f", col[k]);
-        std::printf("\n");
-    }
-    std::printf("%-40s", "Total (per frame)");
-    for (double ms : t.batched_totals) std::printf(" %14.3f", ms);
+    print_stage_table(t.batched_table, t.batched_totals);
 }
 
 #ifdef INBETWEEN_HAVE_GL
@@ -292,13 +292,7 @@ static void print_gl_rows(const std::vector<Workload>& workloads, int reps) {
             gl_same.push_back(buf);
         }
         std::printf("   %s selection\n", sel == ib::Selection::Exact ? "exact" : "batched");
-        for (size_t k = 0; k < std::size(rows); ++k) {
-            std::printf("%-40s", rows[k].label);
-            for (const auto& col : gl_table) std::printf(" %14.3f", col[k]);
-            std::printf("\n");
-        }
-        std::printf("%-40s", "Total (per frame)");
-        for (double t : gl_totals) std::printf(" %14.3f", t);
+        print_stage_table(gl_table, gl_totals);
         std::printf("\n%-40s", "strokes shared with the CPU backend");
         for (const std::string& s2 : gl_same) std::printf(" %14s", s2.c_str());
         std::printf("\n");

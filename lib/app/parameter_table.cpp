@@ -30,29 +30,40 @@ T from_value(double v) {
 }
 
 // The getter and setter of one SceneSettings field, of any type.
-#define IB_FIELD(expr)                                            \
-    [](const SceneSettings& s) { return to_value(s.expr); },      \
-    [](SceneSettings& s, double v) { s.expr = from_value<std::decay_t<decltype(s.expr)>>(v); }
+struct Field {
+    Getter get;
+    Setter set;
+};
+#define IB_FIELD(expr)                                                  \
+    Field {                                                             \
+        [](const SceneSettings& s) { return to_value(s.expr); },        \
+            [](SceneSettings& s, double v) { s.expr = from_value<std::decay_t<decltype(s.expr)>>(v); } \
+    }
 
-Parameter row(Section section, const char* key, const char* flag, Kind kind, double lo, double hi,
-              const char* help, Getter get, Setter set) {
+// What values a row takes.
+struct Values {
+    Kind kind = Kind::Number;
+    double min = 0, max = 0;
+    std::vector<std::pair<const char*, int>> choices;
+};
+Values number(double lo, double hi) { return {Kind::Number, lo, hi, {}}; }
+Values whole(double lo, double hi) { return {Kind::Integer, lo, hi, {}}; }
+Values number_or_off(double lo, double hi) { return {Kind::NumberOrOff, lo, hi, {}}; }
+Values flag() { return {Kind::Flag, 0, 1, {}}; }
+Values one_of(std::vector<std::pair<const char*, int>> choices) { return {Kind::Choice, 0, 0, std::move(choices)}; }
+
+Parameter row(Section section, const char* key, const char* flag, Values values, const char* help, Field field) {
     Parameter p;
     p.section = section;
     p.key = key;
     p.flag = flag;
-    p.kind = kind;
-    p.min = lo;
-    p.max = hi;
+    p.kind = values.kind;
+    p.min = values.min;
+    p.max = values.max;
+    p.choices = std::move(values.choices);
     p.help = help;
-    p.get = get;
-    p.set = set;
-    return p;
-}
-
-Parameter choice(Section section, const char* key, const char* flag, std::vector<std::pair<const char*, int>> choices,
-                 const char* help, Getter get, Setter set) {
-    Parameter p = row(section, key, flag, Kind::Choice, 0, 0, help, get, set);
-    p.choices = std::move(choices);
+    p.get = field.get;
+    p.set = field.set;
     return p;
 }
 
@@ -71,54 +82,54 @@ constexpr double kOff = std::numeric_limits<double>::infinity();
 std::vector<Parameter> make_table() {
     using B = LengthBudget;
     using C = CoverageCriterion;
-    Parameter stamp = paper(row(Section::Parameters, "resample_step", "--stamp-step", Kind::Number, 0.1, 100,
+    Parameter stamp = paper(row(Section::Parameters, "resample_step", "--stamp-step", number(0.1, 100),
                                 "Arc-length step of the density stamps, px", IB_FIELD(params.density.resample_step)),
                             PaperRules::resample_step);
     stamp.automatic = "σ/4, 6 px at ℓ = 32";
     stamp.why = "[performance.md](performance.md), \"Stamp spacing\"";
     Parameter coverage = paper(
-        choice(Section::Parameters, "coverage", "--coverage", {{"share", int(C::Share)}, {"paper", int(C::Paper)}},
-               "Algorithm 1's criterion: share (C/C0, one candidate per key stroke and frame) or paper (C)",
-               IB_FIELD(params.rule.criterion)),
+        row(Section::Parameters, "coverage", "--coverage", one_of({{"share", int(C::Share)}, {"paper", int(C::Paper)}}),
+            "Algorithm 1's criterion: share (C/C0, one candidate per key stroke and frame) or paper (C)",
+            IB_FIELD(params.rule.criterion)),
         int(C::Paper));
     coverage.exact_selection_only = true;
     coverage.why = "[method.md](method.md), \"Selection rule\"";
     Parameter budget = paper(
-        choice(Section::Parameters, "budget", "--budget",
-               {{"ink", int(B::Ink)}, {"balanced", int(B::Balanced)}, {"paper", int(B::Paper)}},
-               "Length budget: ink (balanced, then the frame's rendered ink matched to its keys'), balanced (each "
-               "pick brings L closer to L*) or paper (stop at L >= L*)",
-               IB_FIELD(params.rule.budget)),
+        row(Section::Parameters, "budget", "--budget",
+            one_of({{"ink", int(B::Ink)}, {"balanced", int(B::Balanced)}, {"paper", int(B::Paper)}}),
+            "Length budget: ink (balanced, then the frame's rendered ink matched to its keys'), balanced (each "
+            "pick brings L closer to L*) or paper (stop at L >= L*)",
+            IB_FIELD(params.rule.budget)),
         int(B::Paper));
     budget.exact_selection_only = true;
     budget.why = "[method.md](method.md), \"The ink budget\"";
     return {
-        row(Section::Top, "seed", "--seed", Kind::Integer, 0, double(1LL << 53), "Random seed", IB_FIELD(seed)),
-        row(Section::Strategy, "delta_d", "--delta-d", Kind::Integer, 0, 10000,
+        row(Section::Top, "seed", "--seed", whole(0, double(1LL << 53)), "Random seed", IB_FIELD(seed)),
+        row(Section::Strategy, "delta_d", "--delta-d", whole(0, 10000),
             "Δd: frames a disappearing stroke stays away", IB_FIELD(params.strategy.delta_d)),
-        row(Section::Strategy, "delta_a", "--delta-a", Kind::Integer, 0, 10000, "Δa: frames an appearing stroke is kept",
+        row(Section::Strategy, "delta_a", "--delta-a", whole(0, 10000), "Δa: frames an appearing stroke is kept",
             IB_FIELD(params.strategy.delta_a)),
-        row(Section::Strategy, "beta", "--beta", Kind::Number, 0, 1, "β: perturbation of kept strokes",
+        row(Section::Strategy, "beta", "--beta", number(0, 1), "β: perturbation of kept strokes",
             IB_FIELD(params.strategy.beta)),
-        row(Section::Strategy, "sync", "--sync", Kind::Flag, 0, 1, "Synchronized initial lifetimes (the paper's sync variant)",
+        row(Section::Strategy, "sync", "--sync", flag(), "Synchronized initial lifetimes (the paper's sync variant)",
             IB_FIELD(params.strategy.sync)),
-        row(Section::Parameters, "lattice_cell", "--cell", Kind::Number, 1, 4096,
+        row(Section::Parameters, "lattice_cell", "--cell", number(1, 4096),
             "Lattice cell size ℓ in px; the density kernel σ = ¾ℓ", IB_FIELD(params.density.lattice_cell)),
         stamp,
-        row(Section::Parameters, "candidates_per_stroke", "--candidates", Kind::Integer, 0, 10000,
+        row(Section::Parameters, "candidates_per_stroke", "--candidates", whole(0, 10000),
             "Linear perturbations N per key stroke", IB_FIELD(params.candidates.per_stroke)),
-        row(Section::Parameters, "perturbation", "", Kind::Number, 0, 1, "Range of L's entries in Eq. 1",
+        row(Section::Parameters, "perturbation", "", number(0, 1), "Range of L's entries in Eq. 1",
             IB_FIELD(params.candidates.linear_range)),
-        row(Section::Parameters, "slide_fraction", "", Kind::Number, 0, 1,
+        row(Section::Parameters, "slide_fraction", "", number(0, 1),
             "Sliding reach, a fraction of the stroke's length (Eq. 2)", IB_FIELD(params.candidates.slide_fraction)),
-        row(Section::Parameters, "min_coverage", "", Kind::Number, 0, 1,
+        row(Section::Parameters, "min_coverage", "", number(0, 1),
             "Share of a candidate's points that must lie on its key stroke's density",
             IB_FIELD(params.candidates.min_coverage)),
-        paper(row(Section::Parameters, "filter_level", "--filter-level", Kind::Number, 0, 0.99,
+        paper(row(Section::Parameters, "filter_level", "--filter-level", number(0, 0.99),
                   "Candidate filter: a point counts as on its key stroke where D_S > level × max D_S",
                   IB_FIELD(params.candidates.filter_level)),
               PaperRules::filter_level),
-        why(paper(row(Section::Parameters, "ink_offset", "--ink-offset", Kind::NumberOrOff, 0, 1000,
+        why(paper(row(Section::Parameters, "ink_offset", "--ink-offset", number_or_off(0, 1000),
                       "Ink filter: keep a perturbed candidate only when its mean distance to its key's ink is at "
                       "most this many px (off: the paper's candidates); also bounds β's jitter. Not applied with "
                       "batched selection",
@@ -127,24 +138,24 @@ std::vector<Parameter> make_table() {
             "[method.md](method.md), \"Tight inbetweens\""),
         coverage,
         budget,
-        paper(row(Section::Parameters, "key_fade", "--key-fade", Kind::Number, 0, 1,
+        paper(row(Section::Parameters, "key_fade", "--key-fade", number(0, 1),
                   "Time over which candidates fade in from their key stroke", IB_FIELD(params.key_fade)),
               PaperRules::key_fade),
-        row(Section::Parameters, "consensus", "--consensus", Kind::Number, 0, 1000,
+        row(Section::Parameters, "consensus", "--consensus", number(0, 1000),
             "Rank key strokes that lie on the other key's ink first, by 1/(1+(d/PX)^2), at least 0.9 (0: off; 4 is "
             "what docs/method.md measured)",
             IB_FIELD(params.rule.consensus)),
-        row(Section::Parameters, "max_segment", "", Kind::Number, 0.1, 1000,
+        row(Section::Parameters, "max_segment", "", number(0.1, 1000),
             "Key strokes are subdivided so that no segment is longer, px", IB_FIELD(max_segment)),
-        choice(Section::Parameters, "selection", "--selection",
-               {{"exact", int(Selection::Exact)}, {"batched", int(Selection::Batched)}},
-               "Algorithm 1 (exact) or its batched variant, Algorithm 2 (batched)", IB_FIELD(params.selection)),
-        row(Section::Parameters, "batch_gamma", "", Kind::Number, 0, 1, "γ of Algorithm 2", IB_FIELD(params.batch.gamma)),
-        row(Section::Parameters, "batch_omega", "", Kind::Number, 1e-3, 1, "ω of Algorithm 2", IB_FIELD(params.batch.omega)),
-        row(Section::Output, "scale", "--scale", Kind::Number, 0.01, 16, "PNG (and GIF, sheet) size: canvas × SCALE",
+        row(Section::Parameters, "selection", "--selection",
+            one_of({{"exact", int(Selection::Exact)}, {"batched", int(Selection::Batched)}}),
+            "Algorithm 1 (exact) or its batched variant, Algorithm 2 (batched)", IB_FIELD(params.selection)),
+        row(Section::Parameters, "batch_gamma", "", number(0, 1), "γ of Algorithm 2", IB_FIELD(params.batch.gamma)),
+        row(Section::Parameters, "batch_omega", "", number(1e-3, 1), "ω of Algorithm 2", IB_FIELD(params.batch.omega)),
+        row(Section::Output, "scale", "--scale", number(0.01, 16), "PNG (and GIF, sheet) size: canvas × SCALE",
             IB_FIELD(output.scale)),
-        choice(Section::Output, "background", "--background", {{"white", 0}, {"transparent", 1}}, "PNG background",
-               IB_FIELD(output.transparent)),
+        row(Section::Output, "background", "--background", one_of({{"white", 0}, {"transparent", 1}}), "PNG background",
+            IB_FIELD(output.transparent)),
     };
 }
 

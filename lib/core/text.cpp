@@ -89,20 +89,18 @@ std::string base64(const std::string& bytes) {
     return out;
 }
 
-std::optional<double> parse_number(std::string_view text) {
-    double v = 0;
+// The whole of `text` as a T, by std::from_chars.
+template <class T>
+static std::optional<T> parse_whole(std::string_view text) {
+    T v{};
     const char* end = text.data() + text.size();
     const auto [stop, ec] = std::from_chars(text.data(), end, v);
     if (text.empty() || ec != std::errc() || stop != end) return std::nullopt;
     return v;
 }
 
-std::optional<long> parse_integer(std::string_view text) {
-    long v = 0;
-    const char* end = text.data() + text.size();
-    const auto [stop, ec] = std::from_chars(text.data(), end, v);
-    if (text.empty() || ec != std::errc() || stop != end) return std::nullopt;
-    return v;
-}
+std::optional<double> parse_number(std::string_view text) { return parse_whole<double>(text); }
+
+std::optional<long> parse_integer(std::string_view text) { return parse_whole<long>(text); }
 
 }  // namespace ib
