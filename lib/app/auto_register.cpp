@@ -135,29 +135,27 @@ std::vector<PendingFit> pending_fits(const Scene& scene, RegisterMode mode, cons
     for (const RunJob& job : needed_intervals(scene, request)) {
         const size_t l = job.layer, i = job.index;
         const LayerTrack& track = scene.layers[l];
-        {
-            const IntervalSpec& spec = track.intervals[i];
-            if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
-            if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
-            if (mode == RegisterMode::None) {
-                warn_if_unregistered(track, i, lattice_cell, warnings);
-                continue;
-            }
-            std::vector<size_t>& same = by_hash[{points_hash(track.keys[i].strokes), points_hash(track.keys[i + 1].strokes)}];
-            size_t fit = distinct.size();
-            for (size_t d : same) {
-                const LayerTrack& t = scene.layers[distinct[d].first];
-                const size_t k = distinct[d].second;
-                if (same_points(t.keys[k].strokes, track.keys[i].strokes) &&
-                    same_points(t.keys[k + 1].strokes, track.keys[i + 1].strokes))
-                    fit = d;
-            }
-            if (fit == distinct.size()) {
-                same.push_back(fit);
-                distinct.emplace_back(l, i);
-            }
-            pending.push_back({l, i, fit});
+        const IntervalSpec& spec = track.intervals[i];
+        if (spec.hold || (spec.lattice && !still(*spec.lattice))) continue;
+        if (!has_points(track.keys[i].strokes) || !has_points(track.keys[i + 1].strokes)) continue;
+        if (mode == RegisterMode::None) {
+            warn_if_unregistered(track, i, lattice_cell, warnings);
+            continue;
         }
+        std::vector<size_t>& same = by_hash[{points_hash(track.keys[i].strokes), points_hash(track.keys[i + 1].strokes)}];
+        size_t fit = distinct.size();
+        for (size_t d : same) {
+            const LayerTrack& t = scene.layers[distinct[d].first];
+            const size_t k = distinct[d].second;
+            if (same_points(t.keys[k].strokes, track.keys[i].strokes) &&
+                same_points(t.keys[k + 1].strokes, track.keys[i + 1].strokes))
+                fit = d;
+        }
+        if (fit == distinct.size()) {
+            same.push_back(fit);
+            distinct.emplace_back(l, i);
+        }
+        pending.push_back({l, i, fit});
     }
     return pending;
 }

@@ -160,8 +160,6 @@ std::vector<std::vector<std::string>> csv_cells(const std::string& text) {
     return rows;
 }
 
-std::optional<double> number(const std::string& s) { return parse_number(s); }
-
 // Metrics CSVs: same header and rows; numbers within a relative tolerance.
 FileCheck compare_csv(FileCheck c, const std::string& want_text, const std::string& got_text, const CheckTolerance& tol) {
     const auto want = csv_cells(want_text), got = csv_cells(got_text);
@@ -184,7 +182,7 @@ FileCheck compare_csv(FileCheck c, const std::string& want_text, const std::stri
                 return c;
             }
             if (want[r][k] == got[r][k]) continue;
-            const auto a = number(want[r][k]), b = number(got[r][k]);
+            const auto a = parse_number(want[r][k]), b = parse_number(got[r][k]);
             if (!a || !b) {
                 c.detail = where + ": \"" + got[r][k] + "\", approved \"" + want[r][k] + "\"";
                 return c;
@@ -266,7 +264,7 @@ std::vector<MetricsRow> metrics_rows_of_csv(const std::string& text) {
     const size_t frame = column("frame"), kind = column("kind"), e_d = column("E_d"), e_f = column("E_f"),
                  coverage = column("key_coverage"), ink = column("ink_ratio");
     const auto value = [&](const std::vector<std::string>& row, size_t k) {
-        const std::optional<double> v = k < row.size() ? number(row[k]) : std::nullopt;
+        const std::optional<double> v = k < row.size() ? parse_number(row[k]) : std::nullopt;
         return v ? *v : NAN;
     };
     for (size_t i = 1; i < cells.size(); ++i) {

@@ -181,6 +181,13 @@ const char* section_prefix(Section s) {
     return "";
 }
 
+// The number of choice `name`, or nullopt.
+std::optional<double> choice_value(const Parameter& p, const std::string& name) {
+    for (const auto& [choice, v] : p.choices)
+        if (name == choice) return double(v);
+    return std::nullopt;
+}
+
 std::string default_text(const Parameter& p) {
     return p.automatic ? std::string(p.automatic) : p.text(p.get(SceneSettings{}));
 }
@@ -217,8 +224,7 @@ std::string Parameter::text(double value) const {
 
 Parsed<double> Parameter::parse(const std::string& text) const {
     if (kind == Kind::Choice) {
-        for (const auto& [name, v] : choices)
-            if (text == name) return double(v);
+        if (const std::optional<double> v = choice_value(*this, text)) return *v;
         return ParseError{0, text + " not in {" + alternatives(*this, false, ",", ",") + "}"};
     }
     if (kind == Kind::Flag) {
@@ -232,7 +238,8 @@ Parsed<double> Parameter::parse(const std::string& text) const {
     const double v = *number;
     if (!std::isfinite(v)) return ParseError{0, "not a finite number: " + text};
     if (kind == Kind::Integer && v != std::floor(v)) return ParseError{0, "expected a whole number: " + text};
-    if (v < min || v > max) return ParseError{0, text + " not in range " + values()};
+    if (v < min || v > max)
+        return ParseError{0, text + " not in range " + format_shortest(min) + " to " + format_shortest(max)};
     return v;
 }
 
@@ -240,8 +247,7 @@ double Parameter::read(const JsonValue& value) const {
     switch (kind) {
         case Kind::Choice:
             if (value.is_string())
-                for (const auto& [name, v] : choices)
-                    if (value.string() == name) return double(v);
+                if (const std::optional<double> v = choice_value(*this, value.string())) return *v;
             value.fail("expected " + alternatives(*this, true, ", ", " or "));
         case Kind::Flag: return value.boolean() ? 1 : 0;
         case Kind::NumberOrOff:

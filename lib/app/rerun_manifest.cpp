@@ -7,7 +7,6 @@
 #include "app/scene_writer.h"
 #include "core/fingerprint.h"
 #include "io/warp_json.h"
-#include "synth/strategy.h"
 
 namespace ib {
 
@@ -18,10 +17,9 @@ std::string options_hash(const Scene& scene, const std::string& version) {
     const OutputOptions& o = scene.output;
     Fingerprint f;
     f.add(version).add(std::to_string(scene.width) + "x" + std::to_string(scene.height));
-    f.add(scene.first_frame).add(scene.last_frame).add(std::to_string(scene.seed));
-    f.add(format_strategy(scene.params.strategy)).add(scene_parameters_json(scene));
+    f.add(scene.first_frame).add(scene.last_frame);
+    f.add(settings_json(scene));  // every row of the parameter table: seed, strategy, parameters, PNG options
     f.add(std::string(o.svg ? "svg" : "") + (o.json ? "json" : "") + (o.png ? "png" : ""));
-    f.add(std::to_string(o.scale)).add(o.transparent ? "transparent" : "white");
     const FrameNaming n = frame_naming(o);
     f.add(n.prefix).add(n.digits ? long(*n.digits) : -1L).add(n.suffix);
     return f.hex();

@@ -1,18 +1,11 @@
 #include "app/scene.h"
 
-#include "app/parameter_table.h"
-
-#include <climits>
 #include <algorithm>
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/text.h"
 #include "density/grid.h"
-#include "io/drawing_json.h"
-#include "io/json_value.h"
 #include "io/warp_json.h"
-#include "io/text_file.h"
 
 namespace ib {
 

@@ -5,14 +5,17 @@
 #include "app/parameter_table.h"
 #include "io/drawing_json.h"
 #include "io/warp_json.h"
-#include "synth/strategy.h"
 
 namespace ib {
 
 namespace fs = std::filesystem;
 
-std::string scene_parameters_json(const Scene& scene) {
-    return parameter_section_json(scene, ParameterSection::Parameters).dump();
+std::string settings_json(const SceneSettings& settings) {
+    nlohmann::ordered_json o;
+    for (const ParameterSection s : {ParameterSection::Top, ParameterSection::Strategy, ParameterSection::Parameters,
+                                     ParameterSection::Output})
+        o.push_back(parameter_section_json(settings, s));
+    return o.dump();
 }
 
 std::string interval_lattice_json(const IntervalSpec& iv) {

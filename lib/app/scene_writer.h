@@ -11,8 +11,9 @@
 
 namespace ib {
 
-// The scene file's "parameters" object (app/parameter_table), one line.
-std::string scene_parameters_json(const Scene& scene);
+// Every row of the parameter table (app/parameter_table) as the scene file
+// writes them, section by section, on one line.
+std::string settings_json(const SceneSettings& settings);
 // A registered interval's lattice file (`iv.lattice` must be set).
 std::string interval_lattice_json(const IntervalSpec& iv);
 // Key `key` of `track` as a one-layer drawing file on the scene's canvas.
