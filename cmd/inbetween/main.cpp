@@ -225,7 +225,7 @@ int register_command(const ib::cli::Options& options) {
         const std::string problem = ib::registration_problem(r.stiff_fit, cell);
         if (!problem.empty()) warnings.add("registration-poor", problem);
         ib::LatticeFile file;
-        file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear(), {}}, {}, {}});
+        file.units.push_back({ib::LatticeUnit{r.lattice, ib::Spacing::linear(), {}}, {}, {}, {}});
         const std::string path = options.output.empty() ? "lattice.json" : options.output;
         if (path == "-") {  // -o -: the lattice on stdout, for a pipe
             write_stdout(options, ib::write_lattice_json(file));

@@ -20,7 +20,10 @@ std::string settings_json(const SceneSettings& settings) {
 
 std::string interval_lattice_json(const IntervalSpec& iv) {
     LatticeFile lf;
-    for (size_t u = 0; u < iv.lattice->unit_count(); ++u) lf.units.push_back({iv.lattice->unit(u), {}, {}});
+    // A scene's lattices were read (folds declared), registered (fold-free)
+    // or are an author's (a Frite document's): its folds are kept, declared.
+    for (size_t u = 0; u < iv.lattice->unit_count(); ++u)
+        lf.units.push_back({iv.lattice->unit(u), {}, {}, second_key_folds(iv.lattice->unit(u).lattice)});
     for (int side = 0; side < 2; ++side)
         for (const auto& [id, unit] : iv.stroke_unit[side]) {
             if (unit < 0) lf.still_strokes[side].push_back(id);

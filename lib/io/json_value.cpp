@@ -1,14 +1,91 @@
 #include "io/json_value.h"
 
 #include <cmath>
+#include <set>
+#include <vector>
+
+#include <simdjson.h>
 
 #include "io/text_file.h"
 
 namespace ib {
 
+namespace {
+
+namespace od = simdjson::ondemand;
+
+// The first key an object of `v` repeats, its offset in `text` and the
+// path (keys and indices) of that object; false when none does. Nesting
+// past kWalkDepth, or any error of simdjson's, ends the walk (nlohmann has
+// read the text, and no format of ours nests that deep).
+constexpr size_t kWalkDepth = 256;
+bool repeated_key(od::value v, const char* text, std::vector<std::string>& path, size_t& offset, std::string& key) {
+    od::json_type type;
+    if (path.size() > kWalkDepth || v.type().get(type)) return false;
+    if (type == od::json_type::array) {
+        od::array a;
+        if (v.get_array().get(a)) return false;
+        size_t i = 0;
+        for (auto element : a) {
+            od::value e;
+            if (element.get(e)) return false;
+            path.push_back(std::to_string(i++));
+            if (repeated_key(e, text, path, offset, key)) return true;
+            path.pop_back();
+        }
+    } else if (type == od::json_type::object) {
+        od::object o;
+        if (v.get_object().get(o)) return false;
+        std::set<std::string, std::less<>> keys;
+        for (auto result : o) {
+            od::field field;
+            if (std::move(result).get(field)) return false;
+            const char* raw_key = field.key().raw();  // before unescaping, which takes it
+            std::string_view k;
+            if (field.unescaped_key().get(k)) return false;
+            if (!keys.emplace(k).second) {
+                offset = size_t(raw_key - text) - 1;  // at the key's opening quote
+                key = std::string(k);
+                return true;
+            }
+            path.emplace_back(k);
+            if (repeated_key(field.value(), text, path, offset, key)) return true;
+            path.pop_back();
+        }
+    }
+    return false;
+}
+
+// nlohmann keeps an object's last value for a repeated key, silently, and
+// ends the text at a NUL byte: both are refused here, with where they are.
+void refuse_what_nlohmann_forgives(const std::string& text, const std::string& filename) {
+    int line = 0, column = 0;
+    if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+        line_column(text, nul, line, column);
+        throw input_error({filename, line, column}, "malformed JSON: a NUL byte (JSON text holds none)");
+    }
+    const simdjson::padded_string padded(text);
+    od::parser parser;
+    od::document doc;
+    od::value root;
+    if (parser.iterate(padded).get(doc) || doc.get_value().get(root)) return;
+    size_t offset = 0;
+    std::vector<std::string> path;
+    std::string key, pointer;
+    if (!repeated_key(root, padded.data(), path, offset, key)) return;
+    for (const std::string& token : path) pointer += "/" + json_pointer_token(token);
+    line_column(text, offset, line, column);
+    throw input_error({filename, line, column}, "key \"" + key + "\" repeated in the object at " +
+                                                   (pointer.empty() ? "/" : pointer) + " (a JSON object's keys must be unique)");
+}
+
+}  // namespace
+
 nlohmann::json parse_json(const std::string& text, const std::string& filename) {
     try {
-        return nlohmann::json::parse(text);
+        nlohmann::json j = nlohmann::json::parse(text);
+        refuse_what_nlohmann_forgives(text, filename);
+        return j;
     } catch (const nlohmann::json::parse_error& e) {
         int line = 0, column = 0;
         // nlohmann's byte is 1-based and points at the offending character.

@@ -1,5 +1,6 @@
 #include "io/warp_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -121,6 +122,52 @@ std::string quad_problem(const std::vector<Vec2>& v, const Quad& q, double cell)
     return "";
 }
 
+// A unit's quads, each refused where it cannot carry strokes on the first
+// key (the grid strokes are embedded in).
+std::vector<Quad> read_quads(const JsonValue& quads, const Lattice& l) {
+    std::vector<Quad> out;
+    for (size_t i = 0; i < quads.array_size(); ++i) {
+        const JsonValue q = quads.at(i);
+        if (q.array_size() != 4) q.fail("expected 4 vertex indices (top-left, top-right, bottom-right, bottom-left)");
+        Quad quad;
+        for (size_t k = 0; k < 4; ++k) quad[k] = int(q.at(k).integer_in(0, long(l.first.size()) - 1));
+        const std::string problem = quad_problem(l.first, quad, l.cell);
+        if (!problem.empty()) q.fail("on the first key " + problem);
+        out.push_back(quad);
+    }
+    if (out.empty()) quads.fail("a unit needs at least one quad");
+    return out;
+}
+
+// "folds": quads declared folded on the second key, each one folded there.
+std::vector<int> read_folds(const JsonValue& v, const Lattice& l) {
+    std::vector<int> folds;
+    for (size_t i = 0; i < v.array_size(); ++i) {
+        const int q = int(v.at(i).integer_in(0, long(l.quads.size()) - 1));
+        if (!quad_is_folded(l.second, l.quads[size_t(q)], l.cell))
+            v.at(i).fail("quad " + std::to_string(q) + " is not folded on the second key (list only quads that are)");
+        folds.push_back(q);
+    }
+    return folds;
+}
+
+// The second key is the first's deformation: a quad folded there tangles
+// every stroke that lands in it. A fold the unit declares is read (and
+// noted in `declared`, for a warning); any other is refused at its quad.
+void check_second_key_folds(const JsonValue& quads, const Lattice& l, const std::vector<int>& folds,
+                            std::vector<std::string>& declared) {
+    for (size_t i = 0; i < l.quads.size(); ++i) {
+        const std::string problem = quad_problem(l.second, l.quads[i], l.cell);
+        if (problem.empty()) continue;
+        const JsonValue q = quads.at(i);
+        if (std::find(folds.begin(), folds.end(), int(i)) == folds.end())
+            q.fail("on the second key " + problem +
+                   "; strokes that land there would tangle (unfold it, or list it in the unit's \"folds\")");
+        declared.push_back(q.loc().str() + ": quad " + std::to_string(i) + " on the second key " + problem +
+                           "; strokes that land there tangle");
+    }
+}
+
 }  // namespace
 
 LatticeFile parse_lattice_json(const std::string& text, const std::string& filename) {
@@ -148,23 +195,9 @@ LatticeFile parse_lattice_json(const std::string& text, const std::string& filen
             second.fail("has " + std::to_string(l.second.size()) + " vertices, \"first\" has " +
                         std::to_string(l.first.size()) + " (same topology on both keys)");
         const JsonValue quads = o.get("quads");
-        for (size_t i = 0; i < quads.array_size(); ++i) {
-            const JsonValue q = quads.at(i);
-            if (q.array_size() != 4) q.fail("expected 4 vertex indices (top-left, top-right, bottom-right, bottom-left)");
-            Quad quad;
-            for (size_t k = 0; k < 4; ++k) quad[k] = int(q.at(k).integer_in(0, long(l.first.size()) - 1));
-            // The first key's lattice is the grid strokes are embedded in;
-            // the second is its deformation, which an author's lattice may
-            // fold (Frite documents do: 22 quads in three of them).
-            const std::string problem = quad_problem(l.first, quad, l.cell);
-            if (!problem.empty()) q.fail("on the first key " + problem);
-            const std::string second_problem = quad_problem(l.second, quad, l.cell);
-            if (!second_problem.empty() && second_problem.find("twice") == std::string::npos)
-                file.second_key_folds.push_back(q.loc().str() + ": quad " + std::to_string(i) + " on the second key " +
-                                                second_problem + "; strokes that land there tangle");
-            l.quads.push_back(quad);
-        }
-        if (l.quads.empty()) quads.fail("a unit needs at least one quad");
+        l.quads = read_quads(quads, l);
+        if (o.has("folds")) f.folds = read_folds(o.get("folds"), l);
+        check_second_key_folds(quads, l, f.folds, file.second_key_folds);
         if (o.has("paths")) f.unit.paths = read_paths(o.get("paths"), l.quads.size());
         if (o.has("spacing")) f.unit.spacing = parse_spacing(o.get("spacing"));
         o.finish();
@@ -197,6 +230,7 @@ std::string write_lattice_json(const LatticeFile& file) {
                  ", " + std::to_string(q[3]) + "]";
         }
         o += "],\n     \"first\": " + points_json(l.first) + ",\n     \"second\": " + points_json(l.second);
+        if (!f.folds.empty()) o += ",\n     \"folds\": " + ids_json(f.folds);
         if (!f.unit.paths.empty()) o += ",\n     \"paths\": " + paths_json(f.unit.paths);
         o += "}";
     }

@@ -18,6 +18,10 @@ namespace ib {
 struct LatticeUnitFile {
     LatticeUnit unit;
     std::vector<int> first_strokes, second_strokes;
+    // The quads the file declares folded on the second key ("folds"): an
+    // author's lattice may turn quads over (Frite documents do; convert
+    // lists them). The reader refuses any other fold, on either key.
+    std::vector<int> folds;
 };
 
 // A lattice file: its units, and key strokes (by id, per key) that follow
@@ -25,9 +29,8 @@ struct LatticeUnitFile {
 struct LatticeFile {
     std::vector<LatticeUnitFile> units;
     std::vector<int> still_strokes[2];
-    // Read only: quads turned over on the second key, where strokes that
-    // land there tangle ("FILE:/units/0/quads/12: ..."); a first-key fold is
-    // an error instead (strokes are embedded there).
+    // Read only: the declared folds, located ("FILE:/units/0/quads/12: ..."),
+    // for the run's lattice-fold warning: strokes that land there tangle.
     std::vector<std::string> second_key_folds;
 };
 

@@ -196,5 +196,15 @@ bool quad_is_bowtie(const std::vector<Vec2>& P, const Quad& q) {
     return cross(a, b, c, d) || cross(b, c, d, a);
 }
 
+bool quad_is_folded(const std::vector<Vec2>& P, const Quad& q, double cell) {
+    return quad_is_bowtie(P, q) || 0.5 * quad_twice_area(P, q) <= 1e-6 * cell * cell;
+}
+
+std::vector<int> second_key_folds(const Lattice& l) {
+    std::vector<int> folds;
+    for (size_t q = 0; q < l.quads.size(); ++q)
+        if (quad_is_folded(l.second, l.quads[q], l.cell)) folds.push_back(int(q));
+    return folds;
+}
 
 }  // namespace ib

@@ -76,6 +76,11 @@ private:
 double quad_twice_area(const std::vector<Vec2>& P, const Quad& q);
 // Whether quad q is a bow-tie in P: two opposite edges cross.
 bool quad_is_bowtie(const std::vector<Vec2>& P, const Quad& q);
+// Whether quad q is folded in P: a bow-tie, turned over, or without area
+// (at most 1e-6 cell^2): it cannot carry strokes without tangling them.
+bool quad_is_folded(const std::vector<Vec2>& P, const Quad& q, double cell);
+// The quads of `l` folded in its second configuration, in order.
+std::vector<int> second_key_folds(const Lattice& l);
 
 // A lattice of ℓ-sized quads over every cell touched by the points (dilated
 // by `margin` cells), with identical first and second configurations.

@@ -547,12 +547,10 @@ std::vector<Vec2> warp_points(const Lattice& l, const std::vector<Vec2>& P) {
     return moved;
 }
 
-// Whether quad q is turned over or a bow-tie in configuration P.
-bool is_folded(const std::vector<Vec2>& P, const Quad& q) { return quad_twice_area(P, q) <= 0 || quad_is_bowtie(P, q); }
+// Whether quad q is folded in configuration P (the lattice reader's test).
+bool is_folded(const Lattice& l, const std::vector<Vec2>& P, const Quad& q) { return quad_is_folded(P, q, l.cell); }
 
-size_t folded_count(const Lattice& l) {
-    return size_t(std::count_if(l.quads.begin(), l.quads.end(), [&](const Quad& q) { return is_folded(l.second, q); }));
-}
+size_t folded_count(const Lattice& l) { return second_key_folds(l).size(); }
 
 // The quads that hold ink: 1 where key 1's points lie (first
 // configuration), 2 where only key 2's do (second configuration: where a
@@ -631,7 +629,7 @@ void cut_folded_margin(Lattice& l, const std::vector<Vec2>& P, const std::vector
     const std::vector<char> inked = inked_quads(l, P, Q);
     std::vector<char> keep(l.quads.size(), 1);
     for (size_t q = 0; q < l.quads.size(); ++q)
-        if (inked[q] != 1 && is_folded(l.second, l.quads[q])) keep[q] = 0;
+        if (inked[q] != 1 && is_folded(l, l.second, l.quads[q])) keep[q] = 0;
     keep_quads(l, keep);
 }
 
@@ -686,7 +684,7 @@ void stiffen_folds(Registration& r, const std::vector<Vec2>& rest, double rigidi
     Lattice l = r.lattice;
     for (int round = 0; round < 16 && best_folds > 0; ++round) {
         for (const Quad& q : l.quads) {
-            if (!is_folded(l.second, q)) continue;
+            if (!is_folded(l, l.second, q)) continue;
             for (int a = 0; a < 4; ++a)
                 for (int b = a + 1; b < 4; ++b)
                     gain[edge_index(q[size_t(a)], q[size_t(b)])] *= 4;
@@ -701,6 +699,97 @@ void stiffen_folds(Registration& r, const std::vector<Vec2>& rest, double rigidi
         r.fit = fit;
         best_folds = folds;
     }
+}
+
+// Stage 4b, the last resort, by blending: each vertex keeps a weight w of
+// its displacement from `target` (the global alignment, which folds
+// nothing), second = target + w (now - target); a folded quad's vertices
+// halve their weight, a round at a time, and after kHalvings rounds take
+// the target itself. A quad whose four vertices are at the target is not
+// folded, so the rounds end.
+constexpr size_t kHalvings = 8;
+void blend_towards(Lattice& l, const std::vector<Vec2>& target) {
+    const std::vector<Vec2> fitted = l.second;
+    std::vector<double> w(l.second.size(), 1.0);
+    // Past the halvings each round zeroes a weight at least: n rounds at most.
+    for (size_t round = 0; round <= kHalvings + l.second.size(); ++round) {
+        const std::vector<int> folds = second_key_folds(l);
+        if (folds.empty()) return;
+        for (int q : folds)
+            for (int v : l.quads[size_t(q)]) w[size_t(v)] = round < kHalvings ? 0.5 * w[size_t(v)] : 0.0;
+        for (size_t v = 0; v < l.second.size(); ++v) l.second[v] = target[v] + w[v] * (fitted[v] - target[v]);
+    }
+}
+
+// Twice the signed area of triangle abc (positive: clockwise on the page, y down).
+double twice_area(const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
+// Pushes triangle (i, j, k) of P to twice-area `least` at least, each vertex
+// along its gradient of the area, by the least motion (a position-based
+// constraint projection).
+void push_triangle(std::vector<Vec2>& P, int i, int j, int k, double least) {
+    Vec2 &a = P[size_t(i)], &b = P[size_t(j)], &c = P[size_t(k)];
+    const double area = twice_area(a, b, c);
+    if (area >= least) return;
+    const Vec2 gb(c.y - a.y, a.x - c.x), gc(a.y - b.y, b.x - a.x), ga = -(gb + gc);
+    const double norm = glm::dot(ga, ga) + glm::dot(gb, gb) + glm::dot(gc, gc);
+    if (!(norm > 0)) return;
+    const double step = (least - area) / norm;
+    a += step * ga;
+    b += step * gb;
+    c += step * gc;
+}
+
+// Stage 4a: each corner triangle of a folded quad (and of every quad that
+// folds on the way) is pushed to kLeastAreaRatio of its area in `target`
+// (the global alignment: a zoom shrinks every quad), sweep after sweep
+// until none folds: a convex quad is not folded, and only the vertices of
+// folded quads move, by the least they must.
+constexpr double kLeastAreaRatio = 0.1;
+constexpr int kProjectionSweeps = 200;
+void project_folds(Lattice& l, const std::vector<Vec2>& target) {
+    std::vector<char> active(l.quads.size(), 0);
+    for (int sweep = 0; sweep < kProjectionSweeps; ++sweep) {
+        bool folded = false;
+        for (size_t q = 0; q < l.quads.size(); ++q)
+            if (quad_is_folded(l.second, l.quads[q], l.cell)) active[q] = 1, folded = true;
+        if (!folded) return;
+        for (size_t q = 0; q < l.quads.size(); ++q) {
+            if (!active[q]) continue;
+            const Quad& v = l.quads[q];
+            for (size_t k = 0; k < 4; ++k) {
+                const int i = v[k], j = v[(k + 1) % 4], m = v[(k + 2) % 4];
+                const double rest = twice_area(target[size_t(i)], target[size_t(j)], target[size_t(m)]);
+                push_triangle(l.second, i, j, m, kLeastAreaRatio * rest);
+            }
+        }
+    }
+}
+
+// Stage 4, no fold left: the folds stage 3 could not remove cheaply hold
+// key-1 ink, where the keys' shapes fold onto each other. On the Frite
+// documents' keys the projection (4a) unfolds all 136 such quads and the
+// mean residual grows 0.7% (docs/method.md, "Automatic registration").
+void unfold(Lattice& l, const std::vector<Vec2>& target) {
+    project_folds(l, target);
+    blend_towards(l, target);
+}
+
+// The global alignment of `l`'s first configuration: the affine map where
+// it keeps orientation and area (det > 1e-3), else the translation it gives
+// the lattice's centre (a mirrored or flattened map would fold every quad).
+std::vector<Vec2> aligned_rest(const Lattice& l, const Affine& a) {
+    std::vector<Vec2> target(l.first.size());
+    if (a.a * a.d - a.b * a.c > 1e-3) {
+        for (size_t v = 0; v < target.size(); ++v) target[v] = a(l.first[v]);
+        return target;
+    }
+    Vec2 centre(0, 0);
+    for (const Vec2& p : l.first) centre += p / double(l.first.size());
+    for (size_t v = 0; v < target.size(); ++v) target[v] = l.first[v] + (a(centre) - centre);
+    return target;
 }
 
 // Coarse to fine: a lattice of coarse_factor times the cell, fitted over
@@ -758,6 +847,10 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     const double softest = fit_levels(r, ink, params);
     stiffen_folds(r, level_rest, softest, ink, params);  // stage 3: fold-free where it costs little
     cut_folded_margin(r.lattice, P, Q);
+    if (folded_count(r.lattice) > 0) {  // stage 4: fold-free at any cost
+        unfold(r.lattice, aligned_rest(r.lattice, a));
+        r.fit = residuals(warp_points(r.lattice, P), Q, q_index);
+    }
     return r;
 }
 

@@ -5,7 +5,8 @@
 // registration"): a robust global affine alignment (ICP from several start
 // rotations), then an as-rigid-as-possible fit of the lattice vertices,
 // alternating closest-point correspondences in both directions with one
-// sparse solve, coarse to fine and rigid to flexible.
+// sparse solve, coarse to fine and rigid to flexible; last, no quad left
+// folded on key 2 (the lattice reader refuses folds).
 #pragma once
 
 #include <vector>

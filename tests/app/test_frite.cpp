@@ -276,6 +276,7 @@ TEST_CASE("Frite documents: registration from the strokes alone, against the sto
                 std::vector<Vec2> first;
                 for (const Stroke& s : ink.registered) first.insert(first.end(), s.points.begin(), s.points.end());
                 const double in_place = summarize(nearest_distances(first, ink.second)).mean;
+                CHECK(second_key_folds(r.lattice).empty());  // 136 quads folded before stage 4 (issue 42)
                 const double stored = stored_residual(t, i, ink), fitted = fitted_residual(ink, r);
                 std::printf("%-45s %5zu %5zu %9.2f %9.2f %9.2f\n",
                             fs::relative(f, fs::path(INBETWEEN_SHARED_DIR) / "data" / "frite").c_str(), l, i, in_place,

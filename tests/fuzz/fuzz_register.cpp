@@ -59,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     fuzz::require(finite(r.fit) && finite(r.identity_fit) && finite(r.stiff_fit), "non-finite residual");
     if (r.lattice.quads.empty()) return 0;
     LatticeFile file;
-    file.units.push_back({LatticeUnit{r.lattice, Spacing::linear(), {}}, {}, {}});
+    file.units.push_back({LatticeUnit{r.lattice, Spacing::linear(), {}}, {}, {}, {}});
     const std::string text = write_lattice_json(file);
     try {
         const LatticeFile back = parse_lattice_json(text, "lattice.json");

@@ -22,6 +22,20 @@ TEST_CASE("malformed JSON reports line and column", "[io][json]") {
     CHECK_THAT(msg, Catch::StartsWith("x.json:3:14: malformed JSON"));
 }
 
+TEST_CASE("a repeated key and a NUL byte are refused where they stand, not forgiven", "[io][json]") {
+    // nlohmann keeps an object's last value for a repeated key and ends the
+    // text at a NUL; the readers refuse both.
+    CHECK(error_of([] { parse_json("{\"a\": 1,\n \"a\": 2}", "r.json"); }) ==
+          "r.json:2:2: key \"a\" repeated in the object at / (a JSON object's keys must be unique)");
+    CHECK_THAT(error_of([] { parse_json(R"({"a": [{"b": 1}, {"c~/": 1, "c~/": 2}]})", "r.json"); }),
+               Catch::StartsWith("r.json:1:29: key \"c~/\" repeated in the object at /a/1 ("));
+    CHECK(error_of([] { parse_json(R"({"a": {"b": 1}, "c": {"b": 2}})", "r.json"); }) == "no error");  // other objects
+    CHECK(error_of([] { parse_json(std::string("{\"a\": 1}\0junk", 13), "n.json"); }) ==
+          "n.json:1:9: malformed JSON: a NUL byte (JSON text holds none)");
+    // Nesting deeper than the walk looks is still parsed (and our formats then refuse it).
+    CHECK(error_of([] { parse_json(std::string(3000, '[') + std::string(3000, ']'), "d.json"); }) == "no error");
+}
+
 TEST_CASE("typed access names the JSON pointer", "[io][json]") {
     const auto j = parse_json(R"({"a": {"b~c/d": [1, "two"]}})", "f.json");
     JsonObject root(JsonValue(j, "f.json"));

@@ -207,16 +207,41 @@ TEST_CASE("a straight or symmetric drawing registers with the least motion, not 
 TEST_CASE("a fit folds no quad on key 2, on any sample pair", "[warp][registration]") {
     // 01, 02 and 07 folded 2, 5 and 3 quads at the edge of their ink before
     // the fit unfolded them (docs/method.md, "Automatic registration").
-    for (const char* sample : {"01_style", "02_style_change", "03_thickness", "04_moving", "06_table2", "07_table2_large"}) {
-        INFO(sample);
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (const char* sample : {"01_style", "02_style_change", "03_thickness", "04_moving", "06_table2", "07_table2_large"})
+        pairs.emplace_back(std::string("samples/") + sample + "/key1.json", std::string("samples/") + sample + "/key2.json");
+    for (const char* part : {"arm", "body"})
+        for (int k = 0; k < 2; ++k)
+            pairs.emplace_back("samples/05_multi_layer/" + std::string(part) + "_key" + std::to_string(k) + ".json",
+                               "samples/05_multi_layer/" + std::string(part) + "_key" + std::to_string(k + 1) + ".json");
+    for (const auto& [a, b] : pairs) {
+        INFO(a << " -> " << b);
         Warnings w;
-        const Drawing k1 = read_drawing_file(test::source_path(std::string("samples/") + sample + "/key1.json"), w);
-        const Drawing k2 = read_drawing_file(test::source_path(std::string("samples/") + sample + "/key2.json"), w);
+        const Drawing k1 = read_drawing_file(test::source_path(a), w), k2 = read_drawing_file(test::source_path(b), w);
         const Registration r = register_keys(k1.layers[0].strokes, k2.layers[0].strokes);
-        size_t folded = 0;
-        for (const Quad& q : r.lattice.quads)
-            folded += quad_twice_area(r.lattice.second, q) <= 0 || quad_is_bowtie(r.lattice.second, q);
-        CHECK(folded == 0);
+        CHECK(second_key_folds(r.lattice).empty());
         CHECK(r.fit.mean < 0.8 * r.identity_fit.mean);  // still a fit worth using
     }
+}
+
+TEST_CASE("a mirrored key registers without a fold: the lattice cannot turn over", "[warp][registration]") {
+    // Key 2 is key 1 mirrored left to right: the best affine map turns every
+    // quad over, so the fit is unfolded (stage 4) down to what the lattice
+    // can carry without tangling.
+    Rng rng(7);
+    std::vector<Stroke> key1;
+    for (int s = 0; s < 6; ++s) {
+        Stroke st;
+        const double y = 40 + 30 * s, tilt = rng.uniform(-20, 20);
+        for (int i = 0; i <= 40; ++i) st.points.push_back(Vec2(40 + 4 * i + (s % 2) * 30, y + tilt * i / 40.0 + 0.02 * i * i));
+        st.pressure.assign(st.points.size(), 1.0);
+        key1.push_back(st);
+    }
+    std::vector<Stroke> key2 = key1;
+    for (Stroke& st : key2)
+        for (Vec2& p : st.points) p.x = 400 - p.x;
+    const Registration r = register_keys(key1, key2);
+    CHECK(!r.lattice.quads.empty());
+    CHECK(second_key_folds(r.lattice).empty());
+    CHECK(std::isfinite(r.fit.mean));
 }

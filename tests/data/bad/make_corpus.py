@@ -384,12 +384,33 @@ case("scene_pattern_and_name.json", scene(output={"pattern": "f.####.svg", "name
      partner=False)
 case("scene_pattern_format.json", scene(output={"pattern": "f.%04d.gif"}), 3, "/output/pattern", partner=False)
 case("scene_pattern_slash.json", scene(output={"pattern": "a/f.####.svg"}), 3, "/output/pattern", partner=False)
-# A lattice folded on its second key is read, with a warning; on its first, refused.
-# (A second quad beside the ink, turned over on the second key.)
+# A lattice folded on either key is refused, naming the quad, unless the unit
+# declares the second key's fold in "folds" (as convert does for a Frite
+# author's lattice). (A second quad beside the ink, turned over on the second key.)
 GRID2 = [[0, 0], [100, 0], [200, 0], [0, 100], [100, 100], [200, 100]]
-lattice_case("lattice_second_folded.json", {"format": "inbetween-lattice", "version": 1, "units": [
-    {"cell": 32, "quads": [[0, 1, 4, 3], [1, 2, 5, 4]], "first": GRID2,
-     "second": GRID2[:2] + [[40, 0]] + GRID2[3:5] + [[40, 100]]}]}, 0, "")
+FOLDED2 = {"cell": 32, "quads": [[0, 1, 4, 3], [1, 2, 5, 4]], "first": GRID2,
+           "second": GRID2[:2] + [[40, 0]] + GRID2[3:5] + [[40, 100]]}
+lattice_case("lattice_second_folded.json", {"format": "inbetween-lattice", "version": 1, "units": [FOLDED2]}, 3,
+             "/units/0/quads/1: on the second key is turned over")
+lattice_case("lattice_second_folded_declared.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    dict(FOLDED2, folds=[1])]}, 0, "")
+lattice_case("lattice_folds_not_folded.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    dict(FOLDED2, folds=[0, 1])]}, 3, "/units/0/folds/0: quad 0 is not folded")
+lattice_case("lattice_folds_no_quad.json", {"format": "inbetween-lattice", "version": 1, "units": [
+    dict(FOLDED2, folds=[7])]}, 3, "/units/0/folds/0")
+# What nlohmann forgives, refused with where it is: a repeated key (nlohmann
+# keeps the last value) and a NUL byte (nlohmann ends the text there).
+REPEATED = GOOD.replace('"version": 1', '"version": 1, "version": 1')
+case("json_repeated_key.json", REPEATED, 3, f'json_repeated_key.json:1:{REPEATED.rfind(chr(34) + "version") + 1}: '
+     'key "version" repeated in the object at /')
+case("json_repeated_stroke_key.json", GOOD.replace('"points"', '"points": [], "points"'), 3,
+     'key "points" repeated in the object at /layers/0/strokes/0')
+case("json_nul_after.json", GOOD + "\0trailing", 3, f"json_nul_after.json:1:{len(GOOD) + 1}: malformed JSON: a NUL byte")
+case("json_nul_inside.json", GOOD.replace('"points"', '"poi\0nts"'), 3, "control character U+0000")
+case("scene_repeated_key.json", scene(seed=1).replace('"seed": 1', '"seed": 1, "seed": 2'), 3, 'key "seed" repeated',
+     partner=False)
+lattice_case("lattice_repeated_key.json", json.dumps(LATTICE).replace('"cell": 32', '"cell": 32, "cell": 16'), 3,
+             'key "cell" repeated in the object at /units/0')
 bad = json.loads(json.dumps(LATTICE))
 bad["units"][0]["first"] = [[0, 0], [100, 0], [0, 100], [100, 100]]
 lattice_case("lattice_first_folded.json", bad, 3, "on the first key is a bow-tie")
