@@ -221,7 +221,7 @@ int register_command(const ib::cli::Options& options) {
         ib::SceneSettings settings;  // --cell (or its default); the other parameters do not apply
         ib::apply_parameters(settings, options.parameters);
         const double cell = settings.params.density.lattice_cell;
-        const ib::Registration r = ib::register_layer_interval(track, 0, cell, limits.lattice_quads);
+        const ib::Registration r = ib::register_layer_interval(track, 0, cell, limits.lattice_quads, options.threads);
         const std::string problem = ib::registration_problem(r.stiff_fit, cell);
         if (!problem.empty()) warnings.add("registration-poor", problem);
         ib::LatticeFile file;

@@ -68,9 +68,10 @@ std::string registration_problem(const RegistrationFit& fit, double lattice_cell
 }
 
 Registration register_layer_interval(const LayerTrack& track, size_t interval, double lattice_cell,
-                                     long max_lattice_quads) {
+                                     long max_lattice_quads, int threads) {
     RegistrationParams params;
     params.cell = 0.5 * lattice_cell;  // twice as fine as the scene's lattice: articulated parts follow
+    params.threads = threads;
     const double quads = double(registration_quads(track.keys[interval].strokes, params));
     if (quads > double(max_lattice_quads))
         throw limit_exceeded(track.keys[interval].source,
@@ -111,7 +112,7 @@ uint64_t points_hash(const std::vector<Stroke>& strokes) {
     return f.value();
 }
 
-PairFit fit_pair(const LayerTrack& track, size_t i, double lattice_cell, long max_lattice_quads) {
+PairFit fit_pair(const LayerTrack& track, size_t i, double lattice_cell, long max_lattice_quads, int threads) {
     PairFit f;
     RegistrationParams params;
     f.record.in_place = f.record.fit = in_place_fit(track.keys[i].strokes, track.keys[i + 1].strokes, params);
@@ -119,7 +120,7 @@ PairFit fit_pair(const LayerTrack& track, size_t i, double lattice_cell, long ma
     // ink lies on the other's and the rest is drawn on or taken away (roots
     // that grow, a line that goes: a fit would drag the drawing onto the new ink).
     if (std::min(f.record.in_place.forward, f.record.in_place.backward) <= kInPlaceCells * lattice_cell) return f;
-    f.registration = register_layer_interval(track, i, lattice_cell, max_lattice_quads);
+    f.registration = register_layer_interval(track, i, lattice_cell, max_lattice_quads, threads);
     f.record.fit = f.registration->fit;
     f.record.used = f.registration->fit.mean < kRegistrationGain * f.registration->identity_fit.mean;
     return f;
@@ -165,11 +166,14 @@ std::vector<PendingFit> pending_fits(const Scene& scene, RegisterMode mode, cons
 void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, const RunRequest& request) {
     std::vector<std::pair<size_t, size_t>> distinct;  // (layer, interval) of each distinct pair of keys
     const std::vector<PendingFit> pending = pending_fits(scene, mode, request, distinct, warnings);
-    // The distinct fits on the pool, in parallel; each depends on its keys alone.
+    // The distinct fits on the pool, in parallel; each depends on its keys
+    // alone. Fewer fits than threads: each fit takes its share of them.
     const double lattice_cell = scene.params.density.lattice_cell;
     std::vector<PairFit> fits(distinct.size());
+    const int per_fit = std::max(1, request.threads / int(std::max<size_t>(1, distinct.size())));
     JobPool pool(distinct.size(), request.threads, [&](size_t d) {
-        fits[d] = fit_pair(scene.layers[distinct[d].first], distinct[d].second, lattice_cell, request.limits.lattice_quads);
+        fits[d] = fit_pair(scene.layers[distinct[d].first], distinct[d].second, lattice_cell, request.limits.lattice_quads,
+                           per_fit);
     });
     pool.start();
     pool.join();

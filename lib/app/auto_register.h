@@ -55,9 +55,10 @@ void register_intervals(Scene& scene, RegisterMode mode, Warnings& warnings, con
 std::string registration_problem(const RegistrationFit& fit, double lattice_cell);
 
 // The fitted registration of one layer's interval, as register_intervals
-// makes it (for `inbetween register`); a Limit error (naming the layer and
-// keys) before fitting a lattice of more than max_lattice_quads.
+// makes it (for `inbetween register`), on up to `threads` threads (the fit
+// does not depend on them); a Limit error (naming the layer and keys)
+// before fitting a lattice of more than max_lattice_quads.
 Registration register_layer_interval(const LayerTrack& track, size_t interval, double lattice_cell,
-                                     long max_lattice_quads = LONG_MAX);
+                                     long max_lattice_quads = LONG_MAX, int threads = 1);
 
 }  // namespace ib

@@ -10,6 +10,7 @@
 #include <Eigen/Sparse>
 #include <nanoflann.hpp>
 
+#include "core/job_pool.h"
 #include "geom/affine.h"
 #include "geom/bucket_grid.h"
 #include "geom/resample.h"
@@ -89,24 +90,35 @@ struct Pair {
     size_t target_index;  // of `target` in the key-2 points
 };
 
+// Each query's nearest point of `index` and its squared distance, the
+// queries split in fixed blocks over `threads` (the answers do not depend
+// on the split: each query is answered alone).
+struct Nearest {
+    size_t index;
+    double d2;
+};
+constexpr size_t kQueryBlock = 2048;
+std::vector<Nearest> nearest_all(const PointIndex& index, const std::vector<Vec2>& queries, int threads) {
+    std::vector<Nearest> out(queries.size());
+    const size_t blocks = (queries.size() + kQueryBlock - 1) / kQueryBlock;
+    run_jobs(blocks, blocks > 1 ? threads : 1, [&](size_t b) {
+        for (size_t i = b * kQueryBlock; i < std::min(queries.size(), (b + 1) * kQueryBlock); ++i)
+            out[i].index = index.nearest(queries[i], out[i].d2);
+    });
+    return out;
+}
+
 // Closest points both ways: each key-1 point (at `moved`) to its nearest key-2
 // point, each key-2 point to its nearest moved key-1 point; pairs further than
 // `trim` times the median distance are outliers and dropped.
 std::vector<Pair> correspondences(const std::vector<Vec2>& moved, const std::vector<Vec2>& Q, const PointIndex& q_index,
-                                  double trim, double floor) {
+                                  double trim, double floor, int threads = 1) {
     std::vector<Pair> pairs;
     pairs.reserve(moved.size() + Q.size());
     const PointIndex m_index(moved);
-    for (size_t i = 0; i < moved.size(); ++i) {
-        double d2 = 0;
-        const size_t j = q_index.nearest(moved[i], d2);
-        pairs.push_back({i, Q[j], d2, j});
-    }
-    for (size_t j = 0; j < Q.size(); ++j) {
-        double d2 = 0;
-        const size_t i = m_index.nearest(Q[j], d2);
-        pairs.push_back({i, Q[j], d2, j});
-    }
+    const std::vector<Nearest> to_q = nearest_all(q_index, moved, threads), to_moved = nearest_all(m_index, Q, threads);
+    for (size_t i = 0; i < moved.size(); ++i) pairs.push_back({i, Q[to_q[i].index], to_q[i].d2, to_q[i].index});
+    for (size_t j = 0; j < Q.size(); ++j) pairs.push_back({to_moved[j].index, Q[j], to_moved[j].d2, j});
     std::vector<double> d2s;
     for (const Pair& p : pairs) d2s.push_back(p.d2);
     std::nth_element(d2s.begin(), d2s.begin() + long(d2s.size() / 2), d2s.end());
@@ -284,9 +296,11 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
         score = mean_distance(correspondences(moved, Q, q_index, 1e9, 0));
         return a;
     };
-    std::vector<std::pair<Affine, double>> fits;  // (map, symmetric residual)
+    // Each start on its own (on the threads), its three fits kept in start order.
     const int starts = std::max(1, params.start_angles);
-    for (int k = 0; k < starts; ++k) {
+    std::vector<std::array<std::pair<Affine, double>, 3>> by_start(static_cast<size_t>(starts));
+    run_jobs(size_t(starts), params.threads, [&](size_t job) {
+        const int k = int(job);
         const double angle = 2 * M_PI * k / starts, c = std::cos(angle), s = std::sin(angle);
         // M = sq R wp.
         const double r[4] = {c * wp[0] - s * wp[2], c * wp[1] - s * wp[3], s * wp[0] + c * wp[2], s * wp[1] + c * wp[3]};
@@ -304,10 +318,10 @@ Affine global_alignment(const std::vector<Vec2>& P, const std::vector<Vec2>& Q, 
         const Affine as = run(a, true, similar);
         const Affine ag = run(as, false, general);
         const Affine am = run(a, false, matched);
-        fits.emplace_back(as, similar);
-        fits.emplace_back(ag, general);
-        fits.emplace_back(am, matched);
-    }
+        by_start[job] = {{{as, similar}, {ag, general}, {am, matched}}};
+    });
+    std::vector<std::pair<Affine, double>> fits;  // (map, symmetric residual)
+    for (const auto& three : by_start) fits.insert(fits.end(), three.begin(), three.end());
     return least_motion_fit(fits, P);
 }
 
@@ -498,7 +512,7 @@ void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, 
         for (size_t i = 0; i < P.size(); ++i)
             moved[i] = at[i].quad < 0 ? P[i] : bilinear(l.second, l.quads[size_t(at[i].quad)], at[i].u, at[i].v);
         const std::vector<Pair> pairs =
-            correspondences(moved, key2.points, q_index, params.trim, params.trim_floor_cells * params.cell);
+            correspondences(moved, key2.points, q_index, params.trim, params.trim_floor_cells * params.cell, params.threads);
         local_rotations(l, aligned, edges, angle);
         const double w = rigidity * double(std::max<size_t>(1, pairs.size())) / double(std::max<size_t>(1, edges.size()));
         system.clear();
@@ -511,22 +525,15 @@ void fit_lattice(Lattice& l, const std::vector<Vec2>& aligned, double rigidity, 
 // Distances both ways: each moved key-1 point to the nearest key-2 point and
 // each key-2 point to the nearest moved key-1 point (a fit that folds key 1
 // onto part of key 2 leaves the rest of key 2 far away).
-RegistrationFit residuals(const std::vector<Vec2>& moved, const std::vector<Vec2>& Q, const PointIndex& q_index) {
+RegistrationFit residuals(const std::vector<Vec2>& moved, const std::vector<Vec2>& Q, const PointIndex& q_index,
+                          int threads = 1) {
     RegistrationFit fit;
     if (moved.empty() || Q.empty()) return fit;
     std::vector<double> d;
     d.reserve(moved.size() + Q.size());
-    for (const Vec2& p : moved) {
-        double d2 = 0;
-        q_index.nearest(p, d2);
-        d.push_back(std::sqrt(d2));
-    }
+    for (const Nearest& n : nearest_all(q_index, moved, threads)) d.push_back(std::sqrt(n.d2));
     const PointIndex m_index(moved);
-    for (const Vec2& q : Q) {
-        double d2 = 0;
-        m_index.nearest(q, d2);
-        d.push_back(std::sqrt(d2));
-    }
+    for (const Nearest& n : nearest_all(m_index, Q, threads)) d.push_back(std::sqrt(n.d2));
     for (size_t i = 0; i < d.size(); ++i) (i < moved.size() ? fit.forward : fit.backward) += d[i];
     fit.mean = (fit.forward + fit.backward) / double(d.size());
     fit.forward /= double(moved.size());
@@ -649,7 +656,7 @@ double fit_levels(Registration& r, const FitInk& ink, const RegistrationParams& 
         Lattice trial = r.lattice;
         fit_lattice(trial, aligned, rigidity, ink, params);
         relax_margin(trial, aligned, P, Q);
-        const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index);
+        const RegistrationFit fit = residuals(warp_points(trial, P), Q, q_index, params.threads);
         if (fit.mean < params.level_gain * r.fit.mean) {
             r.lattice = std::move(trial);
             r.fit = fit;
@@ -693,7 +700,7 @@ void stiffen_folds(Registration& r, const std::vector<Vec2>& rest, double rigidi
         relax_margin(l, rest, ink.P, ink.key2.points);
         const size_t folds = folded_count(l);
         if (folds >= best_folds) continue;
-        const RegistrationFit fit = residuals(warp_points(l, ink.P), ink.key2.points, ink.q_index);
+        const RegistrationFit fit = residuals(warp_points(l, ink.P), ink.key2.points, ink.q_index, params.threads);
         if (fit.mean > budget) continue;
         r.lattice = l;
         r.fit = fit;
@@ -768,10 +775,10 @@ void project_folds(Lattice& l, const std::vector<Vec2>& target) {
     }
 }
 
-// Stage 4, no fold left: the folds stage 3 could not remove cheaply hold
-// key-1 ink, where the keys' shapes fold onto each other. On the Frite
-// documents' keys the projection (4a) unfolds all 136 such quads and the
-// mean residual grows 0.7% (docs/method.md, "Automatic registration").
+// Stage 4, no fold left (docs/method.md, "Automatic registration", step 6):
+// the folds stage 3 could not remove cheaply hold key-1 ink, where the
+// keys' shapes fold onto each other. On the Frite documents' keys the
+// projection (4a) unfolds all 136 such quads; the mean residual grows 0.7%.
 void unfold(Lattice& l, const std::vector<Vec2>& target) {
     project_folds(l, target);
     blend_towards(l, target);
@@ -832,14 +839,14 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     r.lattice = covering_lattice(P, params.cell, params.margin);
     if (P.size() < 3 || Q.size() < 3) return r;
     const PointIndex q_index(Q);
-    r.identity_fit = residuals(P, Q, q_index);
+    r.identity_fit = residuals(P, Q, q_index, params.threads);
     // The global alignment on ink sampled twice as coarsely (a quarter of the
     // points): it only has to find the affine part, which the lattice then refines.
     const Affine a = coarse_alignment(key1, key2, params);
     for (Vec2& v : r.lattice.second) v = a(v);
     std::vector<Vec2> moved(P.size());
     for (size_t i = 0; i < P.size(); ++i) moved[i] = a(P[i]);
-    r.global_fit = residuals(moved, Q, q_index);
+    r.global_fit = residuals(moved, Q, q_index, params.threads);
     r.fit = r.stiff_fit = r.global_fit;
     const FitInk ink{P, ink2, q_index};
     if (params.coarse_factor > 1) fit_coarse(r, a, ink, params);
@@ -849,7 +856,7 @@ Registration register_keys(const std::vector<Stroke>& key1, const std::vector<St
     cut_folded_margin(r.lattice, P, Q);
     if (folded_count(r.lattice) > 0) {  // stage 4: fold-free at any cost
         unfold(r.lattice, aligned_rest(r.lattice, a));
-        r.fit = residuals(warp_points(r.lattice, P), Q, q_index);
+        r.fit = residuals(warp_points(r.lattice, P), Q, q_index, params.threads);
     }
     return r;
 }

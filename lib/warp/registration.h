@@ -36,6 +36,9 @@ struct RegistrationParams {
     // Coarse to fine: first a lattice of this many cells per cell, over these rigidities.
     double coarse_factor = 4;
     std::vector<double> coarse_rigidity = {100, 30, 10, 3, 1};
+    // Threads one fit may use (its start rotations, its nearest-point
+    // queries); the fit does not depend on them.
+    int threads = 1;
 };
 
 // Residuals between the warped key-1 ink and the key-2 ink, both ways

@@ -245,3 +245,19 @@ TEST_CASE("a mirrored key registers without a fold: the lattice cannot turn over
     CHECK(second_key_folds(r.lattice).empty());
     CHECK(std::isfinite(r.fit.mean));
 }
+
+TEST_CASE("a fit does not depend on the threads it runs on", "[warp][registration]") {
+    // Its start rotations and nearest-point queries run on params.threads;
+    // each answer is made alone and gathered in order.
+    Warnings w;
+    const Drawing k1 = read_drawing_file(test::source_path("samples/06_table2/key1.json"), w);
+    const Drawing k2 = read_drawing_file(test::source_path("samples/06_table2/key2.json"), w);
+    RegistrationParams one, three;
+    three.threads = 3;
+    const Registration a = register_keys(k1.layers[0].strokes, k2.layers[0].strokes, one);
+    const Registration b = register_keys(k1.layers[0].strokes, k2.layers[0].strokes, three);
+    CHECK(a.lattice.second == b.lattice.second);
+    CHECK(a.lattice.quads == b.lattice.quads);
+    CHECK(a.fit.mean == b.fit.mean);
+    CHECK(a.global_fit.p95 == b.global_fit.p95);
+}
