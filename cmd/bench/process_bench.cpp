@@ -123,6 +123,7 @@ int run_process_bench(const std::string& inbetween, const std::string& baseline,
         {"01_style -n 50, -j 1", {k1, k2, "-n", "50", "-o", out.string(), "-q", "-j", "1"}},
         {"01_style -n 1000, -j 1", {k1, k2, "-n", "1000", "-o", out.string(), "-q", "-j", "1"}},
         {"1024-px 70/48 pair -n 46, -j 1", {p1, p2, "-n", "46", "-o", out.string(), "-q", "-j", "1"}},
+        {"1024-px 70/48 pair -n 46, -j 2", {p1, p2, "-n", "46", "-o", out.string(), "-q", "-j", "2"}},
     };
     // The Frite walk (1,081 key strokes), where ../shared/data is beside the samples.
     const fs::path walk = fs::path(samples) / ".." / ".." / "shared" / "data" / "frite" /

@@ -97,7 +97,7 @@ struct Nearest {
     size_t index;
     double d2;
 };
-constexpr size_t kQueryBlock = 2048;
+constexpr size_t kQueryBlock = 512;
 std::vector<Nearest> nearest_all(const PointIndex& index, const std::vector<Vec2>& queries, int threads) {
     std::vector<Nearest> out(queries.size());
     const size_t blocks = (queries.size() + kQueryBlock - 1) / kQueryBlock;

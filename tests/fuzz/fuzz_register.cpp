@@ -66,7 +66,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         fuzz::require(back.units.size() == 1 && back.units[0].unit.lattice.quads.size() == r.lattice.quads.size(),
                       "lattice file does not read back");
     } catch (const Error& e) {
-        // A fitted second key may fold; the first key's quads are a grid and must read back.
+        // The reader refuses a fold on either key; a fit folds none (its
+        // last stage, warp/registration.cpp), so any refusal is a finding.
         fuzz::fail(std::string("the written lattice is refused: ") + e.what());
     }
     return 0;
