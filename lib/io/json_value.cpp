@@ -28,8 +28,11 @@ bool repeated_key(od::value v, const char* text, std::vector<std::string>& path,
         size_t i = 0;
         for (auto element : a) {
             od::value e;
-            if (element.get(e)) return false;
-            path.push_back(std::to_string(i++));
+            od::json_type t;
+            if (element.get(e) || e.type().get(t)) return false;
+            const size_t index = i++;
+            if (t != od::json_type::array && t != od::json_type::object) continue;  // a number of a point: nothing inside
+            path.push_back(std::to_string(index));
             if (repeated_key(e, text, path, offset, key)) return true;
             path.pop_back();
         }

@@ -100,11 +100,15 @@ struct Nearest {
 constexpr size_t kQueryBlock = 512;
 std::vector<Nearest> nearest_all(const PointIndex& index, const std::vector<Vec2>& queries, int threads) {
     std::vector<Nearest> out(queries.size());
+    const auto answer = [&](size_t from, size_t to) {
+        for (size_t i = from; i < to; ++i) out[i].index = index.nearest(queries[i], out[i].d2);
+    };
     const size_t blocks = (queries.size() + kQueryBlock - 1) / kQueryBlock;
-    run_jobs(blocks, blocks > 1 ? threads : 1, [&](size_t b) {
-        for (size_t i = b * kQueryBlock; i < std::min(queries.size(), (b + 1) * kQueryBlock); ++i)
-            out[i].index = index.nearest(queries[i], out[i].d2);
-    });
+    if (threads <= 1 || blocks <= 1) {  // the global alignment's passes, and one-thread runs: no pool
+        answer(0, queries.size());
+        return out;
+    }
+    run_jobs(blocks, threads, [&](size_t b) { answer(b * kQueryBlock, std::min(queries.size(), (b + 1) * kQueryBlock)); });
     return out;
 }
 
